@@ -1,0 +1,67 @@
+//! Polynomials, Hermite bases and quadrature for rational spline motions.
+//!
+//! ```
+//! use rational_motion_poly::{HermiteBasis5, Poly, Tolerance, integrate_adaptive};
+//!
+//! // p(t) = 1 − 2t + t³, evaluated with its first two derivatives in one Horner pass.
+//! let p = Poly::new([1.0, -2.0, 0.0, 1.0]);
+//! let [v, d1, d2] = p.eval_with_derivatives(0.5);
+//! assert_eq!([v, d1, d2], [0.125, -1.25, 3.0]);
+//!
+//! // The quintic Hermite basis on the nodes (0, τ, 1) reproduces any quintic (SPEC §5).
+//! let basis = HermiteBasis5::new(0.3).unwrap();
+//! let q = Poly::new([0.5, -1.0, 2.0, 0.0, 3.0, -1.5]);
+//! let rebuilt = basis.interpolate(
+//!     [q.eval(0.0), q.eval(0.3), q.eval(1.0)],
+//!     [q.derivative().eval(0.0), q.derivative().eval(0.3), q.derivative().eval(1.0)],
+//! );
+//! assert!(rebuilt.coeffs.iter().zip(&q.coeffs).all(|(a, b)| (a - b).abs() < 1e-12));
+//!
+//! // Two integrals on shared nodes, with an error estimate.
+//! let tol = Tolerance::relative(1e-12);
+//! let r = integrate_adaptive(0.0, 1.0, &tol, |t, out: &mut [f64; 2]| {
+//!     out[0] = 1.0 / (1.0 + t * t);
+//!     out[1] = t.exp();
+//! })
+//! .unwrap();
+//! assert!((r.value[0] - std::f64::consts::FRAC_PI_4).abs() < 1e-14);
+//! assert!((r.value[1] - (std::f64::consts::E - 1.0)).abs() < 1e-14);
+//! assert!(r.error < 1e-12 * 2.0);
+//! ```
+//!
+//! - [`Poly`] is a dense polynomial in the monomial basis whose coefficients are scalars
+//!   (`Poly<C>`), vectors of ℝ³ ([`Poly3`]) or quaternions; the capacity `C` is a type
+//!   parameter, so polynomials live on the stack. Evaluation by Horner's scheme (value and
+//!   two derivatives in one pass), derivative, sum, product, scaling, exact integral over
+//!   $[0, 1]$, conversion to and from the Bernstein basis and degree elevation
+//!   ([`to_bernstein`], [`from_bernstein`], [`elevate_bernstein`]).
+//! - [`HermiteBasis5`] and [`HermiteBasis6`]: the quintic and sextic Hermite bases on the
+//!   nodes $(0, \tau, 1)$ of SPEC §5.
+//! - [`GaussLegendre`]: Gauss–Legendre rules on $[0, 1]$, computed by Newton's method on
+//!   the Legendre polynomials.
+//! - [`integrate_adaptive`]: globally adaptive Gauss–Kronrod quadrature of vector-valued
+//!   integrands (all entries on shared nodes), with an error estimate and a typed
+//!   failure when the tolerance cannot be met. The Kronrod rules ([`GaussKronrod`]) are
+//!   computed by this crate ([`GaussKronrod::compute`]) and stored as generated tables.
+
+mod adaptive;
+mod bernstein;
+mod coefficient;
+mod error;
+mod gauss;
+mod hermite;
+mod kronrod;
+mod kronrod_tables;
+mod polynomial;
+
+pub use adaptive::{
+    MAX_SUBINTERVALS, MIN_RELATIVE_TOLERANCE, Quadrature, QuadratureError, Tolerance,
+    integrate_adaptive, integrate_adaptive_with,
+};
+pub use bernstein::{elevate_bernstein, from_bernstein, to_bernstein};
+pub use coefficient::Coefficient;
+pub use error::PolyError;
+pub use gauss::{GaussLegendre, MAX_GAUSS_LEGENDRE_POINTS, legendre};
+pub use hermite::{HermiteBasis5, HermiteBasis6};
+pub use kronrod::{ComputedKronrod, GaussKronrod};
+pub use polynomial::{Poly, Poly3};

@@ -1,0 +1,252 @@
+//! Dense polynomials in the monomial basis with stack storage.
+
+use crate::Coefficient;
+use nalgebra::Vector3;
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// A polynomial $p(t) = \sum_{k<C} a_k t^k$ with `C` coefficients (degree at most `C − 1`)
+/// of type `T` (`f64` by default).
+///
+/// Sums and differences keep the capacity; [`Poly::mul`] and [`Poly::widen`] check at
+/// compile time that the result fits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Poly<const C: usize, T: Coefficient = f64> {
+    /// Coefficients, `coeffs[k]` multiplies $t^k$.
+    pub coeffs: [T; C],
+}
+
+/// A polynomial curve in ℝ³ with `C` coefficients.
+pub type Poly3<const C: usize> = Poly<C, Vector3<f64>>;
+
+impl<const C: usize, T: Coefficient> Default for Poly<C, T> {
+    fn default() -> Self {
+        Self::zero()
+    }
+}
+
+impl<const C: usize, T: Coefficient> Poly<C, T> {
+    /// The polynomial with monomial coefficients `coeffs` (`coeffs[k]` multiplies $t^k$).
+    pub const fn new(coeffs: [T; C]) -> Self {
+        Self { coeffs }
+    }
+
+    /// The zero polynomial.
+    pub fn zero() -> Self {
+        Self {
+            coeffs: [T::zero(); C],
+        }
+    }
+
+    /// The constant polynomial `c`.
+    pub fn constant(c: T) -> Self {
+        let mut p = Self::zero();
+        if let Some(first) = p.coeffs.first_mut() {
+            *first = c;
+        }
+        p
+    }
+
+    /// The degree: the index of the last coefficient different from zero, `None` for the
+    /// zero polynomial.
+    pub fn degree(&self) -> Option<usize> {
+        self.coeffs.iter().rposition(|c| *c != T::zero())
+    }
+
+    /// $p(t)$ by Horner's scheme.
+    #[inline]
+    pub fn eval(&self, t: f64) -> T {
+        let mut acc = T::zero();
+        for c in self.coeffs.iter().rev() {
+            acc = acc * t + *c;
+        }
+        acc
+    }
+
+    /// $[p(t), p'(t), p''(t)]$ in one Horner pass.
+    #[inline]
+    pub fn eval_with_derivatives(&self, t: f64) -> [T; 3] {
+        let (mut p, mut d1, mut d2) = (T::zero(), T::zero(), T::zero());
+        for c in self.coeffs.iter().rev() {
+            d2 = d2 * t + d1;
+            d1 = d1 * t + p;
+            p = p * t + *c;
+        }
+        [p, d1, d2 * 2.0]
+    }
+
+    /// The derivative $p'$, with the same capacity (its top coefficient is zero).
+    pub fn derivative(&self) -> Self {
+        let mut out = Self::zero();
+        for k in 1..C {
+            out.coeffs[k - 1] = self.coeffs[k] * k as f64;
+        }
+        out
+    }
+
+    /// $\int_0^1 p(t)\,dt = \sum_k a_k/(k+1)$, exact up to rounding.
+    pub fn integrate_unit(&self) -> T {
+        let mut acc = T::zero();
+        for (k, c) in self.coeffs.iter().enumerate() {
+            acc = acc + *c * (1.0 / (k as f64 + 1.0));
+        }
+        acc
+    }
+
+    /// The same polynomial with room for `R ≥ C` coefficients (checked at compile time).
+    pub fn widen<const R: usize>(&self) -> Poly<R, T> {
+        const { assert!(R >= C, "widen needs R >= C") };
+        let mut out = Poly::<R, T>::zero();
+        out.coeffs[..C].copy_from_slice(&self.coeffs);
+        out
+    }
+
+    /// The polynomial $t \mapsto p(a + (b - a)t)$: $p$ on $[a, b]$ reparametrised to $[0, 1]$.
+    pub fn reparametrize(&self, a: f64, b: f64) -> Self {
+        // Horner in the polynomial ring: p(a + h t) = (...(c_n (a + h t) + c_{n-1})(a + h t) ...).
+        let h = b - a;
+        let mut acc = Self::zero();
+        for c in self.coeffs.iter().rev() {
+            // acc ← acc·(a + h t) + c
+            let mut next = Self::zero();
+            for k in 0..C {
+                next.coeffs[k] = next.coeffs[k] + acc.coeffs[k] * a;
+                if k + 1 < C {
+                    next.coeffs[k + 1] = next.coeffs[k + 1] + acc.coeffs[k] * h;
+                }
+            }
+            next.coeffs[0] = next.coeffs[0] + *c;
+            acc = next;
+        }
+        acc
+    }
+}
+
+impl<const A: usize> Poly<A, f64> {
+    /// The product $p\,q$ of this scalar polynomial with a polynomial of any coefficient
+    /// type, into `R ≥ A + B − 1` slots (checked at compile time).
+    pub fn product<const B: usize, const R: usize, T: Coefficient>(
+        &self,
+        other: &Poly<B, T>,
+    ) -> Poly<R, T> {
+        const { assert!(R + 1 >= A + B, "the product needs R >= A + B - 1 slots") };
+        let mut out = Poly::<R, T>::zero();
+        for (i, a) in self.coeffs.iter().enumerate() {
+            if *a == 0.0 {
+                continue;
+            }
+            for (j, b) in other.coeffs.iter().enumerate() {
+                out.coeffs[i + j] = out.coeffs[i + j] + *b * *a;
+            }
+        }
+        out
+    }
+}
+
+impl<const C: usize, T: Coefficient> Add for Poly<C, T> {
+    type Output = Self;
+    fn add(mut self, rhs: Self) -> Self {
+        for (a, b) in self.coeffs.iter_mut().zip(rhs.coeffs) {
+            *a = *a + b;
+        }
+        self
+    }
+}
+
+impl<const C: usize, T: Coefficient> Sub for Poly<C, T> {
+    type Output = Self;
+    fn sub(mut self, rhs: Self) -> Self {
+        for (a, b) in self.coeffs.iter_mut().zip(rhs.coeffs) {
+            *a = *a - b;
+        }
+        self
+    }
+}
+
+impl<const C: usize, T: Coefficient> Neg for Poly<C, T> {
+    type Output = Self;
+    fn neg(mut self) -> Self {
+        for a in &mut self.coeffs {
+            *a = -*a;
+        }
+        self
+    }
+}
+
+impl<const C: usize, T: Coefficient> Mul<f64> for Poly<C, T> {
+    type Output = Self;
+    fn mul(mut self, s: f64) -> Self {
+        for a in &mut self.coeffs {
+            *a = *a * s;
+        }
+        self
+    }
+}
+
+impl<const C: usize> Poly<C, f64> {
+    /// The vector polynomial $p(t)\,v$.
+    pub fn times_vector(&self, v: &Vector3<f64>) -> Poly3<C> {
+        Poly::new(self.coeffs.map(|c| v * c))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::rngs::StdRng;
+    use rand::{RngExt, SeedableRng};
+
+    fn random_poly<const C: usize>(rng: &mut StdRng) -> Poly<C> {
+        Poly::new(std::array::from_fn(|_| rng.random_range(-2.0..2.0)))
+    }
+
+    #[test]
+    fn horner_with_derivatives_matches_definitions() {
+        // p = 2 − t + 3t² − t³ + 0.5t⁴
+        let p = Poly::new([2.0, -1.0, 3.0, -1.0, 0.5]);
+        for t in [-1.5f64, 0.0, 0.3, 1.0, 2.2] {
+            let v = 2.0 - t + 3.0 * t * t - t * t * t + 0.5 * t.powi(4);
+            let d1 = -1.0 + 6.0 * t - 3.0 * t * t + 2.0 * t.powi(3);
+            let d2 = 6.0 - 6.0 * t + 6.0 * t * t;
+            let [a, b, c] = p.eval_with_derivatives(t);
+            assert!((a - v).abs() < 1e-13 && (b - d1).abs() < 1e-13 && (c - d2).abs() < 1e-13);
+            assert_eq!(p.eval(t), a);
+            assert!((p.derivative().eval(t) - d1).abs() < 1e-13);
+            assert!((p.derivative().derivative().eval(t) - d2).abs() < 1e-13);
+        }
+        assert_eq!(p.degree(), Some(4));
+        assert_eq!(Poly::<3>::zero().degree(), None);
+        assert_eq!(Poly::<3>::constant(2.0).degree(), Some(0));
+    }
+
+    #[test]
+    fn ring_operations_agree_pointwise() {
+        let mut rng = StdRng::seed_from_u64(30);
+        for _ in 0..50 {
+            let p: Poly<4> = random_poly(&mut rng);
+            let q: Poly<3> = random_poly(&mut rng);
+            let pq: Poly<6> = p.product(&q);
+            let w: Poly<4> = q.widen();
+            let t = rng.random_range(-1.0..1.0);
+            assert!((pq.eval(t) - p.eval(t) * q.eval(t)).abs() < 1e-13);
+            assert!(((p + w).eval(t) - (p.eval(t) + q.eval(t))).abs() < 1e-14);
+            assert!(((p - w).eval(t) - (p.eval(t) - q.eval(t))).abs() < 1e-14);
+            assert!(((-p * 2.5).eval(t) + 2.5 * p.eval(t)).abs() < 1e-14);
+            let v = Vector3::new(1.0, -2.0, 0.5);
+            let pv: Poly3<6> = p.product(&q.times_vector(&v));
+            assert!((pv.eval(t) - v * (p.eval(t) * q.eval(t))).norm() < 1e-13);
+        }
+    }
+
+    #[test]
+    fn exact_integral_and_reparametrisation() {
+        // ∫₀¹ (1 + 2t + 3t²) dt = 3
+        assert_eq!(Poly::new([1.0, 2.0, 3.0]).integrate_unit(), 3.0);
+        let mut rng = StdRng::seed_from_u64(31);
+        let p: Poly<6> = random_poly(&mut rng);
+        let (a, b) = (0.25, 0.75);
+        let s = p.reparametrize(a, b);
+        for t in [0.0, 0.2, 0.5, 1.0] {
+            assert!((s.eval(t) - p.eval(a + (b - a) * t)).abs() < 1e-13);
+        }
+    }
+}

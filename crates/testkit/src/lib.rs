@@ -1,0 +1,165 @@
+//! Test data shared by the tests and benches of the rational-motion workspace (not
+//! published).
+//!
+//! - [`spec`]: the curves of the project's SPEC §6 example with their analytic
+//!   derivatives, and the reference values recomputed there (copied here so that no test
+//!   reads the SPEC at build or test time).
+//! - [`SmoothMotion`]: seeded random smooth motions (sums of a few sinusoids) with exact
+//!   derivatives, to sample Hermite data from.
+//!
+//! ```
+//! use rational_motion_testkit::{spec, SmoothMotion};
+//! let data = spec::sample(&[0.0, 1.0, 2.0]);
+//! assert_eq!(data.rotations.len(), 3);
+//! assert!((data.rotations[1].norm() - 1.0).abs() < 1e-15);
+//! let m = SmoothMotion::new(7);
+//! let (q, u) = m.rotation(0.3);
+//! assert!(q.dot(&u).abs() < 1e-14); // velocity quaternions of unit curves are ⟂ Q
+//! ```
+
+use nalgebra::{Quaternion, Vector3};
+use rand::rngs::StdRng;
+use rand::{RngExt, SeedableRng};
+
+pub mod spec;
+
+/// Hermite data sampled from a motion: rotations $Q_\ell$, velocity quaternions $U_\ell$,
+/// centres $C_\ell$ and unit tangents $d_\ell$, all with respect to the sampling parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Samples {
+    /// The parameter values sampled.
+    pub s: Vec<f64>,
+    /// Unit quaternions $Q_\ell$.
+    pub rotations: Vec<Quaternion<f64>>,
+    /// Velocity quaternions $U_\ell = \tilde q'(s_\ell)$.
+    pub velocities: Vec<Quaternion<f64>>,
+    /// Centres $C_\ell$.
+    pub centers: Vec<Vector3<f64>>,
+    /// Unit tangents $d_\ell$ of the centre curve.
+    pub tangents: Vec<Vector3<f64>>,
+}
+
+/// The unit quaternion curve $\tilde q = q/|q|$ and its derivative
+/// $\tilde q' = q'/|q| - q\,(q\cdot q')/|q|^3$, from $q$ and $q'$.
+pub fn normalize_with_derivative(
+    q: Quaternion<f64>,
+    dq: Quaternion<f64>,
+) -> (Quaternion<f64>, Quaternion<f64>) {
+    let n = q.norm();
+    (q / n, dq / n - q * (q.dot(&dq) / (n * n * n)))
+}
+
+/// A seeded random smooth motion: each quaternion and centre component is a constant plus
+/// three sinusoids $a \sin(f s + p)$ with frequencies in $[0.2, 0.9]$, so that sampling at
+/// unit spacing gives admissible data (SPEC (6)) for the spherical solver.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SmoothMotion {
+    rot: [[(f64, f64, f64); 3]; 4],
+    rot_base: [f64; 4],
+    pos: [[(f64, f64, f64); 3]; 3],
+    pos_drift: Vector3<f64>,
+}
+
+impl SmoothMotion {
+    /// The motion of the given seed.
+    pub fn new(seed: u64) -> Self {
+        let mut rng = StdRng::seed_from_u64(seed);
+        let mut wave = |amp: f64| {
+            (
+                rng.random_range(-amp..amp),
+                rng.random_range(0.2..0.9),
+                rng.random_range(0.0..std::f64::consts::TAU),
+            )
+        };
+        let rot = std::array::from_fn(|_| std::array::from_fn(|_| wave(0.6)));
+        let pos = std::array::from_fn(|_| std::array::from_fn(|_| wave(2.0)));
+        let mut rng = StdRng::seed_from_u64(seed ^ 0x9e37_79b9_7f4a_7c15);
+        let rot_base = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
+        let pos_drift = Vector3::new(
+            rng.random_range(0.5..1.5),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+        );
+        Self {
+            rot,
+            rot_base,
+            pos,
+            pos_drift,
+        }
+    }
+
+    fn wave_sum(waves: &[(f64, f64, f64); 3], s: f64) -> (f64, f64) {
+        waves.iter().fold((0.0, 0.0), |(v, d), (a, f, p)| {
+            (v + a * (f * s + p).sin(), d + a * f * (f * s + p).cos())
+        })
+    }
+
+    /// The unit quaternion $Q(s)$ and its velocity quaternion $Q'(s)$.
+    pub fn rotation(&self, s: f64) -> (Quaternion<f64>, Quaternion<f64>) {
+        let mut v = [0.0; 4];
+        let mut d = [0.0; 4];
+        for c in 0..4 {
+            let (a, b) = Self::wave_sum(&self.rot[c], s);
+            v[c] = self.rot_base[c] + a;
+            d[c] = b;
+        }
+        normalize_with_derivative(
+            Quaternion::new(v[0], v[1], v[2], v[3]),
+            Quaternion::new(d[0], d[1], d[2], d[3]),
+        )
+    }
+
+    /// The centre $c(s)$ and its derivative $c'(s)$.
+    pub fn center(&self, s: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let mut v = self.pos_drift * s;
+        let mut d = self.pos_drift;
+        for c in 0..3 {
+            let (a, b) = Self::wave_sum(&self.pos[c], s);
+            v[c] += a;
+            d[c] += b;
+        }
+        (v, d)
+    }
+
+    /// Hermite data at `s_values`.
+    pub fn sample(&self, s_values: &[f64]) -> Samples {
+        sample_with(s_values, |s| self.rotation(s), |s| self.center(s))
+    }
+
+    /// Hermite data at `count` equally spaced parameters `start, start + h, …`.
+    pub fn sample_uniform(&self, start: f64, h: f64, count: usize) -> Samples {
+        let s: Vec<f64> = (0..count).map(|i| start + h * i as f64).collect();
+        self.sample(&s)
+    }
+}
+
+/// Samples a motion given by its rotation and centre functions (value and derivative).
+pub fn sample_with(
+    s_values: &[f64],
+    rotation: impl Fn(f64) -> (Quaternion<f64>, Quaternion<f64>),
+    center: impl Fn(f64) -> (Vector3<f64>, Vector3<f64>),
+) -> Samples {
+    let mut out = Samples {
+        s: s_values.to_vec(),
+        rotations: Vec::new(),
+        velocities: Vec::new(),
+        centers: Vec::new(),
+        tangents: Vec::new(),
+    };
+    for &s in s_values {
+        let (q, u) = rotation(s);
+        let (c, dc) = center(s);
+        out.rotations.push(q);
+        out.velocities.push(u);
+        out.centers.push(c);
+        out.tangents.push(dc.normalize());
+    }
+    out
+}
+
+/// The rotation angle between two rotations given by nonzero quaternions, accurate for
+/// tiny angles: $2\,\mathrm{atan2}(|\operatorname{vec}(\bar a b)|, |\operatorname{re}(\bar a b)|)$.
+pub fn rotation_angle(a: &Quaternion<f64>, b: &Quaternion<f64>) -> f64 {
+    let r = a.conjugate() * b;
+    2.0 * r.imag().norm().atan2(r.w.abs())
+}
