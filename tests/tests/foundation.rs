@@ -1,6 +1,9 @@
 //! The quat and poly layers together: the denominator r = |q|² of a cubic quaternion
 //! curve, its Bernstein form, and exact quadrature of rational integrands built from it.
 
+// Test code: a panic here is a failing test, not a crash a user can reach.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
 use nalgebra::{Matrix3, Quaternion};
 use rand::SeedableRng;
 use rand::rngs::StdRng;

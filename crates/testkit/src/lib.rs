@@ -49,9 +49,11 @@ pub fn normalize_with_derivative(
     (q / n, dq / n - q * (q.dot(&dq) / (n * n * n)))
 }
 
-/// A seeded random smooth motion: each quaternion and centre component is a constant plus
-/// three sinusoids $a \sin(f s + p)$ with frequencies in $[0.2, 0.9]$, so that sampling at
-/// unit spacing gives admissible data (SPEC (6)) for the spherical solver.
+/// A seeded random smooth motion: each quaternion component is a constant (together a
+/// vector of length 1.5) plus three sinusoids $a \sin(f s + p)$ with $|a| < 0.4$ and
+/// frequencies in $[0.2, 0.9]$; each centre component a linear drift plus three sinusoids
+/// with $|a| < 2$. The rotation turns by well under a radian per unit of $s$, so sampling
+/// at spacings up to about 0.5 gives admissible data (SPEC (6)).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SmoothMotion {
     rot: [[(f64, f64, f64); 3]; 4],
@@ -71,10 +73,14 @@ impl SmoothMotion {
                 rng.random_range(0.0..std::f64::consts::TAU),
             )
         };
-        let rot = std::array::from_fn(|_| std::array::from_fn(|_| wave(0.6)));
+        let rot = std::array::from_fn(|_| std::array::from_fn(|_| wave(0.4)));
         let pos = std::array::from_fn(|_| std::array::from_fn(|_| wave(2.0)));
         let mut rng = StdRng::seed_from_u64(seed ^ 0x9e37_79b9_7f4a_7c15);
-        let rot_base = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
+        // a base of length 1.5 keeps |q| ≥ 1.5 − 4·3·0.4·… well away from zero in practice,
+        // so the normalised curve turns smoothly
+        let dir: [f64; 4] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
+        let len = dir.iter().map(|x| x * x).sum::<f64>().sqrt().max(1e-3);
+        let rot_base = dir.map(|x| 1.5 * x / len);
         let pos_drift = Vector3::new(
             rng.random_range(0.5..1.5),
             rng.random_range(-1.0..1.0),

@@ -1,0 +1,89 @@
+//! The admissibility conditions (6) of SPEC §4.
+
+use crate::Alphas;
+
+/// One inequality of SPEC (6). A solution of (1) is admissible ($0 < t_2 < 1$,
+/// $\lambda_2 > 0$, $\varphi_i > 0$) exactly when all five hold.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum AdmissibilityCondition {
+    /// $\alpha_{0,0}/\alpha_{0,3} > 0$ (the sign of $\varphi_1$).
+    Alpha00OverAlpha03Positive,
+    /// $\alpha_{0,0}/\alpha_{1,1} > 0$ (the sign of $\varphi_3$).
+    Alpha00OverAlpha11Positive,
+    /// $\alpha_{0,4}/\alpha_{0,3} > 0$.
+    Alpha04OverAlpha03Positive,
+    /// $\alpha_{1,4}/\alpha_{1,1} < 0$.
+    Alpha14OverAlpha11Negative,
+    /// $\alpha_{0,2}/\alpha_{0,4} < \alpha_{1,2}/\alpha_{1,4}$.
+    Alpha02Alpha04BelowAlpha12Alpha14,
+}
+
+impl AdmissibilityCondition {
+    /// The five conditions in the order of (6).
+    pub const ALL: [AdmissibilityCondition; 5] = [
+        AdmissibilityCondition::Alpha00OverAlpha03Positive,
+        AdmissibilityCondition::Alpha00OverAlpha11Positive,
+        AdmissibilityCondition::Alpha04OverAlpha03Positive,
+        AdmissibilityCondition::Alpha14OverAlpha11Negative,
+        AdmissibilityCondition::Alpha02Alpha04BelowAlpha12Alpha14,
+    ];
+
+    /// The margin of the condition: positive when it holds. For the sign conditions this
+    /// is the ratio itself (negated for the `< 0` one); for the last one it is
+    /// $\alpha_{1,2}/\alpha_{1,4} - \alpha_{0,2}/\alpha_{0,4}$.
+    pub fn margin(self, a: &Alphas) -> f64 {
+        let [a00, _a01, a02, a03, a04] = a.alpha0;
+        let [a11, a12, _a13, a14, _a15] = a.alpha1;
+        match self {
+            AdmissibilityCondition::Alpha00OverAlpha03Positive => a00 / a03,
+            AdmissibilityCondition::Alpha00OverAlpha11Positive => a00 / a11,
+            AdmissibilityCondition::Alpha04OverAlpha03Positive => a04 / a03,
+            AdmissibilityCondition::Alpha14OverAlpha11Negative => -(a14 / a11),
+            AdmissibilityCondition::Alpha02Alpha04BelowAlpha12Alpha14 => a12 / a14 - a02 / a04,
+        }
+    }
+}
+
+impl std::fmt::Display for AdmissibilityCondition {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            AdmissibilityCondition::Alpha00OverAlpha03Positive => "α₀₀/α₀₃ > 0 (φ₁ > 0)",
+            AdmissibilityCondition::Alpha00OverAlpha11Positive => "α₀₀/α₁₁ > 0 (φ₃ > 0)",
+            AdmissibilityCondition::Alpha04OverAlpha03Positive => "α₀₄/α₀₃ > 0",
+            AdmissibilityCondition::Alpha14OverAlpha11Negative => "α₁₄/α₁₁ < 0",
+            AdmissibilityCondition::Alpha02Alpha04BelowAlpha12Alpha14 => "α₀₂/α₀₄ < α₁₂/α₁₄",
+        })
+    }
+}
+
+/// The verdict of SPEC (6) on one segment: each condition's margin (positive = holds).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Admissibility {
+    /// Margins in the order of [`AdmissibilityCondition::ALL`].
+    pub margins: [f64; 5],
+}
+
+impl Admissibility {
+    /// Evaluates (6) on the α's of a segment.
+    pub fn evaluate(alphas: &Alphas) -> Self {
+        Self {
+            margins: AdmissibilityCondition::ALL.map(|c| c.margin(alphas)),
+        }
+    }
+
+    /// Whether all five conditions hold.
+    pub fn is_admissible(&self) -> bool {
+        self.margins.iter().all(|m| *m > 0.0)
+    }
+
+    /// The conditions that fail, with their margins.
+    pub fn failures(&self) -> impl Iterator<Item = (AdmissibilityCondition, f64)> + '_ {
+        AdmissibilityCondition::ALL
+            .iter()
+            .zip(self.margins)
+            .filter(|(_, m)| !(*m > 0.0))
+            .map(|(c, m)| (*c, m))
+    }
+}

@@ -1,0 +1,95 @@
+//! Approximation order on the SPEC §6 curve: the geometric rotation error falls by at
+//! least 32 when the number of segments on [0, 2] doubles from 4 to 8.
+
+// Test code: a panic here is a failing test, not a crash a user can reach.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use nalgebra::Quaternion;
+use rational_motion_spherical::{Mode, SphericalSpline};
+use rational_motion_testkit::{rotation_angle, spec};
+
+/// The angle between rotation `q` and the nearest rotation of q̃ on [lo, hi], by golden
+/// section search on sin²(angle/2) (smooth at the minimum), then the accurate
+/// atan2-based angle there.
+fn distance_to_curve(q: &Quaternion<f64>, lo: f64, hi: f64) -> f64 {
+    let f = |s: f64| {
+        let r = q.conjugate() * spec::rotation(s).0;
+        r.imag().norm_squared() / r.norm_squared()
+    };
+    // coarse scan for the bracket, then golden section
+    let n = 64;
+    let (mut best, mut best_f) = (lo, f64::INFINITY);
+    for i in 0..=n {
+        let s = lo + (hi - lo) * i as f64 / n as f64;
+        if f(s) < best_f {
+            best = s;
+            best_f = f(s);
+        }
+    }
+    let h = (hi - lo) / n as f64;
+    let (mut a, mut b) = (best - h, best + h);
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..90 {
+        let x1 = b - g * (b - a);
+        let x2 = a + g * (b - a);
+        if f(x1) < f(x2) {
+            b = x2;
+        } else {
+            a = x1;
+        }
+    }
+    rotation_angle(q, &spec::rotation(0.5 * (a + b)).0)
+}
+
+fn max_rotation_error(segments: usize) -> f64 {
+    let s: Vec<f64> = (0..=2 * segments)
+        .map(|i| 2.0 * i as f64 / (2 * segments) as f64)
+        .collect();
+    let d = spec::sample(&s);
+    let spline = SphericalSpline::fit(&d.rotations, &d.velocities, Mode::Strict).unwrap();
+    let mut worst = 0.0f64;
+    for k in 0..segments {
+        let (s0, s1) = (s[2 * k], s[2 * k + 2]);
+        let pad = 0.25 * (s1 - s0);
+        for j in 0..=40 {
+            let u = k as f64 + j as f64 / 40.0;
+            let q = spline.q(u).unwrap();
+            worst = worst.max(distance_to_curve(&q, (s0 - pad).max(-0.5), s1 + pad));
+        }
+    }
+    worst
+}
+
+#[test]
+fn error_drops_by_at_least_32_when_segments_double() {
+    let e4 = max_rotation_error(4);
+    let e8 = max_rotation_error(8);
+    println!(
+        "max rotation error: N = 4: {e4:.3e} rad, N = 8: {e8:.3e} rad, ratio {:.1}",
+        e4 / e8
+    );
+    assert!(e4 > 1e-9 && e4 < 1e-3, "N = 4: {e4:.3e}");
+    let ratio = e4 / e8;
+    assert!(
+        ratio >= 32.0,
+        "N = 4: {e4:.3e}, N = 8: {e8:.3e}, ratio {ratio:.1}"
+    );
+}
+
+#[test]
+fn the_distance_measure_resolves_tiny_angles() {
+    // A rotation of the curve turned by exactly 1e-10 rad about a fixed axis is found at
+    // that distance: the measure is good far below 1e-8.
+    // Expected: 1e-10 times the part of the turn axis (body y) orthogonal to the body
+    // angular velocity of the curve there (moving along the curve absorbs the rest).
+    let (q, dq) = spec::rotation(0.7);
+    let turn = Quaternion::new((0.5e-10f64).cos(), 0.0, (0.5e-10f64).sin(), 0.0);
+    let d = distance_to_curve(&(q * turn), 0.2, 1.2);
+    let omega = (q.conjugate() * dq).imag().normalize();
+    let y = nalgebra::Vector3::y();
+    let expected = 1e-10 * (y - omega * omega.dot(&y)).norm();
+    assert!(
+        ((d - expected) / expected).abs() < 1e-3,
+        "{d:e} vs {expected:e}"
+    );
+}
