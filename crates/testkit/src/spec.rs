@@ -105,15 +105,66 @@ pub const ENERGY_DEG6: f64 = 422.8687842542;
 /// The source's degree-6 energy, which is not reproduced.
 pub const SOURCE_ENERGY_DEG6: f64 = 433.09;
 
-/// Five-position example, δ = ½, local degree 5: β₃ of segment 1 and β₁ of segment 2.
-pub const FIVE_LOCAL_DEG5_JUNCTION_BETA: [f64; 2] = [2.9403, 3.7358];
-/// Five-position example: the kink of the trajectory of `KINK_POINT` at the junction,
-/// local degree 5, in degrees.
-pub const FIVE_LOCAL_DEG5_KINK_DEGREES: f64 = 2.62;
 /// The body point of the kink check.
 pub const KINK_POINT: [f64; 3] = [1.0, 0.5, -0.7];
-/// Five-position example, δ = ½: total energies (local deg 5, coupled deg 5, local deg 6,
-/// coupled deg 6), as printed in SPEC §5 (four or five significant digits).
+/// The kink at the junction (degrees) of the trajectory of [`KINK_POINT`], five-position
+/// example, local degree 5, δ = ½ (SPEC: 2.62°).
+pub const FIVE_LOCAL_DEG5_KINK_DEGREES: f64 = 2.620396911766;
+
+/// Reference values recomputed independently of this project's code, by
+/// `tests/reference/translation.py` (numpy for the spherical part and the Hermite bases
+/// via confluent Vandermonde systems, mpmath quadrature at 30 digits, numpy solves).
+/// They agree with every value the SPEC prints.
+pub mod independent {
+    /// (c) at δ = ½, three positions: β.
+    pub const BETA_DEG5: [f64; 3] = [3.111759834349488, 3.8964476052937402, 2.947039603549577];
+    /// (d) at δ = ½, three positions: β and e.
+    pub const BETA_DEG6: [f64; 3] = [2.94481549121219, 3.9290053093418145, 3.1602134287062174];
+    /// (d) at δ = ½, three positions: e = w''(t₂).
+    pub const E_DEG6: [f64; 3] = [7.203205802376816, -12.130732841842207, 22.420119054718942];
+    /// (b): β from (9).
+    pub const BETA_DEG4: [f64; 3] = [-4.504771789668684, 3.4572313434800104, 1.703226937937671];
+    /// Energies at δ = ½ of (a), (b), (c), (d).
+    pub const ENERGIES: [f64; 4] = [
+        2200.204184090041,
+        916.3220006052355,
+        443.8328508475165,
+        422.868784254201,
+    ];
+
+    /// Five positions, δ = ½: total energy, local degree 5.
+    pub const FIVE_LOCAL_DEG5: f64 = 49.069751863671286;
+    /// Five positions, δ = ½: total energy, coupled degree 5.
+    pub const FIVE_COUPLED_DEG5: f64 = 49.83309020166024;
+    /// Five positions, δ = ½: total energy, local degree 6.
+    pub const FIVE_LOCAL_DEG6: f64 = 48.83750669358952;
+    /// Five positions, δ = ½: total energy, coupled degree 6.
+    pub const FIVE_COUPLED_DEG6: f64 = 49.648994086638055;
+    /// Five positions, local degree 5: β₃ of segment 0 and β₁ of segment 1.
+    pub const FIVE_LOCAL_DEG5_JUNCTION: [f64; 2] = [2.9403469171187138, 3.7358240049250333];
+    /// Five positions, coupled degree 5: β per position.
+    pub const FIVE_COUPLED_DEG5_BETA: [f64; 5] = [
+        2.7382457272708534,
+        2.81756949445562,
+        3.064393312127193,
+        4.2757334388964745,
+        3.8478077043181136,
+    ];
+    /// Five positions, coupled degree 6: β per position.
+    pub const FIVE_COUPLED_DEG6_BETA: [f64; 5] = [
+        2.7121591610047764,
+        2.843703700367763,
+        3.0628593016292043,
+        4.282882748449056,
+        3.8401676206167785,
+    ];
+}
+
+/// Five-position example, δ = ½, as printed in SPEC §5: local degree 5 junction β
+/// (β₃ of segment 0, β₁ of segment 1).
+pub const FIVE_LOCAL_DEG5_JUNCTION_BETA: [f64; 2] = [2.9403, 3.7358];
+/// Five-position example: total energies as printed in SPEC §5 (local deg 5, coupled
+/// deg 5, local deg 6, coupled deg 6).
 pub const FIVE_TOTAL_ENERGY: [f64; 4] = [49.0698, 49.8331, 48.8375, 49.6490];
-/// Five-position example, coupled degree 5: the shared junction β.
+/// Five-position example, coupled degree 5: the shared junction β as printed.
 pub const FIVE_COUPLED_DEG5_JUNCTION_BETA: f64 = 3.0644;

@@ -1,0 +1,64 @@
+//! The coupled mode: one β per position, shared across junctions, minimising the total
+//! energy (SPEC §5, "Beyond the source").
+//!
+//! Each segment's energy is a quadratic in its unknowns $x^k$ (three β for degree 5; three
+//! β and $e^k$ for degree 6) with Hessian $2K^k$ and minimiser $K^k x^k = b^k$, the local
+//! system (10)/(11). The total $\sum_k E^k$ is then minimised by the assembled system
+//! $\big(\sum_k P_k^\top K^k P_k\big)\,x = \sum_k P_k^\top b^k$, where $P_k$ picks segment
+//! $k$'s unknowns from the global vector: β of positions $2k, 2k+1, 2k+2$ (the junction β
+//! are shared by two segments) and, for degree 6, segment $k$'s own $e^k$. The matrix is
+//! symmetric positive definite (a sum of positive definite blocks covering every unknown)
+//! and banded; it is solved with faer's sparse Cholesky factorisation (AMD ordering).
+
+use crate::TranslationError;
+use faer::Side;
+use faer::linalg::solvers::Solve;
+use faer::sparse::{SparseColMat, Triplet};
+
+/// Solves the assembled system. `blocks[k]` is segment `k`'s local system in the order
+/// (β₁, β₂, β₃, e…); returns the β per position (2N + 1) and each segment's unknowns in
+/// its local order (its three β, then its own extra unknowns).
+pub(crate) fn solve_coupled<const S: usize>(
+    blocks: &[([[f64; S]; S], [f64; S])],
+) -> Result<(Vec<f64>, Vec<[f64; S]>), TranslationError> {
+    let n_seg = blocks.len();
+    let n_beta = 2 * n_seg + 1;
+    let extra = S - 3;
+    let n = n_beta + extra * n_seg;
+    let index = |k: usize, a: usize| {
+        if a < 3 {
+            2 * k + a
+        } else {
+            n_beta + extra * k + (a - 3)
+        }
+    };
+    let mut triplets = Vec::with_capacity(n_seg * S * (S + 1) / 2);
+    let mut rhs = faer::Mat::<f64>::zeros(n, 1);
+    for (k, (m, b)) in blocks.iter().enumerate() {
+        for a in 0..S {
+            rhs[(index(k, a), 0)] += b[a];
+            for c in 0..S {
+                let (i, j) = (index(k, a), index(k, c));
+                if i >= j {
+                    // lower triangle; duplicates (shared β) are summed by faer
+                    triplets.push(Triplet::new(i, j, m[c][a]));
+                }
+            }
+        }
+    }
+    let mat = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &triplets)
+        .map_err(|_| TranslationError::CoupledSingular)?;
+    let llt = mat
+        .sp_cholesky(Side::Lower)
+        .map_err(|_| TranslationError::CoupledSingular)?;
+    llt.solve_in_place(rhs.as_mut());
+    let x: Vec<f64> = (0..n).map(|i| rhs[(i, 0)]).collect();
+    if !x.iter().all(|v| v.is_finite()) {
+        return Err(TranslationError::CoupledSingular);
+    }
+    let beta = x[..n_beta].to_vec();
+    let per_segment = (0..n_seg)
+        .map(|k| std::array::from_fn(|a| x[index(k, a)]))
+        .collect();
+    Ok((beta, per_segment))
+}
