@@ -39,15 +39,7 @@ pub struct Samples {
     pub tangents: Vec<Vector3<f64>>,
 }
 
-/// The unit quaternion curve $\tilde q = q/|q|$ and its derivative
-/// $\tilde q' = q'/|q| - q\,(q\cdot q')/|q|^3$, from $q$ and $q'$.
-pub fn normalize_with_derivative(
-    q: Quaternion<f64>,
-    dq: Quaternion<f64>,
-) -> (Quaternion<f64>, Quaternion<f64>) {
-    let n = q.norm();
-    (q / n, dq / n - q * (q.dot(&dq) / (n * n * n)))
-}
+pub use spec::normalize_with_derivative;
 
 /// A seeded random smooth motion: each quaternion component is a constant (together a
 /// vector of length 1.5) plus three sinusoids $a \sin(f s + p)$ with $|a| < 0.4$ and

@@ -5,45 +5,13 @@
 //! Data: $Q_\ell = \tilde q(s_\ell)$, $U_\ell = \tilde q'(s_\ell)$, $C_\ell = \tilde c(s_\ell)$,
 //! $d_\ell = \tilde c'(s_\ell)/|\tilde c'(s_\ell)|$.
 
-use crate::{Samples, normalize_with_derivative, sample_with};
-use nalgebra::{Quaternion, Vector3};
-use std::f64::consts::PI;
+use crate::{Samples, sample_with};
 
-/// The polynomial-looking quaternion curve $q(s)$ (not unit) and $q'(s)$.
-pub fn q_raw(s: f64) -> (Quaternion<f64>, Quaternion<f64>) {
-    let a = PI * s / 4.0;
-    let root = (s * s + 1.0).sqrt();
-    (
-        Quaternion::new(s + a.cos(), s * s * s, s + a.sin(), root),
-        Quaternion::new(
-            1.0 - PI / 4.0 * a.sin(),
-            3.0 * s * s,
-            1.0 + PI / 4.0 * a.cos(),
-            s / root,
-        ),
-    )
-}
-
-/// $\tilde q(s)$ and $\tilde q'(s)$.
-pub fn rotation(s: f64) -> (Quaternion<f64>, Quaternion<f64>) {
-    let (q, dq) = q_raw(s);
-    normalize_with_derivative(q, dq)
-}
-
-/// $\tilde c(s)$ and $\tilde c'(s)$.
-pub fn center(s: f64) -> (Vector3<f64>, Vector3<f64>) {
-    let b = PI * s / 3.0;
-    let l = (s + 1.0).ln();
-    let root = (s * s + 1.0).sqrt();
-    (
-        Vector3::new(l * b.sin(), l * b.cos(), root) * 3.0,
-        Vector3::new(
-            b.sin() / (s + 1.0) + l * PI / 3.0 * b.cos(),
-            b.cos() / (s + 1.0) - l * PI / 3.0 * b.sin(),
-            s / root,
-        ) * 3.0,
-    )
-}
+// The curves are the facade's own (its `demo` uses them); one source file serves both
+// without making this test kit depend on the facade.
+#[path = "../../motion/src/example/curves.rs"]
+mod curves;
+pub use curves::{center, normalize_with_derivative, q_raw, rotation};
 
 /// Hermite data of the example at `s_values`.
 pub fn sample(s_values: &[f64]) -> Samples {

@@ -6,16 +6,20 @@
 pub enum Method {
     /// (a) Given β (default 1 at every position), $w$ of degree 5. Cheapest; the shape
     /// depends on how well the β suit the data.
+    #[cfg_attr(feature = "serde", serde(rename = "fixed"))]
     Fixed,
     /// (b) $w$ of degree 4: the 18 conditions fix β by the 3×3 system (9). No energy is
     /// minimised and β may come out ≤ 0 (reported; refused in strict mode).
+    #[cfg_attr(feature = "serde", serde(rename = "deg4"))]
     Degree4,
     /// (c) $w$ of degree 5 with β minimising $E$, system (10).
     #[default]
+    #[cfg_attr(feature = "serde", serde(rename = "deg5"))]
     Degree5,
     /// (d) $w$ of degree 6 with β and $e = w''(t_2)$ minimising $E$, system (11). Its
     /// family contains degree 5, so its energy is never higher; it is also invariant
     /// under translation of the data (degree 5 is not: $r$ has degree 6).
+    #[cfg_attr(feature = "serde", serde(rename = "deg6"))]
     Degree6,
 }
 
@@ -38,10 +42,12 @@ pub enum Coupling {
     /// G¹, but at a junction the two segments generally pick different β, so the paths of
     /// other body points kink there.
     #[default]
+    #[cfg_attr(feature = "serde", serde(rename = "local"))]
     Local,
     /// One β per position, shared by the two segments that meet there, minimising the
     /// total energy $\sum_k E^k$ (SPEC §5, "Beyond the source"): every point of the body
     /// moves G¹. Costs a little energy against the local optimum.
+    #[cfg_attr(feature = "serde", serde(rename = "coupled"))]
     Coupled,
 }
 

@@ -1,0 +1,352 @@
+//! The fitted motion and its evaluation.
+
+use crate::diagnostics::angle;
+use crate::{Error, FitInfo, JunctionDiagnostics, SegmentDiagnostics};
+use nalgebra::{Isometry3, Matrix3, Quaternion, Translation3, UnitQuaternion, Vector3};
+use rational_motion_poly::{Poly, Poly3};
+use rational_motion_quat::{
+    QuatPoly, angular_velocity_body, angular_velocity_fixed, chi_derivative,
+};
+
+/// One segment of a rational motion on its local parameter $t \in [0, 1]$: the cubic
+/// $q(t)$, the numerator $w(t)$ and the denominator $r(t) = |q(t)|^2$. The rotation is
+/// $\chi(q) = M(q)/r$, the centre $c = w/r$, and a body point $\hat p$ moves on the
+/// rational curve $(w + M(q)\hat p)/r$ of degree six. 44 f64 (352 bytes).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotionSegment {
+    /// The cubic quaternion curve (monomial coefficients).
+    pub q: QuatPoly<4>,
+    /// The numerator of the centre (monomial coefficients, degree ≤ 6).
+    pub w: Poly3<7>,
+    /// The denominator $|q|^2$ (monomial coefficients, degree 6).
+    pub r: Poly<7>,
+}
+
+/// A point of the motion: where the body is, how it moves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct State {
+    /// The pose.
+    pub pose: Isometry3<f64>,
+    /// The centre's velocity $c'(u)$.
+    pub linear_velocity: Vector3<f64>,
+    /// The angular velocity in the fixed frame.
+    pub angular_velocity: Vector3<f64>,
+}
+
+impl MotionSegment {
+    /// The pose at local `t`: rotation $q/|q|$ and translation $w/|q|^2$.
+    #[inline]
+    pub fn pose(&self, t: f64) -> Isometry3<f64> {
+        let q = self.q.eval(t);
+        let r = q.norm_squared();
+        let w = self.w.eval(t);
+        Isometry3::from_parts(
+            Translation3::from(w / r),
+            UnitQuaternion::new_unchecked(q / r.sqrt()),
+        )
+    }
+
+    /// The centre $c$ and its derivative $c'$ at local `t`.
+    #[inline]
+    pub fn center(&self, t: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let [w0, w1, _] = self.w.eval_with_derivatives(t);
+        let [q, dq, _] = self.q.eval_with_derivatives(t);
+        let r = q.norm_squared();
+        let dr = 2.0 * q.dot(&dq);
+        let c = w0 / r;
+        (c, (w1 - c * dr) / r)
+    }
+
+    /// Position, velocity and angular velocity at local `t`.
+    pub fn state(&self, t: f64) -> State {
+        let [q, dq, _] = self.q.eval_with_derivatives(t);
+        let [w0, w1, _] = self.w.eval_with_derivatives(t);
+        let r = q.norm_squared();
+        let c = w0 / r;
+        let dc = (w1 - c * (2.0 * q.dot(&dq))) / r;
+        State {
+            pose: Isometry3::from_parts(
+                Translation3::from(c),
+                UnitQuaternion::new_unchecked(q / r.sqrt()),
+            ),
+            linear_velocity: dc,
+            angular_velocity: angular_velocity_fixed(&q, &dq),
+        }
+    }
+
+    /// The velocity of the body point `p` at local `t`: $c' + R'\hat p$.
+    pub fn point_velocity(&self, t: f64, p: &Vector3<f64>) -> Vector3<f64> {
+        let (_, dc) = self.center(t);
+        let [q, dq, _] = self.q.eval_with_derivatives(t);
+        dc + chi_derivative(&q, &dq) * p
+    }
+}
+
+/// A rational spline motion of degree six on $[0, N]$ with integer knots: segment $k$
+/// (0-based) on $[k, k+1]$, local parameter $t = u - k$; an integer $u = k$ belongs to the
+/// end of segment $k - 1$.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RationalMotion {
+    segments: Vec<MotionSegment>,
+    diagnostics: Vec<SegmentDiagnostics>,
+    info: FitInfo,
+}
+
+impl RationalMotion {
+    /// Assembles a motion from its parts (what [`fit`](crate::fit) and the file reader
+    /// do); `diagnostics` has one entry per segment.
+    pub(crate) fn from_parts(
+        segments: Vec<MotionSegment>,
+        diagnostics: Vec<SegmentDiagnostics>,
+        info: FitInfo,
+    ) -> Self {
+        Self {
+            segments,
+            diagnostics,
+            info,
+        }
+    }
+
+    /// Number of segments N.
+    pub fn segment_count(&self) -> usize {
+        self.segments.len()
+    }
+
+    /// The parameter range $[0, N]$.
+    pub fn range(&self) -> (f64, f64) {
+        (0.0, self.segments.len() as f64)
+    }
+
+    /// The segments.
+    pub fn segments(&self) -> &[MotionSegment] {
+        &self.segments
+    }
+
+    /// Per-segment diagnostics of the fit.
+    pub fn diagnostics(&self) -> &[SegmentDiagnostics] {
+        &self.diagnostics
+    }
+
+    /// How the motion was made.
+    pub fn info(&self) -> &FitInfo {
+        &self.info
+    }
+
+    /// Segment and local parameter of $u$ (see the type's docs).
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`] outside $[0, N]$ or for NaN.
+    #[inline]
+    pub fn locate(&self, u: f64) -> Result<(usize, f64), Error> {
+        let n = self.segments.len();
+        if !(u >= 0.0 && u <= n as f64) {
+            return Err(Error::ParameterOutOfRange { u, segments: n });
+        }
+        let k = (u.ceil() as usize)
+            .saturating_sub(1)
+            .min(n.saturating_sub(1));
+        Ok((k, u - k as f64))
+    }
+
+    fn at(&self, u: f64) -> Result<(&MotionSegment, f64), Error> {
+        let (k, t) = self.locate(u)?;
+        Ok((&self.segments[k], t))
+    }
+
+    /// The pose at $u$ as an isometry (rotation, then translation by the centre).
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`].
+    #[inline]
+    pub fn pose(&self, u: f64) -> Result<Isometry3<f64>, Error> {
+        let (s, t) = self.at(u)?;
+        Ok(s.pose(t))
+    }
+
+    /// The pose at $u$ as a rotation matrix and a translation.
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`].
+    pub fn rotation_translation(&self, u: f64) -> Result<(Matrix3<f64>, Vector3<f64>), Error> {
+        let p = self.pose(u)?;
+        Ok((
+            *p.rotation.to_rotation_matrix().matrix(),
+            p.translation.vector,
+        ))
+    }
+
+    /// The spline's own quaternion $q(u)$ (not unit).
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`].
+    pub fn quaternion(&self, u: f64) -> Result<Quaternion<f64>, Error> {
+        let (s, t) = self.at(u)?;
+        Ok(s.q.eval(t))
+    }
+
+    /// Where the body point `p` (in body coordinates) is at $u$: $c + R\hat p$.
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`].
+    pub fn point(&self, u: f64, p: &Vector3<f64>) -> Result<Vector3<f64>, Error> {
+        Ok(self.pose(u)? * nalgebra::Point3::from(*p)).map(|x| x.coords)
+    }
+
+    /// The centre's velocity $c'(u)$.
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`].
+    pub fn linear_velocity(&self, u: f64) -> Result<Vector3<f64>, Error> {
+        let (s, t) = self.at(u)?;
+        Ok(s.center(t).1)
+    }
+
+    /// The velocity of the body point `p` at $u$.
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`].
+    pub fn point_velocity(&self, u: f64, p: &Vector3<f64>) -> Result<Vector3<f64>, Error> {
+        let (s, t) = self.at(u)?;
+        Ok(s.point_velocity(t, p))
+    }
+
+    /// The angular velocity at $u$ in the fixed frame (per unit of $u$).
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`].
+    pub fn angular_velocity(&self, u: f64) -> Result<Vector3<f64>, Error> {
+        let (s, t) = self.at(u)?;
+        let [q, dq, _] = s.q.eval_with_derivatives(t);
+        Ok(angular_velocity_fixed(&q, &dq))
+    }
+
+    /// The angular velocity at $u$ in the body frame.
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`].
+    pub fn angular_velocity_body(&self, u: f64) -> Result<Vector3<f64>, Error> {
+        let (s, t) = self.at(u)?;
+        let [q, dq, _] = s.q.eval_with_derivatives(t);
+        Ok(angular_velocity_body(&q, &dq))
+    }
+
+    /// Pose, linear and angular velocity at $u$.
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`].
+    pub fn state(&self, u: f64) -> Result<State, Error> {
+        let (s, t) = self.at(u)?;
+        Ok(s.state(t))
+    }
+
+    /// Poses at the parameters `us`, written into `out` (same length). Allocates nothing.
+    ///
+    /// # Errors
+    /// [`Error::BufferLength`], [`Error::ParameterOutOfRange`] (naming the first bad
+    /// parameter; `out` is then partly written).
+    pub fn sample_into(&self, us: &[f64], out: &mut [Isometry3<f64>]) -> Result<(), Error> {
+        if us.len() != out.len() {
+            return Err(Error::BufferLength {
+                given: out.len(),
+                expected: us.len(),
+            });
+        }
+        for (u, o) in us.iter().zip(out.iter_mut()) {
+            *o = self.pose(*u)?;
+        }
+        Ok(())
+    }
+
+    /// Poses at $u = j/K$ for $j = 0, \dots, NK$ ($K$ = `per_segment` ≥ 1), written into
+    /// `out`, which must hold $NK + 1$ poses. Allocates nothing.
+    ///
+    /// # Errors
+    /// [`Error::BufferLength`].
+    pub fn sample_uniform_into(
+        &self,
+        per_segment: usize,
+        out: &mut [Isometry3<f64>],
+    ) -> Result<(), Error> {
+        let k = per_segment.max(1);
+        let expected = self.segments.len() * k + 1;
+        if out.len() != expected {
+            return Err(Error::BufferLength {
+                given: out.len(),
+                expected,
+            });
+        }
+        let step = 1.0 / k as f64;
+        for (s, seg) in self.segments.iter().enumerate() {
+            for j in 0..k {
+                out[s * k + j] = seg.pose(j as f64 * step);
+            }
+        }
+        if let (Some(last), Some(seg)) = (out.last_mut(), self.segments.last()) {
+            *last = seg.pose(1.0);
+        }
+        Ok(())
+    }
+
+    /// The parameters $u = j/K$, $j = 0..=NK$, of [`Self::sample_uniform_into`].
+    pub fn uniform_parameters(&self, per_segment: usize) -> impl Iterator<Item = f64> + '_ {
+        let k = per_segment.max(1);
+        (0..=self.segments.len() * k).map(move |j| {
+            let (s, r) = (j / k, j % k);
+            s as f64 + r as f64 / k as f64
+        })
+    }
+
+    /// G¹ diagnostics at every junction, with the corners of the box
+    /// $[\text{lo}, \text{hi}]$ (body coordinates) as the body points checked.
+    pub fn junctions(&self, lo: &Vector3<f64>, hi: &Vector3<f64>) -> Vec<JunctionDiagnostics> {
+        let corners: Vec<Vector3<f64>> = (0..8)
+            .map(|i| {
+                Vector3::new(
+                    if i & 1 == 0 { lo.x } else { hi.x },
+                    if i & 2 == 0 { lo.y } else { hi.y },
+                    if i & 4 == 0 { lo.z } else { hi.z },
+                )
+            })
+            .collect();
+        (0..self.segments.len().saturating_sub(1))
+            .map(|k| {
+                let (a, b) = (&self.segments[k], &self.segments[k + 1]);
+                let [qa, da, _] = a.q.eval_with_derivatives(1.0);
+                let [qb, db, _] = b.q.eval_with_derivatives(0.0);
+                // q'₋ = x Q + y q'₊ in the least-squares sense (2×2 normal equations)
+                let (g11, g12, g22) = (qb.dot(&qb), qb.dot(&db), db.dot(&db));
+                let (h1, h2) = (qb.dot(&da), db.dot(&da));
+                let det = g11 * g22 - g12 * g12;
+                let x = (h1 * g22 - h2 * g12) / det;
+                let y = (g11 * h2 - g12 * h1) / det;
+                let residual = (da - qb * x - db * y).norm() / da.norm();
+                let rotation_gap = {
+                    let r = qa.conjugate() * qb;
+                    2.0 * r.imag().norm().atan2(r.w.abs())
+                };
+                let (ca, va) = a.center(1.0);
+                let (cb, vb) = b.center(0.0);
+                let (mut worst, mut corner) = (0.0f64, corners[0]);
+                for p in &corners {
+                    let ang = angle(&a.point_velocity(1.0, p), &b.point_velocity(0.0, p));
+                    if ang > worst {
+                        worst = ang;
+                        corner = *p;
+                    }
+                }
+                JunctionDiagnostics {
+                    position: 2 * k + 2,
+                    u: (k + 1) as f64,
+                    rotation_gap,
+                    rotation_g1_residual: residual,
+                    speed_ratio: y,
+                    center_gap: (ca - cb).norm(),
+                    center_angle: angle(&va, &vb),
+                    worst_corner_angle: worst,
+                    worst_corner: [corner.x, corner.y, corner.z],
+                    beta: [self.diagnostics[k].beta[2], self.diagnostics[k + 1].beta[0]],
+                }
+            })
+            .collect()
+    }
+}

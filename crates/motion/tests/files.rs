@@ -1,0 +1,131 @@
+//! JSON input and the versioned motion file (feature `serde`).
+#![cfg(feature = "serde")]
+// Test code: a panic here is a failing test, not a crash a user can reach.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use rational_motion::example::five_positions;
+use rational_motion::format::{MOTION_VERSION, positions_from_json, positions_to_json};
+use rational_motion::{
+    Coupling, Error, FitOptions, HermiteData, Method, RationalMotion, Velocity, fit,
+};
+
+#[test]
+fn input_round_trip_and_velocity_variants() {
+    let p = five_positions();
+    let text = positions_to_json(&p);
+    assert_eq!(positions_from_json(&text).unwrap(), p);
+    let text = r#"{"positions": [
+        {"center": [0, 0, 0], "rotation": [1, 0, 0, 0], "tangent": [1, 0, 0], "velocity_quaternion": [0, 0, 0, 0.5]},
+        {"center": [1, 0, 0], "rotation": [0.9, 0, 0.1, 0.4], "tangent": [1, 0.2, 0], "angular_velocity": [0, 0.1, 1]},
+        {"center": [2, 1, 0], "rotation": [0.7, 0.1, 0.1, 0.7], "tangent": [0.5, 1, 0], "angular_velocity_body": [0.1, 0, 1]}
+    ]}"#;
+    let p = positions_from_json(text).unwrap();
+    assert!(matches!(p[0].velocity, Some(Velocity::Quaternion(_))));
+    assert!(matches!(p[1].velocity, Some(Velocity::Fixed(_))));
+    assert!(matches!(p[2].velocity, Some(Velocity::Body(_))));
+    let pose_only = r#"{"positions": [{"center": [0,0,0], "rotation": [1,0,0,0]}]}"#;
+    assert!(
+        positions_from_json(pose_only).unwrap()[0]
+            .velocity
+            .is_none()
+    );
+}
+
+#[test]
+fn input_errors() {
+    let e = positions_from_json(r#"{"positions": [{"center": [0,0,0], "rotation": [1,0,0,0], "velocity_quaternion": [0,0,0,1], "angular_velocity": [0,0,1]}]}"#).unwrap_err();
+    assert_eq!(e, Error::ConflictingVelocity { position: 0 });
+    let e = positions_from_json(
+        "{\"positions\": [\n  {\"center\": [0,0,0], \"rotation\": [1,0,0,0], \"colour\": 3}]}",
+    )
+    .unwrap_err();
+    match &e {
+        Error::Json { line, message, .. } => {
+            assert_eq!(*line, 2);
+            assert!(message.contains("unknown field `colour`"), "{message}");
+        }
+        other => panic!("{other:?}"),
+    }
+    let e =
+        positions_from_json("{\"positions\": [\n{\"center\": [0,0], \"rotation\": [1,0,0,0]}]}")
+            .unwrap_err();
+    assert!(matches!(e, Error::Json { line: 2, .. }), "{e:?}");
+    let e = positions_from_json("{\"positions\": [ {\"center\": [0,0,0], ").unwrap_err();
+    assert!(e.to_string().starts_with("input: EOF while parsing"), "{e}");
+}
+
+#[test]
+fn motion_files_round_trip_exactly() {
+    let data = HermiteData::new(&five_positions()).unwrap();
+    for (method, coupling) in [
+        (Method::Degree5, Coupling::Local),
+        (Method::Degree6, Coupling::Coupled),
+        (Method::Degree4, Coupling::Local),
+        (Method::Fixed, Coupling::Local),
+    ] {
+        let m = fit(
+            &data,
+            method,
+            &FitOptions {
+                coupling,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let text = m.to_json();
+        let back = RationalMotion::from_json(&text).unwrap();
+        assert_eq!(back, m, "{method}");
+        assert_eq!(back.to_json(), text);
+    }
+}
+
+#[test]
+fn motion_file_errors() {
+    let data = HermiteData::new(&five_positions()).unwrap();
+    let text = fit(&data, Method::Degree5, &FitOptions::default())
+        .unwrap()
+        .to_json();
+    let v2 = text.replacen(
+        &format!("\"version\": {MOTION_VERSION}"),
+        "\"version\": 2",
+        1,
+    );
+    assert!(matches!(
+        RationalMotion::from_json(&v2),
+        Err(Error::Format { version: 2, .. })
+    ));
+    let other = text.replacen(
+        "\"format\": \"rational-motion\"",
+        "\"format\": \"something-else\"",
+        1,
+    );
+    let e = RationalMotion::from_json(&other).unwrap_err();
+    assert!(e.to_string().contains("\"something-else\""), "{e}");
+    assert!(matches!(
+        RationalMotion::from_json("[1, 2"),
+        Err(Error::Json { .. })
+    ));
+    // r inconsistent with q
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["segments"][1]["r"][3] = serde_json::json!(123.0);
+    let e = RationalMotion::from_json(&v.to_string()).unwrap_err();
+    assert_eq!(
+        e,
+        Error::InvalidMotion {
+            segment: 1,
+            reason: "r is not |q|² of the segment's cubic"
+        }
+    );
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["segments"] = serde_json::json!([]);
+    assert!(matches!(
+        RationalMotion::from_json(&v.to_string()),
+        Err(Error::InvalidMotion { .. })
+    ));
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["extra"] = serde_json::json!(1);
+    assert!(matches!(
+        RationalMotion::from_json(&v.to_string()),
+        Err(Error::Json { .. })
+    ));
+}
