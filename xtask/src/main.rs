@@ -3,22 +3,32 @@
 //! Tasks:
 //! - `codegen [--check]`: regenerate the generated source files (the Gauss–Kronrod
 //!   tables of the poly crate). With `--check`, fail if they are stale.
+//! - `snapshots [--check]`: regenerate the insta snapshots of `tests/` (accepting new
+//!   values). With `--check`, fail if they are stale, naming the command to run.
+//! - `figures`: redraw the SVG figures in `docs/figures` that the README shows.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 mod codegen;
+mod figures;
+mod snapshots;
 
 const USAGE: &str = "usage: cargo xtask <task>
 
 tasks:
   codegen [--check]    regenerate generated sources (Gauss-Kronrod tables);
-                       --check fails if they are out of date";
+                       --check fails if they are out of date
+  snapshots [--check]  regenerate the insta snapshots of tests/ (accepting new
+                       values); --check fails if they are stale
+  figures              redraw the SVG figures in docs/figures";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("codegen") => codegen::run(&args[1..]),
+        Some("snapshots") => snapshots::run(&args[1..]),
+        Some("figures") => figures::run(&args[1..]),
         Some("-h" | "--help") | None => {
             println!("{USAGE}");
             Ok(())

@@ -87,3 +87,13 @@ pub use error::{Error, Field};
 pub use fit::{FitInfo, FitOptions, fit};
 pub use input::{HermiteData, Position, Velocity};
 pub use motion::{MotionSegment, RationalMotion, State};
+
+/// The crate README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
+
+/// The workspace README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+struct WorkspaceReadmeDoctests;

@@ -65,3 +65,8 @@ pub use gauss::{GaussLegendre, MAX_GAUSS_LEGENDRE_POINTS, legendre};
 pub use hermite::{HermiteBasis5, HermiteBasis6};
 pub use kronrod::{ComputedKronrod, GaussKronrod};
 pub use polynomial::{Poly, Poly3};
+
+/// The crate README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -54,3 +54,8 @@ pub use velocity::{
 
 /// Re-export of the quaternion type every function here works with.
 pub use nalgebra::{Quaternion, UnitQuaternion};
+
+/// The crate README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

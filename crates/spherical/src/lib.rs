@@ -68,3 +68,8 @@ pub use alphas::{ACCURATE_BELOW, Alphas, DETERMINANT_TOLERANCE, ExistenceDetermi
 pub use error::{Quantity, SphericalError};
 pub use segment::{NORM_TOLERANCE, SphericalSegment};
 pub use spline::{Mode, SphericalSpline};
+
+/// The crate README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -94,3 +94,8 @@ pub use error::{Input, System, TranslationError};
 pub use fit::{NonPositiveBetaFlag, Translation, fit};
 pub use options::{Coupling, Method, QUADRATURE_TOLERANCE, SegmentMethod, TranslationOptions};
 pub use segment::{SegmentInput, TranslationalSegment, solve_segment};
+
+/// The crate README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

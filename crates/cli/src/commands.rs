@@ -1,0 +1,375 @@
+//! The subcommands.
+
+use crate::error::{CliError, in_file};
+use crate::output::{emit, read, write_atomic};
+use crate::{Command, MethodArg};
+use nalgebra::Vector3;
+use rational_motion::example::{DemoMethod, demo, three_positions};
+use rational_motion::format::positions_from_json;
+use rational_motion::{Coupling, FitOptions, HermiteData, Method, RationalMotion, fit};
+use serde::Serialize;
+use std::fmt::Write as _;
+use std::path::Path;
+
+pub(crate) fn run(command: Command) -> Result<(), CliError> {
+    match command {
+        Command::Demo { delta, json, svg } => run_demo(delta, json, svg.as_deref()),
+        Command::Fit {
+            input,
+            method,
+            beta,
+            delta,
+            coupled,
+            strict,
+            output,
+        } => run_fit(&input, method, beta, delta, coupled, strict, &output),
+        Command::Sample {
+            motion,
+            per_segment,
+            point,
+            output,
+        } => run_sample(&motion, per_segment as usize, point, output.as_deref()),
+        Command::Check {
+            motion,
+            json,
+            body_box,
+        } => run_check(&motion, json, &body_box),
+        Command::Export {
+            motion,
+            point,
+            output,
+        } => run_export(&motion, &point, output.as_deref()),
+        Command::Plot {
+            motion,
+            output,
+            boxes_per_segment,
+        } => {
+            let m = load(&motion)?;
+            let name = motion.file_name().map_or_else(
+                || motion.display().to_string(),
+                |n| n.to_string_lossy().into_owned(),
+            );
+            let info = m.info();
+            let title = format!(
+                "{name}: {} segments, {}, {:?}, δ = {}",
+                m.segment_count(),
+                info.method,
+                info.coupling,
+                info.delta
+            );
+            let svg = crate::plot::render(&m, boxes_per_segment, &title)?;
+            write_atomic(&output, svg.as_bytes())
+        }
+    }
+}
+
+fn method(m: MethodArg) -> Method {
+    match m {
+        MethodArg::Fixed => Method::Fixed,
+        MethodArg::Deg4 => Method::Degree4,
+        MethodArg::Deg5 => Method::Degree5,
+        MethodArg::Deg6 => Method::Degree6,
+    }
+}
+
+fn to_json<T: Serialize>(value: &T) -> Result<String, CliError> {
+    serde_json::to_string_pretty(value)
+        .map(|s| s + "\n")
+        .map_err(|e| CliError::Usage(format!("cannot format the result as JSON: {e}")))
+}
+
+/// Reads a motion file.
+fn load(path: &Path) -> Result<RationalMotion, CliError> {
+    RationalMotion::from_json(&read(path)?).map_err(in_file(path))
+}
+
+fn fmt3(v: &[f64; 3]) -> String {
+    format!("({:.6}, {:.6}, {:.6})", v[0], v[1], v[2])
+}
+
+fn run_demo(delta: f64, json: bool, svg: Option<&Path>) -> Result<(), CliError> {
+    if json {
+        emit(None, &to_json(&demo(delta)?)?)?;
+    } else {
+        let mut out = String::new();
+        let first = demo(0.5)?;
+        let s = first.spherical;
+        let _ = writeln!(
+            out,
+            "SPEC §6 example: q(s) = (s + cos(πs/4), s³, s + sin(πs/4), √(s²+1)), c(s) = 3(log(s+1) sin(πs/3), log(s+1) cos(πs/3), √(s²+1)), s = 0, 1, 2"
+        );
+        let _ = writeln!(
+            out,
+            "spherical part: t₂ = {:.6}, λ₂ = {:.6}, φ = {}, μ = {}, {}",
+            s.t2,
+            s.lambda2,
+            fmt3(&s.phi),
+            fmt3(&s.mu),
+            if s.admissible {
+                "admissible"
+            } else {
+                "NOT admissible"
+            }
+        );
+        for (label, d) in [("1/3", 1.0 / 3.0), ("1/2", 0.5), ("2/3", 2.0 / 3.0)] {
+            let r = demo(d)?;
+            let _ = writeln!(out, "\nδ = {label}");
+            let _ = writeln!(
+                out,
+                "  {:<28} {:>11} {:>11} {:>11} {:>15}",
+                "method", "β₁", "β₂", "β₃", "energy E"
+            );
+            let row = |out: &mut String, name: &str, m: &DemoMethod| {
+                let _ = writeln!(
+                    out,
+                    "  {:<28} {:>11.6} {:>11.6} {:>11.6} {:>15.6}",
+                    name, m.beta[0], m.beta[1], m.beta[2], m.energy
+                );
+            };
+            row(&mut out, "(a) degree 5, β = (1, 1, 1)", &r.methods.fixed);
+            row(&mut out, "(b) degree 4, β from (9)", &r.methods.deg4);
+            row(&mut out, "(c) degree 5, min E (10)", &r.methods.deg5);
+            row(&mut out, "(d) degree 6, min E (11)", &r.methods.deg6);
+            if let Some(e) = r.methods.deg6.e {
+                let _ = writeln!(out, "  {:<28} e = w''(t₂) = {}", "", fmt3(&e));
+            }
+        }
+        let _ = writeln!(
+            out,
+            "\nβ₁ < 0 for (b): the degree-4 tangent is reversed there (not a G¹ interpolant)."
+        );
+        let _ = writeln!(
+            out,
+            "At δ = 1/2 the source prints 433.09 for (d); its own β and e give 422.8688, as here."
+        );
+        emit(None, &out)?;
+    }
+    if let Some(path) = svg {
+        let data = HermiteData::new(&three_positions())?;
+        let m = fit(
+            &data,
+            Method::Degree5,
+            &FitOptions {
+                delta,
+                ..Default::default()
+            },
+        )?;
+        let svg = crate::plot::render(&m, 6, "SPEC §6 example, degree 5")?;
+        write_atomic(path, svg.as_bytes())?;
+    }
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn run_fit(
+    input: &Path,
+    m: MethodArg,
+    beta: Option<Vec<f64>>,
+    delta: f64,
+    coupled: bool,
+    strict: bool,
+    output: &Path,
+) -> Result<(), CliError> {
+    if beta.is_some() && m != MethodArg::Fixed {
+        return Err(CliError::Usage(
+            "--beta sets the tangent lengths of --method fixed; the other methods choose them"
+                .into(),
+        ));
+    }
+    let positions = positions_from_json(&read(input)?).map_err(in_file(input))?;
+    let data = HermiteData::new(&positions).map_err(in_file(input))?;
+    let options = FitOptions {
+        delta,
+        coupling: if coupled {
+            Coupling::Coupled
+        } else {
+            Coupling::Local
+        },
+        beta,
+        strict,
+        ..Default::default()
+    };
+    let motion = fit(&data, method(m), &options).map_err(in_file(input))?;
+    write_atomic(output, (motion.to_json() + "\n").as_bytes())?;
+    let total: f64 = motion.diagnostics().iter().map(|d| d.energy.total).sum();
+    let mut summary = format!(
+        "fitted {} segments through {} positions ({}, {:?}, δ = {delta}); total energy {total:.6}; wrote {}",
+        motion.segment_count(),
+        data.len(),
+        motion.info().method,
+        motion.info().coupling,
+        output.display()
+    );
+    if data.estimated_velocities() || data.estimated_tangents() {
+        summary += "\nnote: derivative data estimated from the poses";
+    }
+    if !data.flipped().is_empty() {
+        let _ = write!(
+            summary,
+            "\nnote: quaternion signs flipped at positions {:?}",
+            data.flipped()
+        );
+    }
+    for (k, d) in motion.diagnostics().iter().enumerate() {
+        if !d.admissible {
+            let _ = write!(
+                summary,
+                "\nwarning: segment {k} is not admissible (SPEC (6)); run `ratmotion check`"
+            );
+        }
+        for (i, flag) in d.nonpositive_beta.iter().enumerate() {
+            if *flag {
+                let _ = write!(
+                    summary,
+                    "\nwarning: position {}: β = {:.6} ≤ 0, the tangent is reversed (not G¹)",
+                    2 * k + i,
+                    d.beta[i]
+                );
+            }
+        }
+    }
+    eprintln!("{summary}");
+    Ok(())
+}
+
+fn run_sample(
+    path: &Path,
+    k: usize,
+    point: Option<[f64; 3]>,
+    output: Option<&Path>,
+) -> Result<(), CliError> {
+    let m = load(path)?;
+    let mut csv = String::from("u,cx,cy,cz,qw,qx,qy,qz");
+    if point.is_some() {
+        csv += ",px,py,pz";
+    }
+    csv.push('\n');
+    let p = point.map(Vector3::from);
+    for u in m.uniform_parameters(k) {
+        let pose = m.pose(u)?;
+        let q = m.quaternion(u)?.normalize();
+        let c = pose.translation.vector;
+        let _ = write!(
+            csv,
+            "{u},{},{},{},{},{},{},{}",
+            c.x, c.y, c.z, q.w, q.i, q.j, q.k
+        );
+        if let Some(p) = &p {
+            let x = m.point(u, p)?;
+            let _ = write!(csv, ",{},{},{}", x.x, x.y, x.z);
+        }
+        csv.push('\n');
+    }
+    emit(output, &csv)
+}
+
+fn run_check(path: &Path, json: bool, b: &[f64; 6]) -> Result<(), CliError> {
+    let m = load(path)?;
+    let report = m.check(
+        &Vector3::new(b[0], b[1], b[2]),
+        &Vector3::new(b[3], b[4], b[5]),
+    );
+    if json {
+        return emit(None, &to_json(&report)?);
+    }
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{}: {} segments, {}, {:?}, δ = {}",
+        path.display(),
+        m.segment_count(),
+        m.info().method,
+        m.info().coupling,
+        m.info().delta
+    );
+    for s in &report.segments {
+        let _ = write!(
+            out,
+            "segment {}: t₂ = {:.6}, E = {:.6}, ",
+            s.segment, s.t2, s.energy
+        );
+        if s.admissible {
+            out += "admissible";
+        } else {
+            let _ = write!(out, "NOT admissible ({})", s.failed_conditions.join(", "));
+        }
+        if !s.nonpositive_beta.is_empty() {
+            let _ = write!(
+                out,
+                "; β ≤ 0 at positions {:?} (tangent reversed)",
+                s.nonpositive_beta
+            );
+        }
+        out.push('\n');
+    }
+    for j in &report.junctions {
+        let _ = writeln!(
+            out,
+            "junction at position {} (u = {}): rotation G¹ residual {:.1e}, centre angle {:.2e} rad, worst box-corner angle {:.3e} rad ({:.4}°) at {:?}, β = {:.6} | {:.6}",
+            j.position,
+            j.u,
+            j.rotation_g1_residual,
+            j.center_angle,
+            j.worst_corner_angle,
+            j.worst_corner_angle.to_degrees(),
+            j.worst_corner,
+            j.beta[0],
+            j.beta[1]
+        );
+    }
+    let _ = writeln!(
+        out,
+        "{}",
+        if report.ok {
+            "ok: admissible, all β > 0, every box corner moves G¹ at every junction"
+        } else {
+            "not G¹ for every point, or inadmissible: see above (fit with --coupled for G¹ of every point)"
+        }
+    );
+    emit(None, &out)
+}
+
+#[derive(Serialize)]
+struct ExportSegment {
+    segment: usize,
+    u: [f64; 2],
+    control_points: Vec<[f64; 3]>,
+    weights: [f64; 7],
+    control_quaternions: Vec<[f64; 4]>,
+}
+
+#[derive(Serialize)]
+struct Export {
+    point: [f64; 3],
+    degree: usize,
+    knots: [f64; 14],
+    note: &'static str,
+    segments: Vec<ExportSegment>,
+}
+
+fn run_export(path: &Path, point: &[f64; 3], output: Option<&Path>) -> Result<(), CliError> {
+    let m = load(path)?;
+    let p = Vector3::from(*point);
+    let mut segments = Vec::with_capacity(m.segment_count());
+    for k in 0..m.segment_count() {
+        let b = m.bezier(k, &p).map_err(in_file(path))?;
+        let cq = m.control_quaternions(k)?;
+        segments.push(ExportSegment {
+            segment: k,
+            u: [k as f64, (k + 1) as f64],
+            control_points: b.control_points.iter().map(|c| [c.x, c.y, c.z]).collect(),
+            weights: b.weights,
+            control_quaternions: cq.iter().map(|q| [q.w, q.i, q.j, q.k]).collect(),
+        });
+    }
+    let export = Export {
+        point: *point,
+        degree: 6,
+        knots: [
+            0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
+        ],
+        note: "each segment is a rational Bézier curve of degree 6 on its local t ∈ [0, 1] (a one-span NURBS with these knots); weights are the Bernstein coefficients of |q|²; control_quaternions are the cubic's Bézier points (scalar first)",
+        segments,
+    };
+    emit(output, &to_json(&export)?)
+}

@@ -1,0 +1,333 @@
+//! The `ratmotion` binary end to end: every subcommand, its errors, atomic output.
+
+// Test code: a panic here is a failing test, not a crash a user can reach.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn ratmotion(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_ratmotion"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// A fresh directory for one test.
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("ratmotion-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn p(path: &Path) -> &str {
+    path.to_str().unwrap()
+}
+
+/// The SPEC five-position example as an input file.
+fn five_positions_file(dir: &Path) -> PathBuf {
+    let path = dir.join("input.json");
+    let text =
+        rational_motion::format::positions_to_json(&rational_motion::example::five_positions());
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+fn fitted(dir: &Path, extra: &[&str]) -> PathBuf {
+    let input = five_positions_file(dir);
+    let out = dir.join("motion.json");
+    let mut args = vec!["fit", p(&input), "-o", p(&out)];
+    args.extend_from_slice(extra);
+    let o = ratmotion(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    out
+}
+
+#[test]
+fn demo_table_and_json() {
+    let o = ratmotion(&["demo"]);
+    assert!(o.status.success());
+    let t = stdout(&o);
+    for needle in [
+        "t₂ = 0.660460",
+        "2200.204184",
+        "916.322001",
+        "443.832851",
+        "422.868784",
+        "δ = 1/3",
+        "δ = 2/3",
+        "-4.504772",
+    ] {
+        assert!(t.contains(needle), "missing {needle} in\n{t}");
+    }
+    let o = ratmotion(&["demo", "--json", "--delta", "0.5"]);
+    assert!(o.status.success());
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["delta"], 0.5);
+    assert!((v["spherical"]["t2"].as_f64().unwrap() - 0.660460240777).abs() < 1e-11);
+    assert_eq!(v["spherical"]["phi"].as_array().unwrap().len(), 3);
+    assert_eq!(v["spherical"]["admissible"], true);
+    assert!((v["methods"]["deg6"]["energy"].as_f64().unwrap() - 422.8687842542).abs() < 1e-6);
+    assert_eq!(v["methods"]["deg6"]["e"].as_array().unwrap().len(), 3);
+    assert!(v["methods"]["deg5"].get("e").is_none());
+    for m in ["fixed", "deg4", "deg5", "deg6"] {
+        assert_eq!(v["methods"][m]["beta"].as_array().unwrap().len(), 3, "{m}");
+    }
+    let o = ratmotion(&["demo", "--json", "--delta", "1.5"]);
+    assert!(!o.status.success());
+    assert_eq!(
+        stderr(&o).trim(),
+        "error: the energy weight δ = 1.5 must lie in [0, 1]"
+    );
+}
+
+#[test]
+fn demo_svg() {
+    let d = scratch("demo-svg");
+    let f = d.join("demo.svg");
+    let o = ratmotion(&["demo", "--svg", p(&f)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let svg = std::fs::read_to_string(&f).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("centre path") && svg.contains("polyline"));
+}
+
+#[test]
+fn fit_writes_a_motion_file_that_the_library_reads() {
+    let d = scratch("fit");
+    let out = fitted(&d, &["--method", "deg6", "--coupled", "--delta", "0.5"]);
+    let m = rational_motion::RationalMotion::from_json(&std::fs::read_to_string(&out).unwrap())
+        .unwrap();
+    assert_eq!(m.segment_count(), 2);
+    assert_eq!(m.info().method, rational_motion::Method::Degree6);
+    let total: f64 = m.diagnostics().iter().map(|x| x.energy.total).sum();
+    assert!((total - 49.648994086638055).abs() < 1e-8 * 49.6);
+    // no temporary file is left behind
+    let leftovers: Vec<_> = std::fs::read_dir(&d)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().contains(".tmp-"))
+        .collect();
+    assert!(leftovers.is_empty());
+}
+
+#[test]
+fn fit_with_fixed_beta_and_pose_only_input() {
+    let d = scratch("fit-beta");
+    let out = fitted(&d, &["--method", "fixed", "--beta", "1,2,3,2,1"]);
+    let m = rational_motion::RationalMotion::from_json(&std::fs::read_to_string(&out).unwrap())
+        .unwrap();
+    assert_eq!(m.diagnostics()[0].beta, [1.0, 2.0, 3.0]);
+    assert_eq!(m.diagnostics()[1].beta, [3.0, 2.0, 1.0]);
+    let input = d.join("poses.json");
+    let s: Vec<f64> = (0..=8).map(|i| i as f64 / 4.0).collect();
+    let poses: Vec<String> = s
+        .iter()
+        .map(|s| {
+            let (q, _) = rational_motion::example::rotation(*s);
+            let (c, _) = rational_motion::example::center(*s);
+            format!(
+                "{{\"center\": [{}, {}, {}], \"rotation\": [{}, {}, {}, {}]}}",
+                c.x, c.y, c.z, q.w, q.i, q.j, q.k
+            )
+        })
+        .collect();
+    std::fs::write(
+        &input,
+        format!("{{\"positions\": [{}]}}", poses.join(",\n")),
+    )
+    .unwrap();
+    let o = ratmotion(&["fit", p(&input), "-o", p(&d.join("m2.json"))]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("estimated"));
+}
+
+#[test]
+fn fit_errors_are_one_line_and_leave_outputs_alone() {
+    let d = scratch("fit-errors");
+    let out = d.join("motion.json");
+    std::fs::write(&out, "previous content").unwrap();
+    let bad = d.join("bad.json");
+    std::fs::write(
+        &bad,
+        "{\"positions\": [\n  {\"center\": [0, 0, 0], \"rotation\": [1, 0, 0]}\n]}",
+    )
+    .unwrap();
+    let o = ratmotion(&["fit", p(&bad), "-o", p(&out)]);
+    assert!(!o.status.success());
+    let e = stderr(&o);
+    assert_eq!(e.lines().count(), 1, "{e}");
+    assert!(e.contains("bad.json") && e.contains("line 2"), "{e}");
+    assert!(!e.contains("panicked") && !e.contains("backtrace"));
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "previous content");
+    // even number of positions
+    let input = d.join("four.json");
+    let four = rational_motion::format::positions_to_json(
+        &rational_motion::example::five_positions()[..4],
+    );
+    std::fs::write(&input, four).unwrap();
+    let o = ratmotion(&["fit", p(&input), "-o", p(&out)]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("4 positions given"), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "previous content");
+    // --beta with the wrong count, and with a method that chooses β itself
+    let input = five_positions_file(&d);
+    let o = ratmotion(&[
+        "fit",
+        p(&input),
+        "--method",
+        "fixed",
+        "--beta",
+        "1,2",
+        "-o",
+        p(&out),
+    ]);
+    assert!(
+        stderr(&o).contains("2 βs given for a spline through 5 positions"),
+        "{}",
+        stderr(&o)
+    );
+    let o = ratmotion(&["fit", p(&input), "--beta", "1,1,1,1,1", "-o", p(&out)]);
+    assert!(stderr(&o).contains("--beta"), "{}", stderr(&o));
+    let o = ratmotion(&[
+        "fit",
+        p(&input),
+        "--method",
+        "deg4",
+        "--coupled",
+        "-o",
+        p(&out),
+    ]);
+    assert!(stderr(&o).contains("cannot be coupled"), "{}", stderr(&o));
+    let o = ratmotion(&["fit", p(&d.join("missing.json")), "-o", p(&out)]);
+    assert!(
+        stderr(&o).starts_with("error: cannot read"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "previous content");
+}
+
+#[test]
+fn sample_csv() {
+    let d = scratch("sample");
+    let m = fitted(&d, &[]);
+    let o = ratmotion(&["sample", p(&m), "--per-segment", "5"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = stdout(&o);
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines[0], "u,cx,cy,cz,qw,qx,qy,qz");
+    assert_eq!(lines.len(), 1 + 2 * 5 + 1);
+    let motion =
+        rational_motion::RationalMotion::from_json(&std::fs::read_to_string(&m).unwrap()).unwrap();
+    for line in &lines[1..] {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        let pose = motion.pose(v[0]).unwrap();
+        assert!(
+            (pose.translation.vector - nalgebra::Vector3::new(v[1], v[2], v[3])).norm() < 1e-15
+        );
+        assert!((v[4] * v[4] + v[5] * v[5] + v[6] * v[6] + v[7] * v[7] - 1.0).abs() < 1e-15);
+    }
+    let out = d.join("s.csv");
+    let o = ratmotion(&[
+        "sample",
+        p(&m),
+        "--per-segment",
+        "2",
+        "--point",
+        "-1,0.5,2",
+        "-o",
+        p(&out),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(&out).unwrap();
+    assert!(csv.starts_with("u,cx,cy,cz,qw,qx,qy,qz,px,py,pz\n"));
+    assert_eq!(csv.lines().count(), 6);
+    let o = ratmotion(&["sample", p(&m), "--per-segment", "0"]);
+    assert!(!o.status.success());
+    let o = ratmotion(&["sample", p(&m), "--per-segment", "2", "--point", "1,2"]);
+    assert!(
+        stderr(&o).contains("expected 3 comma-separated numbers"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn check_reports_kinks_of_local_fits_and_none_for_coupled() {
+    let d = scratch("check");
+    let local = fitted(&d, &[]);
+    let o = ratmotion(&["check", p(&local)]);
+    assert!(o.status.success());
+    let t = stdout(&o);
+    assert!(
+        t.contains("segment 0: t₂ =") && t.contains("junction at position 2"),
+        "{t}"
+    );
+    assert!(t.contains("not G¹ for every point"), "{t}");
+    let o = ratmotion(&["check", p(&local), "--json"]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["ok"], false);
+    assert!(v["junctions"][0]["worst_corner_angle"].as_f64().unwrap() > 0.01);
+    let coupled = d.join("coupled.json");
+    let input = five_positions_file(&d);
+    assert!(
+        ratmotion(&["fit", p(&input), "--coupled", "-o", p(&coupled)])
+            .status
+            .success()
+    );
+    let o = ratmotion(&["check", p(&coupled), "--json", "--box", "-1,-1,-1,1,1,1"]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["ok"], true, "{v}");
+    assert!(v["junctions"][0]["worst_corner_angle"].as_f64().unwrap() < 1e-8);
+}
+
+#[test]
+fn export_and_plot() {
+    let d = scratch("export");
+    let m = fitted(&d, &["--method", "deg6"]);
+    let o = ratmotion(&["export", p(&m), "--point", "1,0.5,-0.7"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["degree"], 6);
+    let segs = v["segments"].as_array().unwrap();
+    assert_eq!(segs.len(), 2);
+    assert_eq!(segs[0]["control_points"].as_array().unwrap().len(), 7);
+    assert_eq!(segs[0]["control_quaternions"].as_array().unwrap().len(), 4);
+    let svg = d.join("fig.svg");
+    let o = ratmotion(&["plot", p(&m), "-o", p(&svg)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
+    // a motion file of another version
+    let text = std::fs::read_to_string(&m)
+        .unwrap()
+        .replacen("\"version\": 1", "\"version\": 7", 1);
+    let other = d.join("v7.json");
+    std::fs::write(&other, text).unwrap();
+    let o = ratmotion(&["check", p(&other)]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("version 7 is not supported"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn every_subcommand_has_help() {
+    for sub in ["demo", "fit", "sample", "check", "export", "plot"] {
+        let o = ratmotion(&[sub, "--help"]);
+        assert!(o.status.success(), "{sub}");
+        assert!(stdout(&o).contains("Usage: ratmotion"), "{sub}");
+    }
+    let o = ratmotion(&["--help"]);
+    assert!(stdout(&o).contains("fit") && stdout(&o).contains("export"));
+}
