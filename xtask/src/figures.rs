@@ -42,12 +42,9 @@ pub(crate) fn run(args: &[String]) -> Result<(), String> {
     // 1. the SPEC §6 example, degree 5 (as in the source's figure)
     let spec = dir.join("spec-example.svg");
     ratmotion(&root, &["demo", "--svg", &s(&spec)])?;
-    // 2. the five-position example, coupled degree 6: every point G¹
+    // 2. the five-position example (the committed input file), coupled degree 6: every
+    //    point moves G¹
     let input = dir.join("five-positions.json");
-    let positions =
-        rational_motion::format::positions_to_json(&rational_motion::example::five_positions());
-    std::fs::write(&input, positions + "\n")
-        .map_err(|e| format!("writing {}: {e}", input.display()))?;
     let motion = dir.join("five-positions.motion.json");
     ratmotion(
         &root,
