@@ -1,2 +1,45 @@
 //! Criterion benchmarks: `cargo bench -p rational-motion-benches`, one bench target per
-//! solver crate (`--bench <name>` to profile one alone). See `benches/benches/`.
+//! solver crate (`--bench spherical`, `--bench translation`, `--bench motion`; and
+//! `--bench foundation` for the building blocks), so each can be profiled alone.
+//!
+//! This library holds the benchmark data, shared with the SciPy comparison
+//! (`benches/compare/`).
+
+use rational_motion::{HermiteData, Position};
+use rational_motion_testkit::HelicalMotion;
+
+/// The seed of the benchmark motion.
+pub const SEED: u64 = 1;
+/// Its parameter spacing (about 0.2–0.4 rad of rotation between positions).
+pub const SPACING: f64 = 0.4;
+
+/// `count` positions of the seeded helical benchmark motion, with velocity quaternions
+/// and tangents.
+pub fn positions(count: usize) -> Vec<Position> {
+    let d = HelicalMotion::new(SEED).sample_uniform(SPACING, count);
+    d.rotations
+        .iter()
+        .zip(&d.centers)
+        .zip(d.velocities.iter().zip(&d.tangents))
+        .map(|((q, c), (u, t))| {
+            Position::from_quaternion(*c, *q)
+                .with_velocity_quaternion(*u)
+                .with_tangent(*t)
+        })
+        .collect()
+}
+
+/// The prepared data of [`positions`].
+pub fn data(count: usize) -> HermiteData {
+    match HermiteData::new(&positions(count)) {
+        Ok(d) => d,
+        // the helical motion is valid data for every count ≥ 3 (tested in tests/)
+        Err(e) => unreachable_data(&e),
+    }
+}
+
+#[cold]
+fn unreachable_data(e: &rational_motion::Error) -> ! {
+    eprintln!("benchmark data rejected: {e}");
+    std::process::exit(2)
+}

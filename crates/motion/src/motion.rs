@@ -37,12 +37,17 @@ impl MotionSegment {
     /// The pose at local `t`: rotation $q/|q|$ and translation $w/|q|^2$.
     #[inline]
     pub fn pose(&self, t: f64) -> Isometry3<f64> {
-        let q = self.q.eval(t);
-        let r = q.norm_squared();
-        let w = self.w.eval(t);
+        // Estrin's scheme written out: a pose waits for the depth of the dependency
+        // chain (three multiply-adds), not for the number of operations (six in Horner)
+        let (t2, a, b) = (t * t, &self.q.coeffs, &self.w.coeffs);
+        let q = (a[0] + a[1] * t) + (a[2] + a[3] * t) * t2;
+        let w = (b[0] + b[1] * t)
+            + (b[2] + b[3] * t) * t2
+            + ((b[4] + b[5] * t) + b[6] * t2) * (t2 * t2);
+        let inv = 1.0 / q.norm_squared();
         Isometry3::from_parts(
-            Translation3::from(w / r),
-            UnitQuaternion::new_unchecked(q / r.sqrt()),
+            Translation3::from(w * inv),
+            UnitQuaternion::new_unchecked(q * inv.sqrt()),
         )
     }
 
@@ -65,10 +70,7 @@ impl MotionSegment {
         let c = w0 / r;
         let dc = (w1 - c * (2.0 * q.dot(&dq))) / r;
         State {
-            pose: Isometry3::from_parts(
-                Translation3::from(c),
-                UnitQuaternion::new_unchecked(q / r.sqrt()),
-            ),
+            pose: self.pose(t),
             linear_velocity: dc,
             angular_velocity: angular_velocity_fixed(&q, &dq),
         }
@@ -142,9 +144,13 @@ impl RationalMotion {
         if !(u >= 0.0 && u <= n as f64) {
             return Err(Error::ParameterOutOfRange { u, segments: n });
         }
-        let k = (u.ceil() as usize)
-            .saturating_sub(1)
-            .min(n.saturating_sub(1));
+        // ⌈u⌉ − 1 without libm's ceil (a call on baseline x86-64): truncate, and step back
+        // when u is an integer ≥ 1, which belongs to the end of the previous segment
+        let mut k = u as usize;
+        if k as f64 == u && k > 0 {
+            k -= 1;
+        }
+        let k = k.min(n.saturating_sub(1));
         Ok((k, u - k as f64))
     }
 

@@ -4,11 +4,18 @@
 //! *QUADPACK*, Springer 1983): apply a Gauss–Kronrod pair to the whole interval; while the
 //! summed error estimate exceeds the tolerance, bisect the subinterval with the largest
 //! estimate. Here the integrand is a vector of `M` entries evaluated at shared nodes (one
-//! call per node), and a subinterval's error estimate is the largest entry of
-//! $|K - G|$, the difference between the Kronrod and the embedded Gauss result. That is the
-//! error of the Gauss result and so, for smooth integrands, a generous bound on the error of
-//! the Kronrod result that is returned. Everything lives on the stack: at most
-//! [`MAX_SUBINTERVALS`] subintervals, no heap allocation.
+//! call per node), and a subinterval's error estimate is the largest over the entries of
+//! QUADPACK's estimate for the Kronrod result,
+//!
+//! $$ \varepsilon_m = \rho_m \min\Big(1, \big(200\,|K_m - G_m| / \rho_m\big)^{3/2}\Big),
+//!    \qquad \rho_m = \int |f_m - \bar f_m|, $$
+//!
+//! (QUADPACK's `resasc`), floored at $50\varepsilon\int|f_m|$. $|K - G|$ itself is the
+//! error of the 10-point Gauss result; the Kronrod result is far more accurate for smooth
+//! integrands and the $3/2$ power models that (the tests check the estimate bounds the true
+//! error on rational integrands with sharp peaks). Everything lives on the stack: at
+//! most [`MAX_SUBINTERVALS`] subintervals, no heap allocation, and a smooth integrand that
+//! one application settles does not touch the subinterval store at all.
 
 use crate::GaussKronrod;
 use thiserror::Error;
@@ -118,6 +125,9 @@ fn max_abs<const M: usize>(v: &[f64; M]) -> f64 {
     v.iter().fold(0.0, |m, x| m.max(x.abs()))
 }
 
+/// The most nodes a stored rule has (G10K21).
+const MAX_NODES: usize = 21;
+
 /// One Gauss–Kronrod application on `[a, b]`.
 fn apply_rule<const M: usize, F: FnMut(f64, &mut [f64; M])>(
     rule: &GaussKronrod,
@@ -126,32 +136,58 @@ fn apply_rule<const M: usize, F: FnMut(f64, &mut [f64; M])>(
     f: &mut F,
 ) -> Result<Piece<M>, QuadratureError<M>> {
     let h = b - a;
+    let n = rule.nodes.len().min(MAX_NODES);
+    let mut values = [[0.0; M]; MAX_NODES];
     let mut kron = [0.0; M];
     let mut diff = [0.0; M];
-    let mut buf = [0.0; M];
-    for ((x, wk), wg) in rule
-        .nodes
-        .iter()
-        .zip(rule.kronrod_weights)
-        .zip(rule.gauss_weights)
-    {
-        let t = a + h * x;
-        f(t, &mut buf);
+    for i in 0..n {
+        let buf = &mut values[i];
+        f(a + h * rule.nodes[i], buf);
+        let (wk, wd) = (
+            rule.kronrod_weights[i],
+            rule.kronrod_weights[i] - rule.gauss_weights[i],
+        );
         for m in 0..M {
-            let v = buf[m];
-            if !v.is_finite() {
-                return Err(QuadratureError::NonFinite { t, entry: m });
-            }
-            kron[m] += wk * v;
-            diff[m] += (wk - wg) * v;
+            kron[m] += wk * buf[m];
+            diff[m] += wd * buf[m];
         }
     }
+    // A non-finite value makes its entry's sum non-finite: only then look for where.
+    if !kron.iter().chain(&diff).all(|x| x.is_finite()) {
+        for (i, v) in values.iter().enumerate().take(n) {
+            if let Some(entry) = v.iter().position(|x| !x.is_finite()) {
+                return Err(QuadratureError::NonFinite {
+                    t: a + h * rule.nodes[i],
+                    entry,
+                });
+            }
+        }
+    }
+    // resasc = ∫|f − mean| and resabs = ∫|f| by the Kronrod rule (mean = K on unit length)
+    let mut asc = [0.0; M];
+    let mut abs = [0.0; M];
+    for i in 0..n {
+        let wk = rule.kronrod_weights[i];
+        for m in 0..M {
+            asc[m] += wk * (values[i][m] - kron[m]).abs();
+            abs[m] += wk * values[i][m].abs();
+        }
+    }
+    let mut error = 0.0f64;
+    let ha = h.abs();
     for m in 0..M {
         kron[m] *= h;
-        diff[m] *= h;
+        let d = (diff[m] * h).abs();
+        let rho = asc[m] * ha;
+        let e = if rho > 0.0 && d > 0.0 {
+            let x = 200.0 * d / rho;
+            rho * (x * x.sqrt()).min(1.0)
+        } else {
+            d
+        };
+        // rounding floor: no estimate below a few ulps of ∫|f|
+        error = error.max(e.max(50.0 * f64::EPSILON * abs[m] * ha));
     }
-    // Rounding floor: the estimate cannot be trusted below a few ulps of the result.
-    let error = max_abs(&diff).max(50.0 * f64::EPSILON * max_abs(&kron));
     Ok(Piece {
         a,
         b,
@@ -206,8 +242,33 @@ pub fn integrate_adaptive_with<const M: usize, F: FnMut(f64, &mut [f64; M])>(
             reason: "the subinterval budget must lie in 1 ..= MAX_SUBINTERVALS",
         });
     }
+    if rule.nodes.len() > MAX_NODES {
+        return Err(QuadratureError::InvalidInput {
+            reason: "the Gauss–Kronrod rule has more than 21 nodes",
+        });
+    }
     let per_rule = rule.nodes.len();
     let first = apply_rule(rule, a, b, &mut f)?;
+    if first.error <= tol.target(max_abs(&first.value)) {
+        return Ok(Quadrature {
+            value: first.value,
+            error: first.error,
+            subintervals: 1,
+            evaluations: per_rule,
+        });
+    }
+    subdivide(rule, first, tol, f)
+}
+
+/// The adaptive loop, once the first application was not enough.
+#[inline(never)]
+fn subdivide<const M: usize, F: FnMut(f64, &mut [f64; M])>(
+    rule: &GaussKronrod,
+    first: Piece<M>,
+    tol: &Tolerance,
+    mut f: F,
+) -> Result<Quadrature<M>, QuadratureError<M>> {
+    let per_rule = rule.nodes.len();
     let mut pieces = [first; MAX_SUBINTERVALS];
     let mut count = 1;
     let mut evaluations = per_rule;

@@ -3,10 +3,30 @@
 
 use crate::{Coefficient, Poly};
 
-/// $\binom{n}{k}$ as f64 (exact for the degrees used here, $n \le 60$).
+/// Pascal's triangle up to `BINOMIAL_ROWS − 1`, built at compile time (exact in f64).
+const BINOMIAL_ROWS: usize = 33;
+const BINOMIAL: [[f64; BINOMIAL_ROWS]; BINOMIAL_ROWS] = {
+    let mut t = [[0.0; BINOMIAL_ROWS]; BINOMIAL_ROWS];
+    let mut n = 0;
+    while n < BINOMIAL_ROWS {
+        t[n][0] = 1.0;
+        let mut k = 1;
+        while k <= n {
+            t[n][k] = t[n - 1][k - 1] + t[n - 1][k];
+            k += 1;
+        }
+        n += 1;
+    }
+    t
+};
+
+/// $\binom{n}{k}$ as f64: from the table for $n \le 32$, by the product formula beyond.
 fn binomial(n: usize, k: usize) -> f64 {
     if k > n {
         return 0.0;
+    }
+    if n < BINOMIAL_ROWS {
+        return BINOMIAL[n][k];
     }
     let k = k.min(n - k);
     let mut b = 1.0;
@@ -16,16 +36,40 @@ fn binomial(n: usize, k: usize) -> f64 {
     b.round()
 }
 
-/// The Bernstein coefficients $b_j$ of $p$ on $[0, 1]$ at degree $n = C - 1$:
+/// The matrix $\binom{j}{i}/\binom{n}{i}$ ($i \le j$) of [`to_bernstein`] at degree
+/// $n = C - 1 < 32$, evaluated at compile time.
+const fn to_bernstein_matrix<const C: usize>() -> [[f64; C]; C] {
+    assert!(
+        C >= 1 && C <= BINOMIAL_ROWS,
+        "to_bernstein supports degrees up to 32"
+    );
+    let n = C - 1;
+    let mut m = [[0.0; C]; C];
+    let mut j = 0;
+    while j < C {
+        let mut i = 0;
+        while i <= j {
+            m[j][i] = BINOMIAL[j][i] / BINOMIAL[n][i];
+            i += 1;
+        }
+        j += 1;
+    }
+    m
+}
+
+/// The Bernstein coefficients $b_j$ of $p$ on $[0, 1]$ at degree $n = C - 1 \le 32$:
 /// $p(t) = \sum_j b_j \binom{n}{j} t^j (1-t)^{n-j}$, with
-/// $b_j = \sum_{i \le j} \binom{j}{i}\big/\binom{n}{i}\; a_i$.
+/// $b_j = \sum_{i \le j} \binom{j}{i}\big/\binom{n}{i}\; a_i$ (the matrix is a
+/// compile-time constant; larger degrees fail to compile).
 pub fn to_bernstein<const C: usize, T: Coefficient>(p: &Poly<C, T>) -> [T; C] {
-    let n = C.saturating_sub(1);
+    let m: &[[f64; C]; C] = &const { to_bernstein_matrix::<C>() };
     let mut b = [T::zero(); C];
     for (j, bj) in b.iter_mut().enumerate() {
-        for (i, a) in p.coeffs.iter().enumerate().take(j + 1) {
-            *bj = *bj + *a * (binomial(j, i) / binomial(n, i));
+        let mut acc = T::zero();
+        for i in 0..=j {
+            acc = acc + p.coeffs[i] * m[j][i];
         }
+        *bj = acc;
     }
     b
 }
@@ -91,6 +135,14 @@ mod tests {
         for (x, y) in back.coeffs.iter().zip(&p.coeffs) {
             assert!((x - y).abs() < 1e-12);
         }
+    }
+
+    #[test]
+    fn binomials_from_the_table_and_beyond() {
+        assert_eq!(binomial(6, 3), 20.0);
+        assert_eq!(binomial(32, 16), 601_080_390.0);
+        assert_eq!(binomial(40, 3), 9880.0);
+        assert_eq!(binomial(3, 5), 0.0);
     }
 
     #[test]

@@ -64,7 +64,7 @@ pub use error::PolyError;
 pub use gauss::{GaussLegendre, MAX_GAUSS_LEGENDRE_POINTS, legendre};
 pub use hermite::{HermiteBasis5, HermiteBasis6};
 pub use kronrod::{ComputedKronrod, GaussKronrod};
-pub use polynomial::{Poly, Poly3};
+pub use polynomial::{Poly, Poly3, Powers};
 
 /// The crate README's examples, compiled and run as doctests.
 #[cfg(doctest)]

@@ -62,6 +62,31 @@ impl<const C: usize, T: Coefficient> Poly<C, T> {
         acc
     }
 
+    /// $p(t)$ by Estrin's scheme: pairs $a_{2i} + a_{2i+1}t$, then pairs of those with
+    /// $t^2$, with $t^4$, …: the same value as [`Poly::eval`] up to rounding, with a
+    /// dependency chain of depth $\lceil\log_2 C\rceil$ instead of $C$, which is what a
+    /// single evaluation waits for.
+    #[inline]
+    pub fn eval_estrin(&self, t: f64) -> T {
+        let mut level = self.coeffs;
+        let mut n = C;
+        let mut x = t;
+        while n > 1 {
+            let half = n / 2;
+            for i in 0..half {
+                level[i] = level[2 * i] + level[2 * i + 1] * x;
+            }
+            if n % 2 == 1 {
+                level[half] = level[n - 1];
+                n = half + 1;
+            } else {
+                n = half;
+            }
+            x *= x;
+        }
+        if C == 0 { T::zero() } else { level[0] }
+    }
+
     /// $[p(t), p'(t), p''(t)]$ in one Horner pass.
     #[inline]
     pub fn eval_with_derivatives(&self, t: f64) -> [T; 3] {
@@ -72,6 +97,23 @@ impl<const C: usize, T: Coefficient> Poly<C, T> {
             p = p * t + *c;
         }
         [p, d1, d2 * 2.0]
+    }
+
+    /// $[p(t), p'(t), p''(t)]$ from a table of the powers of $t$ ([`Powers`]).
+    ///
+    /// The same values as [`Poly::eval_with_derivatives`], computed as three independent
+    /// dot products rather than one dependent Horner chain: when many polynomials are
+    /// evaluated at the same point (quadrature nodes), the processor overlaps them.
+    #[inline]
+    pub fn eval_with_powers(&self, p: &Powers<C>) -> [T; 3] {
+        let (mut v, mut d1, mut d2) = (T::zero(), T::zero(), T::zero());
+        for k in 0..C {
+            let c = self.coeffs[k];
+            v = v + c * p.value[k];
+            d1 = d1 + c * p.first[k];
+            d2 = d2 + c * p.second[k];
+        }
+        [v, d1, d2]
     }
 
     /// The derivative $p'$, with the same capacity (its top coefficient is zero).
@@ -118,6 +160,45 @@ impl<const C: usize, T: Coefficient> Poly<C, T> {
             acc = next;
         }
         acc
+    }
+}
+
+/// The powers $t^k$ and their first and second derivatives $k t^{k-1}$,
+/// $k(k-1)t^{k-2}$ for $k < C$, to evaluate many polynomials at one point
+/// ([`Poly::eval_with_powers`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Powers<const C: usize> {
+    /// $t^k$.
+    pub value: [f64; C],
+    /// $k\,t^{k-1}$.
+    pub first: [f64; C],
+    /// $k(k-1)\,t^{k-2}$.
+    pub second: [f64; C],
+}
+
+impl<const C: usize> Powers<C> {
+    /// The table at `t`.
+    #[inline]
+    pub fn new(t: f64) -> Self {
+        let mut value = [0.0; C];
+        let mut first = [0.0; C];
+        let mut second = [0.0; C];
+        let mut pk = 1.0;
+        for k in 0..C {
+            value[k] = pk;
+            if k >= 1 {
+                first[k] = k as f64 * value[k - 1];
+            }
+            if k >= 2 {
+                second[k] = (k * (k - 1)) as f64 * value[k - 2];
+            }
+            pk *= t;
+        }
+        Self {
+            value,
+            first,
+            second,
+        }
     }
 }
 
@@ -210,6 +291,9 @@ mod tests {
             let [a, b, c] = p.eval_with_derivatives(t);
             assert!((a - v).abs() < 1e-13 && (b - d1).abs() < 1e-13 && (c - d2).abs() < 1e-13);
             assert_eq!(p.eval(t), a);
+            assert!((p.eval_estrin(t) - v).abs() < 1e-13);
+            let [x, y, z] = p.eval_with_powers(&Powers::new(t));
+            assert!((x - v).abs() < 1e-13 && (y - d1).abs() < 1e-13 && (z - d2).abs() < 1e-13);
             assert!((p.derivative().eval(t) - d1).abs() < 1e-13);
             assert!((p.derivative().derivative().eval(t) - d2).abs() < 1e-13);
         }

@@ -71,9 +71,19 @@ impl DoubleDouble {
         self.hi + self.lo
     }
 
-    /// The exact difference `a·d − b·c` of two products of f64 (rounded to double-double).
+    /// The exact difference `a·d − b·c` of two products of f64 (rounded to double-double,
+    /// absolute error a few $2^{-106}(|ad| + |bc|)$).
     pub fn cross(a: f64, d: f64, b: f64, c: f64) -> Self {
-        two_prod(a, d) - two_prod(b, c)
+        two_prod(a, d).sloppy_add(-two_prod(b, c))
+    }
+
+    /// A sum whose *absolute* error is a few $2^{-106}(|a| + |b|)$ (Dekker's add: one
+    /// TwoSum of the leading parts). Under cancellation its error relative to the result
+    /// is larger than that of `+`, but for determinants it is the absolute error that
+    /// matters, and this costs half as much.
+    pub fn sloppy_add(self, o: Self) -> Self {
+        let s = two_sum(self.hi, o.hi);
+        fast_two_sum(s.hi, s.lo + self.lo + o.lo)
     }
 }
 
@@ -152,7 +162,9 @@ mod sealed {
 #[derive(Debug, Clone, Copy)]
 pub enum Fast {}
 
-/// Double-double arithmetic: about 30 significant digits before the final rounding.
+/// Double-double arithmetic: minors and expansion with absolute error about
+/// $2^{-104}$ of the terms, so a determinant $10^{-k}$ below its column norms keeps about
+/// $31 - k$ digits.
 #[derive(Debug, Clone, Copy)]
 pub enum Accurate {}
 
@@ -176,24 +188,62 @@ impl MinorArithmetic for Fast {
     }
 }
 
+/// A double-double minor with its leading part pre-split (Veltkamp), so that the
+/// products of the Laplace expansion, which use each minor several times, split it once.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct SplitDoubleDouble {
+    value: DoubleDouble,
+    hi_hi: f64,
+    hi_lo: f64,
+}
+
+impl SplitDoubleDouble {
+    fn new(value: DoubleDouble) -> Self {
+        let (hi_hi, hi_lo) = split(value.hi);
+        Self {
+            value,
+            hi_hi,
+            hi_lo,
+        }
+    }
+
+    /// The product, as `DoubleDouble * DoubleDouble` but with the splits at hand.
+    #[inline]
+    fn mul(&self, o: &Self) -> DoubleDouble {
+        let (a, b) = (self.value, o.value);
+        let p = a.hi * b.hi;
+        let e = ((self.hi_hi * o.hi_hi - p) + self.hi_hi * o.hi_lo + self.hi_lo * o.hi_hi)
+            + self.hi_lo * o.hi_lo;
+        fast_two_sum(p, e + (a.hi * b.lo + a.lo * b.hi))
+    }
+}
+
 impl MinorArithmetic for Accurate {
-    type Value = DoubleDouble;
+    type Value = SplitDoubleDouble;
     #[inline]
-    fn cross(a: f64, d: f64, b: f64, c: f64) -> DoubleDouble {
-        DoubleDouble::cross(a, d, b, c)
+    fn cross(a: f64, d: f64, b: f64, c: f64) -> SplitDoubleDouble {
+        SplitDoubleDouble::new(DoubleDouble::cross(a, d, b, c))
     }
     #[inline]
-    fn mul_acc(acc: DoubleDouble, sign: f64, x: DoubleDouble, y: DoubleDouble) -> DoubleDouble {
-        let p = x * y;
-        if sign < 0.0 { acc - p } else { acc + p }
+    fn mul_acc(
+        acc: SplitDoubleDouble,
+        sign: f64,
+        x: SplitDoubleDouble,
+        y: SplitDoubleDouble,
+    ) -> SplitDoubleDouble {
+        let p = x.mul(&y);
+        SplitDoubleDouble {
+            value: acc.value.sloppy_add(if sign < 0.0 { -p } else { p }),
+            ..acc
+        }
     }
     #[inline]
-    fn zero() -> DoubleDouble {
-        DoubleDouble::default()
+    fn zero() -> SplitDoubleDouble {
+        SplitDoubleDouble::default()
     }
     #[inline]
-    fn to_f64(x: DoubleDouble) -> f64 {
-        x.to_f64()
+    fn to_f64(x: SplitDoubleDouble) -> f64 {
+        x.value.to_f64()
     }
 }
 
@@ -228,6 +278,7 @@ impl<const K: usize, A: MinorArithmetic> ColumnMinors<K, A> {
     ///
     /// Laplace expansion along rows (0, 1): with columns $c_0 < c_1 < c_2 < c_3$,
     /// $\det = t_{01}b_{23} - t_{02}b_{13} + t_{03}b_{12} + t_{12}b_{03} - t_{13}b_{02} + t_{23}b_{01}$.
+    #[inline(always)]
     pub fn det(&self, c: [usize; 4]) -> f64 {
         let t = |x: usize, y: usize| self.top[c[x]][c[y]];
         let b = |x: usize, y: usize| self.bottom[c[x]][c[y]];

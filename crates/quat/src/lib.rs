@@ -44,7 +44,10 @@ mod poly;
 mod velocity;
 
 pub use align::{align_rotation_signs, align_signs};
-pub use det::{Accurate, ColumnMinors, DoubleDouble, Fast, MinorArithmetic, det4, det4_accurate};
+pub use det::{
+    Accurate, ColumnMinors, DoubleDouble, Fast, MinorArithmetic, SplitDoubleDouble, det4,
+    det4_accurate,
+};
 pub use error::QuatError;
 pub use kinematic::{chi, chi_bilinear, chi_derivative, chi_numerator};
 pub use poly::QuatPoly;

@@ -66,10 +66,20 @@ pub struct Admissibility {
 }
 
 impl Admissibility {
-    /// Evaluates (6) on the α's of a segment.
+    /// Evaluates (6) on the α's of a segment (the same values as
+    /// [`AdmissibilityCondition::margin`], sharing the reciprocals).
     pub fn evaluate(alphas: &Alphas) -> Self {
+        let [a00, _a01, a02, a03, a04] = alphas.alpha0;
+        let [a11, a12, _a13, a14, _a15] = alphas.alpha1;
+        let (i03, i11, i04, i14) = (1.0 / a03, 1.0 / a11, 1.0 / a04, 1.0 / a14);
         Self {
-            margins: AdmissibilityCondition::ALL.map(|c| c.margin(alphas)),
+            margins: [
+                a00 * i03,
+                a00 * i11,
+                a04 * i03,
+                -(a14 * i11),
+                a12 * i14 - a02 * i04,
+            ],
         }
     }
 

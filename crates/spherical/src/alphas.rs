@@ -1,7 +1,7 @@
 //! The determinants $\alpha_{i,j}$ of SPEC §4.
 
 use nalgebra::Quaternion;
-use rational_motion_quat::{Accurate, ColumnMinors, Fast};
+use rational_motion_quat::{Accurate, ColumnMinors, Fast, MinorArithmetic};
 
 /// Below this scale-free size (|α| over the product of its column norms) one of the four
 /// existence determinants is taken as zero: [`SphericalError::VanishingDeterminant`].
@@ -80,13 +80,16 @@ pub struct Alphas {
     pub alpha0: [f64; 5],
     /// $\alpha_{1,1}, \dots, \alpha_{1,5}$.
     pub alpha1: [f64; 5],
-    /// Each α divided by the product of its column norms (same layout: `[α₀ⱼ..., α₁ⱼ...]`).
-    pub relative: [f64; 10],
+    /// The four existence determinants divided by the products of their column norms, in
+    /// the order of [`ExistenceDeterminant::ALL`] (Hadamard: in [−1, 1]).
+    pub relative: [f64; 4],
     /// Whether double-double arithmetic was used ([`ACCURATE_BELOW`]).
     pub accurate: bool,
 }
 
-/// The 0-based columns of $A$ kept by $\alpha_{i,j}$.
+/// The 0-based columns of $A$ kept by $\alpha_{i,j}$ (the definition; [`KEPT`] tabulates
+/// it, and a test checks the table).
+#[cfg(test)]
 fn kept_columns(i: usize, j: usize) -> [usize; 4] {
     let drop = if i == 0 { [j, 5] } else { [0, j] };
     let mut out = [0; 4];
@@ -100,63 +103,114 @@ fn kept_columns(i: usize, j: usize) -> [usize; 4] {
     out
 }
 
-/// The largest power of two not above `x` (for exact rescaling), 1 for zero.
+/// The largest power of two not above `x` (for exact rescaling), read off the exponent
+/// bits; 1 for zero, subnormal or non-finite `x`.
 fn power_of_two_scale(x: f64) -> f64 {
-    if x > 0.0 && x.is_finite() {
-        2f64.powi(x.log2().floor() as i32)
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    let bits = x.to_bits() & EXPONENT;
+    if x > 0.0 && bits != 0 && bits != EXPONENT {
+        f64::from_bits(bits)
     } else {
         1.0
     }
 }
 
+/// The 0-based columns of $A$ kept by α₀₀ … α₀₄, α₁₁ … α₁₅ (see [`kept_columns`]).
+const KEPT: [[usize; 4]; 10] = [
+    [1, 2, 3, 4],
+    [0, 2, 3, 4],
+    [0, 1, 3, 4],
+    [0, 1, 2, 4],
+    [0, 1, 2, 3],
+    [2, 3, 4, 5],
+    [1, 3, 4, 5],
+    [1, 2, 4, 5],
+    [1, 2, 3, 5],
+    [1, 2, 3, 4],
+];
+
+/// Where the four existence determinants are in the α list: α₀₄, α₁₄, α₀₃, α₁₁.
+const EXISTENCE: [usize; 4] = [4, 8, 3, 5];
+
+/// The ten α's (α₀ⱼ then α₁ⱼ) from the minors of the scaled columns, with the scales
+/// multiplied back in, and the scale-free sizes of the four existence determinants.
+#[inline(always)]
+fn determinants<A: MinorArithmetic>(
+    minors: &ColumnMinors<6, A>,
+    norms: &[f64; 6],
+    scale: &[f64; 6],
+) -> ([f64; 10], [f64; 4]) {
+    // plain loops: `array::from_fn`/`map` were not inlined here and cost a third
+    let mut scaled = [0.0; 10];
+    let mut values = [0.0; 10];
+    for n in 0..10 {
+        let k = KEPT[n];
+        scaled[n] = minors.det(k);
+        values[n] = scaled[n] * (scale[k[0]] * scale[k[1]] * scale[k[2]] * scale[k[3]]);
+    }
+    let mut relative = [0.0; 4];
+    for (r, n) in relative.iter_mut().zip(EXISTENCE) {
+        let k = KEPT[n];
+        let norm = norms[k[0]] * norms[k[1]] * norms[k[2]] * norms[k[3]];
+        *r = if norm > 0.0 { scaled[n] / norm } else { 0.0 };
+    }
+    (values, relative)
+}
+
 impl Alphas {
     /// The α's of the segment with rotations `q` and velocity quaternions `u`.
     ///
-    /// Each column is first scaled by a power of two (exact) so that its largest component
-    /// lies in [1, 2); the determinants are formed from the $2\times2$ minors in f64 and,
-    /// when the smallest existence determinant is below [`ACCURATE_BELOW`] of its column
-    /// norms, again in double-double; the scales are then multiplied back in.
+    /// The determinants are formed from the $2\times2$ minors in f64. When the smallest
+    /// existence determinant is below [`ACCURATE_BELOW`] of its column norms, or a column
+    /// is extremely large or small, each column is scaled by a power of two (exactly) so
+    /// that its largest component lies in [1, 2), the minors are formed again (in
+    /// double-double if the determinant is still small), and the scales multiplied back in.
     pub fn new(q: &[Quaternion<f64>; 3], u: &[Quaternion<f64>; 3]) -> Self {
         let raw = [u[0], q[0], q[1], q[2], u[1], u[2]];
+        // Fast path on the columns as given, when their sizes are far from overflow and
+        // underflow (the products of four columns' components stay normal).
+        let mut amax = [0.0f64; 6];
+        let mut norms = [0.0f64; 6];
+        for c in 0..6 {
+            for x in raw[c].coords.iter() {
+                amax[c] = amax[c].max(x.abs());
+            }
+            norms[c] = raw[c].norm();
+        }
+        let moderate = amax.iter().all(|m| *m > 1e-60 && *m < 1e60);
+        let mut known_small = false;
+        if moderate {
+            let (values, relative) =
+                determinants(&ColumnMinors::<6, Fast>::new(&raw), &norms, &[1.0; 6]);
+            let smallest = relative.iter().fold(f64::INFINITY, |m, r| m.min(r.abs()));
+            if smallest >= ACCURATE_BELOW {
+                return Self::from_values(values, relative, false);
+            }
+            known_small = true;
+        }
+        // Exact power-of-two scaling, then f64 (extreme sizes) or double-double minors.
         let mut scale = [1.0; 6];
         let mut cols = raw;
-        let mut norms = [0.0; 6];
         for c in 0..6 {
-            let m = raw[c].coords.amax();
-            scale[c] = power_of_two_scale(m);
-            cols[c] = raw[c] / scale[c];
+            scale[c] = power_of_two_scale(amax[c]);
+            cols[c] = raw[c] * (1.0 / scale[c]); // exact: a power of two
             norms[c] = cols[c].norm();
         }
-        let fast = ColumnMinors::<6, Fast>::new(&cols);
-        let mut values = [0.0; 10];
-        let mut relative = [0.0; 10];
-        let index = |i: usize, j: usize| if i == 0 { j } else { 4 + j };
-        let fill =
-            |det: &dyn Fn([usize; 4]) -> f64, values: &mut [f64; 10], relative: &mut [f64; 10]| {
-                for i in 0..2 {
-                    for j in i..i + 5 {
-                        let k = kept_columns(i, j);
-                        let d = det(k);
-                        let norm: f64 = k.iter().map(|c| norms[*c]).product();
-                        let s: f64 = k.iter().map(|c| scale[*c]).product();
-                        values[index(i, j)] = d * s;
-                        relative[index(i, j)] = if norm > 0.0 { d / norm } else { 0.0 };
-                    }
-                }
-            };
-        fill(&|k| fast.det(k), &mut values, &mut relative);
-        let smallest = ExistenceDeterminant::ALL
-            .iter()
-            .map(|e| {
-                let (i, j) = e.alpha_index();
-                relative[index(i, j)].abs()
-            })
-            .fold(f64::INFINITY, f64::min);
-        let accurate = smallest < ACCURATE_BELOW;
-        if accurate {
-            let acc = ColumnMinors::<6, Accurate>::new(&cols);
-            fill(&|k| acc.det(k), &mut values, &mut relative);
+        if !known_small {
+            // extreme sizes: the f64 determinants of the scaled columns may still do
+            let (values, relative) =
+                determinants(&ColumnMinors::<6, Fast>::new(&cols), &norms, &scale);
+            let smallest = relative.iter().fold(f64::INFINITY, |m, r| m.min(r.abs()));
+            if smallest >= ACCURATE_BELOW {
+                return Self::from_values(values, relative, false);
+            }
         }
+        let (values, relative) =
+            determinants(&ColumnMinors::<6, Accurate>::new(&cols), &norms, &scale);
+        Self::from_values(values, relative, true)
+    }
+
+    fn from_values(values: [f64; 10], relative: [f64; 4], accurate: bool) -> Self {
         let mut alpha0 = [0.0; 5];
         let mut alpha1 = [0.0; 5];
         alpha0.copy_from_slice(&values[..5]);
@@ -191,8 +245,40 @@ impl Alphas {
     /// The scale-free size of one existence determinant: |det| over the product of its
     /// column norms, in [0, 1] by Hadamard's inequality.
     pub fn existence_relative(&self, which: ExistenceDeterminant) -> f64 {
-        let (i, j) = which.alpha_index();
-        let k = if i == 0 { j } else { 4 + j };
+        let k = ExistenceDeterminant::ALL
+            .iter()
+            .position(|e| *e == which)
+            .unwrap_or(0);
         self.relative[k].abs()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{EXISTENCE, ExistenceDeterminant, KEPT, kept_columns, power_of_two_scale};
+
+    #[test]
+    fn the_column_tables_follow_the_definition() {
+        for i in 0..2 {
+            for j in i..i + 5 {
+                assert_eq!(KEPT[if i == 0 { j } else { 4 + j }], kept_columns(i, j));
+            }
+        }
+        for (e, n) in ExistenceDeterminant::ALL.iter().zip(EXISTENCE) {
+            let (i, j) = e.alpha_index();
+            assert_eq!(n, if i == 0 { j } else { 4 + j });
+        }
+    }
+
+    #[test]
+    fn scales_are_exact_powers_of_two() {
+        assert_eq!(power_of_two_scale(1.0), 1.0);
+        assert_eq!(power_of_two_scale(1.999), 1.0);
+        assert_eq!(power_of_two_scale(2.0), 2.0);
+        assert_eq!(power_of_two_scale(0.3), 0.25);
+        assert_eq!(power_of_two_scale(1e-300), 2f64.powi(-997));
+        assert_eq!(power_of_two_scale(0.0), 1.0);
+        assert_eq!(power_of_two_scale(f64::INFINITY), 1.0);
+        assert_eq!(power_of_two_scale(f64::MIN_POSITIVE / 4.0), 1.0);
     }
 }

@@ -60,12 +60,14 @@
 mod admissibility;
 mod alphas;
 mod error;
+mod parallel;
 mod segment;
 mod spline;
 
 pub use admissibility::{Admissibility, AdmissibilityCondition};
 pub use alphas::{ACCURATE_BELOW, Alphas, DETERMINANT_TOLERANCE, ExistenceDeterminant};
 pub use error::{Quantity, SphericalError};
+pub use parallel::map_segments;
 pub use segment::{NORM_TOLERANCE, SphericalSegment};
 pub use spline::{Mode, SphericalSpline};
 

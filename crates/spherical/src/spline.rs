@@ -92,12 +92,13 @@ impl SphericalSpline {
             rotations: count,
             velocities: velocities.len(),
         })?;
-        let n_segments = count / 2;
-        let mut segments = Vec::with_capacity(n_segments);
-        for k in 0..n_segments {
-            let qs = [q[2 * k], q[2 * k + 1], q[2 * k + 2]];
-            let us = [u[2 * k], u[2 * k + 1], u[2 * k + 2]];
-            let seg = SphericalSegment::solve(k, &qs, &us)?;
+        let starts: Vec<usize> = (0..count / 2).map(|k| 2 * k).collect();
+        let segments = crate::map_segments(&starts, |k, &p| {
+            let seg = SphericalSegment::solve(
+                k,
+                &[q[p], q[p + 1], q[p + 2]],
+                &[u[p], u[p + 1], u[p + 2]],
+            )?;
             if mode == Mode::Strict {
                 if let Some((condition, value)) = seg.admissibility.failures().next() {
                     return Err(SphericalError::Inadmissible {
@@ -107,8 +108,8 @@ impl SphericalSpline {
                     });
                 }
             }
-            segments.push(seg);
-        }
+            Ok(seg)
+        })?;
         Ok(Self {
             segments,
             rotations: q,
@@ -169,9 +170,13 @@ impl SphericalSpline {
         if !(u >= 0.0 && u <= n as f64) {
             return Err(SphericalError::ParameterOutOfRange { u, segments: n });
         }
-        let k = (u.ceil() as usize)
-            .saturating_sub(1)
-            .min(n.saturating_sub(1));
+        // ⌈u⌉ − 1 without libm's ceil (a call on baseline x86-64): truncate, and step back
+        // when u is an integer ≥ 1, which belongs to the end of the previous segment
+        let mut k = u as usize;
+        if k as f64 == u && k > 0 {
+            k -= 1;
+        }
+        let k = k.min(n.saturating_sub(1));
         Ok((k, u - k as f64))
     }
 

@@ -131,6 +131,84 @@ impl SmoothMotion {
     }
 }
 
+/// A seeded helical motion that stays admissible for any number of positions: the
+/// rotation $Q(s) = e^{a s n_1/2}\,Q_0\,e^{b s n_2/2}$ (uniform turns about a fixed world
+/// axis and a fixed body axis at once: a Clifford helix on $S^3$, whose torsion
+/// $\det(Q, Q', Q'', Q''')$ never changes sign), and a centre on a slowly widening helix.
+/// Used for long benchmark motions, where a single inadmissible segment would stop a fit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HelicalMotion {
+    q0: Quaternion<f64>,
+    n1: Vector3<f64>,
+    n2: Vector3<f64>,
+    a: f64,
+    b: f64,
+    radius: f64,
+    omega: f64,
+    climb: f64,
+}
+
+impl HelicalMotion {
+    /// The motion of the given seed.
+    pub fn new(seed: u64) -> Self {
+        let mut rng = StdRng::seed_from_u64(seed);
+        let mut unit = || {
+            let v: Vector3<f64> = Vector3::new(
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+            );
+            v / v.norm().max(1e-9)
+        };
+        let (n1, n2, d) = (unit(), unit(), unit());
+        let q0 = Quaternion::new(0.8, d.x * 0.6, d.y * 0.6, d.z * 0.6);
+        let mut rng = StdRng::seed_from_u64(seed.wrapping_add(1));
+        Self {
+            q0: q0 / q0.norm(),
+            n1,
+            n2,
+            a: rng.random_range(0.3..0.6),
+            b: rng.random_range(0.2..0.4),
+            radius: rng.random_range(1.0..3.0),
+            omega: rng.random_range(0.2..0.5),
+            climb: rng.random_range(0.2..0.6),
+        }
+    }
+
+    /// $Q(s)$ and $Q'(s) = \tfrac12 a n_1 Q + \tfrac12 b\, Q n_2$.
+    pub fn rotation(&self, s: f64) -> (Quaternion<f64>, Quaternion<f64>) {
+        let turn = |n: &Vector3<f64>, angle: f64| {
+            let (sin, cos) = (0.5 * angle).sin_cos();
+            Quaternion::new(cos, n.x * sin, n.y * sin, n.z * sin)
+        };
+        let q = turn(&self.n1, self.a * s) * self.q0 * turn(&self.n2, self.b * s);
+        let dq = Quaternion::from_imag(self.n1) * q * (0.5 * self.a)
+            + q * Quaternion::from_imag(self.n2) * (0.5 * self.b);
+        (q, dq)
+    }
+
+    /// $c(s)$ and $c'(s)$.
+    pub fn center(&self, s: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let r = self.radius * (1.0 + 0.02 * s);
+        let dr = self.radius * 0.02;
+        let (sin, cos) = (self.omega * s).sin_cos();
+        (
+            Vector3::new(r * cos, r * sin, self.climb * s),
+            Vector3::new(
+                dr * cos - r * self.omega * sin,
+                dr * sin + r * self.omega * cos,
+                self.climb,
+            ),
+        )
+    }
+
+    /// Hermite data at `count` equally spaced parameters `0, h, 2h, …`.
+    pub fn sample_uniform(&self, h: f64, count: usize) -> Samples {
+        let s: Vec<f64> = (0..count).map(|i| h * i as f64).collect();
+        sample_with(&s, |s| self.rotation(s), |s| self.center(s))
+    }
+}
+
 /// Samples a motion given by its rotation and centre functions (value and derivative).
 pub fn sample_with(
     s_values: &[f64],

@@ -3,7 +3,7 @@
 use crate::TranslationError;
 use crate::gram::quadrature_error;
 use nalgebra::Vector3;
-use rational_motion_poly::{Poly, Poly3, Tolerance, integrate_adaptive};
+use rational_motion_poly::{Poly, Poly3, Powers, Tolerance, integrate_adaptive};
 
 /// The energy (8) of one segment: $E_1 = \int_0^1 |c'|^2$, $E_2 = \int_0^1 |c''|^2$ and
 /// $E = \delta E_1 + (1-\delta) E_2$.
@@ -51,8 +51,9 @@ pub(crate) fn check_delta(delta: f64) -> Result<(), TranslationError> {
 /// $c' = (w'r - wr')/r^2$, $c'' = (w''r^2 - 2w'r'r - wr''r + 2wr'^2)/r^3$.
 #[inline]
 pub(crate) fn centre_derivatives(w: &Poly3<7>, r: &Poly<7>, t: f64) -> [Vector3<f64>; 3] {
-    let [w0, w1, w2] = w.eval_with_derivatives(t);
-    let [r0, r1, r2] = r.eval_with_derivatives(t);
+    let powers = Powers::<7>::new(t);
+    let [w0, w1, w2] = w.eval_with_powers(&powers);
+    let [r0, r1, r2] = r.eval_with_powers(&powers);
     let inv = 1.0 / r0;
     let c = w0 * inv;
     let c1 = (w1 - c * r1) * inv;

@@ -8,7 +8,7 @@ use crate::{
     TranslationOptions, TranslationalSegment, solve_segment,
 };
 use nalgebra::Vector3;
-use rational_motion_spherical::SphericalSpline;
+use rational_motion_spherical::{SphericalSpline, map_segments};
 
 /// A β ≤ 0 forced by [`Method::Degree4`]: the centre's tangent is reversed at that
 /// position, so the result is not a G¹ interpolant there.
@@ -162,26 +162,23 @@ pub fn fit(
             )
         })
         .collect::<Result<_, _>>()?;
+
     let (delta, tol) = (options.delta, options.tolerance);
     let coupled = options.coupling == Coupling::Coupled;
     let segments = match options.method {
         Method::Degree5 if coupled => fit_coupled(&DEGREE5, &inputs, delta, tol)?,
         Method::Degree6 if coupled => fit_coupled(&DEGREE6, &inputs, delta, tol)?,
-        method => inputs
-            .iter()
-            .enumerate()
-            .map(|(k, input)| {
-                let m = match method {
-                    Method::Fixed => {
-                        SegmentMethod::Fixed([beta[2 * k], beta[2 * k + 1], beta[2 * k + 2]])
-                    }
-                    Method::Degree4 => SegmentMethod::Degree4,
-                    Method::Degree5 => SegmentMethod::Degree5,
-                    Method::Degree6 => SegmentMethod::Degree6,
-                };
-                solve_segment(input, m, delta, tol, k)
-            })
-            .collect::<Result<Vec<_>, _>>()?,
+        method => map_segments(&inputs, |k, input| {
+            let m = match method {
+                Method::Fixed => {
+                    SegmentMethod::Fixed([beta[2 * k], beta[2 * k + 1], beta[2 * k + 2]])
+                }
+                Method::Degree4 => SegmentMethod::Degree4,
+                Method::Degree5 => SegmentMethod::Degree5,
+                Method::Degree6 => SegmentMethod::Degree6,
+            };
+            solve_segment(input, m, delta, tol, k)
+        })?,
     };
     let mut nonpositive_beta = Vec::new();
     if options.method == Method::Degree4 {
@@ -228,20 +225,13 @@ fn fit_coupled<const K: usize, const M: usize, const S: usize>(
     delta: f64,
     tol: f64,
 ) -> Result<Vec<TranslationalSegment>, TranslationError> {
-    let models = inputs
-        .iter()
-        .enumerate()
-        .map(|(k, input)| family.model(input, delta, tol, k))
-        .collect::<Result<Vec<_>, _>>()?;
+    let models = map_segments(inputs, |k, input| family.model(input, delta, tol, k))?;
     let blocks: Vec<_> = models
         .iter()
         .map(|m| (m.system.matrix, m.system.rhs))
         .collect();
     let (_, x) = solve_coupled(&blocks)?;
-    inputs
-        .iter()
-        .zip(&models)
-        .enumerate()
-        .map(|(k, (input, model))| model.build(input, &x[k], delta, tol, k))
-        .collect()
+    map_segments(&models, |k, model| {
+        model.build(&inputs[k], &x[k], delta, tol, k)
+    })
 }

@@ -1,7 +1,7 @@
 //! The integrals $\int_0^1 F(v)\,dt$ of SPEC (10) and (11), by vector Gauss–Kronrod.
 
 use crate::TranslationError;
-use rational_motion_poly::{Poly, QuadratureError, Tolerance, integrate_adaptive};
+use rational_motion_poly::{Poly, Powers, QuadratureError, Tolerance, integrate_adaptive};
 
 /// The entries of $\int_0^1 F$ that the systems (10)/(11) use, as a symmetric $K\times K$
 /// matrix: every $(a, b)$ with $\max(a, b) \ge 3$. The block of the centre functions
@@ -18,14 +18,15 @@ pub(crate) struct Gram<const K: usize> {
 /// every basis function at `t`: then $c' = A\,d_1(v)$ and $c'' = A\,d_2(v)$.
 #[inline]
 fn d1_d2<const K: usize>(basis: &[Poly<7>; K], r: &Poly<7>, t: f64) -> ([f64; K], [f64; K]) {
-    let [r0, r1, r2] = r.eval_with_derivatives(t);
+    let powers = Powers::<7>::new(t);
+    let [r0, r1, r2] = r.eval_with_powers(&powers);
     let inv = 1.0 / r0;
     let a = r1 * inv;
     let b = (2.0 * r1 * a - r2) * inv;
     let mut d1 = [0.0; K];
     let mut d2 = [0.0; K];
     for k in 0..K {
-        let [v, v1, v2] = basis[k].eval_with_derivatives(t);
+        let [v, v1, v2] = basis[k].eval_with_powers(&powers);
         d1[k] = (v1 - a * v) * inv;
         d2[k] = (v2 - 2.0 * a * v1 + b * v) * inv;
     }

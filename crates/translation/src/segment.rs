@@ -161,28 +161,37 @@ pub(crate) fn assemble_w<const K: usize>(
     beta: &[f64; 3],
     e: Option<&Vector3<f64>>,
 ) -> Poly3<7> {
-    let v = &basis.v;
-    let mut w = Poly3::<7>::zero();
+    // the coefficient vector of each basis function: C_i, β_i d_i, and e
+    let mut columns = [Vector3::zeros(); K];
     for i in 0..3 {
-        w = w
-            + v[i].times_vector(&input.centers[i])
-            + v[i + 3].times_vector(&(input.tangents[i] * beta[i]));
+        columns[i] = input.centers[i];
+        columns[i + 3] = input.tangents[i] * beta[i];
     }
-    if let (Some(e), Some(u7)) = (e, v.get(6)) {
-        w = w + u7.times_vector(e);
+    if let (Some(e), Some(c)) = (e, columns.get_mut(6)) {
+        *c = *e;
+    }
+    let mut w = Poly3::<7>::zero();
+    for (v, col) in basis.v.iter().zip(&columns) {
+        for k in 0..7 {
+            w.coeffs[k] += col * v.coeffs[k];
+        }
     }
     let (r0, r1) = input.r_at_nodes();
-    let mut correction = Poly3::<7>::zero();
+    let mut rho = [Vector3::zeros(); 3];
+    let mut sigma = [Vector3::zeros(); 3];
     for (i, t) in [0.0, input.t2, 1.0].into_iter().enumerate() {
         let [w0, w1, _] = w.eval_with_derivatives(t);
-        let rho = input.centers[i] * r0[i] - w0;
-        let sigma =
+        rho[i] = input.centers[i] * r0[i] - w0;
+        sigma[i] =
             input.tangents[i] * (input.phi[i] * r0[i] * beta[i]) + input.centers[i] * r1[i] - w1;
-        correction = correction
-            + basis.hermite[i].times_vector(&rho)
-            + basis.hermite[i + 3].times_vector(&sigma);
     }
-    w + correction
+    for i in 0..3 {
+        for k in 0..7 {
+            w.coeffs[k] +=
+                rho[i] * basis.hermite[i].coeffs[k] + sigma[i] * basis.hermite[i + 3].coeffs[k];
+        }
+    }
+    w
 }
 
 /// The local energy model of a segment: the system whose solution minimises its energy

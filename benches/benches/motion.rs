@@ -1,0 +1,81 @@
+//! Full fits of 2001 positions (1000 segments) of the seeded helical motion, one pose
+//! evaluation, and batch sampling of 100 000 poses into a buffer.
+//!
+//! `motion/fit_*` run single-threaded (inside a one-thread rayon pool when the `parallel`
+//! feature is on); `motion/fit_*_parallel/1000` use every core.
+
+// Bench code: fixed, valid data; a panic is a broken benchmark, not a user crash.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use nalgebra::Isometry3;
+use rand::rngs::StdRng;
+use rand::{RngExt, SeedableRng};
+use rational_motion::{Coupling, FitOptions, Method, fit};
+use rational_motion_benches::data;
+use std::hint::black_box;
+
+fn single_threaded<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    #[cfg(feature = "parallel")]
+    {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap()
+            .install(f)
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        f()
+    }
+}
+
+fn fits(c: &mut Criterion) {
+    let d = data(2001);
+    let mut g = c.benchmark_group("motion");
+    g.sample_size(30);
+    let cases = [
+        ("fit_deg5_local", Method::Degree5, Coupling::Local),
+        ("fit_deg5_coupled", Method::Degree5, Coupling::Coupled),
+        ("fit_deg6_local", Method::Degree6, Coupling::Local),
+    ];
+    for (name, method, coupling) in cases {
+        let options = FitOptions {
+            coupling,
+            ..Default::default()
+        };
+        g.bench_with_input(BenchmarkId::new(name, 1000), &options, |b, o| {
+            single_threaded(|| b.iter(|| fit(black_box(&d), method, o).unwrap()))
+        });
+        #[cfg(feature = "parallel")]
+        g.bench_with_input(
+            BenchmarkId::new(format!("{name}_parallel"), 1000),
+            &options,
+            |b, o| b.iter(|| fit(black_box(&d), method, o).unwrap()),
+        );
+    }
+    g.finish();
+}
+
+fn evaluation(c: &mut Criterion) {
+    let m = fit(&data(2001), Method::Degree5, &FitOptions::default()).unwrap();
+    let mut rng = StdRng::seed_from_u64(7);
+    let us: Vec<f64> = (0..1024).map(|_| rng.random_range(0.0..1000.0)).collect();
+    let mut i = 0;
+    c.bench_function("motion/pose", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            m.pose(black_box(us[i])).unwrap()
+        })
+    });
+    let mut g = c.benchmark_group("motion");
+    let k = 100; // 100 poses per segment: 100 001 poses
+    let mut out = vec![Isometry3::identity(); m.segment_count() * k + 1];
+    g.bench_function(BenchmarkId::new("sample", 100_000), |b| {
+        b.iter(|| m.sample_uniform_into(k, black_box(&mut out)).unwrap())
+    });
+    g.finish();
+}
+
+criterion_group!(benches, fits, evaluation);
+criterion_main!(benches);

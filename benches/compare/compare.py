@@ -1,0 +1,80 @@
+#!/usr/bin/env python3
+"""Side-by-side: rational-motion against SciPy's RotationSpline and Slerp.
+
+Same keys (the 2001 rotations of the benchmark motion), same number of samples
+(100 001), per-key build time and per-sample evaluation time, median of repeated runs.
+
+Our build does much more than theirs: the spherical solve (rotation) *and* the
+translational part with its energy minimisation (degree 5, local), giving an exact
+rational motion of degree six; RotationSpline and Slerp interpolate rotations only.
+Our evaluation returns a full pose (rotation and translation) per sample.
+
+Run from the repository root:  python3 benches/compare/compare.py
+Needs numpy and scipy (pip install numpy scipy); without them it says so and exits 0.
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+try:
+    import numpy as np
+    from scipy.spatial.transform import Rotation, RotationSpline, Slerp
+    import scipy
+except ImportError as e:  # pragma: no cover
+    print(f"skipping the SciPy comparison: {e} (pip install numpy scipy)")
+    sys.exit(0)
+
+
+def median_time(f, repeat):
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - t)
+    times.sort()
+    return times[len(times) // 2]
+
+
+def main():
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    with tempfile.TemporaryDirectory() as d:
+        subprocess.run(
+            ["cargo", "run", "--quiet", "--release", "-p", "rational-motion-benches",
+             "--example", "compare_data", "--", d],
+            cwd=root, check=True, stdout=subprocess.DEVNULL)
+        keys = json.load(open(os.path.join(d, "keys.json")))
+        ours = json.load(open(os.path.join(d, "ours.json")))
+    n = len(keys)
+    q = np.array(keys)
+    rot = Rotation.from_quat(np.column_stack([q[:, 1], q[:, 2], q[:, 3], q[:, 0]]))  # scalar last
+    times = np.arange(n, dtype=float)
+    samples = ours["samples"]
+    ts = np.linspace(0.0, n - 1, samples)
+
+    spline_build = median_time(lambda: RotationSpline(times, rot), 15)
+    spline = RotationSpline(times, rot)
+    spline_eval = median_time(lambda: spline(ts), 15)
+    slerp_build = median_time(lambda: Slerp(times, rot), 15)
+    slerp = Slerp(times, rot)
+    slerp_eval = median_time(lambda: slerp(ts), 15)
+
+    per_key = lambda s: s / n * 1e9
+    per_sample = lambda s: s / samples * 1e9
+    ob, oe = per_key(ours["fit_seconds"]), per_sample(ours["sample_seconds"])
+    rows = [
+        ("rational-motion (rotation + translation + energy, deg5)", ob, oe),
+        ("SciPy RotationSpline (rotation only)", per_key(spline_build), per_sample(spline_eval)),
+        ("SciPy Slerp (rotation only)", per_key(slerp_build), per_sample(slerp_eval)),
+    ]
+    print(f"{n} keys, {samples} samples; numpy {np.__version__}, scipy {scipy.__version__}")
+    print(f"| {'method':<56} | {'build ns/key':>12} | {'eval ns/sample':>14} | {'build ×ours':>11} | {'eval ×ours':>10} |")
+    print(f"|{'-' * 58}|{'-' * 14}|{'-' * 16}|{'-' * 13}|{'-' * 12}|")
+    for name, b, e in rows:
+        print(f"| {name:<56} | {b:12.1f} | {e:14.1f} | {b / ob:11.2f} | {e / oe:10.2f} |")
+
+
+if __name__ == "__main__":
+    main()
