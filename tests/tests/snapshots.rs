@@ -1,6 +1,7 @@
 //! Golden snapshots (insta) of what users see: the demo report for δ ∈ {0, ½, 1}, the
 //! check report of the five-position example, and a fitted motion file. Floats are
-//! rounded by `rounded` (9 significant digits, |x| < 1e-9 → 0).
+//! rounded by `rounded` (9 significant digits, |x| < 1e-9 → 0). A change to the numerics
+//! that moves the 9th digit of a value shows up here: review the diff, then accept it.
 //!
 //! Regenerate with `cargo xtask snapshots`; `cargo xtask snapshots --check` fails when
 //! they are stale.
@@ -49,7 +50,15 @@ fn check_five_positions_local_and_coupled() {
             },
         )
         .unwrap();
-        insta::assert_json_snapshot!(name, value(&m.check(&lo, &hi)));
+        let mut report = value(&m.check(&lo, &hi));
+        // Which corner attains a rounding-level angle is arbitrary: keep it only when the
+        // angle survives the rounding.
+        for j in report["junctions"].as_array_mut().unwrap() {
+            if j["worst_corner_angle"] == 0.0 {
+                j["worst_corner"] = serde_json::Value::Null;
+            }
+        }
+        insta::assert_json_snapshot!(name, report);
     }
 }
 
