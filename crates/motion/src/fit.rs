@@ -16,8 +16,8 @@ pub struct FitOptions {
     pub coupling: Coupling,
     /// For [`Method::Fixed`]: one β > 0 per position (default: all 1).
     pub beta: Option<Vec<f64>>,
-    /// Refuse inadmissible spherical data (SPEC (6)) and the β ≤ 0 of the degree-4
-    /// method instead of reporting them (default false).
+    /// Refuse inadmissible spherical data (SPEC (6)) and any β ≤ 0 (a reversed tangent)
+    /// instead of reporting them (default false).
     pub strict: bool,
     /// Relative tolerance of the energy integrals (default 1e-12).
     pub tolerance: f64,

@@ -71,7 +71,10 @@ impl Tolerance {
 pub struct Quadrature<const M: usize> {
     /// The integrals, entry by entry (Kronrod results summed over the subintervals).
     pub value: [f64; M],
-    /// Estimated bound on the ∞-norm of the error of `value`.
+    /// Estimated bound on the ∞-norm of the error of `value`: the truncation estimate,
+    /// or the rounding floor $50\varepsilon\int|f_m|$ where that is larger (an entry
+    /// with heavy cancellation can have a floor above the requested tolerance; it is
+    /// then as accurate as f64 allows, and this says how accurate that is).
     pub error: f64,
     /// Number of subintervals used.
     pub subintervals: usize,
@@ -118,7 +121,10 @@ struct Piece<const M: usize> {
     a: f64,
     b: f64,
     value: [f64; M],
+    /// The reported error: the truncation estimate, or the rounding floor if larger.
     error: f64,
+    /// The truncation estimate alone: what subdivision can reduce.
+    truncation: f64,
 }
 
 fn max_abs<const M: usize>(v: &[f64; M]) -> f64 {
@@ -174,6 +180,7 @@ fn apply_rule<const M: usize, F: FnMut(f64, &mut [f64; M])>(
         }
     }
     let mut error = 0.0f64;
+    let mut truncation = 0.0f64;
     let ha = h.abs();
     for m in 0..M {
         kron[m] *= h;
@@ -187,12 +194,14 @@ fn apply_rule<const M: usize, F: FnMut(f64, &mut [f64; M])>(
         };
         // rounding floor: no estimate below a few ulps of ∫|f|
         error = error.max(e.max(50.0 * f64::EPSILON * abs[m] * ha));
+        truncation = truncation.max(e);
     }
     Ok(Piece {
         a,
         b,
         value: kron,
         error,
+        truncation,
     })
 }
 
@@ -200,8 +209,9 @@ fn apply_rule<const M: usize, F: FnMut(f64, &mut [f64; M])>(
 /// Gauss–Kronrod quadrature with the [`GaussKronrod::G10K21`] pair.
 ///
 /// `f(t, out)` writes the `M` integrand entries at `t` into `out`; all entries share the
-/// nodes, so one call per node evaluates everything. The result satisfies
-/// `error ≤ tol.target(‖value‖∞)` unless an error is returned.
+/// nodes, so one call per node evaluates everything. The truncation error estimate of
+/// the result is at most `tol.target(‖value‖∞)` unless an error is returned; the
+/// reported `error` adds the rounding floor where that dominates.
 ///
 /// # Errors
 /// [`QuadratureError::NotConverged`] (with the best estimate) when the budget runs out,
@@ -249,7 +259,7 @@ pub fn integrate_adaptive_with<const M: usize, F: FnMut(f64, &mut [f64; M])>(
     }
     let per_rule = rule.nodes.len();
     let first = apply_rule(rule, a, b, &mut f)?;
-    if first.error <= tol.target(max_abs(&first.value)) {
+    if first.truncation <= tol.target(max_abs(&first.value)) {
         return Ok(Quadrature {
             value: first.value,
             error: first.error,
@@ -274,9 +284,13 @@ fn subdivide<const M: usize, F: FnMut(f64, &mut [f64; M])>(
     let mut evaluations = per_rule;
     let mut total = first.value;
     let mut error = first.error;
+    let mut truncation = first.truncation;
     loop {
         let target = tol.target(max_abs(&total));
-        if error <= target {
+        // Converged when what subdivision can still reduce is small enough; the reported
+        // error keeps the rounding floor (QUADPACK's "roundoff" case: an entry whose
+        // ∫|f| dwarfs its ∫f is only as accurate as that allows, however fine the pieces).
+        if truncation <= target {
             return Ok(Quadrature {
                 value: total,
                 error,
@@ -284,10 +298,10 @@ fn subdivide<const M: usize, F: FnMut(f64, &mut [f64; M])>(
                 evaluations,
             });
         }
-        // the piece with the largest error
+        // the piece with the largest truncation estimate
         let mut worst = 0;
         for (i, p) in pieces.iter().enumerate().take(count).skip(1) {
-            if p.error > pieces[worst].error {
+            if p.truncation > pieces[worst].truncation {
                 worst = i;
             }
         }
@@ -314,11 +328,13 @@ fn subdivide<const M: usize, F: FnMut(f64, &mut [f64; M])>(
         // Re-sum rather than update, so rounding does not accumulate over many splits.
         total = [0.0; M];
         error = 0.0;
+        truncation = 0.0;
         for p in &pieces[..count] {
             for (t, v) in total.iter_mut().zip(&p.value) {
                 *t += v;
             }
             error += p.error;
+            truncation += p.truncation;
         }
     }
 }

@@ -1,7 +1,7 @@
 //! The shape energy (8) of a segment's centre curve $c = w/r$.
 
 use crate::TranslationError;
-use crate::gram::quadrature_error;
+use crate::gram::accept;
 use nalgebra::Vector3;
 use rational_motion_poly::{Poly, Poly3, Powers, Tolerance, integrate_adaptive};
 
@@ -98,8 +98,8 @@ pub(crate) fn energy_of(
             out[0] = c1.norm_squared();
             out[1] = c2.norm_squared();
         },
-    )
-    .map_err(|e| quadrature_error(e, segment))?;
+    );
+    let q = accept(q, segment)?;
     let [e1, e2] = q.value;
     Ok(Energy {
         e1,

@@ -125,17 +125,20 @@ pub enum TranslationError {
     /// segment's block is positive definite (only under severe rounding).
     #[error("the coupled system could not be factorised")]
     CoupledSingular,
-    /// Strict mode: the degree-4 method forced a β ≤ 0, which reverses the tangent (the
-    /// result is not a G¹ interpolant).
+    /// Strict mode: the method gave a β ≤ 0, which reverses the centre's tangent there
+    /// (the result is not a G¹ interpolant). Degree 4 forces β by (9); the energy
+    /// minimisers of degrees 5 and 6 are unconstrained and can go negative on wild data.
     #[error(
-        "segment {segment}, position {position}: the degree-4 method forces β = {beta:.6} ≤ 0 (the tangent is reversed)"
+        "segment {segment}, position {position}: {method} gives β = {beta:.6} ≤ 0 (the tangent is reversed)"
     )]
     NonPositiveBeta {
         /// The segment.
         segment: usize,
         /// The position.
         position: usize,
-        /// The forced value.
+        /// The method.
+        method: Method,
+        /// The value.
         beta: f64,
     },
     /// A segment's middle parameter is not in (0, 1) (only possible for hand-made

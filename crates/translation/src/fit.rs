@@ -10,8 +10,9 @@ use crate::{
 use nalgebra::Vector3;
 use rational_motion_spherical::{SphericalSpline, map_segments};
 
-/// A β ≤ 0 forced by [`Method::Degree4`]: the centre's tangent is reversed at that
-/// position, so the result is not a G¹ interpolant there.
+/// A β ≤ 0 given by a method ([`Method::Degree4`] forces it; the energy minimisers can
+/// land there on wild data): the centre's tangent is reversed at that position, so the
+/// result is not a G¹ interpolant there.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct NonPositiveBetaFlag {
@@ -34,7 +35,8 @@ pub struct Translation {
     pub coupling: Coupling,
     /// The energy weight δ.
     pub delta: f64,
-    /// The β ≤ 0 of [`Method::Degree4`] (empty for the other methods).
+    /// The β ≤ 0 the method gave, per position (never for [`Method::Fixed`], whose β are
+    /// checked positive).
     pub nonpositive_beta: Vec<NonPositiveBetaFlag>,
 }
 
@@ -140,7 +142,7 @@ fn prepare(
 /// [`TranslationError::Delta`], [`TranslationError::Tolerance`],
 /// [`TranslationError::UnsupportedCoupling`]), singular systems
 /// ([`TranslationError::Singular`] naming the segment), quadrature failures, and in
-/// strict mode [`TranslationError::NonPositiveBeta`].
+/// strict mode [`TranslationError::NonPositiveBeta`] for any β ≤ 0.
 pub fn fit(
     spline: &SphericalSpline,
     centers: &[Vector3<f64>],
@@ -181,7 +183,8 @@ pub fn fit(
         })?,
     };
     let mut nonpositive_beta = Vec::new();
-    if options.method == Method::Degree4 {
+    // Only fixed β are known positive (checked above); every other method may give β ≤ 0.
+    if options.method != Method::Fixed {
         for (k, s) in segments.iter().enumerate() {
             for (i, b) in s.beta.iter().enumerate() {
                 if !(*b > 0.0) {
@@ -194,6 +197,7 @@ pub fn fit(
                         return Err(TranslationError::NonPositiveBeta {
                             segment: flag.segment,
                             position: flag.position,
+                            method: options.method,
                             beta: flag.beta,
                         });
                     }

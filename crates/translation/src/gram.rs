@@ -1,7 +1,9 @@
 //! The integrals $\int_0^1 F(v)\,dt$ of SPEC (10) and (11), by vector Gauss–Kronrod.
 
 use crate::TranslationError;
-use rational_motion_poly::{Poly, Powers, QuadratureError, Tolerance, integrate_adaptive};
+use rational_motion_poly::{
+    Poly, Powers, Quadrature, QuadratureError, Tolerance, integrate_adaptive,
+};
 
 /// The entries of $\int_0^1 F$ that the systems (10)/(11) use, as a symmetric $K\times K$
 /// matrix: every $(a, b)$ with $\max(a, b) \ge 3$. The block of the centre functions
@@ -64,8 +66,8 @@ pub(crate) fn gram<const K: usize, const M: usize>(
                 }
             }
         },
-    )
-    .map_err(|e| quadrature_error(e, Some(segment)))?;
+    );
+    let result = accept(result, Some(segment))?;
     let mut f = [[0.0; K]; K];
     let mut n = 0;
     for b in 3..K {
@@ -81,23 +83,43 @@ pub(crate) fn gram<const K: usize, const M: usize>(
     })
 }
 
-/// Maps a quadrature failure to the translational error.
-pub(crate) fn quadrature_error<const M: usize>(
-    e: QuadratureError<M>,
+/// Above this relative error an integral that did not reach its tolerance is refused
+/// ([`TranslationError::Quadrature`]); below it the best estimate is used, and its error
+/// estimate recorded in the result. On segments where $r = |q|^2$ varies by $10^5$ or
+/// more the integrands are only evaluated to about $10^{-10}$ (cancellation in $c''$),
+/// so a $10^{-12}$ request cannot be met there, while $10^{-8}$ still gives β and the
+/// energy to far better than any use needs.
+pub const ACCEPTABLE_RELATIVE_ERROR: f64 = 1e-8;
+
+/// The quadrature's result, or — when the tolerance was not met but the estimate is
+/// within [`ACCEPTABLE_RELATIVE_ERROR`] of the value — its best estimate; otherwise the
+/// translational error.
+pub(crate) fn accept<const M: usize>(
+    result: Result<Quadrature<M>, QuadratureError<M>>,
     segment: Option<usize>,
-) -> TranslationError {
-    match e {
-        QuadratureError::NotConverged { best, requested } => TranslationError::Quadrature {
-            segment,
-            estimate: best.error,
-            requested,
-        },
-        QuadratureError::NonFinite { t, .. } => TranslationError::NonFiniteIntegrand { segment, t },
+) -> Result<Quadrature<M>, TranslationError> {
+    match result {
+        Ok(q) => Ok(q),
+        Err(QuadratureError::NotConverged { best, requested }) => {
+            let scale = best.value.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            if best.error <= ACCEPTABLE_RELATIVE_ERROR * scale {
+                Ok(*best)
+            } else {
+                Err(TranslationError::Quadrature {
+                    segment,
+                    estimate: best.error,
+                    requested,
+                })
+            }
+        }
+        Err(QuadratureError::NonFinite { t, .. }) => {
+            Err(TranslationError::NonFiniteIntegrand { segment, t })
+        }
         // the interval and tolerance are validated before any integration
-        _ => TranslationError::Quadrature {
+        Err(_) => Err(TranslationError::Quadrature {
             segment,
             estimate: f64::NAN,
             requested: f64::NAN,
-        },
+        }),
     }
 }

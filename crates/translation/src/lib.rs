@@ -73,7 +73,10 @@
 //! The integrals $\int F$ of (10), (11) have rational integrands (denominators $r^4$,
 //! $r^6$); all entries are integrated on shared nodes by the poly crate's adaptive
 //! Gauss–Kronrod rule to relative tolerance [`QUADRATURE_TOLERANCE`] and the estimate is
-//! kept ([`TranslationalSegment::quadrature_error`]). The small systems are equilibrated
+//! kept ([`TranslationalSegment::quadrature_error`]). On wild segments (where $|q|^2$
+//! varies by $10^5$) rounding in the integrands keeps the estimate above $10^{-12}$; the
+//! best estimate is then used if it is within [`ACCEPTABLE_RELATIVE_ERROR`], and the
+//! achieved error is what `quadrature_error` and [`Energy::error`] report. The small systems are equilibrated
 //! and solved with faer (Cholesky for (10), (11); LU for (9)); an equilibrated reciprocal
 //! condition estimate at or below [`SINGULAR_TOLERANCE`] is a typed error naming the
 //! segment. The coupled system is assembled sparse and solved by faer's sparse Cholesky.
@@ -92,6 +95,7 @@ pub use dense::SINGULAR_TOLERANCE;
 pub use energy::{Energy, energy};
 pub use error::{Input, System, TranslationError};
 pub use fit::{NonPositiveBetaFlag, Translation, fit};
+pub use gram::ACCEPTABLE_RELATIVE_ERROR;
 pub use options::{Coupling, Method, QUADRATURE_TOLERANCE, SegmentMethod, TranslationOptions};
 pub use segment::{SegmentInput, TranslationalSegment, solve_segment};
 

@@ -67,7 +67,9 @@ pub struct TranslationOptions {
     pub delta: f64,
     /// For [`Method::Fixed`]: one β > 0 per position (`None`: all 1). Ignored otherwise.
     pub beta: Option<Vec<f64>>,
-    /// Refuse a β ≤ 0 forced by [`Method::Degree4`] instead of reporting it.
+    /// Refuse a β ≤ 0 (a reversed tangent: not G¹) instead of reporting it. Degree 4
+    /// forces β; the energy minimisers of degrees 5 and 6 are unconstrained and can give
+    /// β ≤ 0 on wild data.
     pub strict: bool,
     /// Relative tolerance of the energy integrals (default [`QUADRATURE_TOLERANCE`]).
     pub tolerance: f64,

@@ -120,10 +120,10 @@ fn degree4_reports_negative_beta_and_strict_mode_refuses_it() {
     };
     let err = fit(&s, &d.centers, &d.tangents, &strict).unwrap_err();
     assert!(
-        matches!(err, TranslationError::NonPositiveBeta { segment: 0, position: 0, beta } if beta < 0.0)
+        matches!(err, TranslationError::NonPositiveBeta { segment: 0, position: 0, method: Method::Degree4, beta } if beta < 0.0)
     );
     assert!(err.to_string().contains("reversed"), "{err}");
-    // the energy minimisers report nothing
+    // the energy minimisers report nothing on these data
     let (_, t5) = fit_samples(&d, Method::Degree5, Coupling::Local, 0.5);
     assert!(t5.nonpositive_beta.is_empty());
 }

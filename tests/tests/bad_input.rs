@@ -1,0 +1,414 @@
+//! Every class of bad input from the robustness issue, each triggered once through the
+//! public API, asserting the error variant and its message (the CLI prints exactly that
+//! message, see `crates/cli/tests/cli.rs`).
+
+// Test code: a panic here is a failing test, not a crash a user can reach.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use nalgebra::{Isometry3, Quaternion, Vector3};
+use rational_motion::example::{five_positions, three_positions};
+use rational_motion::format::positions_from_json;
+use rational_motion::spherical::{AdmissibilityCondition, ExistenceDeterminant, SphericalError};
+use rational_motion::translation::{Input, TranslationError};
+use rational_motion::{
+    Error, Field, FitOptions, HermiteData, Method, Position, RationalMotion, Velocity, fit,
+};
+
+fn prepare(f: impl FnOnce(&mut Vec<Position>)) -> Result<HermiteData, Error> {
+    let mut p = five_positions();
+    f(&mut p);
+    HermiteData::new(&p)
+}
+
+fn fit_with(positions: &[Position], method: Method, options: FitOptions) -> Error {
+    fit(&HermiteData::new(positions).unwrap(), method, &options).unwrap_err()
+}
+
+/// The error and its one-line message.
+fn check(e: Error, want: Error, message: &str) {
+    assert_eq!(e, want);
+    assert_eq!(e.to_string(), message);
+}
+
+#[test]
+fn even_or_too_few_positions() {
+    let e = prepare(|p| p.truncate(4)).unwrap_err();
+    check(
+        e,
+        Error::PositionCount { count: 4 },
+        "4 positions given: a motion needs an odd number of positions, at least 3 (2N + 1 for N segments)",
+    );
+    assert_eq!(
+        prepare(|p| p.truncate(1)).unwrap_err(),
+        Error::PositionCount { count: 1 }
+    );
+    assert_eq!(
+        HermiteData::new(&[]).unwrap_err(),
+        Error::PositionCount { count: 0 }
+    );
+}
+
+#[test]
+fn nan_or_infinite_coordinates_anywhere() {
+    type Edit = Box<dyn Fn(&mut Vec<Position>)>;
+    let cases: [(Edit, usize, Field, &str); 4] = [
+        (
+            Box::new(|p| p[2].center.z = f64::NAN),
+            2,
+            Field::Center,
+            "center",
+        ),
+        (
+            Box::new(|p| p[0].rotation.w = f64::INFINITY),
+            0,
+            Field::Rotation,
+            "rotation",
+        ),
+        (
+            Box::new(|p| p[4].tangent = Some(Vector3::new(f64::NEG_INFINITY, 0.0, 1.0))),
+            4,
+            Field::Tangent,
+            "tangent",
+        ),
+        (
+            Box::new(|p| {
+                p[3].velocity = Some(Velocity::Quaternion(Quaternion::new(
+                    0.0,
+                    f64::NAN,
+                    0.0,
+                    0.0,
+                )))
+            }),
+            3,
+            Field::VelocityQuaternion,
+            "velocity_quaternion",
+        ),
+    ];
+    for (f, position, field, name) in cases {
+        let e = prepare(f).unwrap_err();
+        check(
+            e,
+            Error::NonFinite { position, field },
+            &format!("position {position}: the {name} is not finite"),
+        );
+    }
+}
+
+#[test]
+fn zero_quaternion_and_zero_tangent() {
+    let e = prepare(|p| p[1].rotation = Quaternion::new(0.0, 0.0, 0.0, 0.0)).unwrap_err();
+    check(
+        e,
+        Error::ZeroQuaternion { position: 1 },
+        "position 1: the rotation quaternion is zero",
+    );
+    let e = prepare(|p| p[3].tangent = Some(Vector3::zeros())).unwrap_err();
+    check(
+        e,
+        Error::ZeroTangent { position: 3 },
+        "position 3: the tangent has zero length",
+    );
+}
+
+#[test]
+fn velocity_data_of_the_wrong_shape() {
+    let text = "{\"positions\": [\n {\"center\": [0, 0, 0], \"rotation\": [1, 0, 0, 0],\n  \"velocity_quaternion\": [0, 1, 0]}]}";
+    let e = positions_from_json(text).unwrap_err();
+    match &e {
+        Error::Json {
+            what: "input",
+            line: 3,
+            message,
+            ..
+        } => assert!(
+            message.contains("expected an array of length 4")
+                || message.contains("invalid length 3"),
+            "{message}"
+        ),
+        other => panic!("{other:?}"),
+    }
+    assert!(
+        e.to_string().starts_with("input: ") && e.to_string().contains("line 3, column"),
+        "{e}"
+    );
+}
+
+#[test]
+fn two_kinds_of_velocity_on_one_position() {
+    let text = r#"{"positions": [{"center": [0,0,0], "rotation": [1,0,0,0], "angular_velocity": [0,0,1], "angular_velocity_body": [0,0,1]}]}"#;
+    let e = positions_from_json(text).unwrap_err();
+    check(
+        e,
+        Error::ConflictingVelocity { position: 0 },
+        "position 0: give one of velocity_quaternion, angular_velocity, angular_velocity_body, not several",
+    );
+}
+
+#[test]
+fn derivative_data_on_some_positions_only() {
+    let e = prepare(|p| p[2].velocity = None).unwrap_err();
+    check(
+        e,
+        Error::PartialDerivatives {
+            position: 2,
+            field: Field::Velocity,
+            example: 0,
+        },
+        "position 2: velocity data is missing here but given at position 0; give it at every position or at none",
+    );
+    let e = prepare(|p| p[4].tangent = None).unwrap_err();
+    assert_eq!(
+        e,
+        Error::PartialDerivatives {
+            position: 4,
+            field: Field::Tangent,
+            example: 0
+        }
+    );
+}
+
+#[test]
+fn repeated_and_antipodal_rotations() {
+    let mut p = three_positions();
+    p[1].rotation = p[0].rotation;
+    p[1].velocity = p[0].velocity;
+    match fit_with(&p, Method::Degree5, FitOptions::default()) {
+        Error::Spherical(SphericalError::VanishingDeterminant {
+            segment: 0,
+            determinant,
+            ..
+        }) => {
+            assert_eq!(determinant, ExistenceDeterminant::Q1Q2Q3U1);
+        }
+        other => panic!("{other:?}"),
+    }
+    let mut p = three_positions();
+    p[2].rotation = -p[0].rotation; // the same rotation as position 0
+    let e = fit_with(&p, Method::Degree5, FitOptions::default());
+    assert!(
+        matches!(
+            e,
+            Error::Spherical(SphericalError::VanishingDeterminant { segment: 0, .. })
+        ),
+        "{e:?}"
+    );
+    assert!(
+        e.to_string().starts_with("segment 0 (positions 0–2): det("),
+        "{e}"
+    );
+}
+
+#[test]
+fn inadmissible_data_in_strict_mode() {
+    let mut p = three_positions();
+    if let Some(Velocity::Quaternion(u)) = p[0].velocity {
+        p[0].velocity = Some(Velocity::Quaternion(-u)); // reverses φ₁
+    }
+    let strict = FitOptions {
+        strict: true,
+        ..Default::default()
+    };
+    let e = fit_with(&p, Method::Degree5, strict);
+    match &e {
+        Error::Spherical(SphericalError::Inadmissible {
+            segment: 0,
+            condition,
+            value,
+        }) => {
+            assert_eq!(
+                *condition,
+                AdmissibilityCondition::Alpha00OverAlpha03Positive
+            );
+            assert!(*value < 0.0);
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(
+        e.to_string()
+            .contains("inadmissible data, α₀₀/α₀₃ > 0 (φ₁ > 0) fails"),
+        "{e}"
+    );
+    // lenient: fitted, and reported
+    let m = fit(
+        &HermiteData::new(&p).unwrap(),
+        Method::Degree5,
+        &FitOptions::default(),
+    )
+    .unwrap();
+    assert!(!m.diagnostics()[0].admissible);
+}
+
+#[test]
+fn degree4_nonpositive_beta_in_strict_mode() {
+    let strict = FitOptions {
+        strict: true,
+        ..Default::default()
+    };
+    let e = fit_with(&three_positions(), Method::Degree4, strict);
+    match &e {
+        Error::Translation(TranslationError::NonPositiveBeta {
+            segment: 0,
+            position: 0,
+            method: Method::Degree4,
+            beta,
+        }) => assert!(*beta < -4.5),
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(
+        e.to_string(),
+        "segment 0, position 0: Degree4 (b) gives β = -4.504772 ≤ 0 (the tangent is reversed)"
+    );
+}
+
+#[test]
+fn delta_outside_the_unit_interval() {
+    for delta in [-0.01, 1.01, f64::NAN] {
+        let e = fit_with(
+            &five_positions(),
+            Method::Degree5,
+            FitOptions {
+                delta,
+                ..Default::default()
+            },
+        );
+        assert!(
+            matches!(e, Error::Translation(TranslationError::Delta { .. })),
+            "{e:?}"
+        );
+    }
+    let e = fit_with(
+        &five_positions(),
+        Method::Degree6,
+        FitOptions {
+            delta: 3.0,
+            ..Default::default()
+        },
+    );
+    assert_eq!(e.to_string(), "the energy weight δ = 3 must lie in [0, 1]");
+}
+
+#[test]
+fn fixed_beta_of_the_wrong_count_or_not_positive() {
+    let with = |beta: Vec<f64>| {
+        fit_with(
+            &five_positions(),
+            Method::Fixed,
+            FitOptions {
+                beta: Some(beta),
+                ..Default::default()
+            },
+        )
+    };
+    let e = with(vec![1.0; 4]);
+    check(
+        e,
+        Error::Translation(TranslationError::Count {
+            input: Input::Beta,
+            given: 4,
+            expected: 5,
+        }),
+        "4 βs given for a spline through 5 positions",
+    );
+    let e = with(vec![1.0, 1.0, -0.5, 1.0, 1.0]);
+    check(
+        e,
+        Error::Translation(TranslationError::NonPositiveFixedBeta {
+            position: 2,
+            beta: -0.5,
+        }),
+        "position 2: the fixed tangent length β = -0.5 must be positive",
+    );
+}
+
+#[test]
+fn parameters_outside_the_motion() {
+    let m = fit(
+        &HermiteData::new(&five_positions()).unwrap(),
+        Method::Degree5,
+        &FitOptions::default(),
+    )
+    .unwrap();
+    for u in [-1e-300, 2.0 + 1e-15, f64::NAN, f64::INFINITY] {
+        assert!(matches!(
+            m.pose(u),
+            Err(Error::ParameterOutOfRange { segments: 2, .. })
+        ));
+    }
+    check(
+        m.pose(-1.0).unwrap_err(),
+        Error::ParameterOutOfRange {
+            u: -1.0,
+            segments: 2,
+        },
+        "parameter u = -1 is outside the motion's range [0, 2]",
+    );
+    let mut out = vec![Isometry3::identity(); 3];
+    check(
+        m.sample_uniform_into(2, &mut out).unwrap_err(),
+        Error::BufferLength {
+            given: 3,
+            expected: 5,
+        },
+        "the output buffer holds 3 poses but 5 are needed",
+    );
+}
+
+#[test]
+fn malformed_json_reports_line_and_column() {
+    let e = positions_from_json("{\"positions\": [\n  {\"center\": [0, 0, 0],,}\n]}").unwrap_err();
+    match e {
+        Error::Json {
+            what: "input",
+            line: 2,
+            column,
+            ..
+        } => assert!(column > 20),
+        other => panic!("{other:?}"),
+    }
+    let e = RationalMotion::from_json("{\"format\": ").unwrap_err();
+    assert!(
+        matches!(
+            e,
+            Error::Json {
+                what: "motion file",
+                line: 1,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+}
+
+#[test]
+fn unknown_fields_are_refused_by_name() {
+    let e = positions_from_json(
+        r#"{"positions": [{"center": [0,0,0], "rotation": [1,0,0,0], "speed": 2}]}"#,
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("unknown field `speed`"), "{e}");
+    let e = positions_from_json(r#"{"positions": [], "units": "mm"}"#).unwrap_err();
+    assert!(e.to_string().contains("unknown field `units`"), "{e}");
+}
+
+#[test]
+fn motion_file_of_another_format_version() {
+    let m = fit(
+        &HermiteData::new(&five_positions()).unwrap(),
+        Method::Degree5,
+        &FitOptions::default(),
+    )
+    .unwrap();
+    let text = m.to_json().replacen("\"version\": 1", "\"version\": 2", 1);
+    check(
+        RationalMotion::from_json(&text).unwrap_err(),
+        Error::Format {
+            found: "rational-motion".into(),
+            version: 2,
+            expected: "rational-motion",
+            supported: 1,
+        },
+        "motion file: format \"rational-motion\" version 2 is not supported (this build reads \"rational-motion\" version 1)",
+    );
+    let e = RationalMotion::from_json(r#"{"positions": []}"#).unwrap_err();
+    assert!(matches!(e, Error::Format { version: 0, .. }), "{e:?}");
+}

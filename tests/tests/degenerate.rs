@@ -1,0 +1,239 @@
+//! Near-degenerate but valid data either fit with residuals ≤ 1e-9 relative, with every
+//! output finite, or fail with a typed error: tiny rotations between positions, nearly
+//! straight centre paths, coordinate scales from 1e-6 to 1e6, large offsets, extreme
+//! velocity scales.
+
+// Test code: a panic here is a failing test, not a crash a user can reach.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use nalgebra::Vector3;
+use rational_motion::spherical::SphericalError;
+use rational_motion::translation::{System, TranslationError};
+use rational_motion::{
+    Coupling, Error, FitOptions, HermiteData, Method, Position, RationalMotion, fit,
+};
+use rational_motion_testkit::{HelicalMotion, Samples, rotation_angle};
+
+fn positions(d: &Samples) -> Vec<Position> {
+    d.rotations
+        .iter()
+        .zip(&d.centers)
+        .zip(d.velocities.iter().zip(&d.tangents))
+        .map(|((q, c), (u, t))| {
+            Position::from_quaternion(*c, *q)
+                .with_velocity_quaternion(*u)
+                .with_tangent(*t)
+        })
+        .collect()
+}
+
+/// Worst relative residual of the interpolation conditions: centres (relative to the
+/// data's size), rotations (angle), tangent directions (angle; where β > 0).
+fn residual(m: &RationalMotion, d: &HermiteData) -> f64 {
+    let scale = d
+        .centers()
+        .iter()
+        .map(|c| c.norm())
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE);
+    let mut worst = 0.0f64;
+    for (k, g) in m.diagnostics().iter().enumerate() {
+        for (i, t) in [0.0, g.t2, 1.0].into_iter().enumerate() {
+            let p = 2 * k + i;
+            let u = k as f64 + t;
+            let pose = m.pose(u).unwrap();
+            worst = worst.max((pose.translation.vector - d.centers()[p]).norm() / scale);
+            // atan2-based: nalgebra's angle_to (an acos) cannot resolve angles below √ε
+            worst = worst.max(rotation_angle(
+                pose.rotation.quaternion(),
+                &d.rotations()[p],
+            ));
+            if g.beta[i] > 0.0 {
+                let (seg, local) = m.locate(u).unwrap();
+                let v = m.segments()[seg].center(local).1;
+                let t = &d.tangents()[p];
+                worst = worst.max(v.cross(t).norm().atan2(v.dot(t)));
+            }
+        }
+    }
+    worst
+}
+
+/// Fits, and checks the outcome: Ok with residual ≤ 1e-9 and finite output, or a typed
+/// error. Returns whether it fitted.
+fn outcome(name: &str, p: &[Position], method: Method, coupling: Coupling) -> bool {
+    let data = match HermiteData::new(p) {
+        Ok(d) => d,
+        Err(e) => {
+            println!("{name}: refused at input: {e}");
+            return false;
+        }
+    };
+    match fit(
+        &data,
+        method,
+        &FitOptions {
+            coupling,
+            ..Default::default()
+        },
+    ) {
+        Ok(m) => {
+            let r = residual(&m, &data);
+            assert!(r <= 1e-9, "{name} {method} {coupling:?}: residual {r:e}");
+            for u in m.uniform_parameters(7) {
+                let pose = m.pose(u).unwrap();
+                assert!(
+                    pose.translation.vector.iter().all(|x| x.is_finite()),
+                    "{name}: non-finite pose at {u}"
+                );
+                assert!(pose.rotation.coords.iter().all(|x| x.is_finite()));
+            }
+            for d in m.diagnostics() {
+                assert!(
+                    d.energy.total.is_finite() && d.beta.iter().all(|b| b.is_finite()),
+                    "{name}: {d:?}"
+                );
+            }
+            true
+        }
+        Err(e) => {
+            // typed, with a message naming where
+            assert!(
+                matches!(e, Error::Spherical(_) | Error::Translation(_)),
+                "{name}: {e:?}"
+            );
+            assert!(!e.to_string().is_empty());
+            println!("{name} {method}: refused: {e}");
+            false
+        }
+    }
+}
+
+#[test]
+fn tiny_rotations_between_positions() {
+    // This motion turns by about half a radian per unit of s. Down to steps of ~15 mrad
+    // the fit succeeds (double-double determinants keep the residuals small); at ~5 mrad
+    // and below the existence determinants fall under 1e-13 of their column norms and the
+    // positions are refused as too close, naming the segment.
+    for h in [0.1, 0.03, 0.01, 3e-3, 1e-3, 3e-4, 1e-4] {
+        let p = positions(&HelicalMotion::new(2).sample_uniform(h, 9));
+        for method in [Method::Degree5, Method::Degree6] {
+            let fitted = outcome(&format!("spacing {h}"), &p, method, Coupling::Local);
+            assert_eq!(fitted, h > 0.02, "spacing {h}, {method}");
+            if !fitted {
+                let e = fit(
+                    &HermiteData::new(&p).unwrap(),
+                    method,
+                    &FitOptions::default(),
+                )
+                .unwrap_err();
+                assert!(
+                    matches!(
+                        e,
+                        Error::Spherical(SphericalError::VanishingDeterminant { segment: 0, .. })
+                    ),
+                    "{e:?}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn nearly_straight_centre_paths() {
+    let d = HelicalMotion::new(3).sample_uniform(0.3, 9);
+    for eps in [1e-3, 1e-9, 0.0] {
+        let mut p = positions(&d);
+        for (i, x) in p.iter_mut().enumerate() {
+            let s = i as f64;
+            x.center = Vector3::new(s, eps * s.sin(), 0.0);
+            x.tangent = Some(Vector3::new(1.0, eps * s.cos(), 0.0));
+        }
+        for method in [Method::Fixed, Method::Degree5, Method::Degree6] {
+            for coupling in [Coupling::Local, Coupling::Coupled] {
+                assert!(
+                    outcome(&format!("straight ε={eps}"), &p, method, coupling),
+                    "{method} {coupling:?}"
+                );
+            }
+        }
+        // Degree 4 forces β from (9), whose columns are the three tangents: parallel
+        // tangents make it singular, and that is reported, not solved.
+        let e = fit(
+            &HermiteData::new(&p).unwrap(),
+            Method::Degree4,
+            &FitOptions::default(),
+        )
+        .unwrap_err();
+        assert!(
+            matches!(
+                e,
+                Error::Translation(TranslationError::Singular {
+                    segment: 0,
+                    system: System::Degree4,
+                    ..
+                })
+            ),
+            "{e:?}"
+        );
+    }
+}
+
+#[test]
+fn coordinate_scales_from_a_micrometre_to_a_thousand_kilometres() {
+    let d = HelicalMotion::new(4).sample_uniform(0.3, 9);
+    for scale in [1e-6, 1e-3, 1.0, 1e3, 1e6] {
+        let mut p = positions(&d);
+        for x in &mut p {
+            x.center *= scale;
+        }
+        for (method, coupling) in [
+            (Method::Degree5, Coupling::Local),
+            (Method::Degree6, Coupling::Coupled),
+        ] {
+            assert!(
+                outcome(&format!("scale {scale}"), &p, method, coupling),
+                "{method} at scale {scale}"
+            );
+        }
+        // fixed tangent lengths are in the data's units: β = 1 at a micrometre scale would
+        // be a million times the data's size
+        let data = HermiteData::new(&p).unwrap();
+        let beta = FitOptions {
+            beta: Some(vec![scale; p.len()]),
+            ..Default::default()
+        };
+        let m = fit(&data, Method::Fixed, &beta).unwrap();
+        assert!(residual(&m, &data) <= 1e-9, "fixed β = {scale}");
+    }
+}
+
+#[test]
+fn large_offsets_and_extreme_velocity_scales() {
+    let d = HelicalMotion::new(5).sample_uniform(0.3, 9);
+    let mut p = positions(&d);
+    for x in &mut p {
+        x.center += Vector3::new(1e6, -2e6, 5e5);
+    }
+    for (method, coupling) in [
+        (Method::Degree5, Coupling::Local),
+        (Method::Degree6, Coupling::Local),
+        (Method::Degree6, Coupling::Coupled),
+    ] {
+        assert!(outcome("offset 1e6", &p, method, coupling));
+    }
+    for s in [1e-6, 1e6] {
+        let mut p = positions(&d);
+        for x in &mut p {
+            if let Some(rational_motion::Velocity::Quaternion(u)) = x.velocity {
+                x.velocity = Some(rational_motion::Velocity::Quaternion(u * s));
+            }
+        }
+        assert!(outcome(
+            &format!("velocity × {s}"),
+            &p,
+            Method::Degree5,
+            Coupling::Local
+        ));
+    }
+}

@@ -1,0 +1,187 @@
+//! Property tests (proptest) over random admissible data — interpolation, G¹ (coupled:
+//! every point; local: the centre), energy minimality, Bézier export = evaluation, JSON
+//! round trip — and over random garbage: fitting returns an error or a finite motion,
+//! never panics.
+
+// Test code: a panic here is a failing test, not a crash a user can reach.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use nalgebra::{Quaternion, Vector3};
+use proptest::prelude::*;
+use rational_motion::{
+    Coupling, FitOptions, HermiteData, Method, Position, RationalMotion, Velocity, fit,
+};
+use rational_motion_testkit::{HelicalMotion, SmoothMotion, rotation_angle};
+
+fn positions_of(d: &rational_motion_testkit::Samples) -> Vec<Position> {
+    d.rotations
+        .iter()
+        .zip(&d.centers)
+        .zip(d.velocities.iter().zip(&d.tangents))
+        .map(|((q, c), (u, t))| {
+            Position::from_quaternion(*c, *q)
+                .with_velocity_quaternion(*u)
+                .with_tangent(*t)
+        })
+        .collect()
+}
+
+/// Random admissible data: seeded smooth or helical motions, random spacing and length;
+/// inadmissible draws (a torsion sign change inside a segment) are discarded.
+fn admissible() -> impl Strategy<Value = Vec<Position>> {
+    (any::<u64>(), 0.15f64..0.6, 1usize..7, any::<bool>()).prop_filter_map(
+        "inadmissible",
+        |(seed, h, n, helical)| {
+            let count = 2 * n + 1;
+            let d = if helical {
+                HelicalMotion::new(seed).sample_uniform(h, count)
+            } else {
+                SmoothMotion::new(seed).sample_uniform(0.0, h, count)
+            };
+            let p = positions_of(&d);
+            let data = HermiteData::new(&p).ok()?;
+            fit(
+                &data,
+                Method::Degree5,
+                &FitOptions {
+                    strict: true,
+                    ..Default::default()
+                },
+            )
+            .ok()?;
+            Some(p)
+        },
+    )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    #[test]
+    fn interpolation_and_g1(p in admissible(), deg6 in any::<bool>(), delta in 0.0f64..=1.0) {
+        let data = HermiteData::new(&p).unwrap();
+        let method = if deg6 { Method::Degree6 } else { Method::Degree5 };
+        let scale = data.centers().iter().map(|c| c.norm()).fold(1.0, f64::max);
+        for coupling in [Coupling::Local, Coupling::Coupled] {
+            let m = fit(&data, method, &FitOptions { coupling, delta, ..Default::default() }).unwrap();
+            for (k, d) in m.diagnostics().iter().enumerate() {
+                for (i, t) in [0.0, d.t2, 1.0].into_iter().enumerate() {
+                    let pose = m.pose(k as f64 + t).unwrap();
+                    prop_assert!((pose.translation.vector - data.centers()[2 * k + i]).norm() <= 1e-11 * scale);
+                    prop_assert!(rotation_angle(pose.rotation.quaternion(), &data.rotations()[2 * k + i]) <= 1e-11);
+                }
+            }
+            for j in m.junctions(&Vector3::zeros(), &Vector3::new(1.0, 1.0, 1.0)) {
+                // the centre is G¹ when the two sides' β agree in sign (a minimiser may
+                // return β ≤ 0 on wild data: reported, and the tangent reverses there)
+                if j.beta[0] * j.beta[1] > 0.0 {
+                    prop_assert!(j.center_angle < 1e-9, "centre kinks: {}", j.center_angle);
+                }
+                prop_assert!(j.rotation_g1_residual < 1e-10);
+                if coupling == Coupling::Coupled {
+                    prop_assert!(j.worst_corner_angle < 1e-8, "corner turns by {}", j.worst_corner_angle);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn coupled_energy_is_minimal(p in admissible(), dir in proptest::collection::vec(-1.0f64..1.0, 15), eps in 1e-3f64..1e-2) {
+        let data = HermiteData::new(&p).unwrap();
+        let m = fit(&data, Method::Degree5, &FitOptions { coupling: Coupling::Coupled, ..Default::default() }).unwrap();
+        let n = data.len();
+        let beta: Vec<f64> = (0..n).map(|i| {
+            let d = &m.diagnostics()[(i / 2).min(m.segment_count() - 1)];
+            if i / 2 < m.segment_count() { d.beta[i % 2] } else { d.beta[2] }
+        }).collect();
+        let total = |b: Vec<f64>| -> f64 {
+            let f = fit(&data, Method::Fixed, &FitOptions { beta: Some(b), ..Default::default() }).unwrap();
+            f.diagnostics().iter().map(|d| d.energy.total).sum()
+        };
+        // method (a) takes positive β only
+        prop_assume!(beta.iter().all(|b| *b > 0.0));
+        let e0: f64 = m.diagnostics().iter().map(|d| d.energy.total).sum();
+        prop_assert!((total(beta.clone()) - e0).abs() <= 1e-9 * e0, "method (a) at the coupled β reproduces it");
+        let perturbed: Vec<f64> = beta.iter().zip(dir.iter().cycle()).map(|(b, v)| b * (1.0 + eps * v)).collect();
+        prop_assert!(total(perturbed) >= e0 * (1.0 - 1e-12));
+    }
+
+    #[test]
+    fn bezier_export_equals_evaluation(p in admissible(), px in -2.0f64..2.0, py in -2.0f64..2.0, pz in -2.0f64..2.0) {
+        let data = HermiteData::new(&p).unwrap();
+        let m = fit(&data, Method::Degree6, &FitOptions::default()).unwrap();
+        let point = Vector3::new(px, py, pz);
+        for k in 0..m.segment_count() {
+            let b = m.bezier(k, &point).unwrap();
+            for j in 0..=8 {
+                let t = j as f64 / 8.0;
+                let exact = m.point(k as f64 + t, &point).unwrap();
+                prop_assert!((b.eval(t) - exact).norm() <= 1e-11 * exact.norm().max(1.0));
+            }
+        }
+    }
+
+    #[test]
+    fn motion_files_round_trip(p in admissible(), method in 0usize..4, coupled in any::<bool>()) {
+        let method = [Method::Fixed, Method::Degree4, Method::Degree5, Method::Degree6][method];
+        let coupling = if coupled && matches!(method, Method::Degree5 | Method::Degree6) { Coupling::Coupled } else { Coupling::Local };
+        let m = fit(&HermiteData::new(&p).unwrap(), method, &FitOptions { coupling, ..Default::default() }).unwrap();
+        let back = RationalMotion::from_json(&m.to_json()).unwrap();
+        prop_assert_eq!(back, m);
+    }
+}
+
+/// A number that is usually ordinary and sometimes hostile.
+fn wild() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        6 => -10.0f64..10.0,
+        1 => prop_oneof![Just(0.0), Just(-0.0), Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY), Just(1e300), Just(-1e-300), Just(f64::MIN_POSITIVE)],
+        1 => any::<f64>(),
+    ]
+}
+
+fn garbage_position() -> impl Strategy<Value = Position> {
+    (
+        [wild(), wild(), wild()],
+        [wild(), wild(), wild(), wild()],
+        proptest::option::of([wild(), wild(), wild()]),
+        proptest::option::of((0usize..3, [wild(), wild(), wild(), wild()])),
+    )
+        .prop_map(|(c, q, t, v)| Position {
+            center: Vector3::from(c),
+            rotation: Quaternion::new(q[0], q[1], q[2], q[3]),
+            tangent: t.map(Vector3::from),
+            velocity: v.map(|(kind, v)| match kind {
+                0 => Velocity::Quaternion(Quaternion::new(v[0], v[1], v[2], v[3])),
+                1 => Velocity::Fixed(Vector3::new(v[0], v[1], v[2])),
+                _ => Velocity::Body(Vector3::new(v[0], v[1], v[2])),
+            }),
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    #[test]
+    fn garbage_never_panics(p in proptest::collection::vec(garbage_position(), 0..12), method in 0usize..4, coupled in any::<bool>(), strict in any::<bool>(), delta in wild()) {
+        let method = [Method::Fixed, Method::Degree4, Method::Degree5, Method::Degree6][method];
+        let coupling = if coupled { Coupling::Coupled } else { Coupling::Local };
+        if let Ok(data) = HermiteData::new(&p) {
+            if let Ok(m) = fit(&data, method, &FitOptions { coupling, strict, delta, ..Default::default() }) {
+                for u in m.uniform_parameters(3) {
+                    let pose = m.pose(u).unwrap();
+                    prop_assert!(pose.translation.vector.iter().all(|x| x.is_finite()));
+                    prop_assert!(pose.rotation.coords.iter().all(|x| x.is_finite()));
+                }
+                let _ = m.check(&Vector3::zeros(), &Vector3::new(1.0, 1.0, 1.0));
+                let _ = RationalMotion::from_json(&m.to_json()).unwrap();
+            }
+        }
+    }
+
+    #[test]
+    fn garbage_json_never_panics(text in "\\PC{0,200}") {
+        let _ = rational_motion::format::positions_from_json(&text);
+        let _ = RationalMotion::from_json(&text);
+    }
+}
