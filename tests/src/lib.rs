@@ -37,3 +37,5 @@ pub fn rounded(v: serde_json::Value) -> serde_json::Value {
         other => other,
     }
 }
+
+pub mod fuzz;

@@ -48,7 +48,7 @@ enum Command {
     },
     /// Fit a motion to the positions of INPUT.json and write the motion file
     Fit {
-        /// Input positions: {"positions": [{"center": [x,y,z], "rotation": [w,x,y,z], ...}]}
+        /// Input positions as JSON: `{"positions": [{"center": [x,y,z], "rotation": [w,x,y,z], ...}]}`
         input: PathBuf,
         /// Translational method
         #[arg(long, value_enum, default_value_t = MethodArg::Deg5)]

@@ -6,7 +6,7 @@ use nalgebra::{Quaternion, Vector3};
 use rational_motion_poly::{Poly, Poly3, to_bernstein};
 use rational_motion_quat::chi_bilinear;
 
-/// A rational Bézier curve of degree six on $[0, 1]$:
+/// A rational Bézier curve of degree six on $\[0, 1\]$:
 /// $p(t) = \dfrac{\sum_j \omega_j P_j B_j^6(t)}{\sum_j \omega_j B_j^6(t)}$.
 /// Its weights are the Bernstein coefficients of $r = |q|^2$; as a NURBS it is one span
 /// with the knot vector $(0^7, 1^7)$.

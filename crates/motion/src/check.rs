@@ -43,7 +43,7 @@ pub struct CheckReport {
 pub const G1_TOLERANCE: f64 = 1e-8;
 
 impl RationalMotion {
-    /// Checks the motion, using the corners of the box $[\text{lo}, \text{hi}]$ (body
+    /// Checks the motion, using the corners of the box $\[\text{lo}, \text{hi}\]$ (body
     /// coordinates) for the point-path G¹ test.
     pub fn check(&self, lo: &Vector3<f64>, hi: &Vector3<f64>) -> CheckReport {
         let segments: Vec<SegmentCheck> = self

@@ -119,7 +119,7 @@ pub enum Error {
     /// The translational solver refused the data.
     #[error(transparent)]
     Translation(#[from] TranslationError),
-    /// A parameter outside $[0, N]$.
+    /// A parameter outside $\[0, N\]$.
     #[error("parameter u = {u} is outside the motion's range [0, {segments}]")]
     ParameterOutOfRange {
         /// The parameter.

@@ -23,7 +23,7 @@
 //!  "segments": [{"q": [[w,x,y,z] × 4], "w": [[x,y,z] × 7], "r": [7 numbers], "diagnostics": {...}}]}
 //! ```
 //!
-//! `q`, `w` and `r` are monomial coefficients in the local parameter $t \in [0,1]$ of the
+//! `q`, `w` and `r` are monomial coefficients in the local parameter $t \in \[0,1\]$ of the
 //! cubic $q(t)$, the centre's numerator $w(t)$ and the denominator $r = |q|^2$. Numbers are
 //! written in the shortest form that reads back to the same f64, so a motion survives a
 //! write and a read exactly. A file of another `format` or `version` is refused.
@@ -41,6 +41,11 @@ use serde::{Deserialize, Serialize};
 pub const MOTION_FORMAT: &str = "rational-motion";
 /// The motion file version this build writes and reads.
 pub const MOTION_VERSION: u32 = 1;
+
+/// Bounds on the coefficients a motion file may hold, so that evaluating the motion (up
+/// to second powers of $q$ and quotients by $|q|^2$) cannot overflow.
+const MAX_SIZE: f64 = 1e100;
+const MIN_SIZE: f64 = 1e-100;
 
 fn json_error(what: &'static str, e: &serde_json::Error) -> Error {
     // serde_json's message ends with " at line L column C"; keep only the reason
@@ -208,7 +213,9 @@ impl RationalMotion {
     /// # Errors
     /// [`Error::Json`] for malformed JSON, wrong shapes or unknown fields;
     /// [`Error::Format`] for another format tag or version; [`Error::InvalidMotion`] for
-    /// non-finite coefficients, no segments, or an `r` that is not $|q|^2$.
+    /// non-finite or out-of-range coefficients (q within 1e-100 … 1e100, w at most 1e100),
+    /// no segments, a cubic whose $|q|^2$ nearly vanishes on its segment (as the solver
+    /// refuses), or an `r` that is not $|q|^2$.
     pub fn from_json(text: &str) -> Result<Self, Error> {
         let header: Header =
             serde_json::from_str(text).map_err(|e| json_error("motion file", &e))?;
@@ -248,6 +255,20 @@ impl RationalMotion {
                 });
             }
             let q = QuatPoly::new(s.q.map(quat));
+            let q_size = s.q.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+            let w_size = s.w.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+            if !((MIN_SIZE..=MAX_SIZE).contains(&q_size) && w_size <= MAX_SIZE) {
+                return Err(Error::InvalidMotion {
+                    segment: k,
+                    reason: "coefficients out of range (q must be within 1e-100 … 1e100, w at most 1e100)",
+                });
+            }
+            if rational_motion_spherical::check_norm(k, &q).is_err() {
+                return Err(Error::InvalidMotion {
+                    segment: k,
+                    reason: "|q|² nearly vanishes on the segment (the centre would blow up)",
+                });
+            }
             let expected: [f64; 7] = q.norm_squared();
             let scale = expected.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             if !(scale > 0.0)

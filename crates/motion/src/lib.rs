@@ -56,7 +56,7 @@
 //!
 //! # Parameter and knots
 //!
-//! A motion through 2N + 1 positions has N segments on $u \in [0, N]$; segment $k$
+//! A motion through 2N + 1 positions has N segments on $u \in \[0, N\]$; segment $k$
 //! (0-based) interpolates positions $2k, 2k+1, 2k+2$ at $u = k$, $k + t_2^{(k)}$, $k + 1$.
 //! An integer $u = k \ge 1$ is evaluated as the end of segment $k - 1$.
 

@@ -8,7 +8,7 @@ use rational_motion_quat::{
     QuatPoly, angular_velocity_body, angular_velocity_fixed, chi_derivative,
 };
 
-/// One segment of a rational motion on its local parameter $t \in [0, 1]$: the cubic
+/// One segment of a rational motion on its local parameter $t \in \[0, 1\]$: the cubic
 /// $q(t)$, the numerator $w(t)$ and the denominator $r(t) = |q(t)|^2$. The rotation is
 /// $\chi(q) = M(q)/r$, the centre $c = w/r$, and a body point $\hat p$ moves on the
 /// rational curve $(w + M(q)\hat p)/r$ of degree six. 44 f64 (352 bytes).
@@ -84,8 +84,8 @@ impl MotionSegment {
     }
 }
 
-/// A rational spline motion of degree six on $[0, N]$ with integer knots: segment $k$
-/// (0-based) on $[k, k+1]$, local parameter $t = u - k$; an integer $u = k$ belongs to the
+/// A rational spline motion of degree six on $\[0, N\]$ with integer knots: segment $k$
+/// (0-based) on $\[k, k+1\]$, local parameter $t = u - k$; an integer $u = k$ belongs to the
 /// end of segment $k - 1$.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RationalMotion {
@@ -114,7 +114,7 @@ impl RationalMotion {
         self.segments.len()
     }
 
-    /// The parameter range $[0, N]$.
+    /// The parameter range $\[0, N\]$.
     pub fn range(&self) -> (f64, f64) {
         (0.0, self.segments.len() as f64)
     }
@@ -137,7 +137,7 @@ impl RationalMotion {
     /// Segment and local parameter of $u$ (see the type's docs).
     ///
     /// # Errors
-    /// [`Error::ParameterOutOfRange`] outside $[0, N]$ or for NaN.
+    /// [`Error::ParameterOutOfRange`] outside $\[0, N\]$ or for NaN.
     #[inline]
     pub fn locate(&self, u: f64) -> Result<(usize, f64), Error> {
         let n = self.segments.len();
@@ -303,7 +303,7 @@ impl RationalMotion {
     }
 
     /// G¹ diagnostics at every junction, with the corners of the box
-    /// $[\text{lo}, \text{hi}]$ (body coordinates) as the body points checked.
+    /// $\[\text{lo}, \text{hi}\]$ (body coordinates) as the body points checked.
     pub fn junctions(&self, lo: &Vector3<f64>, hi: &Vector3<f64>) -> Vec<JunctionDiagnostics> {
         let corners: Vec<Vector3<f64>> = (0..8)
             .map(|i| {

@@ -1,4 +1,4 @@
-//! Conversion between the monomial and the Bernstein basis on $[0, 1]$, and degree
+//! Conversion between the monomial and the Bernstein basis on $\[0, 1\]$, and degree
 //! elevation (used for the exact rational Bézier form of a motion).
 
 use crate::{Coefficient, Poly};
@@ -57,7 +57,7 @@ const fn to_bernstein_matrix<const C: usize>() -> [[f64; C]; C] {
     m
 }
 
-/// The Bernstein coefficients $b_j$ of $p$ on $[0, 1]$ at degree $n = C - 1 \le 32$:
+/// The Bernstein coefficients $b_j$ of $p$ on $\[0, 1\]$ at degree $n = C - 1 \le 32$:
 /// $p(t) = \sum_j b_j \binom{n}{j} t^j (1-t)^{n-j}$, with
 /// $b_j = \sum_{i \le j} \binom{j}{i}\big/\binom{n}{i}\; a_i$ (the matrix is a
 /// compile-time constant; larger degrees fail to compile).

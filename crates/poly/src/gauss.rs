@@ -1,4 +1,4 @@
-//! Gauss–Legendre rules on $[0, 1]$, computed by Newton's method.
+//! Gauss–Legendre rules on $\[0, 1\]$, computed by Newton's method.
 
 use crate::PolyError;
 use rational_motion_quat::DoubleDouble;
@@ -6,7 +6,7 @@ use rational_motion_quat::DoubleDouble;
 /// The largest Gauss–Legendre rule [`GaussLegendre::new`] builds.
 pub const MAX_GAUSS_LEGENDRE_POINTS: usize = 1024;
 
-/// $[P_n(x), P_n'(x)]$ for the Legendre polynomial of degree `n` on $[-1, 1]$, by the
+/// $\[P_n(x), P_n'(x)\]$ for the Legendre polynomial of degree `n` on $\[-1, 1\]$, by the
 /// three-term recurrence $(k+1)P_{k+1} = (2k+1)xP_k - kP_{k-1}$ and
 /// $(x^2-1)P_n' = n(xP_n - P_{n-1})$ (with the limit $n(n+1)/2$ at $x = \pm1$).
 pub fn legendre(n: usize, x: f64) -> [f64; 2] {
@@ -47,9 +47,9 @@ fn legendre_dd(n: usize, x: DoubleDouble) -> [DoubleDouble; 2] {
     [p1, d]
 }
 
-/// The $n$-point Gauss–Legendre rule: nodes $x_i \in [-1, 1]$ increasing and exactly
-/// symmetric, the same nodes mapped to $t_i = (1 + x_i)/2 \in [0, 1]$ (rounded from the
-/// double-double value, not from the rounded $x_i$), and the weights on $[0, 1]$,
+/// The $n$-point Gauss–Legendre rule: nodes $x_i \in \[-1, 1\]$ increasing and exactly
+/// symmetric, the same nodes mapped to $t_i = (1 + x_i)/2 \in \[0, 1\]$ (rounded from the
+/// double-double value, not from the rounded $x_i$), and the weights on $\[0, 1\]$,
 /// $1/((1-x^2)P_n'(x)^2)$.
 ///
 /// Newton's method in f64 from the asymptotic guesses, then two Newton steps and the
@@ -95,20 +95,20 @@ pub(crate) fn gauss_legendre_symmetric(n: usize) -> GaussTable {
     GaussTable { x, t, w }
 }
 
-/// Nodes on $[-1, 1]$ and on $[0, 1]$, and weights on $[0, 1]$.
+/// Nodes on $\[-1, 1\]$ and on $\[0, 1\]$, and weights on $\[0, 1\]$.
 pub(crate) struct GaussTable {
     pub(crate) x: Vec<f64>,
     pub(crate) t: Vec<f64>,
     pub(crate) w: Vec<f64>,
 }
 
-/// An $n$-point Gauss–Legendre rule on $[0, 1]$: exact for polynomials of degree
+/// An $n$-point Gauss–Legendre rule on $\[0, 1\]$: exact for polynomials of degree
 /// $\le 2n - 1$.
 ///
 /// Nodes are the roots of $P_n$, found by Newton's method from the asymptotic guesses
 /// $\cos(\pi(k - \tfrac14)/(n + \tfrac12))$ (Abramowitz & Stegun 22.16.6), polished in
 /// double-double arithmetic and mirrored so the rule is exactly symmetric; weights are
-/// $2/((1-x^2)P_n'(x)^2)$, halved for $[0, 1]$. Nodes and weights are correct to about one
+/// $2/((1-x^2)P_n'(x)^2)$, halved for $\[0, 1\]$. Nodes and weights are correct to about one
 /// rounding, which the monomial tests need: $t^{127}$ amplifies a node error 127-fold.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GaussLegendre {

@@ -33,11 +33,11 @@
 //!   (`Poly<C>`), vectors of ℝ³ ([`Poly3`]) or quaternions; the capacity `C` is a type
 //!   parameter, so polynomials live on the stack. Evaluation by Horner's scheme (value and
 //!   two derivatives in one pass), derivative, sum, product, scaling, exact integral over
-//!   $[0, 1]$, conversion to and from the Bernstein basis and degree elevation
+//!   $\[0, 1\]$, conversion to and from the Bernstein basis and degree elevation
 //!   ([`to_bernstein`], [`from_bernstein`], [`elevate_bernstein`]).
 //! - [`HermiteBasis5`] and [`HermiteBasis6`]: the quintic and sextic Hermite bases on the
 //!   nodes $(0, \tau, 1)$ of SPEC §5.
-//! - [`GaussLegendre`]: Gauss–Legendre rules on $[0, 1]$, computed by Newton's method on
+//! - [`GaussLegendre`]: Gauss–Legendre rules on $\[0, 1\]$, computed by Newton's method on
 //!   the Legendre polynomials.
 //! - [`integrate_adaptive`]: globally adaptive Gauss–Kronrod quadrature of vector-valued
 //!   integrands (all entries on shared nodes), with an error estimate and a typed

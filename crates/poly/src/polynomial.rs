@@ -87,7 +87,7 @@ impl<const C: usize, T: Coefficient> Poly<C, T> {
         if C == 0 { T::zero() } else { level[0] }
     }
 
-    /// $[p(t), p'(t), p''(t)]$ in one Horner pass.
+    /// $\[p(t), p'(t), p''(t)\]$ in one Horner pass.
     #[inline]
     pub fn eval_with_derivatives(&self, t: f64) -> [T; 3] {
         let (mut p, mut d1, mut d2) = (T::zero(), T::zero(), T::zero());
@@ -99,7 +99,7 @@ impl<const C: usize, T: Coefficient> Poly<C, T> {
         [p, d1, d2 * 2.0]
     }
 
-    /// $[p(t), p'(t), p''(t)]$ from a table of the powers of $t$ ([`Powers`]).
+    /// $\[p(t), p'(t), p''(t)\]$ from a table of the powers of $t$ ([`Powers`]).
     ///
     /// The same values as [`Poly::eval_with_derivatives`], computed as three independent
     /// dot products rather than one dependent Horner chain: when many polynomials are
@@ -142,7 +142,7 @@ impl<const C: usize, T: Coefficient> Poly<C, T> {
         out
     }
 
-    /// The polynomial $t \mapsto p(a + (b - a)t)$: $p$ on $[a, b]$ reparametrised to $[0, 1]$.
+    /// The polynomial $t \mapsto p(a + (b - a)t)$: $p$ on $\[a, b\]$ reparametrised to $\[0, 1\]$.
     pub fn reparametrize(&self, a: f64, b: f64) -> Self {
         // Horner in the polynomial ring: p(a + h t) = (...(c_n (a + h t) + c_{n-1})(a + h t) ...).
         let h = b - a;

@@ -6,7 +6,7 @@ use nalgebra::{Matrix3, Quaternion};
 ///
 /// $M$ is quadratic in $Q$, so $B(P, Q) = \tfrac14\big(M(P+Q) - M(P-Q)\big)$; written out
 /// entry by entry it is the polarisation of the matrix in SPEC §1. The derivative of $M$ at
-/// $Q$ in the direction $V$ is $DM_Q[V] = 2B(Q, V)$.
+/// $Q$ in the direction $V$ is $DM_Q\[V\] = 2B(Q, V)$.
 pub fn chi_bilinear(p: &Quaternion<f64>, q: &Quaternion<f64>) -> Matrix3<f64> {
     let (p0, p1, p2, p3) = (p.w, p.i, p.j, p.k);
     let (q0, q1, q2, q3) = (q.w, q.i, q.j, q.k);
@@ -51,11 +51,11 @@ pub fn chi(q: &Quaternion<f64>) -> Matrix3<f64> {
 
 /// The derivative of the kinematic map at $Q$ in the direction $V$, in closed form:
 ///
-/// $$ D\chi_Q[V] = \frac{2B(Q,V) - 2\,(Q\cdot V)\,\chi(Q)}{|Q|^2}, $$
+/// $$ D\chi_Q\[V\] = \frac{2B(Q,V) - 2\,(Q\cdot V)\,\chi(Q)}{|Q|^2}, $$
 ///
 /// with $B$ from [`chi_bilinear`]. For a curve $q(t)$,
-/// $\tfrac{d}{dt}\chi(q(t)) = D\chi_{q(t)}[q'(t)]$. Because $\chi$ is scale invariant,
-/// $D\chi_Q[Q] = 0$: only the part of $V$ orthogonal to $Q$ matters.
+/// $\tfrac{d}{dt}\chi(q(t)) = D\chi_{q(t)}\[q'(t)\]$. Because $\chi$ is scale invariant,
+/// $D\chi_Q\[Q\] = 0$: only the part of $V$ orthogonal to $Q$ matters.
 pub fn chi_derivative(q: &Quaternion<f64>, v: &Quaternion<f64>) -> Matrix3<f64> {
     let n2 = q.norm_squared();
     let dot = q.dot(v);

@@ -22,7 +22,7 @@
 //!
 //! What is here:
 //! - the kinematic map $\chi(Q) = M(Q)/|Q|^2$ ([`chi`]), its quadratic numerator
-//!   $M$ ([`chi_numerator`]) and the closed-form derivative $D\chi_Q[V]$
+//!   $M$ ([`chi_numerator`]) and the closed-form derivative $D\chi_Q\[V\]$
 //!   ([`chi_derivative`]);
 //! - velocity quaternions and angular velocities, fixed frame $U = \tfrac12\omega Q$ and
 //!   body frame $U = \tfrac12 Q\omega$ ([`velocity_from_fixed`], [`velocity_from_body`],

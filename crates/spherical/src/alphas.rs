@@ -69,8 +69,8 @@ impl std::fmt::Display for ExistenceDeterminant {
     }
 }
 
-/// The determinants $\alpha_{i,j} = \det A^{[6-5i,\,j+1]}$ of one segment (SPEC §4), with
-/// $A = (U_1, Q_1, Q_2, Q_3, U_2, U_3) \in \mathbb R^{4\times6}$ and $A^{[a,b]}$ the matrix
+/// The determinants $\alpha_{i,j} = \det A^{\[6-5i,\,j+1\]}$ of one segment (SPEC §4), with
+/// $A = (U_1, Q_1, Q_2, Q_3, U_2, U_3) \in \mathbb R^{4\times6}$ and $A^{\[a,b\]}$ the matrix
 /// without columns $a$ and $b$ (1-based): $\alpha_{0,j}$ drops $U_3$ and column $j+1$
 /// ($j = 0..4$), $\alpha_{1,j}$ drops $U_1$ and column $j+1$ ($j = 1..5$).
 #[derive(Debug, Clone, Copy, PartialEq)]

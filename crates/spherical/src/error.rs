@@ -75,7 +75,7 @@ pub enum SphericalError {
         relative: f64,
     },
     /// The parameter of the middle position, $t_2 = u/(1+u)$ with
-    /// $u = \sqrt[3]{-\alpha_{0,3}\alpha_{1,4}/(\alpha_{0,4}\alpha_{1,1})}$ (SPEC (3)), is not in (0, 1).
+    /// $u = \sqrt\[3\]{-\alpha_{0,3}\alpha_{1,4}/(\alpha_{0,4}\alpha_{1,1})}$ (SPEC (3)), is not in (0, 1).
     #[error("segment {segment} (positions {}–{}): the middle parameter t₂ = {t2} is outside (0, 1) (cube-root argument {cube_root_argument:.6e} ≤ 0); the data admit no admissible cubic", 2 * segment, 2 * segment + 2)]
     T2OutOfRange {
         /// The segment.
@@ -102,7 +102,7 @@ pub enum SphericalError {
         segment: usize,
         /// Where on the segment (local parameter).
         t: f64,
-        /// $\min r / \max r$ on $[0, 1]$.
+        /// $\min r / \max r$ on $\[0, 1\]$.
         relative: f64,
     },
     /// Strict mode: the data violate an admissibility condition of SPEC (6).
@@ -115,7 +115,7 @@ pub enum SphericalError {
         /// The value of its left-hand side minus its right-hand side.
         value: f64,
     },
-    /// A global parameter outside $[0, N]$ (or not finite) was asked for.
+    /// A global parameter outside $\[0, N\]$ (or not finite) was asked for.
     #[error("parameter u = {u} is outside the spline's range [0, {segments}]")]
     ParameterOutOfRange {
         /// The parameter.

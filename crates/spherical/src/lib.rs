@@ -68,7 +68,7 @@ pub use admissibility::{Admissibility, AdmissibilityCondition};
 pub use alphas::{ACCURATE_BELOW, Alphas, DETERMINANT_TOLERANCE, ExistenceDeterminant};
 pub use error::{Quantity, SphericalError};
 pub use parallel::map_segments;
-pub use segment::{NORM_TOLERANCE, SphericalSegment};
+pub use segment::{NORM_TOLERANCE, SphericalSegment, check_norm};
 pub use spline::{Mode, SphericalSpline};
 
 /// The crate README's examples, compiled and run as doctests.

@@ -5,13 +5,13 @@ use nalgebra::Quaternion;
 use rational_motion_poly::{Poly, to_bernstein};
 use rational_motion_quat::QuatPoly;
 
-/// Below this value of $\min r/\max r$ on $[0, 1]$, $r = |q|^2$ counts as vanishing:
+/// Below this value of $\min r/\max r$ on $\[0, 1\]$, $r = |q|^2$ counts as vanishing:
 /// [`SphericalError::VanishingNorm`]. At $10^{-8}$ the cubic passes within $10^{-4}$ of
 /// the origin of ℍ relative to its size, and $c = w/r$ would amplify rounding by $10^8$.
 pub const NORM_TOLERANCE: f64 = 1e-8;
 
 /// One solved segment: the unknowns of (1) and the cubic $q$ on the local parameter
-/// $t \in [0, 1]$.
+/// $t \in \[0, 1\]$.
 ///
 /// Conditions (1), $i = 1, 2, 3$, $t_1 = 0$, $t_3 = 1$, $\lambda_1 = \lambda_3 = 1$:
 /// $$ q(t_i) = \lambda_i Q_i, \qquad q'(t_i) = \mu_i Q_i + \lambda_i \varphi_i U_i. $$
@@ -174,7 +174,7 @@ fn closed_form(segment: usize, a: &Alphas) -> Result<ClosedForm, SphericalError>
     })
 }
 
-/// Refuses cubics whose squared norm nearly vanishes on $[0, 1]$ ([`NORM_TOLERANCE`]).
+/// Refuses cubics whose squared norm nearly vanishes on $\[0, 1\]$ ([`NORM_TOLERANCE`]).
 ///
 /// First a cheap sufficient test: $q(t)$ is a convex combination of its Bézier control
 /// quaternions $b_j$, so with $\hat m$ their normalised sum,
@@ -182,7 +182,12 @@ fn closed_form(segment: usize, a: &Alphas) -> Result<ClosedForm, SphericalError>
 /// if the ratio of the squares clears the tolerance, $r$ is fine. Next, positive Bernstein
 /// coefficients of $r$ bound it from below by their minimum; failing both, $r$ is sampled
 /// and the smallest sample refined by golden-section search.
-fn check_norm(segment: usize, q: &QuatPoly<4>) -> Result<(), SphericalError> {
+///
+/// Public so that cubics from elsewhere (a motion file) are held to the same standard.
+///
+/// # Errors
+/// [`SphericalError::VanishingNorm`] naming `segment`.
+pub fn check_norm(segment: usize, q: &QuatPoly<4>) -> Result<(), SphericalError> {
     let [a0, a1, a2, a3] = q.coeffs;
     let b = [
         a0,

@@ -18,8 +18,8 @@ pub enum Mode {
     Lenient,
 }
 
-/// The $G^1$ cubic quaternion spline $q_S : [0, N] \to \mathbb H$ with integer knots through
-/// $2N + 1$ rotations (SPEC §3–§4). Segment $k$ (0-based) lives on $[k, k+1]$ with local
+/// The $G^1$ cubic quaternion spline $q_S : \[0, N\] \to \mathbb H$ with integer knots through
+/// $2N + 1$ rotations (SPEC §3–§4). Segment $k$ (0-based) lives on $\[k, k+1\]$ with local
 /// parameter $t = u - k$ and interpolates positions $2k, 2k+1, 2k+2$ at $t = 0, t_2, 1$.
 ///
 /// Rotational $G^1$ holds at every junction by construction: both sides have $q = Q$ and
@@ -123,7 +123,7 @@ impl SphericalSpline {
         &self.segments
     }
 
-    /// The number of segments N; the parameter range is $[0, N]$.
+    /// The number of segments N; the parameter range is $\[0, N\]$.
     pub fn segment_count(&self) -> usize {
         self.segments.len()
     }
@@ -159,12 +159,12 @@ impl SphericalSpline {
             .map(|(k, _)| k)
     }
 
-    /// The segment and local parameter of a global parameter $u \in [0, N]$:
-    /// $k = \lceil u \rceil - 1$ clamped to $[0, N-1]$, $t = u - k$. An integer $u = k$
+    /// The segment and local parameter of a global parameter $u \in \[0, N\]$:
+    /// $k = \lceil u \rceil - 1$ clamped to $\[0, N-1\]$, $t = u - k$. An integer $u = k$
     /// is the end ($t = 1$) of segment $k - 1$; $u = 0$ is the start of segment 0.
     ///
     /// # Errors
-    /// [`SphericalError::ParameterOutOfRange`] for $u \notin [0, N]$ or NaN.
+    /// [`SphericalError::ParameterOutOfRange`] for $u \notin \[0, N\]$ or NaN.
     pub fn locate(&self, u: f64) -> Result<(usize, f64), SphericalError> {
         let n = self.segments.len();
         if !(u >= 0.0 && u <= n as f64) {

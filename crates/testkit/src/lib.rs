@@ -43,7 +43,7 @@ pub use spec::normalize_with_derivative;
 
 /// A seeded random smooth motion: each quaternion component is a constant (together a
 /// vector of length 1.5) plus three sinusoids $a \sin(f s + p)$ with $|a| < 0.4$ and
-/// frequencies in $[0.2, 0.9]$; each centre component a linear drift plus three sinusoids
+/// frequencies in $\[0.2, 0.9\]$; each centre component a linear drift plus three sinusoids
 /// with $|a| < 2$. The rotation turns by well under a radian per unit of $s$, so sampling
 /// at spacings up to about 0.5 gives admissible data (SPEC (6)).
 #[derive(Debug, Clone, PartialEq)]

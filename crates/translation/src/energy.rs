@@ -61,7 +61,7 @@ pub(crate) fn centre_derivatives(w: &Poly3<7>, r: &Poly<7>, t: f64) -> [Vector3<
     [c, c1, c2]
 }
 
-/// The energy (8) of the centre curve $c = w/r$ on $[0, 1]$ for the weight `delta`, by
+/// The energy (8) of the centre curve $c = w/r$ on $\[0, 1\]$ for the weight `delta`, by
 /// adaptive Gauss–Kronrod quadrature to relative tolerance `tolerance` (relative to the
 /// larger of $E_1$, $E_2$).
 ///
