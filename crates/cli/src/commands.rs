@@ -92,8 +92,13 @@ fn run_demo(delta: f64, json: bool, svg: Option<&Path>) -> Result<(), CliError> 
         emit(None, &to_json(&demo(delta)?)?)?;
     } else {
         let mut out = String::new();
-        let first = demo(0.5)?;
-        let s = first.spherical;
+        let reports = [
+            ("1/3", demo(1.0 / 3.0)?),
+            ("1/2", demo(0.5)?),
+            ("2/3", demo(2.0 / 3.0)?),
+        ];
+        // the spherical part does not depend on δ
+        let s = reports[0].1.spherical;
         let _ = writeln!(
             out,
             "SPEC §6 example: q(s) = (s + cos(πs/4), s³, s + sin(πs/4), √(s²+1)), c(s) = 3(log(s+1) sin(πs/3), log(s+1) cos(πs/3), √(s²+1)), s = 0, 1, 2"
@@ -111,8 +116,7 @@ fn run_demo(delta: f64, json: bool, svg: Option<&Path>) -> Result<(), CliError> 
                 "NOT admissible"
             }
         );
-        for (label, d) in [("1/3", 1.0 / 3.0), ("1/2", 0.5), ("2/3", 2.0 / 3.0)] {
-            let r = demo(d)?;
+        for (label, r) in &reports {
             let _ = writeln!(out, "\nδ = {label}");
             let _ = writeln!(
                 out,

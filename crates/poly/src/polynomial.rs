@@ -62,31 +62,6 @@ impl<const C: usize, T: Coefficient> Poly<C, T> {
         acc
     }
 
-    /// $p(t)$ by Estrin's scheme: pairs $a_{2i} + a_{2i+1}t$, then pairs of those with
-    /// $t^2$, with $t^4$, …: the same value as [`Poly::eval`] up to rounding, with a
-    /// dependency chain of depth $\lceil\log_2 C\rceil$ instead of $C$, which is what a
-    /// single evaluation waits for.
-    #[inline]
-    pub fn eval_estrin(&self, t: f64) -> T {
-        let mut level = self.coeffs;
-        let mut n = C;
-        let mut x = t;
-        while n > 1 {
-            let half = n / 2;
-            for i in 0..half {
-                level[i] = level[2 * i] + level[2 * i + 1] * x;
-            }
-            if n % 2 == 1 {
-                level[half] = level[n - 1];
-                n = half + 1;
-            } else {
-                n = half;
-            }
-            x *= x;
-        }
-        if C == 0 { T::zero() } else { level[0] }
-    }
-
     /// $\[p(t), p'(t), p''(t)\]$ in one Horner pass.
     #[inline]
     pub fn eval_with_derivatives(&self, t: f64) -> [T; 3] {
@@ -291,7 +266,6 @@ mod tests {
             let [a, b, c] = p.eval_with_derivatives(t);
             assert!((a - v).abs() < 1e-13 && (b - d1).abs() < 1e-13 && (c - d2).abs() < 1e-13);
             assert_eq!(p.eval(t), a);
-            assert!((p.eval_estrin(t) - v).abs() < 1e-13);
             let [x, y, z] = p.eval_with_powers(&Powers::new(t));
             assert!((x - v).abs() < 1e-13 && (y - d1).abs() < 1e-13 && (z - d2).abs() < 1e-13);
             assert!((p.derivative().eval(t) - d1).abs() < 1e-13);

@@ -42,33 +42,6 @@ impl<const C: usize> QuatPoly<C> {
         acc
     }
 
-    /// $q(t)$ by Estrin's scheme (pairs, then pairs of pairs with $t^2$, …): the value of
-    /// [`QuatPoly::eval`] up to rounding, with a shorter dependency chain.
-    #[inline]
-    pub fn eval_estrin(&self, t: f64) -> Quaternion<f64> {
-        let mut level = self.coeffs;
-        let mut n = C;
-        let mut x = t;
-        while n > 1 {
-            let half = n / 2;
-            for i in 0..half {
-                level[i] = level[2 * i] + level[2 * i + 1] * x;
-            }
-            if n % 2 == 1 {
-                level[half] = level[n - 1];
-                n = half + 1;
-            } else {
-                n = half;
-            }
-            x *= x;
-        }
-        if C == 0 {
-            Quaternion::new(0.0, 0.0, 0.0, 0.0)
-        } else {
-            level[0]
-        }
-    }
-
     /// $q(t)$, $q'(t)$ and $q''(t)$ in one Horner pass.
     #[inline]
     pub fn eval_with_derivatives(&self, t: f64) -> [Quaternion<f64>; 3] {
@@ -144,10 +117,6 @@ mod tests {
         assert!((d1 - q(2.0 + 6.0 * t, 3.0 * t * t, -1.0, 0.0)).norm() < 1e-15);
         assert!((d2 - q(6.0, 6.0 * t, 0.0, 0.0)).norm() < 1e-14);
         assert!((p.eval(t) - v).norm() < 1e-15);
-        assert!((p.eval_estrin(t) - v).norm() < 1e-15);
-        let five = QuatPoly::new([q(1.0, 2.0, 0.0, 0.0); 5]);
-        let want = five.eval(0.3);
-        assert!((five.eval_estrin(0.3) - want).norm() < 1e-15);
         assert!((p.derivative().eval(t) - d1).norm() < 1e-15);
         let n2: [f64; 7] = p.norm_squared();
         let direct = v.norm_squared();
