@@ -44,10 +44,13 @@ impl MotionSegment {
         let w = (b[0] + b[1] * t)
             + (b[2] + b[3] * t) * t2
             + ((b[4] + b[5] * t) + b[6] * t2) * (t2 * t2);
-        let inv = 1.0 / q.norm_squared();
+        // 1/r and √r are independent, so the division and the square root overlap
+        // instead of the square root waiting for the division: 1/|q| = √r · (1/r)
+        let r = q.norm_squared();
+        let (inv, root) = (1.0 / r, r.sqrt());
         Isometry3::from_parts(
             Translation3::from(w * inv),
-            UnitQuaternion::new_unchecked(q * inv.sqrt()),
+            UnitQuaternion::new_unchecked(q * (inv * root)),
         )
     }
 
@@ -145,15 +148,16 @@ impl RationalMotion {
             return Err(Error::ParameterOutOfRange { u, segments: n });
         }
         // ⌈u⌉ − 1 without libm's ceil (a call on baseline x86-64): truncate, and step back
-        // when u is an integer ≥ 1, which belongs to the end of the previous segment
-        let mut k = u as usize;
-        if k as f64 == u && k > 0 {
-            k -= 1;
-        }
-        let k = k.min(n.saturating_sub(1));
+        // when u is an integer ≥ 1, which belongs to the end of the previous segment. With
+        // u ∈ [0, N] the conversions are exact; they go through i64 because f64 ↔ i64 is
+        // one instruction each way and f64 ↔ usize a dozen.
+        let i = u as i64;
+        let at_knot = i as f64 == u && i > 0;
+        let k = ((i - i64::from(at_knot)) as usize).min(n.saturating_sub(1));
         Ok((k, u - k as f64))
     }
 
+    #[inline]
     fn at(&self, u: f64) -> Result<(&MotionSegment, f64), Error> {
         let (k, t) = self.locate(u)?;
         Ok((&self.segments[k], t))
