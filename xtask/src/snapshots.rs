@@ -2,7 +2,7 @@
 
 use std::process::Command;
 
-const TEST_CRATE: &str = "rational-motion-tests";
+/// The insta test target (in `rational-motion-tests`).
 const TEST_TARGET: &str = "snapshots";
 const DIR: &str = "tests/tests/snapshots";
 
@@ -12,7 +12,9 @@ pub(crate) fn run(args: &[String]) -> Result<(), String> {
     let root = crate::workspace_root();
     let mut cmd = Command::new(cargo);
     cmd.current_dir(&root)
-        .args(["test", "--quiet", "-p", TEST_CRATE, "--test", TEST_TARGET])
+        // `--workspace` rather than `-p`: the same feature set as `cargo test --workspace`,
+        // so its build is reused instead of redone (three minutes on a 2-core CI machine)
+        .args(["test", "--quiet", "--workspace", "--test", TEST_TARGET])
         // `no`: compare only, write nothing; `always`: accept every new value
         .env("INSTA_UPDATE", if check { "no" } else { "always" })
         .env("INSTA_FORCE_PASS", "0");
