@@ -138,7 +138,13 @@ fn parameters_outside_the_range() {
         m.pose(3.0).unwrap_err().to_string(),
         "parameter u = 3 is outside the motion's range [0, 2]"
     );
-    assert_eq!(m.locate(1.0).unwrap(), (0, 1.0));
+    assert_eq!(m.locate(0.0).unwrap(), (0, 0.0));
+    assert_eq!(m.locate(-0.0).unwrap(), (0, 0.0));
+    assert_eq!(m.locate(0.25).unwrap(), (0, 0.25));
+    assert_eq!(m.locate(1.0).unwrap(), (0, 1.0)); // u = k is the end of segment k
+    let after = 1.0 + f64::EPSILON;
+    assert_eq!(m.locate(after).unwrap(), (1, f64::EPSILON));
+    assert_eq!(m.locate(1.5).unwrap(), (1, 0.5));
     assert_eq!(m.locate(2.0).unwrap(), (1, 1.0));
     assert!(std::mem::size_of::<rational_motion::MotionSegment>() <= 512);
 }
