@@ -16,17 +16,7 @@ pub const SPACING: f64 = 0.4;
 /// `count` positions of the seeded helical benchmark motion, with velocity quaternions
 /// and tangents.
 pub fn positions(count: usize) -> Vec<Position> {
-    let d = HelicalMotion::new(SEED).sample_uniform(SPACING, count);
-    d.rotations
-        .iter()
-        .zip(&d.centers)
-        .zip(d.velocities.iter().zip(&d.tangents))
-        .map(|((q, c), (u, t))| {
-            Position::from_quaternion(*c, *q)
-                .with_velocity_quaternion(*u)
-                .with_tangent(*t)
-        })
-        .collect()
+    rational_motion_tests::positions(&HelicalMotion::new(SEED).sample_uniform(SPACING, count))
 }
 
 /// The prepared data of [`positions`].

@@ -3,6 +3,23 @@
 
 use nalgebra::Quaternion;
 use rand::RngExt;
+use rational_motion::Position;
+use rational_motion_testkit::Samples;
+
+/// The facade's positions for sampled test data: centre, rotation, velocity quaternion and
+/// tangent of every sample.
+pub fn positions(d: &Samples) -> Vec<Position> {
+    d.rotations
+        .iter()
+        .zip(&d.centers)
+        .zip(d.velocities.iter().zip(&d.tangents))
+        .map(|((q, c), (u, t))| {
+            Position::from_quaternion(*c, *q)
+                .with_velocity_quaternion(*u)
+                .with_tangent(*t)
+        })
+        .collect()
+}
 
 /// A random quaternion with components uniform in `[-1, 1)`.
 pub fn random_quaternion<R: RngExt>(rng: &mut R) -> Quaternion<f64> {

@@ -7,26 +7,16 @@
 
 use allocation_counter::measure;
 use nalgebra::Isometry3;
-use rational_motion::{Coupling, FitOptions, HermiteData, Method, Position, fit};
+use rational_motion::{Coupling, FitOptions, HermiteData, Method, fit};
 use rational_motion_spherical::SphericalSegment;
 use rational_motion_testkit::{HelicalMotion, spec};
+use rational_motion_tests::positions;
 use rational_motion_translation::{
     QUADRATURE_TOLERANCE, SegmentInput, SegmentMethod, solve_segment,
 };
 
 fn data(count: usize) -> HermiteData {
-    let d = HelicalMotion::new(1).sample_uniform(0.4, count);
-    let p: Vec<Position> = d
-        .rotations
-        .iter()
-        .zip(&d.centers)
-        .zip(d.velocities.iter().zip(&d.tangents))
-        .map(|((q, c), (u, t))| {
-            Position::from_quaternion(*c, *q)
-                .with_velocity_quaternion(*u)
-                .with_tangent(*t)
-        })
-        .collect();
+    let p = positions(&HelicalMotion::new(1).sample_uniform(0.4, count));
     HermiteData::new(&p).unwrap()
 }
 

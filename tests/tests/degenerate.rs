@@ -12,20 +12,8 @@ use rational_motion::translation::{System, TranslationError};
 use rational_motion::{
     Coupling, Error, FitOptions, HermiteData, Method, Position, RationalMotion, fit,
 };
-use rational_motion_testkit::{HelicalMotion, Samples, rotation_angle};
-
-fn positions(d: &Samples) -> Vec<Position> {
-    d.rotations
-        .iter()
-        .zip(&d.centers)
-        .zip(d.velocities.iter().zip(&d.tangents))
-        .map(|((q, c), (u, t))| {
-            Position::from_quaternion(*c, *q)
-                .with_velocity_quaternion(*u)
-                .with_tangent(*t)
-        })
-        .collect()
-}
+use rational_motion_testkit::{HelicalMotion, rotation_angle};
+use rational_motion_tests::positions;
 
 /// Worst relative residual of the interpolation conditions: centres (relative to the
 /// data's size), rotations (angle), tangent directions (angle; where β > 0).

@@ -9,17 +9,7 @@ use rational_motion::{Coupling, FitOptions, HermiteData, Method, Position, fit};
 use rational_motion_testkit::HelicalMotion;
 
 fn positions(count: usize) -> Vec<Position> {
-    let d = HelicalMotion::new(1).sample_uniform(0.4, count);
-    d.rotations
-        .iter()
-        .zip(&d.centers)
-        .zip(d.velocities.iter().zip(&d.tangents))
-        .map(|((q, c), (u, t))| {
-            Position::from_quaternion(*c, *q)
-                .with_velocity_quaternion(*u)
-                .with_tangent(*t)
-        })
-        .collect()
+    rational_motion_tests::positions(&HelicalMotion::new(1).sample_uniform(0.4, count))
 }
 
 #[test]

@@ -12,19 +12,7 @@ use rational_motion::{
     Coupling, FitOptions, HermiteData, Method, Position, RationalMotion, Velocity, fit,
 };
 use rational_motion_testkit::{HelicalMotion, SmoothMotion, rotation_angle};
-
-fn positions_of(d: &rational_motion_testkit::Samples) -> Vec<Position> {
-    d.rotations
-        .iter()
-        .zip(&d.centers)
-        .zip(d.velocities.iter().zip(&d.tangents))
-        .map(|((q, c), (u, t))| {
-            Position::from_quaternion(*c, *q)
-                .with_velocity_quaternion(*u)
-                .with_tangent(*t)
-        })
-        .collect()
-}
+use rational_motion_tests::positions;
 
 /// Random admissible data: seeded smooth or helical motions, random spacing and length;
 /// inadmissible draws (a torsion sign change inside a segment) are discarded.
@@ -38,7 +26,7 @@ fn admissible() -> impl Strategy<Value = Vec<Position>> {
             } else {
                 SmoothMotion::new(seed).sample_uniform(0.0, h, count)
             };
-            let p = positions_of(&d);
+            let p = positions(&d);
             let data = HermiteData::new(&p).ok()?;
             fit(
                 &data,
