@@ -178,15 +178,10 @@ impl Alphas {
             norms[c] = raw[c].norm();
         }
         let moderate = amax.iter().all(|m| *m > 1e-60 && *m < 1e60);
-        let mut known_small = false;
         if moderate {
-            let (values, relative) =
-                determinants(&ColumnMinors::<6, Fast>::new(&raw), &norms, &[1.0; 6]);
-            let smallest = relative.iter().fold(f64::INFINITY, |m, r| m.min(r.abs()));
-            if smallest >= ACCURATE_BELOW {
-                return Self::from_values(values, relative, false);
+            if let Some(alphas) = Self::in_f64(&raw, &norms, &[1.0; 6]) {
+                return alphas;
             }
-            known_small = true;
         }
         // Exact power-of-two scaling, then f64 (extreme sizes) or double-double minors.
         let mut scale = [1.0; 6];
@@ -196,18 +191,24 @@ impl Alphas {
             cols[c] = raw[c] * (1.0 / scale[c]); // exact: a power of two
             norms[c] = cols[c].norm();
         }
-        if !known_small {
+        if !moderate {
             // extreme sizes: the f64 determinants of the scaled columns may still do
-            let (values, relative) =
-                determinants(&ColumnMinors::<6, Fast>::new(&cols), &norms, &scale);
-            let smallest = relative.iter().fold(f64::INFINITY, |m, r| m.min(r.abs()));
-            if smallest >= ACCURATE_BELOW {
-                return Self::from_values(values, relative, false);
+            if let Some(alphas) = Self::in_f64(&cols, &norms, &scale) {
+                return alphas;
             }
         }
         let (values, relative) =
             determinants(&ColumnMinors::<6, Accurate>::new(&cols), &norms, &scale);
         Self::from_values(values, relative, true)
+    }
+
+    /// The α's in f64 arithmetic, or `None` when an existence determinant is below
+    /// [`ACCURATE_BELOW`] of its column norms and double-double is needed.
+    #[inline(always)]
+    fn in_f64(cols: &[Quaternion<f64>; 6], norms: &[f64; 6], scale: &[f64; 6]) -> Option<Self> {
+        let (values, relative) = determinants(&ColumnMinors::<6, Fast>::new(cols), norms, scale);
+        let smallest = relative.iter().fold(f64::INFINITY, |m, r| m.min(r.abs()));
+        (smallest >= ACCURATE_BELOW).then(|| Self::from_values(values, relative, false))
     }
 
     fn from_values(values: [f64; 10], relative: [f64; 4], accurate: bool) -> Self {
@@ -245,11 +246,8 @@ impl Alphas {
     /// The scale-free size of one existence determinant: |det| over the product of its
     /// column norms, in [0, 1] by Hadamard's inequality.
     pub fn existence_relative(&self, which: ExistenceDeterminant) -> f64 {
-        let k = ExistenceDeterminant::ALL
-            .iter()
-            .position(|e| *e == which)
-            .unwrap_or(0);
-        self.relative[k].abs()
+        // the variants are declared in the order of `ExistenceDeterminant::ALL`
+        self.relative[which as usize].abs()
     }
 }
 
@@ -264,7 +262,8 @@ mod tests {
                 assert_eq!(KEPT[if i == 0 { j } else { 4 + j }], kept_columns(i, j));
             }
         }
-        for (e, n) in ExistenceDeterminant::ALL.iter().zip(EXISTENCE) {
+        for (k, (e, n)) in ExistenceDeterminant::ALL.iter().zip(EXISTENCE).enumerate() {
+            assert_eq!(*e as usize, k);
             let (i, j) = e.alpha_index();
             assert_eq!(n, if i == 0 { j } else { 4 + j });
         }
