@@ -32,16 +32,11 @@ impl AdmissibilityCondition {
     /// The margin of the condition: positive when it holds. For the sign conditions this
     /// is the ratio itself (negated for the `< 0` one); for the last one it is
     /// $\alpha_{1,2}/\alpha_{1,4} - \alpha_{0,2}/\alpha_{0,4}$.
+    ///
+    /// The formulas are those of [`Admissibility::evaluate`], which forms all five.
     pub fn margin(self, a: &Alphas) -> f64 {
-        let [a00, _a01, a02, a03, a04] = a.alpha0;
-        let [a11, a12, _a13, a14, _a15] = a.alpha1;
-        match self {
-            AdmissibilityCondition::Alpha00OverAlpha03Positive => a00 / a03,
-            AdmissibilityCondition::Alpha00OverAlpha11Positive => a00 / a11,
-            AdmissibilityCondition::Alpha04OverAlpha03Positive => a04 / a03,
-            AdmissibilityCondition::Alpha14OverAlpha11Negative => -(a14 / a11),
-            AdmissibilityCondition::Alpha02Alpha04BelowAlpha12Alpha14 => a12 / a14 - a02 / a04,
-        }
+        // the variants are declared in the order of `ALL`, the order of the margins
+        Admissibility::evaluate(a).margins[self as usize]
     }
 }
 
@@ -66,8 +61,8 @@ pub struct Admissibility {
 }
 
 impl Admissibility {
-    /// Evaluates (6) on the α's of a segment (the same values as
-    /// [`AdmissibilityCondition::margin`], sharing the reciprocals).
+    /// Evaluates (6) on the α's of a segment, in the order of
+    /// [`AdmissibilityCondition::ALL`] (the four reciprocals are formed once).
     pub fn evaluate(alphas: &Alphas) -> Self {
         let [a00, _a01, a02, a03, a04] = alphas.alpha0;
         let [a11, a12, _a13, a14, _a15] = alphas.alpha1;
@@ -95,5 +90,36 @@ impl Admissibility {
             .zip(self.margins)
             .filter(|(_, m)| !(*m > 0.0))
             .map(|(c, m)| (*c, m))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Admissibility, AdmissibilityCondition};
+    use crate::Alphas;
+
+    #[test]
+    fn margins_follow_the_conditions_of_6() {
+        let a = Alphas {
+            alpha0: [1.0, 0.0, 3.0, 4.0, 5.0],
+            alpha1: [2.0, 6.0, 0.0, -8.0, 0.0],
+            relative: [1.0; 4],
+            accurate: false,
+        };
+        // α₀₀/α₀₃, α₀₀/α₁₁, α₀₄/α₀₃, −α₁₄/α₁₁, α₁₂/α₁₄ − α₀₂/α₀₄
+        let want = [0.25, 0.5, 1.25, 4.0, -0.75 - 0.6];
+        let verdict = Admissibility::evaluate(&a);
+        for (k, c) in AdmissibilityCondition::ALL.into_iter().enumerate() {
+            assert_eq!(c as usize, k);
+            assert!((verdict.margins[k] - want[k]).abs() <= 1e-15, "{c}");
+            assert_eq!(c.margin(&a), verdict.margins[k]);
+        }
+        assert!(!verdict.is_admissible());
+        let failures: Vec<_> = verdict.failures().collect();
+        assert_eq!(failures.len(), 1);
+        assert_eq!(
+            failures[0].0,
+            AdmissibilityCondition::Alpha02Alpha04BelowAlpha12Alpha14
+        );
     }
 }
