@@ -144,17 +144,8 @@ impl RationalMotion {
     #[inline]
     pub fn locate(&self, u: f64) -> Result<(usize, f64), Error> {
         let n = self.segments.len();
-        if !(u >= 0.0 && u <= n as f64) {
-            return Err(Error::ParameterOutOfRange { u, segments: n });
-        }
-        // ⌈u⌉ − 1 without libm's ceil (a call on baseline x86-64): truncate, and step back
-        // when u is an integer ≥ 1, which belongs to the end of the previous segment. With
-        // u ∈ [0, N] the conversions are exact; they go through i64 because f64 ↔ i64 is
-        // one instruction each way and f64 ↔ usize a dozen.
-        let i = u as i64;
-        let at_knot = i as f64 == u && i > 0;
-        let k = ((i - i64::from(at_knot)) as usize).min(n.saturating_sub(1));
-        Ok((k, u - k as f64))
+        rational_motion_spherical::segment_of(u, n)
+            .ok_or(Error::ParameterOutOfRange { u, segments: n })
     }
 
     #[inline]

@@ -69,7 +69,7 @@ pub use alphas::{ACCURATE_BELOW, Alphas, DETERMINANT_TOLERANCE, ExistenceDetermi
 pub use error::{Quantity, SphericalError};
 pub use parallel::map_segments;
 pub use segment::{NORM_TOLERANCE, SphericalSegment, check_norm};
-pub use spline::{Mode, SphericalSpline};
+pub use spline::{Mode, SphericalSpline, segment_of};
 
 /// The crate README's examples, compiled and run as doctests.
 #[cfg(doctest)]

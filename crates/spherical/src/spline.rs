@@ -167,17 +167,7 @@ impl SphericalSpline {
     /// [`SphericalError::ParameterOutOfRange`] for $u \notin \[0, N\]$ or NaN.
     pub fn locate(&self, u: f64) -> Result<(usize, f64), SphericalError> {
         let n = self.segments.len();
-        if !(u >= 0.0 && u <= n as f64) {
-            return Err(SphericalError::ParameterOutOfRange { u, segments: n });
-        }
-        // ⌈u⌉ − 1 without libm's ceil (a call on baseline x86-64): truncate, and step back
-        // when u is an integer ≥ 1, which belongs to the end of the previous segment
-        let mut k = u as usize;
-        if k as f64 == u && k > 0 {
-            k -= 1;
-        }
-        let k = k.min(n.saturating_sub(1));
-        Ok((k, u - k as f64))
+        segment_of(u, n).ok_or(SphericalError::ParameterOutOfRange { u, segments: n })
     }
 
     /// $q_S(u)$ (not unit).
@@ -235,4 +225,24 @@ impl SphericalSpline {
         let [q, dq, _] = self.segments[k].q.eval_with_derivatives(t);
         Ok(angular_velocity_body(&q, &dq))
     }
+}
+
+/// The segment and local parameter of a global parameter $u \in \[0, N\]$ on `segments`
+/// = N unit segments with integer knots: $k = \lceil u \rceil - 1$ clamped to
+/// $\[0, N-1\]$, $t = u - k$, so an integer $u = k \ge 1$ is the end ($t = 1$) of segment
+/// $k - 1$ and $u = 0$ the start of segment 0. `None` for $u \notin \[0, N\]$ or NaN.
+///
+/// Shared by [`SphericalSpline::locate`] and the facade's motion, which have the same knots.
+#[inline]
+pub fn segment_of(u: f64, segments: usize) -> Option<(usize, f64)> {
+    if !(u >= 0.0 && u <= segments as f64) {
+        return None;
+    }
+    // ⌈u⌉ − 1 without libm's ceil (a call on baseline x86-64): truncate, and step back
+    // when u is an integer ≥ 1. With u ∈ [0, N] the conversions are exact; they go through
+    // i64 because f64 ↔ i64 is one instruction each way and f64 ↔ usize a dozen.
+    let i = u as i64;
+    let at_knot = i as f64 == u && i > 0;
+    let k = ((i - i64::from(at_knot)) as usize).min(segments.saturating_sub(1));
+    Some((k, u - k as f64))
 }
