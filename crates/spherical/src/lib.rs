@@ -67,7 +67,7 @@ mod spline;
 pub use admissibility::{Admissibility, AdmissibilityCondition};
 pub use alphas::{ACCURATE_BELOW, Alphas, DETERMINANT_TOLERANCE, ExistenceDeterminant};
 pub use error::{Quantity, SphericalError};
-pub use parallel::map_segments;
+pub use parallel::{map_indices, map_segments};
 pub use segment::{NORM_TOLERANCE, SphericalSegment, check_norm};
 pub use spline::{Mode, SphericalSpline, segment_of};
 

@@ -92,8 +92,8 @@ impl SphericalSpline {
             rotations: count,
             velocities: velocities.len(),
         })?;
-        let starts: Vec<usize> = (0..count / 2).map(|k| 2 * k).collect();
-        let segments = crate::map_segments(&starts, |k, &p| {
+        let segments = crate::map_indices(count / 2, |k| {
+            let p = 2 * k;
             let seg = SphericalSegment::solve(
                 k,
                 &[q[p], q[p + 1], q[p + 2]],
