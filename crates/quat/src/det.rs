@@ -51,13 +51,24 @@ fn fast_two_sum(a: f64, b: f64) -> DoubleDouble {
 }
 
 fn two_prod(a: f64, b: f64) -> DoubleDouble {
+    two_prod_split(a, split(a), b, split(b))
+}
+
+/// Dekker's exact product of `a` and `b`, given their splits `(ah, al)`, `(bh, bl)`.
+#[inline]
+fn two_prod_split(a: f64, (ah, al): (f64, f64), b: f64, (bh, bl): (f64, f64)) -> DoubleDouble {
     let p = a * b;
-    let (ah, al) = split(a);
-    let (bh, bl) = split(b);
     DoubleDouble {
         hi: p,
         lo: ((ah * bh - p) + ah * bl + al * bh) + al * bl,
     }
+}
+
+/// The double-double product of `a` and `b`, given the splits of their leading parts.
+#[inline]
+fn mul_split(a: DoubleDouble, sa: (f64, f64), b: DoubleDouble, sb: (f64, f64)) -> DoubleDouble {
+    let p = two_prod_split(a.hi, sa, b.hi, sb);
+    fast_two_sum(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi))
 }
 
 impl DoubleDouble {
@@ -119,8 +130,7 @@ impl std::ops::Mul for DoubleDouble {
     type Output = Self;
     /// Product, accurate to about $2^{-104}$ relative.
     fn mul(self, o: Self) -> Self {
-        let p = two_prod(self.hi, o.hi);
-        fast_two_sum(p.hi, p.lo + (self.hi * o.lo + self.lo * o.hi))
+        mul_split(self, split(self.hi), o, split(o.hi))
     }
 }
 
@@ -193,28 +203,22 @@ impl MinorArithmetic for Fast {
 #[derive(Debug, Clone, Copy, Default)]
 pub struct SplitDoubleDouble {
     value: DoubleDouble,
-    hi_hi: f64,
-    hi_lo: f64,
+    /// `split(value.hi)`.
+    hi_split: (f64, f64),
 }
 
 impl SplitDoubleDouble {
     fn new(value: DoubleDouble) -> Self {
-        let (hi_hi, hi_lo) = split(value.hi);
         Self {
             value,
-            hi_hi,
-            hi_lo,
+            hi_split: split(value.hi),
         }
     }
 
     /// The product, as `DoubleDouble * DoubleDouble` but with the splits at hand.
     #[inline]
     fn mul(&self, o: &Self) -> DoubleDouble {
-        let (a, b) = (self.value, o.value);
-        let p = a.hi * b.hi;
-        let e = ((self.hi_hi * o.hi_hi - p) + self.hi_hi * o.hi_lo + self.hi_lo * o.hi_hi)
-            + self.hi_lo * o.hi_lo;
-        fast_two_sum(p, e + (a.hi * b.lo + a.lo * b.hi))
+        mul_split(self.value, self.hi_split, o.value, o.hi_split)
     }
 }
 
