@@ -42,15 +42,8 @@ fn evaluation_allocates_nothing() {
 #[test]
 fn single_segment_solves_allocate_nothing() {
     let d = spec::three_positions();
-    let q = [d.rotations[0], d.rotations[1], d.rotations[2]];
-    let u = [d.velocities[0], d.velocities[1], d.velocities[2]];
-    let close = spec::sample(&[0.5, 0.53, 0.56]);
-    let qc = [close.rotations[0], close.rotations[1], close.rotations[2]];
-    let uc = [
-        close.velocities[0],
-        close.velocities[1],
-        close.velocities[2],
-    ];
+    let (q, u) = d.segment_quaternions(0);
+    let (qc, uc) = spec::close_positions().segment_quaternions(0);
     let seg = SphericalSegment::solve(0, &q, &u).unwrap();
     let input = SegmentInput::new(
         &seg,

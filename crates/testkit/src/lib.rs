@@ -39,6 +39,21 @@ pub struct Samples {
     pub tangents: Vec<Vector3<f64>>,
 }
 
+impl Samples {
+    /// The rotations and velocity quaternions of positions `first`, `first + 1`,
+    /// `first + 2`: one segment's data for the spherical solve.
+    ///
+    /// # Panics
+    /// When fewer than `first + 3` positions were sampled.
+    pub fn segment_quaternions(
+        &self,
+        first: usize,
+    ) -> ([Quaternion<f64>; 3], [Quaternion<f64>; 3]) {
+        let three = |v: &[Quaternion<f64>]| [v[first], v[first + 1], v[first + 2]];
+        (three(&self.rotations), three(&self.velocities))
+    }
+}
+
 pub use spec::normalize_with_derivative;
 
 /// A seeded random smooth motion: each quaternion component is a constant (together a
