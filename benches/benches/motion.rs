@@ -12,23 +12,8 @@ use nalgebra::Isometry3;
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use rational_motion::{Coupling, FitOptions, Method, fit};
-use rational_motion_benches::data;
+use rational_motion_benches::{data, single_threaded};
 use std::hint::black_box;
-
-fn single_threaded<R: Send>(f: impl FnOnce() -> R + Send) -> R {
-    #[cfg(feature = "parallel")]
-    {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(1)
-            .build()
-            .unwrap()
-            .install(f)
-    }
-    #[cfg(not(feature = "parallel"))]
-    {
-        f()
-    }
-}
 
 fn fits(c: &mut Criterion) {
     let d = data(2001);

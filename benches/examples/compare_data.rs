@@ -4,14 +4,13 @@
 //! `DIR/keys.json` (the 2001 rotations of the benchmark motion, scalar first, at key times
 //! 0, 1, …, 2000) and `DIR/ours.json` (median wall-clock times of our degree-5 fit of the
 //! same positions and of 100 000 pose evaluations into a buffer, single-threaded).
-//! Needs the `parallel` feature of the benches crate (on by default) for the 1-thread pool.
 
 // A tool run by hand: errors end it with a message.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
 
 use nalgebra::Isometry3;
 use rational_motion::{FitOptions, Method, fit};
-use rational_motion_benches::data;
+use rational_motion_benches::{data, single_threaded};
 use std::time::Instant;
 
 const KEYS: usize = 2001;
@@ -30,20 +29,17 @@ fn main() {
     std::fs::write(dir.join("keys.json"), serde_json::to_string(&keys).unwrap()).unwrap();
 
     let options = FitOptions::default();
-    let mut fit_times = Vec::new();
-    let mut motion = None;
     // single-threaded, as SciPy is
-    let single = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .unwrap();
-    for _ in 0..15 {
-        let t = Instant::now();
-        let m = single.install(|| fit(&d, Method::Degree5, &options).unwrap());
-        fit_times.push(t.elapsed().as_secs_f64());
-        motion = Some(m);
-    }
-    let motion = motion.unwrap();
+    let (fit_times, motion) = single_threaded(|| {
+        let mut times = Vec::new();
+        let mut motion = None;
+        for _ in 0..15 {
+            let t = Instant::now();
+            motion = Some(fit(&d, Method::Degree5, &options).unwrap());
+            times.push(t.elapsed().as_secs_f64());
+        }
+        (times, motion.unwrap())
+    });
     let mut out = vec![Isometry3::identity(); motion.segment_count() * SAMPLES_PER_SEGMENT + 1];
     let mut sample_times = Vec::new();
     for _ in 0..15 {

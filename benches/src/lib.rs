@@ -33,3 +33,22 @@ fn unreachable_data(e: &rational_motion::Error) -> ! {
     eprintln!("benchmark data rejected: {e}");
     std::process::exit(2)
 }
+
+/// Runs `f` single-threaded: with the `parallel` feature inside a one-thread rayon pool,
+/// so that the fits' per-segment maps run one after the other; directly without it.
+pub fn single_threaded<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    #[cfg(feature = "parallel")]
+    {
+        match rayon::ThreadPoolBuilder::new().num_threads(1).build() {
+            Ok(pool) => pool.install(f),
+            Err(e) => {
+                eprintln!("cannot build a one-thread pool: {e}");
+                std::process::exit(2)
+            }
+        }
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        f()
+    }
+}
