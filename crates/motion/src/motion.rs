@@ -54,24 +54,32 @@ impl MotionSegment {
         )
     }
 
-    /// The centre $c$ and its derivative $c'$ at local `t`.
+    /// $q$, $q'$, the centre $c = w/r$ and its derivative $c' = (w' - c\,r')/r$ at local
+    /// `t`, with $r' = 2\,q \cdot q'$: what the evaluators below share.
     #[inline]
-    pub fn center(&self, t: f64) -> (Vector3<f64>, Vector3<f64>) {
-        let [w0, w1, _] = self.w.eval_with_derivatives(t);
-        let [q, dq, _] = self.q.eval_with_derivatives(t);
-        let r = q.norm_squared();
-        let dr = 2.0 * q.dot(&dq);
-        let c = w0 / r;
-        (c, (w1 - c * dr) / r)
-    }
-
-    /// Position, velocity and angular velocity at local `t`.
-    pub fn state(&self, t: f64) -> State {
+    fn with_centre(
+        &self,
+        t: f64,
+    ) -> (Quaternion<f64>, Quaternion<f64>, Vector3<f64>, Vector3<f64>) {
         let [q, dq, _] = self.q.eval_with_derivatives(t);
         let [w0, w1, _] = self.w.eval_with_derivatives(t);
         let r = q.norm_squared();
         let c = w0 / r;
         let dc = (w1 - c * (2.0 * q.dot(&dq))) / r;
+        (q, dq, c, dc)
+    }
+
+    /// The centre $c$ and its derivative $c'$ at local `t`.
+    #[inline]
+    pub fn center(&self, t: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let (_, _, c, dc) = self.with_centre(t);
+        (c, dc)
+    }
+
+    /// Position, velocity and angular velocity at local `t`. The pose is exactly
+    /// [`MotionSegment::pose`]'s (its own evaluation scheme, so the two agree to the bit).
+    pub fn state(&self, t: f64) -> State {
+        let (q, dq, _, dc) = self.with_centre(t);
         State {
             pose: self.pose(t),
             linear_velocity: dc,
@@ -81,8 +89,7 @@ impl MotionSegment {
 
     /// The velocity of the body point `p` at local `t`: $c' + R'\hat p$.
     pub fn point_velocity(&self, t: f64, p: &Vector3<f64>) -> Vector3<f64> {
-        let (_, dc) = self.center(t);
-        let [q, dq, _] = self.q.eval_with_derivatives(t);
+        let (q, dq, _, dc) = self.with_centre(t);
         dc + chi_derivative(&q, &dq) * p
     }
 }
