@@ -4,9 +4,6 @@
 //! `motion/fit_*` run single-threaded (inside a one-thread rayon pool when the `parallel`
 //! feature is on); `motion/fit_*_parallel/1000` use every core.
 
-// Bench code: fixed, valid data; a panic is a broken benchmark, not a user crash.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
-
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use nalgebra::Isometry3;
 use rand::rngs::StdRng;
@@ -20,30 +17,27 @@ fn fits(c: &mut Criterion) {
     let mut g = c.benchmark_group("motion");
     g.sample_size(30);
     let cases = [
-        ("fit_deg5_local", Method::Degree5, Coupling::Local),
-        ("fit_deg5_coupled", Method::Degree5, Coupling::Coupled),
-        ("fit_deg6_local", Method::Degree6, Coupling::Local),
+        ("fit_deg5_local", Method::Degree5(Coupling::Local)),
+        ("fit_deg5_coupled", Method::Degree5(Coupling::Coupled)),
+        ("fit_deg6_local", Method::Degree6(Coupling::Local)),
     ];
-    for (name, method, coupling) in cases {
-        let options = FitOptions {
-            coupling,
-            ..Default::default()
-        };
+    for (name, method) in cases {
+        let options = FitOptions::DEFAULT.with_method(method);
         g.bench_with_input(BenchmarkId::new(name, 1000), &options, |b, o| {
-            single_threaded(|| b.iter(|| fit(black_box(&d), method, o).unwrap()))
+            single_threaded(|| b.iter(|| fit(black_box(&d), o).unwrap()))
         });
         #[cfg(feature = "parallel")]
         g.bench_with_input(
             BenchmarkId::new(format!("{name}_parallel"), 1000),
             &options,
-            |b, o| b.iter(|| fit(black_box(&d), method, o).unwrap()),
+            |b, o| b.iter(|| fit(black_box(&d), o).unwrap()),
         );
     }
     g.finish();
 }
 
 fn evaluation(c: &mut Criterion) {
-    let m = fit(&data(2001), Method::Degree5, &FitOptions::default()).unwrap();
+    let m = fit(&data(2001), &FitOptions::DEFAULT).unwrap();
     let mut rng = StdRng::seed_from_u64(7);
     let us: Vec<f64> = (0..1024).map(|_| rng.random_range(0.0..1000.0)).collect();
     let mut i = 0;

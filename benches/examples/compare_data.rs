@@ -5,11 +5,8 @@
 //! 0, 1, …, 2000) and `DIR/ours.json` (median wall-clock times of our degree-5 fit of the
 //! same positions and of 100 000 pose evaluations into a buffer, single-threaded).
 
-// A tool run by hand: errors end it with a message.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
-
 use nalgebra::Isometry3;
-use rational_motion::{FitOptions, Method, fit};
+use rational_motion::{FitOptions, fit};
 use rational_motion_benches::{data, single_threaded};
 use std::time::Instant;
 
@@ -25,17 +22,22 @@ fn main() {
     let dir = std::path::PathBuf::from(std::env::args().nth(1).unwrap_or_else(|| ".".into()));
     std::fs::create_dir_all(&dir).unwrap();
     let d = data(KEYS);
-    let keys: Vec<[f64; 4]> = d.rotations().iter().map(|q| [q.w, q.i, q.j, q.k]).collect();
+    let keys: Vec<[f64; 4]> = d
+        .rotations()
+        .rotations()
+        .iter()
+        .map(|q| [q.w, q.i, q.j, q.k])
+        .collect();
     std::fs::write(dir.join("keys.json"), serde_json::to_string(&keys).unwrap()).unwrap();
 
-    let options = FitOptions::default();
+    let options = FitOptions::DEFAULT;
     // single-threaded, as SciPy is
     let (fit_times, motion) = single_threaded(|| {
         let mut times = Vec::new();
         let mut motion = None;
         for _ in 0..15 {
             let t = Instant::now();
-            motion = Some(fit(&d, Method::Degree5, &options).unwrap());
+            motion = Some(fit(&d, &options).unwrap());
             times.push(t.elapsed().as_secs_f64());
         }
         (times, motion.unwrap())

@@ -20,32 +20,26 @@ pub fn positions(count: usize) -> Vec<Position> {
 }
 
 /// The prepared data of [`positions`].
+///
+/// # Panics
+/// Never for counts 2N + 1 ≥ 3: the helical motion is valid data (tested in `tests/`).
 pub fn data(count: usize) -> HermiteData {
-    match HermiteData::new(&positions(count)) {
-        Ok(d) => d,
-        // the helical motion is valid data for every count ≥ 3 (tested in tests/)
-        Err(e) => unreachable_data(&e),
-    }
-}
-
-#[cold]
-fn unreachable_data(e: &rational_motion::Error) -> ! {
-    eprintln!("benchmark data rejected: {e}");
-    std::process::exit(2)
+    HermiteData::new(&positions(count)).expect("the helical benchmark motion is valid data")
 }
 
 /// Runs `f` single-threaded: with the `parallel` feature inside a one-thread rayon pool,
 /// so that the fits' per-segment maps run one after the other; directly without it.
+///
+/// # Panics
+/// If rayon cannot build the pool.
 pub fn single_threaded<R: Send>(f: impl FnOnce() -> R + Send) -> R {
     #[cfg(feature = "parallel")]
     {
-        match rayon::ThreadPoolBuilder::new().num_threads(1).build() {
-            Ok(pool) => pool.install(f),
-            Err(e) => {
-                eprintln!("cannot build a one-thread pool: {e}");
-                std::process::exit(2)
-            }
-        }
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .expect("a one-thread pool")
+            .install(f)
     }
     #[cfg(not(feature = "parallel"))]
     {

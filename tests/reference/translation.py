@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Independent reference values for the SPEC §6 example (rational-motion).
+"""Independent reference values for the worked example (rational-motion, docs/maths.md §10).
 
 Recomputes, with code that shares nothing with the Rust crates, the spherical closed
 form (3)-(5), the four translational methods (a)-(d) and the coupled variant on the
@@ -47,7 +47,7 @@ def cubic(Q,U,phi,mu):
     return [a0,a1,a2,a3]
 
 # ---- translational part ----
-# Independent reference for SPEC §5: Hermite bases by solving confluent Vandermonde
+# Independent reference for maths §5: Hermite bases by solving confluent Vandermonde
 # systems (numpy), integrals by mpmath.quad at 30 digits, systems by numpy.
 from mpmath import mp, mpf, quad
 mp.dps = 30

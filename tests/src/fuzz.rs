@@ -1,15 +1,16 @@
 //! The fuzzing path, shared by the cargo-fuzz target (`fuzz/fuzz_targets/fit_json.rs`)
 //! and the replay of recorded crash inputs (`tests/tests/fuzz_regressions.rs`).
 
-use nalgebra::Vector3;
+use nalgebra::Point3;
 use rational_motion::format::positions_from_json;
-use rational_motion::{Coupling, FitOptions, HermiteData, Method, RationalMotion, fit};
+use rational_motion::{
+    Coupling, FitOptions, HermiteData, Method, Mode, RationalMotion, box_corners, fit,
+};
 
 /// Evaluates a motion everywhere a user might, and checks that every number is finite.
 ///
 /// # Panics
 /// On a non-finite result: that is the bug the fuzzer looks for.
-#[allow(clippy::panic, clippy::expect_used)]
 pub fn exercise(m: &RationalMotion) {
     for u in m.uniform_parameters(4) {
         let pose = m.pose(u).expect("u in range");
@@ -21,24 +22,21 @@ pub fn exercise(m: &RationalMotion) {
             pose.rotation.coords.iter().all(|x| x.is_finite()),
             "non-finite rotation at u = {u}"
         );
-        let v = m
-            .point_velocity(u, &Vector3::new(0.5, -0.5, 0.25))
-            .expect("u in range");
+        let v = m.point_velocity(u, [0.5, -0.5, 0.25]).expect("u in range");
         assert!(
             v.iter().all(|x| x.is_finite()),
             "non-finite velocity at u = {u}"
         );
     }
-    let report = m.check(&Vector3::zeros(), &Vector3::new(1.0, 1.0, 1.0));
+    let corners = box_corners(&Point3::origin(), &Point3::new(1.0, 1.0, 1.0));
     assert!(
-        report
-            .junctions
+        m.junctions(&corners)
             .iter()
             .all(|j| j.worst_corner_angle.is_finite()),
         "non-finite junction angle"
     );
     for k in 0..m.segment_count() {
-        if let Ok(b) = m.bezier(k, &Vector3::new(1.0, 0.0, 0.0)) {
+        if let Ok(b) = m.bezier(k, [1.0, 0.0, 0.0]) {
             assert!(
                 b.eval(0.5).iter().all(|x| x.is_finite()),
                 "non-finite Bézier point"
@@ -53,34 +51,36 @@ pub fn exercise(m: &RationalMotion) {
 ///
 /// # Panics
 /// On any failure of the library to give an error or a finite motion.
-#[allow(clippy::panic, clippy::expect_used)]
 pub fn replay(data: &[u8]) {
     let Some((&opts, rest)) = data.split_first() else {
         return;
     };
     let text = String::from_utf8_lossy(rest);
-    let method = [
-        Method::Fixed,
-        Method::Degree4,
-        Method::Degree5,
-        Method::Degree6,
-    ][(opts & 3) as usize];
-    let options = FitOptions {
-        coupling: if opts & 4 != 0 {
-            Coupling::Coupled
-        } else {
-            Coupling::Local
-        },
-        strict: opts & 8 != 0,
-        delta: f64::from(opts >> 4) / 15.0,
-        ..Default::default()
+    let coupling = if opts & 4 != 0 {
+        Coupling::Coupled
+    } else {
+        Coupling::Local
     };
+    let method = match opts & 3 {
+        0 => Method::FixedBeta(None),
+        1 => Method::Degree4,
+        2 => Method::Degree5(coupling),
+        _ => Method::Degree6(coupling),
+    };
+    let options = FitOptions::DEFAULT
+        .with_method(method)
+        .with_mode(if opts & 8 != 0 {
+            Mode::Strict
+        } else {
+            Mode::Lenient
+        })
+        .with_delta(f64::from(opts >> 4) / 15.0);
     if let Ok(positions) = positions_from_json(&text) {
         if let Ok(d) = HermiteData::new(&positions) {
-            if let Ok(m) = fit(&d, method, &options) {
+            if let Ok(m) = fit(&d, &options) {
                 exercise(&m);
-                let back =
-                    RationalMotion::from_json(&m.to_json()).expect("own motion files read back");
+                let file = m.to_json().expect("a fitted motion has finite numbers");
+                let back = RationalMotion::from_json(&file).expect("own motion files read back");
                 assert!(back == m, "motion file round trip");
             }
         }

@@ -1,10 +1,10 @@
-//! Cross-crate integration tests live in `tests/tests/`; this library holds their shared
-//! helpers.
+//! The workspace's integration tests live in `tests/tests/`; this library holds their shared
+//! helpers (and the fuzz target's path, [`fuzz`]).
 
 use nalgebra::Quaternion;
 use rand::RngExt;
-use rational_motion::Position;
-use rational_motion_testkit::Samples;
+use rational_motion::{HermiteData, Position};
+use rational_motion_testkit::{Samples, spec};
 
 /// The facade's positions for sampled test data: centre, rotation, velocity quaternion and
 /// tangent of every sample.
@@ -21,6 +21,29 @@ pub fn positions(d: &Samples) -> Vec<Position> {
         .collect()
 }
 
+/// The worked example's positions at the parameters `s` (with velocity quaternions and
+/// unit tangents).
+pub fn spec_positions(s: &[f64]) -> Vec<Position> {
+    positions(&spec::sample(s))
+}
+
+/// The validated data of the worked example's five positions, $s = 0, ½, 1, 3/2, 2$.
+pub fn five_positions() -> HermiteData {
+    match HermiteData::new(&spec_positions(&[0.0, 0.5, 1.0, 1.5, 2.0])) {
+        Ok(d) => d,
+        Err(e) => panic!("the worked example is valid data: {e}"),
+    }
+}
+
+/// Rotations and centres only (no derivative data) of sampled data.
+pub fn poses(d: &Samples) -> Vec<Position> {
+    d.rotations
+        .iter()
+        .zip(&d.centers)
+        .map(|(q, c)| Position::from_quaternion(*c, *q))
+        .collect()
+}
+
 /// A random quaternion with components uniform in `[-1, 1)`.
 pub fn random_quaternion<R: RngExt>(rng: &mut R) -> Quaternion<f64> {
     Quaternion::new(
@@ -34,7 +57,7 @@ pub fn random_quaternion<R: RngExt>(rng: &mut R) -> Quaternion<f64> {
 /// Rounds every number in a JSON value for snapshots: to 9 significant digits, with
 /// magnitudes below 1e-9 written as 0. What is rounded away is rounding noise (the
 /// last digits of sums, quadrature error estimates near 1e-12), which may differ between
-/// platforms' math libraries; what is kept is far beyond the SPEC's printed precision.
+/// platforms' math libraries; what is kept is far beyond the source's printed precision.
 pub fn rounded(v: serde_json::Value) -> serde_json::Value {
     use serde_json::Value;
     match v {

@@ -1,27 +1,35 @@
-//! Every class of bad input from the robustness issue, each triggered once through the
-//! public API, asserting the error variant and its message (the CLI prints exactly that
-//! message, see `crates/cli/tests/cli.rs`).
-
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+//! Every class of bad input, each triggered once through the public API, asserting the
+//! error variant and its message (the CLI prints exactly that message, see
+//! `crates/cli/tests/cli.rs`).
 
 use nalgebra::{Isometry3, Quaternion, Vector3};
-use rational_motion::example::{five_positions, three_positions};
 use rational_motion::format::positions_from_json;
-use rational_motion::spherical::{AdmissibilityCondition, ExistenceDeterminant, SphericalError};
-use rational_motion::translation::{Input, TranslationError};
-use rational_motion::{
-    Error, Field, FitOptions, HermiteData, Method, Position, RationalMotion, Velocity, fit,
+use rational_motion::poly::OutOfRange;
+use rational_motion::spherical::{
+    AdmissibilityCondition, ExistenceDeterminant, KeyError, SegmentError, SphericalError,
 };
+use rational_motion::translation::{CentreKeyError, OptionsError, TranslationError};
+use rational_motion::{
+    Coupling, Error, FitOptions, HermiteData, Method, Mode, Position, RationalMotion, Velocity, fit,
+};
+use rational_motion_tests::{five_positions, spec_positions};
+
+fn five() -> Vec<Position> {
+    spec_positions(&[0.0, 0.5, 1.0, 1.5, 2.0])
+}
+
+fn three() -> Vec<Position> {
+    spec_positions(&[0.0, 1.0, 2.0])
+}
 
 fn prepare(f: impl FnOnce(&mut Vec<Position>)) -> Result<HermiteData, Error> {
-    let mut p = five_positions();
+    let mut p = five();
     f(&mut p);
     HermiteData::new(&p)
 }
 
-fn fit_with(positions: &[Position], method: Method, options: FitOptions) -> Error {
-    fit(&HermiteData::new(positions).unwrap(), method, &options).unwrap_err()
+fn fit_with(positions: &[Position], options: FitOptions) -> Error {
+    fit(&HermiteData::new(positions).unwrap(), &options).unwrap_err()
 }
 
 /// The error and its one-line message.
@@ -35,40 +43,37 @@ fn even_or_too_few_positions() {
     let e = prepare(|p| p.truncate(4)).unwrap_err();
     check(
         e,
-        Error::PositionCount { count: 4 },
+        Error::Rotations(KeyError::PositionCount { count: 4 }),
         "4 positions given: a motion needs an odd number of positions, at least 3 (2N + 1 for N segments)",
     );
     assert_eq!(
         prepare(|p| p.truncate(1)).unwrap_err(),
-        Error::PositionCount { count: 1 }
+        Error::Rotations(KeyError::PositionCount { count: 1 })
     );
     assert_eq!(
         HermiteData::new(&[]).unwrap_err(),
-        Error::PositionCount { count: 0 }
+        Error::Rotations(KeyError::PositionCount { count: 0 })
     );
 }
 
 #[test]
 fn nan_or_infinite_coordinates_anywhere() {
     type Edit = Box<dyn Fn(&mut Vec<Position>)>;
-    let cases: [(Edit, usize, Field, &str); 4] = [
+    let cases: [(Edit, Error, &str); 4] = [
         (
             Box::new(|p| p[2].center.z = f64::NAN),
-            2,
-            Field::Center,
-            "center",
+            Error::Centres(CentreKeyError::NonFiniteCentre { position: 2 }),
+            "position 2: the center is not finite",
         ),
         (
             Box::new(|p| p[0].rotation.w = f64::INFINITY),
-            0,
-            Field::Rotation,
-            "rotation",
+            Error::Rotations(KeyError::NonFiniteRotation { position: 0 }),
+            "position 0: the rotation is not finite",
         ),
         (
             Box::new(|p| p[4].tangent = Some(Vector3::new(f64::NEG_INFINITY, 0.0, 1.0))),
-            4,
-            Field::Tangent,
-            "tangent",
+            Error::Centres(CentreKeyError::NonFiniteTangent { position: 4 }),
+            "position 4: the tangent is not finite",
         ),
         (
             Box::new(|p| {
@@ -79,18 +84,15 @@ fn nan_or_infinite_coordinates_anywhere() {
                     0.0,
                 )))
             }),
-            3,
-            Field::VelocityQuaternion,
-            "velocity_quaternion",
+            Error::Rotations(KeyError::NonFiniteVelocity {
+                position: 3,
+                form: "velocity_quaternion",
+            }),
+            "position 3: the velocity_quaternion is not finite",
         ),
     ];
-    for (f, position, field, name) in cases {
-        let e = prepare(f).unwrap_err();
-        check(
-            e,
-            Error::NonFinite { position, field },
-            &format!("position {position}: the {name} is not finite"),
-        );
+    for (f, want, message) in cases {
+        check(prepare(f).unwrap_err(), want, message);
     }
 }
 
@@ -99,13 +101,13 @@ fn zero_quaternion_and_zero_tangent() {
     let e = prepare(|p| p[1].rotation = Quaternion::new(0.0, 0.0, 0.0, 0.0)).unwrap_err();
     check(
         e,
-        Error::ZeroQuaternion { position: 1 },
+        Error::Rotations(KeyError::ZeroRotation { position: 1 }),
         "position 1: the rotation quaternion is zero",
     );
     let e = prepare(|p| p[3].tangent = Some(Vector3::zeros())).unwrap_err();
     check(
         e,
-        Error::ZeroTangent { position: 3 },
+        Error::Centres(CentreKeyError::ZeroTangent { position: 3 }),
         "position 3: the tangent has zero length",
     );
 }
@@ -149,46 +151,46 @@ fn derivative_data_on_some_positions_only() {
     let e = prepare(|p| p[2].velocity = None).unwrap_err();
     check(
         e,
-        Error::PartialDerivatives {
+        Error::Rotations(KeyError::PartialVelocities {
             position: 2,
-            field: Field::Velocity,
             example: 0,
-        },
+        }),
         "position 2: velocity data is missing here but given at position 0; give it at every position or at none",
     );
     let e = prepare(|p| p[4].tangent = None).unwrap_err();
     assert_eq!(
         e,
-        Error::PartialDerivatives {
+        Error::Centres(CentreKeyError::PartialTangents {
             position: 4,
-            field: Field::Tangent,
             example: 0
-        }
+        })
     );
 }
 
 #[test]
 fn repeated_and_antipodal_rotations() {
-    let mut p = three_positions();
+    let mut p = three();
     p[1].rotation = p[0].rotation;
     p[1].velocity = p[0].velocity;
-    match fit_with(&p, Method::Degree5, FitOptions::default()) {
-        Error::Spherical(SphericalError::VanishingDeterminant {
+    match fit_with(&p, FitOptions::DEFAULT) {
+        Error::Spherical(SphericalError {
             segment: 0,
-            determinant,
-            ..
+            error: SegmentError::VanishingDeterminant { determinant, .. },
         }) => {
             assert_eq!(determinant, ExistenceDeterminant::Q1Q2Q3U1);
         }
         other => panic!("{other:?}"),
     }
-    let mut p = three_positions();
+    let mut p = three();
     p[2].rotation = -p[0].rotation; // the same rotation as position 0
-    let e = fit_with(&p, Method::Degree5, FitOptions::default());
+    let e = fit_with(&p, FitOptions::DEFAULT);
     assert!(
         matches!(
             e,
-            Error::Spherical(SphericalError::VanishingDeterminant { segment: 0, .. })
+            Error::Spherical(SphericalError {
+                segment: 0,
+                error: SegmentError::VanishingDeterminant { .. }
+            })
         ),
         "{e:?}"
     );
@@ -200,20 +202,15 @@ fn repeated_and_antipodal_rotations() {
 
 #[test]
 fn inadmissible_data_in_strict_mode() {
-    let mut p = three_positions();
+    let mut p = three();
     if let Some(Velocity::Quaternion(u)) = p[0].velocity {
         p[0].velocity = Some(Velocity::Quaternion(-u)); // reverses φ₁
     }
-    let strict = FitOptions {
-        strict: true,
-        ..Default::default()
-    };
-    let e = fit_with(&p, Method::Degree5, strict);
+    let e = fit_with(&p, FitOptions::DEFAULT.with_mode(Mode::Strict));
     match &e {
-        Error::Spherical(SphericalError::Inadmissible {
+        Error::Spherical(SphericalError {
             segment: 0,
-            condition,
-            value,
+            error: SegmentError::Inadmissible { condition, value },
         }) => {
             assert_eq!(
                 *condition,
@@ -229,60 +226,45 @@ fn inadmissible_data_in_strict_mode() {
         "{e}"
     );
     // lenient: fitted, and reported
-    let m = fit(
-        &HermiteData::new(&p).unwrap(),
-        Method::Degree5,
-        &FitOptions::default(),
-    )
-    .unwrap();
+    let m = fit(&HermiteData::new(&p).unwrap(), &FitOptions::DEFAULT).unwrap();
     assert!(!m.diagnostics()[0].admissible);
 }
 
 #[test]
 fn degree4_nonpositive_beta_in_strict_mode() {
-    let strict = FitOptions {
-        strict: true,
-        ..Default::default()
-    };
-    let e = fit_with(&three_positions(), Method::Degree4, strict);
+    let strict = FitOptions::DEFAULT
+        .with_method(Method::Degree4)
+        .with_mode(Mode::Strict);
+    let e = fit_with(&three(), strict);
     match &e {
-        Error::Translation(TranslationError::NonPositiveBeta {
-            segment: 0,
-            position: 0,
-            method: Method::Degree4,
-            beta,
-        }) => assert!(*beta < -4.5),
+        Error::TranslationalPart(TranslationError::NonPositiveBeta { position: 0, beta }) => {
+            assert!(*beta < -4.5)
+        }
         other => panic!("{other:?}"),
     }
     assert_eq!(
         e.to_string(),
-        "segment 0, position 0: Degree4 (b) gives β = -4.504772 ≤ 0 (the tangent is reversed)"
+        "position 0: the method gives β = -4.504772 ≤ 0 (the tangent is reversed, not G¹); use another method, or the lenient mode, which reports it instead"
     );
 }
 
 #[test]
 fn delta_outside_the_unit_interval() {
     for delta in [-0.01, 1.01, f64::NAN] {
-        let e = fit_with(
-            &five_positions(),
-            Method::Degree5,
-            FitOptions {
-                delta,
-                ..Default::default()
-            },
-        );
+        let e = fit_with(&five(), FitOptions::DEFAULT.with_delta(delta));
         assert!(
-            matches!(e, Error::Translation(TranslationError::Delta { .. })),
+            matches!(
+                e,
+                Error::TranslationalPart(TranslationError::Options(OptionsError::Delta { .. }))
+            ),
             "{e:?}"
         );
     }
     let e = fit_with(
-        &five_positions(),
-        Method::Degree6,
-        FitOptions {
-            delta: 3.0,
-            ..Default::default()
-        },
+        &five(),
+        FitOptions::DEFAULT
+            .with_method(Method::Degree6(Coupling::Local))
+            .with_delta(3.0),
     );
     assert_eq!(e.to_string(), "the energy weight δ = 3 must lie in [0, 1]");
 }
@@ -291,56 +273,44 @@ fn delta_outside_the_unit_interval() {
 fn fixed_beta_of_the_wrong_count_or_not_positive() {
     let with = |beta: Vec<f64>| {
         fit_with(
-            &five_positions(),
-            Method::Fixed,
-            FitOptions {
-                beta: Some(beta),
-                ..Default::default()
-            },
+            &five(),
+            FitOptions::DEFAULT.with_method(Method::FixedBeta(Some(beta))),
         )
     };
-    let e = with(vec![1.0; 4]);
     check(
-        e,
-        Error::Translation(TranslationError::Count {
-            input: Input::Beta,
+        with(vec![1.0; 4]),
+        Error::TranslationalPart(TranslationError::FixedBetaCount {
             given: 4,
             expected: 5,
         }),
-        "4 βs given for a spline through 5 positions",
+        "4 fixed tangent lengths β given for 5 positions (give one per position)",
     );
-    let e = with(vec![1.0, 1.0, -0.5, 1.0, 1.0]);
     check(
-        e,
-        Error::Translation(TranslationError::NonPositiveFixedBeta {
+        with(vec![1.0, 1.0, -0.5, 1.0, 1.0]),
+        Error::TranslationalPart(TranslationError::FixedBeta {
             position: 2,
             beta: -0.5,
         }),
-        "position 2: the fixed tangent length β = -0.5 must be positive",
+        "position 2: the fixed tangent length β = -0.5 must be a positive number",
     );
 }
 
 #[test]
 fn parameters_outside_the_motion() {
-    let m = fit(
-        &HermiteData::new(&five_positions()).unwrap(),
-        Method::Degree5,
-        &FitOptions::default(),
-    )
-    .unwrap();
+    let m = fit(&five_positions(), &FitOptions::DEFAULT).unwrap();
     for u in [-1e-300, 2.0 + 1e-15, f64::NAN, f64::INFINITY] {
         assert!(matches!(
             m.pose(u),
-            Err(Error::ParameterOutOfRange { segments: 2, .. })
+            Err(Error::OutOfRange(OutOfRange { segments: 2, .. }))
         ));
     }
     check(
         m.pose(-1.0).unwrap_err(),
-        Error::ParameterOutOfRange {
+        Error::OutOfRange(OutOfRange {
             u: -1.0,
             segments: 2,
-        },
-        "parameter u = -1 is outside the motion's range [0, 2]",
+        }),
+        "parameter u = -1 is outside the range [0, 2]",
     );
     let mut out = vec![Isometry3::identity(); 3];
     check(
@@ -392,13 +362,11 @@ fn unknown_fields_are_refused_by_name() {
 
 #[test]
 fn motion_file_of_another_format_version() {
-    let m = fit(
-        &HermiteData::new(&five_positions()).unwrap(),
-        Method::Degree5,
-        &FitOptions::default(),
-    )
-    .unwrap();
-    let text = m.to_json().replacen("\"version\": 1", "\"version\": 2", 1);
+    let m = fit(&five_positions(), &FitOptions::DEFAULT).unwrap();
+    let text = m
+        .to_json()
+        .unwrap()
+        .replacen("\"version\": 1", "\"version\": 2", 1);
     check(
         RationalMotion::from_json(&text).unwrap_err(),
         Error::Format {

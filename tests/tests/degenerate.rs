@@ -3,23 +3,27 @@
 //! straight centre paths, coordinate scales from 1e-6 to 1e6, large offsets, extreme
 //! velocity scales.
 
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
-
 use nalgebra::Vector3;
-use rational_motion::spherical::SphericalError;
-use rational_motion::translation::{System, TranslationError};
+use rational_motion::quat::rotation_angle;
+use rational_motion::spherical::{SegmentError, SphericalError};
+use rational_motion::translation::{
+    SegmentError as TranslationSegmentError, System, TranslationError,
+};
 use rational_motion::{
     Coupling, Error, FitOptions, HermiteData, Method, Position, RationalMotion, fit,
 };
-use rational_motion_testkit::{HelicalMotion, rotation_angle};
+use rational_motion_testkit::HelicalMotion;
 use rational_motion_tests::positions;
 
 /// Worst relative residual of the interpolation conditions: centres (relative to the
 /// data's size), rotations (angle), tangent directions (angle; where β > 0).
 fn residual(m: &RationalMotion, d: &HermiteData) -> f64 {
-    let scale = d
-        .centers()
+    let (centres, rotations, tangents) = (
+        d.centres().centres(),
+        d.rotations().rotations(),
+        d.centres().tangents(),
+    );
+    let scale = centres
         .iter()
         .map(|c| c.norm())
         .fold(0.0, f64::max)
@@ -30,16 +34,13 @@ fn residual(m: &RationalMotion, d: &HermiteData) -> f64 {
             let p = 2 * k + i;
             let u = k as f64 + t;
             let pose = m.pose(u).unwrap();
-            worst = worst.max((pose.translation.vector - d.centers()[p]).norm() / scale);
+            worst = worst.max((pose.translation.vector - centres[p]).norm() / scale);
             // atan2-based: nalgebra's angle_to (an acos) cannot resolve angles below √ε
-            worst = worst.max(rotation_angle(
-                pose.rotation.quaternion(),
-                &d.rotations()[p],
-            ));
+            worst = worst.max(rotation_angle(pose.rotation.quaternion(), &rotations[p]));
             if g.beta[i] > 0.0 {
                 let (seg, local) = m.locate(u).unwrap();
                 let v = m.segments()[seg].center(local).1;
-                let t = &d.tangents()[p];
+                let t = &tangents[p];
                 worst = worst.max(v.cross(t).norm().atan2(v.dot(t)));
             }
         }
@@ -49,7 +50,7 @@ fn residual(m: &RationalMotion, d: &HermiteData) -> f64 {
 
 /// Fits, and checks the outcome: Ok with residual ≤ 1e-9 and finite output, or a typed
 /// error. Returns whether it fitted.
-fn outcome(name: &str, p: &[Position], method: Method, coupling: Coupling) -> bool {
+fn outcome(name: &str, p: &[Position], method: Method) -> bool {
     let data = match HermiteData::new(p) {
         Ok(d) => d,
         Err(e) => {
@@ -57,17 +58,10 @@ fn outcome(name: &str, p: &[Position], method: Method, coupling: Coupling) -> bo
             return false;
         }
     };
-    match fit(
-        &data,
-        method,
-        &FitOptions {
-            coupling,
-            ..Default::default()
-        },
-    ) {
+    match fit(&data, &FitOptions::DEFAULT.with_method(method.clone())) {
         Ok(m) => {
             let r = residual(&m, &data);
-            assert!(r <= 1e-9, "{name} {method} {coupling:?}: residual {r:e}");
+            assert!(r <= 1e-9, "{name} {method}: residual {r:e}");
             for u in m.uniform_parameters(7) {
                 let pose = m.pose(u).unwrap();
                 assert!(
@@ -87,7 +81,7 @@ fn outcome(name: &str, p: &[Position], method: Method, coupling: Coupling) -> bo
         Err(e) => {
             // typed, with a message naming where
             assert!(
-                matches!(e, Error::Spherical(_) | Error::Translation(_)),
+                matches!(e, Error::Spherical(_) | Error::TranslationalPart(_)),
                 "{name}: {e:?}"
             );
             assert!(!e.to_string().is_empty());
@@ -105,20 +99,25 @@ fn tiny_rotations_between_positions() {
     // positions are refused as too close, naming the segment.
     for h in [0.1, 0.03, 0.01, 3e-3, 1e-3, 3e-4, 1e-4] {
         let p = positions(&HelicalMotion::new(2).sample_uniform(h, 9));
-        for method in [Method::Degree5, Method::Degree6] {
-            let fitted = outcome(&format!("spacing {h}"), &p, method, Coupling::Local);
+        for method in [
+            Method::Degree5(Coupling::Local),
+            Method::Degree6(Coupling::Local),
+        ] {
+            let fitted = outcome(&format!("spacing {h}"), &p, method.clone());
             assert_eq!(fitted, h > 0.02, "spacing {h}, {method}");
             if !fitted {
                 let e = fit(
                     &HermiteData::new(&p).unwrap(),
-                    method,
-                    &FitOptions::default(),
+                    &FitOptions::DEFAULT.with_method(method),
                 )
                 .unwrap_err();
                 assert!(
                     matches!(
                         e,
-                        Error::Spherical(SphericalError::VanishingDeterminant { segment: 0, .. })
+                        Error::Spherical(SphericalError {
+                            segment: 0,
+                            error: SegmentError::VanishingDeterminant { .. }
+                        })
                     ),
                     "{e:?}"
                 );
@@ -137,29 +136,34 @@ fn nearly_straight_centre_paths() {
             x.center = Vector3::new(s, eps * s.sin(), 0.0);
             x.tangent = Some(Vector3::new(1.0, eps * s.cos(), 0.0));
         }
-        for method in [Method::Fixed, Method::Degree5, Method::Degree6] {
-            for coupling in [Coupling::Local, Coupling::Coupled] {
-                assert!(
-                    outcome(&format!("straight ε={eps}"), &p, method, coupling),
-                    "{method} {coupling:?}"
-                );
-            }
+        for method in [
+            Method::FixedBeta(None),
+            Method::Degree5(Coupling::Local),
+            Method::Degree5(Coupling::Coupled),
+            Method::Degree6(Coupling::Local),
+            Method::Degree6(Coupling::Coupled),
+        ] {
+            assert!(
+                outcome(&format!("straight ε={eps}"), &p, method.clone()),
+                "{method}"
+            );
         }
         // Degree 4 forces β from (9), whose columns are the three tangents: parallel
         // tangents make it singular, and that is reported, not solved.
         let e = fit(
             &HermiteData::new(&p).unwrap(),
-            Method::Degree4,
-            &FitOptions::default(),
+            &FitOptions::DEFAULT.with_method(Method::Degree4),
         )
         .unwrap_err();
         assert!(
             matches!(
                 e,
-                Error::Translation(TranslationError::Singular {
+                Error::TranslationalPart(TranslationError::Segment {
                     segment: 0,
-                    system: System::Degree4,
-                    ..
+                    error: TranslationSegmentError::Singular {
+                        system: System::Degree4,
+                        ..
+                    }
                 })
             ),
             "{e:?}"
@@ -175,23 +179,20 @@ fn coordinate_scales_from_a_micrometre_to_a_thousand_kilometres() {
         for x in &mut p {
             x.center *= scale;
         }
-        for (method, coupling) in [
-            (Method::Degree5, Coupling::Local),
-            (Method::Degree6, Coupling::Coupled),
+        for method in [
+            Method::Degree5(Coupling::Local),
+            Method::Degree6(Coupling::Coupled),
         ] {
             assert!(
-                outcome(&format!("scale {scale}"), &p, method, coupling),
+                outcome(&format!("scale {scale}"), &p, method.clone()),
                 "{method} at scale {scale}"
             );
         }
         // fixed tangent lengths are in the data's units: β = 1 at a micrometre scale would
         // be a million times the data's size
         let data = HermiteData::new(&p).unwrap();
-        let beta = FitOptions {
-            beta: Some(vec![scale; p.len()]),
-            ..Default::default()
-        };
-        let m = fit(&data, Method::Fixed, &beta).unwrap();
+        let beta = FitOptions::DEFAULT.with_method(Method::FixedBeta(Some(vec![scale; p.len()])));
+        let m = fit(&data, &beta).unwrap();
         assert!(residual(&m, &data) <= 1e-9, "fixed β = {scale}");
     }
 }
@@ -203,12 +204,12 @@ fn large_offsets_and_extreme_velocity_scales() {
     for x in &mut p {
         x.center += Vector3::new(1e6, -2e6, 5e5);
     }
-    for (method, coupling) in [
-        (Method::Degree5, Coupling::Local),
-        (Method::Degree6, Coupling::Local),
-        (Method::Degree6, Coupling::Coupled),
+    for method in [
+        Method::Degree5(Coupling::Local),
+        Method::Degree6(Coupling::Local),
+        Method::Degree6(Coupling::Coupled),
     ] {
-        assert!(outcome("offset 1e6", &p, method, coupling));
+        assert!(outcome("offset 1e6", &p, method));
     }
     for s in [1e-6, 1e6] {
         let mut p = positions(&d);
@@ -220,8 +221,7 @@ fn large_offsets_and_extreme_velocity_scales() {
         assert!(outcome(
             &format!("velocity × {s}"),
             &p,
-            Method::Degree5,
-            Coupling::Local
+            Method::Degree5(Coupling::Local)
         ));
     }
 }

@@ -1,9 +1,6 @@
 //! The quat and poly layers together: the denominator r = |q|² of a cubic quaternion
 //! curve, its Bernstein form, and exact quadrature of rational integrands built from it.
 
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
-
 use nalgebra::{Matrix3, Quaternion};
 use rand::SeedableRng;
 use rand::rngs::StdRng;
@@ -20,7 +17,7 @@ fn norm_squared_is_the_denominator_of_the_rotation() {
     let mut rng = StdRng::seed_from_u64(100);
     for _ in 0..20 {
         let q = random_cubic(&mut rng);
-        let r = Poly::new(q.norm_squared::<7>());
+        let r: Poly<7> = q.norm_squared();
         for k in 0..=10 {
             let t = k as f64 / 10.0;
             let qt = q.eval(t);
@@ -38,7 +35,7 @@ fn bernstein_weights_of_r_evaluate_to_r() {
     // de Casteljau evaluation must give r(t) back.
     let mut rng = StdRng::seed_from_u64(101);
     let q = random_cubic(&mut rng);
-    let r = Poly::new(q.norm_squared::<7>());
+    let r: Poly<7> = q.norm_squared();
     let b = to_bernstein(&r);
     for t in [0.0, 0.3, 0.5, 0.9, 1.0] {
         let mut pts = b;
@@ -80,6 +77,6 @@ fn angular_speed_integral_by_adaptive_and_brute_force_quadrature_agree() {
         .integrate_composite(0.0, 1.0, 16, integrand);
     assert!((adaptive.value[0] - brute).abs() <= 1e-12 * brute.abs());
     assert!(adaptive.error <= 1e-12 * adaptive.value[0].abs() * 1.0001);
-    // and the rotation at the end is what χ says
+    // χ does not see the length or the sign of q, so the integrand is that of the rotation
     assert!((chi(&q.eval(1.0)) - chi(&(q.eval(1.0) * -3.0))).norm() < 1e-15);
 }

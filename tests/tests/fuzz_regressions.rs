@@ -1,9 +1,6 @@
 //! Inputs the fuzzer (`fuzz/`, cargo fuzz) found crashes with, kept in
 //! `tests/fuzz-regressions/` and replayed through the fuzz target's own path.
 
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
-
 use rational_motion::RationalMotion;
 use rational_motion_tests::fuzz::replay;
 

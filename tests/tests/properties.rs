@@ -3,16 +3,38 @@
 //! round trip — and over random garbage: fitting returns an error or a finite motion,
 //! never panics.
 
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
-
-use nalgebra::{Quaternion, Vector3};
+use nalgebra::{Point3, Quaternion, Vector3};
 use proptest::prelude::*;
+use rational_motion::quat::rotation_angle;
 use rational_motion::{
-    Coupling, FitOptions, HermiteData, Method, Position, RationalMotion, Velocity, fit,
+    Coupling, FitOptions, HermiteData, Method, Mode, Position, RationalMotion, Velocity,
+    box_corners, fit,
 };
-use rational_motion_testkit::{HelicalMotion, SmoothMotion, rotation_angle};
+use rational_motion_testkit::{HelicalMotion, SmoothMotion};
 use rational_motion_tests::positions;
+
+fn with(method: Method) -> FitOptions {
+    FitOptions::DEFAULT.with_method(method)
+}
+
+fn unit_cube() -> [Point3<f64>; 8] {
+    box_corners(&Point3::origin(), &Point3::new(1.0, 1.0, 1.0))
+}
+
+/// The method of an index 0..4 and a coupling flag.
+fn method_of(index: usize, coupled: bool) -> Method {
+    let coupling = if coupled {
+        Coupling::Coupled
+    } else {
+        Coupling::Local
+    };
+    match index {
+        0 => Method::FixedBeta(None),
+        1 => Method::Degree4,
+        2 => Method::Degree5(coupling),
+        _ => Method::Degree6(coupling),
+    }
+}
 
 /// Random admissible data: seeded smooth or helical motions, random spacing and length;
 /// inadmissible draws (a torsion sign change inside a segment) are discarded.
@@ -28,15 +50,7 @@ fn admissible() -> impl Strategy<Value = Vec<Position>> {
             };
             let p = positions(&d);
             let data = HermiteData::new(&p).ok()?;
-            fit(
-                &data,
-                Method::Degree5,
-                &FitOptions {
-                    strict: true,
-                    ..Default::default()
-                },
-            )
-            .ok()?;
+            fit(&data, &FitOptions::DEFAULT.with_mode(Mode::Strict)).ok()?;
             Some(p)
         },
     )
@@ -48,18 +62,19 @@ proptest! {
     #[test]
     fn interpolation_and_g1(p in admissible(), deg6 in any::<bool>(), delta in 0.0f64..=1.0) {
         let data = HermiteData::new(&p).unwrap();
-        let method = if deg6 { Method::Degree6 } else { Method::Degree5 };
-        let scale = data.centers().iter().map(|c| c.norm()).fold(1.0, f64::max);
+        let (centres, rotations) = (data.centres().centres(), data.rotations().rotations());
+        let scale = centres.iter().map(|c| c.norm()).fold(1.0, f64::max);
         for coupling in [Coupling::Local, Coupling::Coupled] {
-            let m = fit(&data, method, &FitOptions { coupling, delta, ..Default::default() }).unwrap();
+            let method = if deg6 { Method::Degree6(coupling) } else { Method::Degree5(coupling) };
+            let m = fit(&data, &with(method).with_delta(delta)).unwrap();
             for (k, d) in m.diagnostics().iter().enumerate() {
                 for (i, t) in [0.0, d.t2, 1.0].into_iter().enumerate() {
                     let pose = m.pose(k as f64 + t).unwrap();
-                    prop_assert!((pose.translation.vector - data.centers()[2 * k + i]).norm() <= 1e-11 * scale);
-                    prop_assert!(rotation_angle(pose.rotation.quaternion(), &data.rotations()[2 * k + i]) <= 1e-11);
+                    prop_assert!((pose.translation.vector - centres[2 * k + i]).norm() <= 1e-11 * scale);
+                    prop_assert!(rotation_angle(pose.rotation.quaternion(), &rotations[2 * k + i]) <= 1e-11);
                 }
             }
-            for j in m.junctions(&Vector3::zeros(), &Vector3::new(1.0, 1.0, 1.0)) {
+            for j in m.junctions(&unit_cube()) {
                 // the centre is G¹ when the two sides' β agree in sign (a minimiser may
                 // return β ≤ 0 on wild data: reported, and the tangent reverses there)
                 if j.beta[0] * j.beta[1] > 0.0 {
@@ -76,14 +91,14 @@ proptest! {
     #[test]
     fn coupled_energy_is_minimal(p in admissible(), dir in proptest::collection::vec(-1.0f64..1.0, 15), eps in 1e-3f64..1e-2) {
         let data = HermiteData::new(&p).unwrap();
-        let m = fit(&data, Method::Degree5, &FitOptions { coupling: Coupling::Coupled, ..Default::default() }).unwrap();
-        let n = data.len();
+        let m = fit(&data, &with(Method::Degree5(Coupling::Coupled))).unwrap();
+        let n = data.position_count();
         let beta: Vec<f64> = (0..n).map(|i| {
             let d = &m.diagnostics()[(i / 2).min(m.segment_count() - 1)];
             if i / 2 < m.segment_count() { d.beta[i % 2] } else { d.beta[2] }
         }).collect();
         let total = |b: Vec<f64>| -> f64 {
-            let f = fit(&data, Method::Fixed, &FitOptions { beta: Some(b), ..Default::default() }).unwrap();
+            let f = fit(&data, &with(Method::FixedBeta(Some(b)))).unwrap();
             f.diagnostics().iter().map(|d| d.energy.total).sum()
         };
         // method (a) takes positive β only
@@ -97,24 +112,22 @@ proptest! {
     #[test]
     fn bezier_export_equals_evaluation(p in admissible(), px in -2.0f64..2.0, py in -2.0f64..2.0, pz in -2.0f64..2.0) {
         let data = HermiteData::new(&p).unwrap();
-        let m = fit(&data, Method::Degree6, &FitOptions::default()).unwrap();
-        let point = Vector3::new(px, py, pz);
+        let m = fit(&data, &with(Method::Degree6(Coupling::Local))).unwrap();
+        let point = Point3::new(px, py, pz);
         for k in 0..m.segment_count() {
-            let b = m.bezier(k, &point).unwrap();
+            let b = m.bezier(k, point).unwrap();
             for j in 0..=8 {
                 let t = j as f64 / 8.0;
-                let exact = m.point(k as f64 + t, &point).unwrap();
-                prop_assert!((b.eval(t) - exact).norm() <= 1e-11 * exact.norm().max(1.0));
+                let exact = m.point(k as f64 + t, point).unwrap();
+                prop_assert!((b.eval(t) - exact).norm() <= 1e-11 * exact.coords.norm().max(1.0));
             }
         }
     }
 
     #[test]
     fn motion_files_round_trip(p in admissible(), method in 0usize..4, coupled in any::<bool>()) {
-        let method = [Method::Fixed, Method::Degree4, Method::Degree5, Method::Degree6][method];
-        let coupling = if coupled && matches!(method, Method::Degree5 | Method::Degree6) { Coupling::Coupled } else { Coupling::Local };
-        let m = fit(&HermiteData::new(&p).unwrap(), method, &FitOptions { coupling, ..Default::default() }).unwrap();
-        let back = RationalMotion::from_json(&m.to_json()).unwrap();
+        let m = fit(&HermiteData::new(&p).unwrap(), &with(method_of(method, coupled))).unwrap();
+        let back = RationalMotion::from_json(&m.to_json().unwrap()).unwrap();
         prop_assert_eq!(back, m);
     }
 }
@@ -152,17 +165,16 @@ proptest! {
 
     #[test]
     fn garbage_never_panics(p in proptest::collection::vec(garbage_position(), 0..12), method in 0usize..4, coupled in any::<bool>(), strict in any::<bool>(), delta in wild()) {
-        let method = [Method::Fixed, Method::Degree4, Method::Degree5, Method::Degree6][method];
-        let coupling = if coupled { Coupling::Coupled } else { Coupling::Local };
+        let mode = if strict { Mode::Strict } else { Mode::Lenient };
         if let Ok(data) = HermiteData::new(&p) {
-            if let Ok(m) = fit(&data, method, &FitOptions { coupling, strict, delta, ..Default::default() }) {
+            if let Ok(m) = fit(&data, &with(method_of(method, coupled)).with_mode(mode).with_delta(delta)) {
                 for u in m.uniform_parameters(3) {
                     let pose = m.pose(u).unwrap();
                     prop_assert!(pose.translation.vector.iter().all(|x| x.is_finite()));
                     prop_assert!(pose.rotation.coords.iter().all(|x| x.is_finite()));
                 }
-                let _ = m.check(&Vector3::zeros(), &Vector3::new(1.0, 1.0, 1.0));
-                let _ = RationalMotion::from_json(&m.to_json()).unwrap();
+                prop_assert!(m.junctions(&unit_cube()).iter().all(|j| j.worst_corner_angle.is_finite()));
+                let _ = RationalMotion::from_json(&m.to_json().unwrap()).unwrap();
             }
         }
     }

@@ -6,13 +6,16 @@
 //! Regenerate with `cargo xtask snapshots`; `cargo xtask snapshots --check` fails when
 //! they are stale.
 
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
-
-use nalgebra::Vector3;
-use rational_motion::example::{demo, five_positions};
+use nalgebra::Point3;
 use rational_motion::{Coupling, FitOptions, HermiteData, Method, fit};
+use rational_motion_cli::check::check_report;
+use rational_motion_cli::demo::{demo, positions};
 use rational_motion_tests::rounded;
+
+/// The worked example's five positions, as `ratmotion demo` and the figures use them.
+fn five_positions() -> HermiteData {
+    HermiteData::new(&positions(&[0.0, 0.5, 1.0, 1.5, 2.0])).unwrap()
+}
 
 fn value<T: serde::Serialize>(t: &T) -> serde_json::Value {
     rounded(serde_json::to_value(t).unwrap())
@@ -35,22 +38,18 @@ fn demo_delta_1() {
 
 #[test]
 fn check_five_positions_local_and_coupled() {
-    let data = HermiteData::new(&five_positions()).unwrap();
-    let (lo, hi) = (Vector3::zeros(), Vector3::new(1.0, 1.0, 1.0));
+    let data = five_positions();
+    let (lo, hi) = (Point3::origin(), Point3::new(1.0, 1.0, 1.0));
     for (name, coupling) in [
         ("check_five_local_deg5", Coupling::Local),
         ("check_five_coupled_deg5", Coupling::Coupled),
     ] {
         let m = fit(
             &data,
-            Method::Degree5,
-            &FitOptions {
-                coupling,
-                ..Default::default()
-            },
+            &FitOptions::DEFAULT.with_method(Method::Degree5(coupling)),
         )
         .unwrap();
-        let mut report = value(&m.check(&lo, &hi));
+        let mut report = value(&check_report(&m, lo, hi));
         // Which corner attains a rounding-level angle is arbitrary: keep it only when the
         // angle survives the rounding.
         for j in report["junctions"].as_array_mut().unwrap() {
@@ -64,16 +63,11 @@ fn check_five_positions_local_and_coupled() {
 
 #[test]
 fn fitted_motion_file() {
-    let data = HermiteData::new(&five_positions()).unwrap();
     let m = fit(
-        &data,
-        Method::Degree6,
-        &FitOptions {
-            coupling: Coupling::Coupled,
-            ..Default::default()
-        },
+        &five_positions(),
+        &FitOptions::DEFAULT.with_method(Method::Degree6(Coupling::Coupled)),
     )
     .unwrap();
-    let v: serde_json::Value = serde_json::from_str(&m.to_json()).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&m.to_json().unwrap()).unwrap();
     insta::assert_json_snapshot!("motion_five_coupled_deg6", rounded(v));
 }

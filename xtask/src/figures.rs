@@ -39,7 +39,7 @@ pub(crate) fn run(args: &[String]) -> Result<(), String> {
     let dir = root.join(DIR);
     std::fs::create_dir_all(&dir).map_err(|e| format!("creating {DIR}: {e}"))?;
     let s = |p: &Path| p.to_string_lossy().into_owned();
-    // 1. the SPEC §6 example, degree 5 (as in the source's figure)
+    // 1. the worked example, degree 5 (as in the source's figure)
     let spec = dir.join("spec-example.svg");
     ratmotion(&root, &["demo", "--svg", &s(&spec)])?;
     // 2. the five-position example (the committed input file), coupled degree 6: every

@@ -6,12 +6,16 @@
 //! - `snapshots [--check]`: regenerate the insta snapshots of `tests/` (accepting new
 //!   values). With `--check`, fail if they are stale, naming the command to run.
 //! - `figures`: redraw the SVG figures in `docs/figures` that the README shows.
+//! - `doc`: build the documentation as docs.rs does, with the KaTeX header that renders
+//!   the maths, warnings as errors.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 mod codegen;
+mod doc;
 mod figures;
+mod kronrod;
 mod snapshots;
 
 const USAGE: &str = "usage: cargo xtask <task>
@@ -21,7 +25,9 @@ tasks:
                        --check fails if they are out of date
   snapshots [--check]  regenerate the insta snapshots of tests/ (accepting new
                        values); --check fails if they are stale
-  figures              redraw the SVG figures in docs/figures";
+  figures              redraw the SVG figures in docs/figures
+  doc                  build the documentation with the maths rendered (KaTeX),
+                       warnings as errors";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -29,6 +35,7 @@ fn main() -> ExitCode {
         Some("codegen") => codegen::run(&args[1..]),
         Some("snapshots") => snapshots::run(&args[1..]),
         Some("figures") => figures::run(&args[1..]),
+        Some("doc") => doc::run(&args[1..]),
         Some("-h" | "--help") | None => {
             println!("{USAGE}");
             Ok(())

@@ -1,12 +1,13 @@
 //! The subcommands.
 
+use crate::check::check_report;
+use crate::demo::{DemoMethod, demo, positions};
 use crate::error::{CliError, in_file};
 use crate::output::{emit, read, write_atomic};
 use crate::{Command, MethodArg};
-use nalgebra::Vector3;
-use rational_motion::example::{DemoMethod, demo, three_positions};
 use rational_motion::format::positions_from_json;
-use rational_motion::{Coupling, FitOptions, HermiteData, Method, RationalMotion, fit};
+use rational_motion::nalgebra::Point3;
+use rational_motion::{Coupling, FitOptions, HermiteData, Method, Mode, RationalMotion, fit};
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -51,10 +52,10 @@ pub(crate) fn run(command: Command) -> Result<(), CliError> {
             );
             let info = m.info();
             let title = format!(
-                "{name}: {} segments, {}, {:?}, δ = {}",
+                "{name}: {} segments, {}, {}, δ = {}",
                 m.segment_count(),
-                info.method,
-                info.coupling,
+                info.method.name(),
+                info.method.coupling(),
                 info.delta
             );
             let svg = crate::plot::render(&m, boxes_per_segment, &title)?;
@@ -63,16 +64,32 @@ pub(crate) fn run(command: Command) -> Result<(), CliError> {
     }
 }
 
-fn method(m: MethodArg) -> Method {
-    match m {
-        MethodArg::Fixed => Method::Fixed,
-        MethodArg::Deg4 => Method::Degree4,
-        MethodArg::Deg5 => Method::Degree5,
-        MethodArg::Deg6 => Method::Degree6,
+/// The library's method for the command line's `--method`, `--beta` and `--coupled`.
+fn method(m: MethodArg, beta: Option<Vec<f64>>, coupled: bool) -> Result<Method, CliError> {
+    let coupling = if coupled {
+        Coupling::Coupled
+    } else {
+        Coupling::Local
+    };
+    match (m, beta, coupled) {
+        (MethodArg::Fixed, beta, false) => Ok(Method::FixedBeta(beta)),
+        (MethodArg::Fixed, _, true) => Err(CliError::Usage(
+            "--coupled does not apply to --method fixed: fixed β are per position, so every body point moves G¹ already".into(),
+        )),
+        (_, Some(_), _) => Err(CliError::Usage(
+            "--beta sets the tangent lengths of --method fixed; the other methods choose them"
+                .into(),
+        )),
+        (MethodArg::Deg4, None, true) => Err(CliError::Usage(
+            "--method deg4 cannot be --coupled: its β are forced by the data; use --method deg5 or deg6 with --coupled".into(),
+        )),
+        (MethodArg::Deg4, None, false) => Ok(Method::Degree4),
+        (MethodArg::Deg5, None, _) => Ok(Method::Degree5(coupling)),
+        (MethodArg::Deg6, None, _) => Ok(Method::Degree6(coupling)),
     }
 }
 
-fn to_json<T: Serialize>(value: &T) -> Result<String, CliError> {
+pub(crate) fn to_json<T: Serialize>(value: &T) -> Result<String, CliError> {
     serde_json::to_string_pretty(value)
         .map(|s| s + "\n")
         .map_err(|e| CliError::Usage(format!("cannot format the result as JSON: {e}")))
@@ -101,7 +118,7 @@ fn run_demo(delta: f64, json: bool, svg: Option<&Path>) -> Result<(), CliError> 
         let s = reports[0].1.spherical;
         let _ = writeln!(
             out,
-            "SPEC §6 example: q(s) = (s + cos(πs/4), s³, s + sin(πs/4), √(s²+1)), c(s) = 3(log(s+1) sin(πs/3), log(s+1) cos(πs/3), √(s²+1)), s = 0, 1, 2"
+            "the source's worked example: q(s) = (s + cos(πs/4), s³, s + sin(πs/4), √(s²+1)), c(s) = 3(log(s+1) sin(πs/3), log(s+1) cos(πs/3), √(s²+1)), s = 0, 1, 2"
         );
         let _ = writeln!(
             out,
@@ -149,22 +166,14 @@ fn run_demo(delta: f64, json: bool, svg: Option<&Path>) -> Result<(), CliError> 
         emit(None, &out)?;
     }
     if let Some(path) = svg {
-        let data = HermiteData::new(&three_positions())?;
-        let m = fit(
-            &data,
-            Method::Degree5,
-            &FitOptions {
-                delta,
-                ..Default::default()
-            },
-        )?;
-        let svg = crate::plot::render(&m, 6, "SPEC §6 example, degree 5")?;
+        let data = HermiteData::new(&positions(&[0.0, 1.0, 2.0]))?;
+        let m = fit(&data, &FitOptions::DEFAULT.with_delta(delta))?;
+        let svg = crate::plot::render(&m, 6, "the source's worked example, degree 5")?;
         write_atomic(path, svg.as_bytes())?;
     }
     Ok(())
 }
 
-#[allow(clippy::too_many_arguments)]
 fn run_fit(
     input: &Path,
     m: MethodArg,
@@ -174,51 +183,41 @@ fn run_fit(
     strict: bool,
     output: &Path,
 ) -> Result<(), CliError> {
-    if beta.is_some() && m != MethodArg::Fixed {
-        return Err(CliError::Usage(
-            "--beta sets the tangent lengths of --method fixed; the other methods choose them"
-                .into(),
-        ));
-    }
+    let method = method(m, beta, coupled)?;
     let positions = positions_from_json(&read(input)?).map_err(in_file(input))?;
     let data = HermiteData::new(&positions).map_err(in_file(input))?;
-    let options = FitOptions {
-        delta,
-        coupling: if coupled {
-            Coupling::Coupled
-        } else {
-            Coupling::Local
-        },
-        beta,
-        strict,
-        ..Default::default()
-    };
-    let motion = fit(&data, method(m), &options).map_err(in_file(input))?;
-    write_atomic(output, (motion.to_json() + "\n").as_bytes())?;
+    let options = FitOptions::DEFAULT
+        .with_method(method)
+        .with_delta(delta)
+        .with_mode(if strict { Mode::Strict } else { Mode::Lenient });
+    let motion = fit(&data, &options).map_err(in_file(input))?;
+    let text = motion.to_json().map_err(in_file(input))?;
+    write_atomic(output, (text + "\n").as_bytes())?;
     let total: f64 = motion.diagnostics().iter().map(|d| d.energy.total).sum();
+    let info = motion.info();
     let mut summary = format!(
-        "fitted {} segments through {} positions ({}, {:?}, δ = {delta}); total energy {total:.6}; wrote {}",
+        "fitted {} segments through {} positions ({}, {}, δ = {delta}); total energy {total:.6}; wrote {}",
         motion.segment_count(),
-        data.len(),
-        motion.info().method,
-        motion.info().coupling,
+        data.position_count(),
+        info.method.name(),
+        info.method.coupling(),
         output.display()
     );
-    if data.estimated_velocities() || data.estimated_tangents() {
+    if info.estimated_velocities || info.estimated_tangents {
         summary += "\nnote: derivative data estimated from the poses";
     }
-    if !data.flipped().is_empty() {
+    if !info.flipped.is_empty() {
         let _ = write!(
             summary,
             "\nnote: quaternion signs flipped at positions {:?}",
-            data.flipped()
+            info.flipped
         );
     }
     for (k, d) in motion.diagnostics().iter().enumerate() {
         if !d.admissible {
             let _ = write!(
                 summary,
-                "\nwarning: segment {k} is not admissible (SPEC (6)); run `ratmotion check`"
+                "\nwarning: segment {k} is not admissible (the rotation turns backwards through a position); run `ratmotion check`"
             );
         }
         for (i, flag) in d.nonpositive_beta.iter().enumerate() {
@@ -248,7 +247,7 @@ fn run_sample(
         csv += ",px,py,pz";
     }
     csv.push('\n');
-    let p = point.map(Vector3::from);
+    let p = point.map(Point3::from);
     for u in m.uniform_parameters(k) {
         let pose = m.pose(u)?;
         let q = m.quaternion(u)?.normalize();
@@ -258,7 +257,7 @@ fn run_sample(
             "{u},{},{},{},{},{},{},{}",
             c.x, c.y, c.z, q.w, q.i, q.j, q.k
         );
-        if let Some(p) = &p {
+        if let Some(p) = p {
             let x = m.point(u, p)?;
             let _ = write!(csv, ",{},{},{}", x.x, x.y, x.z);
         }
@@ -269,9 +268,10 @@ fn run_sample(
 
 fn run_check(path: &Path, json: bool, b: &[f64; 6]) -> Result<(), CliError> {
     let m = load(path)?;
-    let report = m.check(
-        &Vector3::new(b[0], b[1], b[2]),
-        &Vector3::new(b[3], b[4], b[5]),
+    let report = check_report(
+        &m,
+        Point3::new(b[0], b[1], b[2]),
+        Point3::new(b[3], b[4], b[5]),
     );
     if json {
         return emit(None, &to_json(&report)?);
@@ -279,11 +279,11 @@ fn run_check(path: &Path, json: bool, b: &[f64; 6]) -> Result<(), CliError> {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "{}: {} segments, {}, {:?}, δ = {}",
+        "{}: {} segments, {}, {}, δ = {}",
         path.display(),
         m.segment_count(),
-        m.info().method,
-        m.info().coupling,
+        m.info().method.name(),
+        m.info().method.coupling(),
         m.info().delta
     );
     for s in &report.segments {
@@ -353,10 +353,10 @@ struct Export {
 
 fn run_export(path: &Path, point: &[f64; 3], output: Option<&Path>) -> Result<(), CliError> {
     let m = load(path)?;
-    let p = Vector3::from(*point);
+    let p = Point3::from(*point);
     let mut segments = Vec::with_capacity(m.segment_count());
     for k in 0..m.segment_count() {
-        let b = m.bezier(k, &p).map_err(in_file(path))?;
+        let b = m.bezier(k, p).map_err(in_file(path))?;
         let cq = m.control_quaternions(k)?;
         segments.push(ExportSegment {
             segment: k,

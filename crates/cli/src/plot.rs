@@ -2,9 +2,9 @@
 //! in a 3-D projection.
 
 use crate::error::CliError;
-use nalgebra::{Point3, Vector3};
 use plotters::prelude::*;
 use rational_motion::RationalMotion;
+use rational_motion::nalgebra::{Point3, Vector3};
 
 fn plot_error<E: std::fmt::Display>(e: E) -> CliError {
     CliError::Usage(format!("cannot draw the figure: {e}"))

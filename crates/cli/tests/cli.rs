@@ -1,8 +1,5 @@
 //! The `ratmotion` binary end to end: every subcommand, its errors, atomic output.
 
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
-
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -33,13 +30,16 @@ fn p(path: &Path) -> &str {
     path.to_str().unwrap()
 }
 
-/// The SPEC five-position example as an input file.
+/// The worked example's five positions as an input file.
 fn five_positions_file(dir: &Path) -> PathBuf {
     let path = dir.join("input.json");
-    let text =
-        rational_motion::format::positions_to_json(&rational_motion::example::five_positions());
+    let text = rational_motion::format::positions_to_json(&five()).unwrap();
     std::fs::write(&path, text).unwrap();
     path
+}
+
+fn five() -> Vec<rational_motion::Position> {
+    rational_motion_cli::demo::positions(&[0.0, 0.5, 1.0, 1.5, 2.0])
 }
 
 fn fitted(dir: &Path, extra: &[&str]) -> PathBuf {
@@ -107,9 +107,13 @@ fn fit_writes_a_motion_file_that_the_library_reads() {
     let m = rational_motion::RationalMotion::from_json(&std::fs::read_to_string(&out).unwrap())
         .unwrap();
     assert_eq!(m.segment_count(), 2);
-    assert_eq!(m.info().method, rational_motion::Method::Degree6);
+    assert_eq!(
+        m.info().method,
+        rational_motion::Method::Degree6(rational_motion::Coupling::Coupled)
+    );
     let total: f64 = m.diagnostics().iter().map(|x| x.energy.total).sum();
-    assert!((total - 49.648994086638055).abs() < 1e-8 * 49.6);
+    let reference = rational_motion_testkit::spec::independent::FIVE_COUPLED_DEG6;
+    assert!((total - reference).abs() < 1e-8 * reference);
     // no temporary file is left behind
     let leftovers: Vec<_> = std::fs::read_dir(&d)
         .unwrap()
@@ -132,8 +136,8 @@ fn fit_with_fixed_beta_and_pose_only_input() {
     let poses: Vec<String> = s
         .iter()
         .map(|s| {
-            let (q, _) = rational_motion::example::rotation(*s);
-            let (c, _) = rational_motion::example::center(*s);
+            let (q, _) = rational_motion_testkit::spec::rotation(*s);
+            let (c, _) = rational_motion_testkit::spec::center(*s);
             format!(
                 "{{\"center\": [{}, {}, {}], \"rotation\": [{}, {}, {}, {}]}}",
                 c.x, c.y, c.z, q.w, q.i, q.j, q.k
@@ -170,9 +174,7 @@ fn fit_errors_are_one_line_and_leave_outputs_alone() {
     assert_eq!(std::fs::read_to_string(&out).unwrap(), "previous content");
     // even number of positions
     let input = d.join("four.json");
-    let four = rational_motion::format::positions_to_json(
-        &rational_motion::example::five_positions()[..4],
-    );
+    let four = rational_motion::format::positions_to_json(&five()[..4]).unwrap();
     std::fs::write(&input, four).unwrap();
     let o = ratmotion(&["fit", p(&input), "-o", p(&out)]);
     assert!(!o.status.success());
@@ -191,7 +193,7 @@ fn fit_errors_are_one_line_and_leave_outputs_alone() {
         p(&out),
     ]);
     assert!(
-        stderr(&o).contains("2 βs given for a spline through 5 positions"),
+        stderr(&o).contains("2 fixed tangent lengths β given for 5 positions"),
         "{}",
         stderr(&o)
     );
@@ -206,7 +208,11 @@ fn fit_errors_are_one_line_and_leave_outputs_alone() {
         "-o",
         p(&out),
     ]);
-    assert!(stderr(&o).contains("cannot be coupled"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--method deg4 cannot be --coupled"),
+        "{}",
+        stderr(&o)
+    );
     let o = ratmotion(&["fit", p(&d.join("missing.json")), "-o", p(&out)]);
     assert!(
         stderr(&o).starts_with("error: cannot read"),
@@ -232,7 +238,9 @@ fn sample_csv() {
         let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
         let pose = motion.pose(v[0]).unwrap();
         assert!(
-            (pose.translation.vector - nalgebra::Vector3::new(v[1], v[2], v[3])).norm() < 1e-15
+            (pose.translation.vector - rational_motion::nalgebra::Vector3::new(v[1], v[2], v[3]))
+                .norm()
+                < 1e-15
         );
         assert!((v[4] * v[4] + v[5] * v[5] + v[6] * v[6] + v[7] * v[7] - 1.0).abs() < 1e-15);
     }

@@ -1,9 +1,9 @@
 //! Exact export: the rational Bézier form of degree six of a body point's path, and the
-//! control quaternions of the cubic.
+//! control quaternions of the cubic ([maths §8](crate::maths#bezier)).
 
-use crate::{Error, RationalMotion};
-use nalgebra::{Quaternion, Vector3};
-use rational_motion_poly::{Poly, Poly3, to_bernstein};
+use crate::{Error, MotionSegment, RationalMotion};
+use nalgebra::{Point3, Quaternion, Vector3};
+use rational_motion_poly::to_bernstein;
 use rational_motion_quat::chi_bilinear;
 
 /// A rational Bézier curve of degree six on $\[0, 1\]$:
@@ -11,10 +11,9 @@ use rational_motion_quat::chi_bilinear;
 /// Its weights are the Bernstein coefficients of $r = |q|^2$; as a NURBS it is one span
 /// with the knot vector $(0^7, 1^7)$.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct RationalBezier {
     /// Control points $P_0, \dots, P_6$.
-    pub control_points: [Vector3<f64>; 7],
+    pub control_points: [Point3<f64>; 7],
     /// Weights $\omega_0, \dots, \omega_6$ (positive).
     pub weights: [f64; 7],
 }
@@ -22,9 +21,13 @@ pub struct RationalBezier {
 impl RationalBezier {
     /// Evaluates the curve by the rational de Casteljau algorithm (on homogeneous
     /// coordinates), the numerically stable way a CAD system would.
-    pub fn eval(&self, t: f64) -> Vector3<f64> {
-        let mut h: [(Vector3<f64>, f64); 7] =
-            std::array::from_fn(|j| (self.control_points[j] * self.weights[j], self.weights[j]));
+    pub fn eval(&self, t: f64) -> Point3<f64> {
+        let mut h: [(Vector3<f64>, f64); 7] = std::array::from_fn(|j| {
+            (
+                self.control_points[j].coords * self.weights[j],
+                self.weights[j],
+            )
+        });
         for level in (1..7).rev() {
             for j in 0..level {
                 h[j] = (
@@ -33,7 +36,7 @@ impl RationalBezier {
                 );
             }
         }
-        h[0].0 / h[0].1
+        Point3::from(h[0].0 / h[0].1)
     }
 }
 
@@ -44,27 +47,25 @@ impl RationalMotion {
     ///
     /// # Errors
     /// [`Error::SegmentOutOfRange`], and [`Error::NonPositiveWeight`] if a Bernstein
-    /// coefficient of $r$ is not positive (possible in principle, since $r > 0$ does not
-    /// force positive coefficients; not seen on admissible data).
-    pub fn bezier(&self, segment: usize, p: &Vector3<f64>) -> Result<RationalBezier, Error> {
-        let seg = self
-            .segments()
-            .get(segment)
-            .ok_or(Error::SegmentOutOfRange {
-                segment,
-                segments: self.segment_count(),
-            })?;
-        let a = &seg.q.coeffs;
-        let mut numerator = seg.w;
+    /// coefficient of $r$ is not positive: $r > 0$ on the segment does not force positive
+    /// coefficients, and fits with rotations of one to three radians per key do show them.
+    pub fn bezier(
+        &self,
+        segment: usize,
+        p: impl Into<Point3<f64>>,
+    ) -> Result<RationalBezier, Error> {
+        let seg = self.segment(segment)?;
+        let p = p.into().coords;
+        let a = &seg.q().coeffs;
+        let mut numerator = *seg.w();
         for j in 0..4 {
             for k in 0..4 {
                 numerator.coeffs[j + k] += chi_bilinear(&a[j], &a[k]) * p;
             }
         }
-        let r = Poly::new(seg.q.norm_squared::<7>());
-        let weights = to_bernstein(&r);
-        let homogeneous = to_bernstein::<7, Vector3<f64>>(&Poly3::new(numerator.coeffs));
-        let mut control_points = [Vector3::zeros(); 7];
+        let weights = to_bernstein(seg.r());
+        let homogeneous = to_bernstein(&numerator);
+        let mut control_points = [Point3::origin(); 7];
         for j in 0..7 {
             if !(weights[j] > 0.0) {
                 return Err(Error::NonPositiveWeight {
@@ -73,7 +74,7 @@ impl RationalMotion {
                     weight: weights[j],
                 });
             }
-            control_points[j] = homogeneous[j] / weights[j];
+            control_points[j] = Point3::from(homogeneous[j] / weights[j]);
         }
         Ok(RationalBezier {
             control_points,
@@ -87,13 +88,16 @@ impl RationalMotion {
     /// # Errors
     /// [`Error::SegmentOutOfRange`].
     pub fn control_quaternions(&self, segment: usize) -> Result<[Quaternion<f64>; 4], Error> {
-        let seg = self
-            .segments()
+        Ok(to_bernstein(self.segment(segment)?.q()))
+    }
+
+    /// The segment of that index, or the error naming it.
+    fn segment(&self, segment: usize) -> Result<&MotionSegment, Error> {
+        self.segments()
             .get(segment)
             .ok_or(Error::SegmentOutOfRange {
                 segment,
                 segments: self.segment_count(),
-            })?;
-        Ok(to_bernstein(&Poly::new(seg.q.coeffs)))
+            })
     }
 }

@@ -1,28 +1,28 @@
 //! Per-segment and per-junction diagnostics.
 
-use nalgebra::Vector3;
+use nalgebra::{Point3, Vector3};
 use rational_motion_spherical::SphericalSegment;
 use rational_motion_translation::{Energy, TranslationalSegment};
 
 /// What the construction found on one segment.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct SegmentDiagnostics {
-    /// The parameter of the middle position, SPEC (3).
+    /// The parameter of the middle position, [(3)](crate::maths#eq-3).
     pub t2: f64,
-    /// The scale of the middle quaternion, (4).
+    /// The scale of the middle quaternion, [(4)](crate::maths#eq-4).
     pub lambda2: f64,
-    /// The speed factors φ of the rotation data, (4).
+    /// The speed factors φ of the rotation data, [(4)](crate::maths#eq-4).
     pub phi: [f64; 3],
-    /// The components μ along the rotations, (5).
+    /// The components μ along the rotations, [(5)](crate::maths#eq-5).
     pub mu: [f64; 3],
-    /// The tangent lengths β: $c'(t_i) = \varphi_i\beta_i d_i$.
+    /// The tangent lengths β: $c'(t_i) = \varphi_i\beta_i d_i$ ([(2)](crate::maths#eq-2)).
     pub beta: [f64; 3],
     /// $e = w''(t_2)$ for the degree-6 method.
-    pub e: Option<[f64; 3]>,
-    /// The energy (8).
+    pub e: Option<Vector3<f64>>,
+    /// The energy [(8)](crate::maths#eq-8).
     pub energy: Energy,
-    /// The margins of the five conditions of (6), positive when they hold.
+    /// The margins of the five conditions of [(6)](crate::maths#eq-6), positive when they
+    /// hold.
     pub admissibility_margins: [f64; 5],
     /// Whether (6) holds.
     pub admissible: bool,
@@ -39,26 +39,28 @@ pub struct SegmentDiagnostics {
 impl SegmentDiagnostics {
     pub(crate) fn new(s: &SphericalSegment, t: &TranslationalSegment) -> Self {
         Self {
-            t2: s.t2,
-            lambda2: s.lambda2,
-            phi: s.phi,
-            mu: s.mu,
+            t2: s.t2(),
+            lambda2: s.lambda2(),
+            phi: s.phi(),
+            mu: s.mu(),
             beta: t.beta,
-            e: t.e.map(|e| [e.x, e.y, e.z]),
+            e: t.e,
             energy: t.energy,
-            admissibility_margins: s.admissibility.margins,
-            admissible: s.admissibility.is_admissible(),
+            admissibility_margins: s.admissibility().margins(),
+            admissible: s.admissibility().is_admissible(),
             nonpositive_beta: t.beta.map(|b| !(b > 0.0)),
             quadrature_error: t.quadrature_error,
             rcond: t.rcond,
-            accurate_determinants: s.alphas.accurate,
+            accurate_determinants: s.alphas().accurate(),
         }
     }
 }
 
-/// G¹ diagnostics at one junction, from the two segments' one-sided derivatives.
+/// G¹ diagnostics at one junction, from the two segments' one-sided derivatives
+/// ([maths §2](crate::maths#junction-test)). With the `serde` feature it serialises as a
+/// report (the body point as `[x, y, z]`); it is not part of any file format.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct JunctionDiagnostics {
     /// The position at the junction (even, 2k + 2 between segments k and k + 1).
     pub position: usize,
@@ -74,15 +76,10 @@ pub struct JunctionDiagnostics {
     pub center_gap: f64,
     /// Angle (radians) between the centre's one-sided velocities.
     pub center_angle: f64,
-    /// The largest angle between one-sided velocities over the box corners as body points.
+    /// The largest angle between one-sided velocities over the body points checked.
     pub worst_corner_angle: f64,
-    /// The corner attaining it.
-    pub worst_corner: [f64; 3],
+    /// The body point attaining it.
+    pub worst_corner: Point3<f64>,
     /// β of the segment ending and of the segment starting here.
     pub beta: [f64; 2],
-}
-
-/// The angle between two vectors, accurate for small angles (0 if either vanishes).
-pub(crate) fn angle(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
-    a.cross(b).norm().atan2(a.dot(b))
 }

@@ -1,48 +1,15 @@
-//! Fitting a rational motion to Hermite data.
+//! Fitting a rational motion to validated data.
 
-use crate::{Error, HermiteData, MotionSegment, RationalMotion, SegmentDiagnostics};
-use rational_motion_spherical::{Mode, SphericalSpline};
-use rational_motion_translation::{Coupling, Method, QUADRATURE_TOLERANCE, TranslationOptions};
-
-/// Options of [`fit`] besides the method.
-#[derive(Debug, Clone, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct FitOptions {
-    /// The weight δ ∈ [0, 1] of the stretch energy, $E = \delta E_1 + (1-\delta) E_2$
-    /// (default ½).
-    pub delta: f64,
-    /// Local or coupled tangent lengths (default local; coupled needs degree 5 or 6 and
-    /// makes every body point's path G¹).
-    pub coupling: Coupling,
-    /// For [`Method::Fixed`]: one β > 0 per position (default: all 1).
-    pub beta: Option<Vec<f64>>,
-    /// Refuse inadmissible spherical data (SPEC (6)) and any β ≤ 0 (a reversed tangent)
-    /// instead of reporting them (default false).
-    pub strict: bool,
-    /// Relative tolerance of the energy integrals (default 1e-12).
-    pub tolerance: f64,
-}
-
-impl Default for FitOptions {
-    fn default() -> Self {
-        Self {
-            delta: 0.5,
-            coupling: Coupling::Local,
-            beta: None,
-            strict: false,
-            tolerance: QUADRATURE_TOLERANCE,
-        }
-    }
-}
+use crate::{Error, FitOptions, HermiteData, MotionSegment, RationalMotion, SegmentDiagnostics};
+use rational_motion_spherical::SphericalSpline;
+use rational_motion_translation::Method;
 
 /// How a motion was made: everything needed to reproduce it from its data.
 #[derive(Debug, Clone, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct FitInfo {
-    /// The translational method.
+    /// The translational method, with the β it used for [`Method::FixedBeta`] (one per
+    /// position) and its coupling.
     pub method: Method,
-    /// The coupling actually used.
-    pub coupling: Coupling,
     /// The energy weight δ.
     pub delta: f64,
     /// Positions whose quaternion sign was flipped by alignment.
@@ -53,59 +20,43 @@ pub struct FitInfo {
     pub estimated_tangents: bool,
 }
 
-/// Fits the rational spline motion of degree six to `data` with the translational
-/// `method` (SPEC §4 for the rotation, §5 for the centre).
+/// Fits the rational spline motion of degree six to `data`: the spherical part
+/// ([maths §4](crate::maths#spherical-part)), then the translational part by the method of
+/// `options` ([maths §5](crate::maths#translational-part)).
 ///
 /// # Errors
 /// [`Error::Spherical`] (vanishing determinants, $t_2 \notin (0,1)$, $\lambda_2 \le 0$,
-/// inadmissible data in strict mode) and [`Error::Translation`] (singular systems,
-/// bad options, β ≤ 0 of degree 4 in strict mode).
-pub fn fit(
-    data: &HermiteData,
-    method: Method,
-    options: &FitOptions,
-) -> Result<RationalMotion, Error> {
-    let mode = if options.strict {
-        Mode::Strict
-    } else {
-        Mode::Lenient
-    };
-    let spline = SphericalSpline::fit(data.rotations(), data.velocities(), mode)?;
-    let translation = rational_motion_translation::fit(
-        &spline,
-        data.centers(),
-        data.tangents(),
-        &TranslationOptions {
-            method,
-            coupling: options.coupling,
-            delta: options.delta,
-            beta: options.beta.clone(),
-            strict: options.strict,
-            tolerance: options.tolerance,
-        },
-    )?;
+/// inadmissible data in strict mode) and [`Error::TranslationalPart`] (bad options, singular
+/// systems, β ≤ 0 in strict mode), each naming the segment or position.
+pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, Error> {
+    let spline = SphericalSpline::fit(data.rotations(), options.mode)?;
+    let translation = rational_motion_translation::fit(&spline, data.centres(), options)?;
     let mut segments = Vec::with_capacity(spline.segment_count());
     let mut diagnostics = Vec::with_capacity(spline.segment_count());
     for (sph, tr) in spline.segments().iter().zip(&translation.segments) {
-        segments.push(MotionSegment {
-            q: sph.q,
-            w: tr.w,
-            r: sph.r(),
-        });
+        segments.push(MotionSegment::new(*sph.q(), tr.w));
         diagnostics.push(SegmentDiagnostics::new(sph, tr));
     }
-    // Sign alignment happened in HermiteData; the spline saw aligned data and flips none.
-    let flipped = data.flipped().to_vec();
+    // the β of the fixed method, one per position, so that the record is complete
+    let method = match translation.method {
+        Method::FixedBeta(_) => Method::FixedBeta(Some(
+            diagnostics
+                .iter()
+                .flat_map(|d| [d.beta[0], d.beta[1]])
+                .chain(diagnostics.last().map(|d| d.beta[2]))
+                .collect(),
+        )),
+        other => other,
+    };
     Ok(RationalMotion::from_parts(
         segments,
         diagnostics,
         FitInfo {
             method,
-            coupling: translation.coupling,
-            delta: options.delta,
-            flipped,
-            estimated_velocities: data.estimated_velocities(),
-            estimated_tangents: data.estimated_tangents(),
+            delta: translation.delta,
+            flipped: data.rotations().flipped().to_vec(),
+            estimated_velocities: data.rotations().estimated(),
+            estimated_tangents: data.centres().estimated(),
         },
     ))
 }

@@ -1,5 +1,8 @@
 //! JSON files: the input positions and the versioned motion file (feature `serde`).
 //!
+//! This module is the one definition of both formats: the structures below are the files,
+//! field by field, and nothing of a lower crate's types shapes them.
+//!
 //! # Input
 //!
 //! ```json
@@ -32,9 +35,10 @@ use crate::{
     Error, FitInfo, MotionSegment, Position, RationalMotion, SegmentDiagnostics, Velocity,
 };
 use nalgebra::{Quaternion, Vector3};
-use rational_motion_poly::{Poly, Poly3};
+use rational_motion_poly::{Coefficient, Poly, Poly3};
 use rational_motion_quat::QuatPoly;
-use rational_motion_translation::{Coupling, Method};
+use rational_motion_spherical::check_norm;
+use rational_motion_translation::{Coupling, Energy, Method};
 use serde::{Deserialize, Serialize};
 
 /// The `format` tag of motion files.
@@ -43,7 +47,8 @@ pub const MOTION_FORMAT: &str = "rational-motion";
 pub const MOTION_VERSION: u32 = 1;
 
 /// Bounds on the coefficients a motion file may hold, so that evaluating the motion (up
-/// to second powers of $q$ and quotients by $|q|^2$) cannot overflow.
+/// to second powers of $q$ and quotients by $|q|^2$) cannot overflow: $10^{100}$ squared is
+/// $10^{200}$, far inside f64's $1.8\times10^{308}$.
 const MAX_SIZE: f64 = 1e100;
 const MIN_SIZE: f64 = 1e-100;
 
@@ -124,7 +129,10 @@ pub fn positions_from_json(text: &str) -> Result<Vec<Position>, Error> {
 }
 
 /// Writes positions in the input format (pretty printed).
-pub fn positions_to_json(positions: &[Position]) -> String {
+///
+/// # Errors
+/// [`Error::Json`] if a number is not finite (JSON has no NaN or infinity).
+pub fn positions_to_json(positions: &[Position]) -> Result<String, Error> {
     let file = InputFile {
         positions: positions
             .iter()
@@ -147,8 +155,26 @@ pub fn positions_to_json(positions: &[Position]) -> String {
             })
             .collect(),
     };
-    // serialising plain arrays of finite or non-finite f64 cannot fail
-    serde_json::to_string_pretty(&file).unwrap_or_default()
+    to_json(
+        "input",
+        &file,
+        positions
+            .iter()
+            .all(|p| p.center.is_finite() && p.rotation.is_finite()),
+    )
+}
+
+/// Pretty JSON, refusing non-finite numbers (serde_json would write them as `null`).
+fn to_json<T: Serialize>(what: &'static str, value: &T, finite: bool) -> Result<String, Error> {
+    if !finite {
+        return Err(Error::Json {
+            what,
+            message: "a number is not finite (JSON has no NaN or infinity)".into(),
+            line: 0,
+            column: 0,
+        });
+    }
+    serde_json::to_string_pretty(value).map_err(|e| json_error(what, &e))
 }
 
 #[derive(Debug, Deserialize)]
@@ -157,13 +183,16 @@ struct Header {
     version: Option<u32>,
 }
 
+/// The motion file, version 1.
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct MotionFile {
     format: String,
     version: u32,
-    method: Method,
-    coupling: Coupling,
+    /// `fixed`, `deg4`, `deg5` or `deg6`.
+    method: String,
+    /// `local` or `coupled`.
+    coupling: String,
     delta: f64,
     flipped: Vec<usize>,
     estimated_velocities: bool,
@@ -177,18 +206,129 @@ struct SegmentFile {
     q: [[f64; 4]; 4],
     w: [[f64; 3]; 7],
     r: [f64; 7],
-    diagnostics: SegmentDiagnostics,
+    diagnostics: DiagnosticsFile,
+}
+
+/// [`SegmentDiagnostics`] as the file spells it. Other fields are ignored: the
+/// diagnostics are a record of the fit, not part of the motion.
+#[derive(Debug, Serialize, Deserialize)]
+struct DiagnosticsFile {
+    t2: f64,
+    lambda2: f64,
+    phi: [f64; 3],
+    mu: [f64; 3],
+    beta: [f64; 3],
+    e: Option<[f64; 3]>,
+    energy: EnergyFile,
+    admissibility_margins: [f64; 5],
+    admissible: bool,
+    nonpositive_beta: [bool; 3],
+    quadrature_error: f64,
+    rcond: f64,
+    accurate_determinants: bool,
+}
+
+/// [`Energy`] as the file spells it.
+#[derive(Debug, Serialize, Deserialize)]
+struct EnergyFile {
+    e1: f64,
+    e2: f64,
+    delta: f64,
+    total: f64,
+    error: f64,
+}
+
+impl From<&SegmentDiagnostics> for DiagnosticsFile {
+    fn from(d: &SegmentDiagnostics) -> Self {
+        Self {
+            t2: d.t2,
+            lambda2: d.lambda2,
+            phi: d.phi,
+            mu: d.mu,
+            beta: d.beta,
+            e: d.e.map(Into::into),
+            energy: EnergyFile {
+                e1: d.energy.e1,
+                e2: d.energy.e2,
+                delta: d.energy.delta,
+                total: d.energy.total,
+                error: d.energy.error,
+            },
+            admissibility_margins: d.admissibility_margins,
+            admissible: d.admissible,
+            nonpositive_beta: d.nonpositive_beta,
+            quadrature_error: d.quadrature_error,
+            rcond: d.rcond,
+            accurate_determinants: d.accurate_determinants,
+        }
+    }
+}
+
+impl From<DiagnosticsFile> for SegmentDiagnostics {
+    fn from(d: DiagnosticsFile) -> Self {
+        Self {
+            t2: d.t2,
+            lambda2: d.lambda2,
+            phi: d.phi,
+            mu: d.mu,
+            beta: d.beta,
+            e: d.e.map(Vector3::from),
+            energy: Energy {
+                e1: d.energy.e1,
+                e2: d.energy.e2,
+                delta: d.energy.delta,
+                total: d.energy.total,
+                error: d.energy.error,
+            },
+            admissibility_margins: d.admissibility_margins,
+            admissible: d.admissible,
+            nonpositive_beta: d.nonpositive_beta,
+            quadrature_error: d.quadrature_error,
+            rcond: d.rcond,
+            accurate_determinants: d.accurate_determinants,
+        }
+    }
+}
+
+/// The method of a file's `method` and `coupling`; the fixed β are the diagnostics'.
+fn method_from_file(
+    method: &str,
+    coupling: &str,
+    diagnostics: &[SegmentDiagnostics],
+) -> Option<Method> {
+    let coupling = match coupling {
+        "local" => Coupling::Local,
+        "coupled" => Coupling::Coupled,
+        _ => return None,
+    };
+    Some(match method {
+        "fixed" => Method::FixedBeta(Some(
+            diagnostics
+                .iter()
+                .flat_map(|d| [d.beta[0], d.beta[1]])
+                .chain(diagnostics.last().map(|d| d.beta[2]))
+                .collect(),
+        )),
+        "deg4" => Method::Degree4,
+        "deg5" => Method::Degree5(coupling),
+        "deg6" => Method::Degree6(coupling),
+        _ => return None,
+    })
 }
 
 impl RationalMotion {
     /// The motion as a motion file (pretty-printed JSON, see the module docs).
-    pub fn to_json(&self) -> String {
+    ///
+    /// # Errors
+    /// [`Error::Json`] if a number is not finite (a motion from [`fit`](crate::fit) or
+    /// [`RationalMotion::from_json`] has none).
+    pub fn to_json(&self) -> Result<String, Error> {
         let info = self.info();
         let file = MotionFile {
             format: MOTION_FORMAT.to_string(),
             version: MOTION_VERSION,
-            method: info.method,
-            coupling: info.coupling,
+            method: info.method.name().to_string(),
+            coupling: info.method.coupling().to_string(),
             delta: info.delta,
             flipped: info.flipped.clone(),
             estimated_velocities: info.estimated_velocities,
@@ -198,14 +338,18 @@ impl RationalMotion {
                 .iter()
                 .zip(self.diagnostics())
                 .map(|(s, d)| SegmentFile {
-                    q: s.q.coeffs.map(|q| quat_array(&q)),
-                    w: s.w.coeffs.map(|w| [w.x, w.y, w.z]),
-                    r: s.r.coeffs,
-                    diagnostics: *d,
+                    q: s.q().coeffs.map(|q| quat_array(&q)),
+                    w: s.w().coeffs.map(|w| [w.x, w.y, w.z]),
+                    r: s.r().coeffs,
+                    diagnostics: d.into(),
                 })
                 .collect(),
         };
-        serde_json::to_string_pretty(&file).unwrap_or_default()
+        let finite = self.segments().iter().all(|s| {
+            s.q().coeffs.iter().all(Coefficient::is_finite)
+                && s.w().coeffs.iter().all(Coefficient::is_finite)
+        });
+        to_json("motion file", &file, finite)
     }
 
     /// Reads a motion file.
@@ -213,9 +357,9 @@ impl RationalMotion {
     /// # Errors
     /// [`Error::Json`] for malformed JSON, wrong shapes or unknown fields;
     /// [`Error::Format`] for another format tag or version; [`Error::InvalidMotion`] for
-    /// non-finite or out-of-range coefficients (q within 1e-100 … 1e100, w at most 1e100),
-    /// no segments, a cubic whose $|q|^2$ nearly vanishes on its segment (as the solver
-    /// refuses), or an `r` that is not $|q|^2$.
+    /// an unknown method, non-finite or out-of-range coefficients (q within 1e-100 … 1e100,
+    /// w at most 1e100), no segments, a cubic whose $|q|^2$ nearly vanishes on its segment
+    /// (as the solver refuses), or an `r` that is not $|q|^2$.
     pub fn from_json(text: &str) -> Result<Self, Error> {
         let header: Header =
             serde_json::from_str(text).map_err(|e| json_error("motion file", &e))?;
@@ -242,6 +386,7 @@ impl RationalMotion {
         let mut segments = Vec::with_capacity(file.segments.len());
         let mut diagnostics = Vec::with_capacity(file.segments.len());
         for (k, s) in file.segments.into_iter().enumerate() {
+            let invalid = |reason| Error::InvalidMotion { segment: k, reason };
             let finite =
                 s.q.iter()
                     .flatten()
@@ -249,52 +394,47 @@ impl RationalMotion {
                     .chain(s.r.iter())
                     .all(|x| x.is_finite());
             if !finite {
-                return Err(Error::InvalidMotion {
-                    segment: k,
-                    reason: "a coefficient is not finite",
-                });
+                return Err(invalid("a coefficient is not finite"));
             }
             let q = QuatPoly::new(s.q.map(quat));
             let q_size = s.q.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
             let w_size = s.w.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
             if !((MIN_SIZE..=MAX_SIZE).contains(&q_size) && w_size <= MAX_SIZE) {
-                return Err(Error::InvalidMotion {
-                    segment: k,
-                    reason: "coefficients out of range (q must be within 1e-100 … 1e100, w at most 1e100)",
-                });
+                return Err(invalid(
+                    "coefficients out of range (q must be within 1e-100 … 1e100, w at most 1e100)",
+                ));
             }
-            if rational_motion_spherical::check_norm(k, &q).is_err() {
-                return Err(Error::InvalidMotion {
-                    segment: k,
-                    reason: "|q|² nearly vanishes on the segment (the centre would blow up)",
-                });
+            if check_norm(&q).is_err() {
+                return Err(invalid(
+                    "|q|² nearly vanishes on the segment (the centre would blow up)",
+                ));
             }
-            let expected: [f64; 7] = q.norm_squared();
-            let scale = expected.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let segment = MotionSegment::new(q, Poly3::new(s.w.map(Vector3::from)));
+            let expected: &Poly<7> = segment.r();
+            let scale = expected.coeffs.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             if !(scale > 0.0)
                 || expected
+                    .coeffs
                     .iter()
                     .zip(&s.r)
                     .any(|(a, b)| (a - b).abs() > 1e-9 * scale)
             {
-                return Err(Error::InvalidMotion {
-                    segment: k,
-                    reason: "r is not |q|² of the segment's cubic",
-                });
+                return Err(invalid("r is not |q|² of the segment's cubic"));
             }
-            segments.push(MotionSegment {
-                q,
-                w: Poly3::new(s.w.map(Vector3::from)),
-                r: Poly::new(s.r),
-            });
-            diagnostics.push(s.diagnostics);
+            segments.push(segment);
+            diagnostics.push(SegmentDiagnostics::from(s.diagnostics));
         }
+        let method = method_from_file(&file.method, &file.coupling, &diagnostics).ok_or(
+            Error::InvalidMotion {
+                segment: 0,
+                reason: "unknown method or coupling (methods: fixed, deg4, deg5, deg6; couplings: local, coupled)",
+            },
+        )?;
         Ok(RationalMotion::from_parts(
             segments,
             diagnostics,
             FitInfo {
-                method: file.method,
-                coupling: file.coupling,
+                method,
                 delta: file.delta,
                 flipped: file.flipped,
                 estimated_velocities: file.estimated_velocities,

@@ -4,11 +4,11 @@
 //! the translation is $c = w/r$ with $r = |q|^2$, and the free tangent lengths are chosen
 //! by minimising a stretch/bend energy. Every point of the moving body travels on a
 //! rational curve of degree six — a NURBS a CAD system takes as is — and the
-//! parametrisation is chosen automatically.
+//! parametrisation is chosen automatically. The mathematics is in [`maths`].
 //!
 //! ```
-//! use nalgebra::{UnitQuaternion, Vector3};
-//! use rational_motion::{fit, FitOptions, HermiteData, Method, Position};
+//! use rational_motion::nalgebra::{UnitQuaternion, Vector3};
+//! use rational_motion::{fit, FitOptions, HermiteData, Position};
 //!
 //! // Five waypoints (poses only: velocities and tangents are estimated).
 //! let poses = [
@@ -23,36 +23,36 @@
 //!     .map(|(c, a)| Position::new(*c, UnitQuaternion::from_euler_angles(0.2 * a, 0.1 * a, *a)))
 //!     .collect();
 //! let data = HermiteData::new(&positions)?;
-//! let motion = fit(&data, Method::Degree5, &FitOptions::default())?;
+//! let motion = fit(&data, &FitOptions::DEFAULT)?;
 //!
 //! assert_eq!(motion.segment_count(), 2); // five positions, two segments on u ∈ [0, 2]
 //! let pose = motion.pose(0.0)?;
 //! assert!((pose.translation.vector - poses[0].0).norm() < 1e-12);
 //! // every body point moves on a rational curve of degree six: here its Bézier form
-//! let corner = Vector3::new(0.1, 0.05, 0.02);
-//! let bezier = motion.bezier(1, &corner)?;
-//! assert!((bezier.eval(0.3) - motion.point(1.3, &corner)?).norm() < 1e-12);
+//! let corner = [0.1, 0.05, 0.02];
+//! let bezier = motion.bezier(1, corner)?;
+//! assert!((bezier.eval(0.3) - motion.point(1.3, corner)?).norm() < 1e-12);
 //! # Ok::<(), rational_motion::Error>(())
 //! ```
 //!
 //! # Layers
 //!
-//! The facade re-exports each layer as a module: [`quat`] (quaternion algebra),
-//! [`poly`] (polynomials, Hermite bases, quadrature), [`spherical`] (the closed-form
-//! cubic quaternion spline, SPEC §4) and [`translation`] (the energy minimiser, SPEC §5).
-//! On top of them:
+//! This crate composes the layers below it, each re-exported as a module:
+//! [`poly`] (polynomials, rational curves, Hermite bases, quadrature, double-double),
+//! [`quat`] (quaternion algebra), [`spherical`] (the cubic quaternion spline,
+//! [maths §4](crate::maths#spherical-part)) and [`translation`] (the energy minimiser,
+//! [maths §5](crate::maths#translational-part)), and [`nalgebra`], whose types the API
+//! takes and returns. On top of them:
 //!
 //! - [`Position`] and [`HermiteData`]: input positions (centre, rotation, optional velocity
-//!   data and tangent), validated, normalised and sign aligned, with missing derivative
-//!   data estimated ([`estimate`]);
-//! - [`fit`] with a [`Method`] and [`FitOptions`] (δ, local or coupled β, strictness);
+//!   data and tangent), validated once;
+//! - [`fit`] with [`FitOptions`] (the [`Method`] with its β or coupling, δ, the mode);
 //! - [`RationalMotion`]: poses ([`RationalMotion::pose`]), body-point paths, velocities,
 //!   batch sampling into a buffer, per-segment [`SegmentDiagnostics`], G¹ diagnostics at
-//!   every junction ([`RationalMotion::junctions`], [`RationalMotion::check`]) and the exact
-//!   rational Bézier export ([`RationalMotion::bezier`]);
-//! - with the `serde` feature, JSON input and a versioned motion file format
-//!   (`format` module);
-//! - [`example`]: the SPEC §6 reference example and the `ratmotion demo` report.
+//!   every junction ([`RationalMotion::junctions`]) and the exact rational Bézier export
+//!   ([`RationalMotion::bezier`]);
+//! - with the `serde` feature, the JSON input and the versioned motion file
+//!   ([`format`](mod@format)).
 //!
 //! # Parameter and knots
 //!
@@ -60,20 +60,23 @@
 //! (0-based) interpolates positions $2k, 2k+1, 2k+2$ at $u = k$, $k + t_2^{(k)}$, $k + 1$.
 //! An integer $u = k \ge 1$ is evaluated as the end of segment $k - 1$.
 
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
+
+pub use nalgebra;
 pub use rational_motion_poly as poly;
 pub use rational_motion_quat as quat;
 pub use rational_motion_spherical as spherical;
 pub use rational_motion_translation as translation;
 
-pub use rational_motion_spherical::Mode;
-pub use rational_motion_translation::{Coupling, Energy, Method};
+pub use rational_motion_spherical::{Mode, Velocity};
+pub use rational_motion_translation::{Coupling, Energy, FitOptions, Method};
 
 mod bezier;
-mod check;
 mod diagnostics;
 mod error;
-pub mod estimate;
-pub mod example;
 mod fit;
 #[cfg(feature = "serde")]
 pub mod format;
@@ -81,12 +84,14 @@ mod input;
 mod motion;
 
 pub use bezier::RationalBezier;
-pub use check::{CheckReport, G1_TOLERANCE, SegmentCheck};
 pub use diagnostics::{JunctionDiagnostics, SegmentDiagnostics};
-pub use error::{Error, Field};
-pub use fit::{FitInfo, FitOptions, fit};
-pub use input::{HermiteData, Position, Velocity};
-pub use motion::{MotionSegment, RationalMotion, State};
+pub use error::Error;
+pub use fit::{FitInfo, fit};
+pub use input::{HermiteData, Position};
+pub use motion::{MotionSegment, RationalMotion, State, box_corners};
+
+#[doc = include_str!("../maths.md")]
+pub mod maths {}
 
 /// The crate README's examples, compiled and run as doctests.
 #[cfg(doctest)]

@@ -1,25 +1,26 @@
 //! The fitted motion and its evaluation.
 
-use crate::diagnostics::angle;
 use crate::{Error, FitInfo, JunctionDiagnostics, SegmentDiagnostics};
-use nalgebra::{Isometry3, Matrix3, Quaternion, Translation3, UnitQuaternion, Vector3};
-use rational_motion_poly::{Poly, Poly3};
+use nalgebra::{Isometry3, Matrix3, Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
+use rational_motion_poly::{OutOfRange, Poly, Poly3, Quotient, locate};
 use rational_motion_quat::{
-    QuatPoly, angular_velocity_body, angular_velocity_fixed, chi_derivative,
+    QuatPoly, angular_velocity_body, angular_velocity_fixed, chi_derivative, rotation_angle,
+    split_tangent,
 };
 
 /// One segment of a rational motion on its local parameter $t \in \[0, 1\]$: the cubic
 /// $q(t)$, the numerator $w(t)$ and the denominator $r(t) = |q(t)|^2$. The rotation is
 /// $\chi(q) = M(q)/r$, the centre $c = w/r$, and a body point $\hat p$ moves on the
-/// rational curve $(w + M(q)\hat p)/r$ of degree six. 44 f64 (352 bytes).
+/// rational curve $(w + M(q)\hat p)/r$ of degree six ([maths §1](crate::maths#kinematic-map)).
+/// 44 f64 (352 bytes).
+///
+/// $r$ is kept with $q$ for evaluation, so the fields are private: [`MotionSegment::new`]
+/// forms $r$ from $q$.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MotionSegment {
-    /// The cubic quaternion curve (monomial coefficients).
-    pub q: QuatPoly<4>,
-    /// The numerator of the centre (monomial coefficients, degree ≤ 6).
-    pub w: Poly3<7>,
-    /// The denominator $|q|^2$ (monomial coefficients, degree 6).
-    pub r: Poly<7>,
+    q: QuatPoly<4>,
+    w: Poly3<7>,
+    r: Poly<7>,
 }
 
 /// A point of the motion: where the body is, how it moves.
@@ -34,6 +35,31 @@ pub struct State {
 }
 
 impl MotionSegment {
+    /// The segment with cubic `q` and centre numerator `w` (monomial coefficients in the
+    /// local parameter); $r = |q|^2$ is formed here.
+    pub fn new(q: QuatPoly<4>, w: Poly3<7>) -> Self {
+        Self {
+            q,
+            w,
+            r: q.norm_squared(),
+        }
+    }
+
+    /// The cubic quaternion curve $q(t)$.
+    pub fn q(&self) -> &QuatPoly<4> {
+        &self.q
+    }
+
+    /// The numerator $w(t)$ of the centre (degree ≤ 6).
+    pub fn w(&self) -> &Poly3<7> {
+        &self.w
+    }
+
+    /// The denominator $r(t) = |q(t)|^2$ (degree 6).
+    pub fn r(&self) -> &Poly<7> {
+        &self.r
+    }
+
     /// The pose at local `t`: rotation $q/|q|$ and translation $w/|q|^2$.
     #[inline]
     pub fn pose(&self, t: f64) -> Isometry3<f64> {
@@ -54,18 +80,22 @@ impl MotionSegment {
         )
     }
 
-    /// $q$, $q'$, the centre $c = w/r$ and its derivative $c' = (w' - c\,r')/r$ at local
-    /// `t`, with $r' = 2\,q \cdot q'$: what the evaluators below share.
+    /// $q$, $q'$, the centre $c = w/r$ and its derivative $c'$ at local `t`, by the
+    /// [quotient rule](crate::maths#quotient-rule) with $r' = 2\,q\cdot q'$: what the
+    /// evaluators below share.
     #[inline]
     fn with_centre(
         &self,
         t: f64,
     ) -> (Quaternion<f64>, Quaternion<f64>, Vector3<f64>, Vector3<f64>) {
-        let [q, dq, _] = self.q.eval_with_derivatives(t);
+        let [q, dq, ddq] = self.q.eval_with_derivatives(t);
         let [w0, w1, _] = self.w.eval_with_derivatives(t);
-        let r = q.norm_squared();
-        let c = w0 / r;
-        let dc = (w1 - c * (2.0 * q.dot(&dq))) / r;
+        let r = [
+            q.norm_squared(),
+            2.0 * q.dot(&dq),
+            2.0 * (dq.norm_squared() + q.dot(&ddq)),
+        ];
+        let [c, dc] = Quotient::new(r).apply_first([w0, w1]);
         (q, dq, c, dc)
     }
 
@@ -87,16 +117,17 @@ impl MotionSegment {
         }
     }
 
-    /// The velocity of the body point `p` at local `t`: $c' + R'\hat p$.
-    pub fn point_velocity(&self, t: f64, p: &Vector3<f64>) -> Vector3<f64> {
+    /// The velocity of the body point `p` at local `t`: $c' + R'\hat p$
+    /// ([maths §1](crate::maths#velocity)).
+    pub fn point_velocity(&self, t: f64, p: &Point3<f64>) -> Vector3<f64> {
         let (q, dq, _, dc) = self.with_centre(t);
-        dc + chi_derivative(&q, &dq) * p
+        dc + chi_derivative(&q, &dq) * p.coords
     }
 }
 
 /// A rational spline motion of degree six on $\[0, N\]$ with integer knots: segment $k$
 /// (0-based) on $\[k, k+1\]$, local parameter $t = u - k$; an integer $u = k$ belongs to the
-/// end of segment $k - 1$.
+/// end of segment $k - 1$ ([maths §3](crate::maths#problem)).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RationalMotion {
     segments: Vec<MotionSegment>,
@@ -147,12 +178,11 @@ impl RationalMotion {
     /// Segment and local parameter of $u$ (see the type's docs).
     ///
     /// # Errors
-    /// [`Error::ParameterOutOfRange`] outside $\[0, N\]$ or for NaN.
+    /// [`Error::OutOfRange`] outside $\[0, N\]$ or for NaN.
     #[inline]
     pub fn locate(&self, u: f64) -> Result<(usize, f64), Error> {
         let n = self.segments.len();
-        rational_motion_spherical::segment_of(u, n)
-            .ok_or(Error::ParameterOutOfRange { u, segments: n })
+        locate(u, n).ok_or(Error::OutOfRange(OutOfRange { u, segments: n }))
     }
 
     #[inline]
@@ -164,7 +194,7 @@ impl RationalMotion {
     /// The pose at $u$ as an isometry (rotation, then translation by the centre).
     ///
     /// # Errors
-    /// [`Error::ParameterOutOfRange`].
+    /// [`Error::OutOfRange`].
     #[inline]
     pub fn pose(&self, u: f64) -> Result<Isometry3<f64>, Error> {
         let (s, t) = self.at(u)?;
@@ -174,7 +204,7 @@ impl RationalMotion {
     /// The pose at $u$ as a rotation matrix and a translation.
     ///
     /// # Errors
-    /// [`Error::ParameterOutOfRange`].
+    /// [`Error::OutOfRange`].
     pub fn rotation_translation(&self, u: f64) -> Result<(Matrix3<f64>, Vector3<f64>), Error> {
         let p = self.pose(u)?;
         Ok((
@@ -186,7 +216,7 @@ impl RationalMotion {
     /// The spline's own quaternion $q(u)$ (not unit).
     ///
     /// # Errors
-    /// [`Error::ParameterOutOfRange`].
+    /// [`Error::OutOfRange`].
     pub fn quaternion(&self, u: f64) -> Result<Quaternion<f64>, Error> {
         let (s, t) = self.at(u)?;
         Ok(s.q.eval(t))
@@ -195,15 +225,15 @@ impl RationalMotion {
     /// Where the body point `p` (in body coordinates) is at $u$: $c + R\hat p$.
     ///
     /// # Errors
-    /// [`Error::ParameterOutOfRange`].
-    pub fn point(&self, u: f64, p: &Vector3<f64>) -> Result<Vector3<f64>, Error> {
-        Ok(self.pose(u)? * nalgebra::Point3::from(*p)).map(|x| x.coords)
+    /// [`Error::OutOfRange`].
+    pub fn point(&self, u: f64, p: impl Into<Point3<f64>>) -> Result<Point3<f64>, Error> {
+        Ok(self.pose(u)? * p.into())
     }
 
     /// The centre's velocity $c'(u)$.
     ///
     /// # Errors
-    /// [`Error::ParameterOutOfRange`].
+    /// [`Error::OutOfRange`].
     pub fn linear_velocity(&self, u: f64) -> Result<Vector3<f64>, Error> {
         let (s, t) = self.at(u)?;
         Ok(s.center(t).1)
@@ -212,16 +242,16 @@ impl RationalMotion {
     /// The velocity of the body point `p` at $u$.
     ///
     /// # Errors
-    /// [`Error::ParameterOutOfRange`].
-    pub fn point_velocity(&self, u: f64, p: &Vector3<f64>) -> Result<Vector3<f64>, Error> {
+    /// [`Error::OutOfRange`].
+    pub fn point_velocity(&self, u: f64, p: impl Into<Point3<f64>>) -> Result<Vector3<f64>, Error> {
         let (s, t) = self.at(u)?;
-        Ok(s.point_velocity(t, p))
+        Ok(s.point_velocity(t, &p.into()))
     }
 
     /// The angular velocity at $u$ in the fixed frame (per unit of $u$).
     ///
     /// # Errors
-    /// [`Error::ParameterOutOfRange`].
+    /// [`Error::OutOfRange`].
     pub fn angular_velocity(&self, u: f64) -> Result<Vector3<f64>, Error> {
         let (s, t) = self.at(u)?;
         let [q, dq, _] = s.q.eval_with_derivatives(t);
@@ -231,7 +261,7 @@ impl RationalMotion {
     /// The angular velocity at $u$ in the body frame.
     ///
     /// # Errors
-    /// [`Error::ParameterOutOfRange`].
+    /// [`Error::OutOfRange`].
     pub fn angular_velocity_body(&self, u: f64) -> Result<Vector3<f64>, Error> {
         let (s, t) = self.at(u)?;
         let [q, dq, _] = s.q.eval_with_derivatives(t);
@@ -241,7 +271,7 @@ impl RationalMotion {
     /// Pose, linear and angular velocity at $u$.
     ///
     /// # Errors
-    /// [`Error::ParameterOutOfRange`].
+    /// [`Error::OutOfRange`].
     pub fn state(&self, u: f64) -> Result<State, Error> {
         let (s, t) = self.at(u)?;
         Ok(s.state(t))
@@ -250,8 +280,8 @@ impl RationalMotion {
     /// Poses at the parameters `us`, written into `out` (same length). Allocates nothing.
     ///
     /// # Errors
-    /// [`Error::BufferLength`], [`Error::ParameterOutOfRange`] (naming the first bad
-    /// parameter; `out` is then partly written).
+    /// [`Error::BufferLength`], [`Error::OutOfRange`] (naming the first bad parameter;
+    /// `out` is then partly written).
     pub fn sample_into(&self, us: &[f64], out: &mut [Isometry3<f64>]) -> Result<(), Error> {
         if us.len() != out.len() {
             return Err(Error::BufferLength {
@@ -304,38 +334,20 @@ impl RationalMotion {
         })
     }
 
-    /// G¹ diagnostics at every junction, with the corners of the box
-    /// $\[\text{lo}, \text{hi}\]$ (body coordinates) as the body points checked.
-    pub fn junctions(&self, lo: &Vector3<f64>, hi: &Vector3<f64>) -> Vec<JunctionDiagnostics> {
-        let corners: Vec<Vector3<f64>> = (0..8)
-            .map(|i| {
-                Vector3::new(
-                    if i & 1 == 0 { lo.x } else { hi.x },
-                    if i & 2 == 0 { lo.y } else { hi.y },
-                    if i & 4 == 0 { lo.z } else { hi.z },
-                )
-            })
-            .collect();
+    /// G¹ diagnostics at every junction ([maths §2](crate::maths#junction-test)), with
+    /// `points` (body coordinates) as the body points checked.
+    pub fn junctions(&self, points: &[Point3<f64>]) -> Vec<JunctionDiagnostics> {
         (0..self.segments.len().saturating_sub(1))
             .map(|k| {
                 let (a, b) = (&self.segments[k], &self.segments[k + 1]);
                 let [qa, da, _] = a.q.eval_with_derivatives(1.0);
                 let [qb, db, _] = b.q.eval_with_derivatives(0.0);
-                // q'₋ = x Q + y q'₊ in the least-squares sense (2×2 normal equations)
-                let (g11, g12, g22) = (qb.dot(&qb), qb.dot(&db), db.dot(&db));
-                let (h1, h2) = (qb.dot(&da), db.dot(&da));
-                let det = g11 * g22 - g12 * g12;
-                let x = (h1 * g22 - h2 * g12) / det;
-                let y = (g11 * h2 - g12 * h1) / det;
-                let residual = (da - qb * x - db * y).norm() / da.norm();
-                let rotation_gap = {
-                    let r = qa.conjugate() * qb;
-                    2.0 * r.imag().norm().atan2(r.w.abs())
-                };
+                let split = split_tangent(&qb, &da, &db);
                 let (ca, va) = a.center(1.0);
                 let (cb, vb) = b.center(0.0);
-                let (mut worst, mut corner) = (0.0f64, corners[0]);
-                for p in &corners {
+                let (mut worst, mut corner) =
+                    (0.0f64, points.first().copied().unwrap_or(Point3::origin()));
+                for p in points {
                     let ang = angle(&a.point_velocity(1.0, p), &b.point_velocity(0.0, p));
                     if ang > worst {
                         worst = ang;
@@ -345,16 +357,33 @@ impl RationalMotion {
                 JunctionDiagnostics {
                     position: 2 * k + 2,
                     u: (k + 1) as f64,
-                    rotation_gap,
-                    rotation_g1_residual: residual,
-                    speed_ratio: y,
+                    rotation_gap: rotation_angle(&qa, &qb),
+                    rotation_g1_residual: split.residual,
+                    speed_ratio: split.ratio,
                     center_gap: (ca - cb).norm(),
                     center_angle: angle(&va, &vb),
                     worst_corner_angle: worst,
-                    worst_corner: [corner.x, corner.y, corner.z],
+                    worst_corner: corner,
                     beta: [self.diagnostics[k].beta[2], self.diagnostics[k + 1].beta[0]],
                 }
             })
             .collect()
     }
+}
+
+/// The corners of the box $\[\text{lo}, \text{hi}\]$ (body coordinates): the body points a
+/// check usually tests.
+pub fn box_corners(lo: &Point3<f64>, hi: &Point3<f64>) -> [Point3<f64>; 8] {
+    std::array::from_fn(|i| {
+        Point3::new(
+            if i & 1 == 0 { lo.x } else { hi.x },
+            if i & 2 == 0 { lo.y } else { hi.y },
+            if i & 4 == 0 { lo.z } else { hi.z },
+        )
+    })
+}
+
+/// The angle between two vectors, accurate for small angles (0 if either vanishes).
+fn angle(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
+    a.cross(b).norm().atan2(a.dot(b))
 }

@@ -84,7 +84,6 @@ pub struct Quadrature<const M: usize> {
 
 /// Why an adaptive integration failed.
 #[derive(Debug, Clone, PartialEq, Error)]
-#[non_exhaustive]
 pub enum QuadratureError<const M: usize> {
     /// The tolerance was not met within the subinterval budget (or the subintervals
     /// became too short to split). `best` holds the estimate reached and its error.
@@ -102,7 +101,7 @@ pub enum QuadratureError<const M: usize> {
     /// The integrand returned a value that is not finite.
     #[error("the integrand is not finite at t = {t} (entry {entry})")]
     NonFinite {
-        /// Where.
+        /// The node at which it is not finite.
         t: f64,
         /// Which entry of the integrand vector.
         entry: usize,
@@ -450,6 +449,9 @@ mod tests {
             }
             other => panic!("unexpected {other:?}"),
         }
+        // A pole at the centre: the K21 rule has a node at t = ½ exactly (n = 10 is even),
+        // where the first application meets 1/0.
+        assert_eq!(GaussKronrod::G10K21.nodes[10], 0.5);
         let err = integrate_adaptive(
             0.0,
             1.0,
@@ -457,11 +459,9 @@ mod tests {
             |t, out: &mut [f64; 1]| {
                 out[0] = 1.0 / (t - 0.5);
             },
-        );
-        assert!(matches!(
-            err,
-            Err(QuadratureError::NonFinite { .. }) | Err(QuadratureError::NotConverged { .. })
-        ));
+        )
+        .unwrap_err();
+        assert_eq!(err, QuadratureError::NonFinite { t: 0.5, entry: 0 });
         let err = integrate_adaptive(
             0.0,
             1.0,

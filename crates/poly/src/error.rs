@@ -19,10 +19,4 @@ pub enum PolyError {
         /// Largest number offered.
         max: usize,
     },
-    /// The construction of a Kronrod extension failed (a singular moment system).
-    #[error("the Kronrod extension of the {gauss_points}-point Gauss rule could not be computed")]
-    KronrodConstruction {
-        /// Number of Gauss points of the rule being extended.
-        gauss_points: usize,
-    },
 }

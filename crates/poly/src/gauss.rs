@@ -1,7 +1,7 @@
 //! Gauss–Legendre rules on $\[0, 1\]$, computed by Newton's method.
 
+use crate::DoubleDouble;
 use crate::PolyError;
-use rational_motion_quat::DoubleDouble;
 
 /// The largest Gauss–Legendre rule [`GaussLegendre::new`] builds.
 pub const MAX_GAUSS_LEGENDRE_POINTS: usize = 1024;
@@ -54,7 +54,7 @@ fn legendre_dd(n: usize, x: DoubleDouble) -> [DoubleDouble; 2] {
 ///
 /// Newton's method in f64 from the asymptotic guesses, then two Newton steps and the
 /// weight in double-double, so nodes and weights are correct to about one rounding.
-pub(crate) fn gauss_legendre_symmetric(n: usize) -> GaussTable {
+fn gauss_legendre_symmetric(n: usize) -> GaussTable {
     let mut x = vec![0.0; n];
     let mut t = vec![0.0; n];
     let mut w = vec![0.0; n];
@@ -96,10 +96,10 @@ pub(crate) fn gauss_legendre_symmetric(n: usize) -> GaussTable {
 }
 
 /// Nodes on $\[-1, 1\]$ and on $\[0, 1\]$, and weights on $\[0, 1\]$.
-pub(crate) struct GaussTable {
-    pub(crate) x: Vec<f64>,
-    pub(crate) t: Vec<f64>,
-    pub(crate) w: Vec<f64>,
+struct GaussTable {
+    x: Vec<f64>,
+    t: Vec<f64>,
+    w: Vec<f64>,
 }
 
 /// An $n$-point Gauss–Legendre rule on $\[0, 1\]$: exact for polynomials of degree
@@ -114,6 +114,8 @@ pub(crate) struct GaussTable {
 pub struct GaussLegendre {
     nodes: Vec<f64>,
     weights: Vec<f64>,
+    /// The nodes on $\[-1, 1\]$, rounded from their double-double values.
+    reference_nodes: Vec<f64>,
 }
 
 impl GaussLegendre {
@@ -129,8 +131,11 @@ impl GaussLegendre {
             });
         }
         let table = gauss_legendre_symmetric(n);
-        let (nodes, weights) = (table.t, table.w);
-        Ok(Self { nodes, weights })
+        Ok(Self {
+            nodes: table.t,
+            weights: table.w,
+            reference_nodes: table.x,
+        })
     }
 
     /// The nodes in $(0, 1)$, increasing.
@@ -141,6 +146,13 @@ impl GaussLegendre {
     /// The weights, summing to 1.
     pub fn weights(&self) -> &[f64] {
         &self.weights
+    }
+
+    /// The nodes on the reference interval $\[-1, 1\]$ (the roots of $P_n$), increasing and
+    /// exactly symmetric; [`GaussLegendre::nodes`] are these mapped to $\[0, 1\]$ (each
+    /// rounded from the double-double value, not from the rounded root).
+    pub fn reference_nodes(&self) -> &[f64] {
+        &self.reference_nodes
     }
 
     /// $\int_0^1 f$ by this rule.
@@ -233,9 +245,11 @@ mod tests {
             }
         );
         assert!(GaussLegendre::new(MAX_GAUSS_LEGENDRE_POINTS + 1).is_err());
-        // the largest one still integrates exactly
+        // the largest one is still a valid rule: weights summing to 1, symmetric nodes
         let big = GaussLegendre::new(MAX_GAUSS_LEGENDRE_POINTS).unwrap();
         assert!((big.weights().iter().sum::<f64>() - 1.0).abs() < 1e-13);
+        let x = big.reference_nodes();
+        assert!(x.iter().zip(x.iter().rev()).all(|(a, b)| *a == -*b));
     }
 
     #[test]

@@ -1,4 +1,4 @@
-//! Hermite bases on the nodes $(0, \tau, 1)$ (SPEC §5).
+//! Hermite bases on the nodes $(0, \tau, 1)$ ([maths §5](crate::maths#hermite-bases)).
 
 use crate::{Coefficient, Poly, PolyError};
 
@@ -16,16 +16,32 @@ fn lagrange(tau: f64) -> ([Poly<3>; 3], [f64; 3]) {
     ([l0, l1, l2], slopes)
 }
 
-fn check_tau(tau: f64) -> Result<(), PolyError> {
-    if tau.is_finite() && tau > 0.0 && tau < 1.0 {
-        Ok(())
-    } else {
-        Err(PolyError::NodeOutOfRange { tau })
+/// A middle node $\tau$ strictly inside $(0, 1)$: what the Hermite bases on
+/// $(0, \tau, 1)$ need. Checked once, when made.
+#[derive(Debug, Clone, Copy, PartialEq, PartialOrd)]
+pub struct InteriorNode(f64);
+
+impl InteriorNode {
+    /// The node `tau`, if $0 < \tau < 1$.
+    ///
+    /// # Errors
+    /// [`PolyError::NodeOutOfRange`] otherwise (NaN included).
+    pub fn new(tau: f64) -> Result<Self, PolyError> {
+        if tau > 0.0 && tau < 1.0 {
+            Ok(Self(tau))
+        } else {
+            Err(PolyError::NodeOutOfRange { tau })
+        }
+    }
+
+    /// Its value.
+    pub fn get(self) -> f64 {
+        self.0
     }
 }
 
 /// The quintic Hermite basis $h_{1,5}, \dots, h_{6,5}$ on the nodes $t_1 = 0$, $t_2 = \tau$,
-/// $t_3 = 1$ (SPEC §5):
+/// $t_3 = 1$ ([maths §5](crate::maths#hermite-bases)):
 ///
 /// $$ h_{i,5}(t_j) = \delta_{ij},\quad h'_{i,5}(t_j) = 0,\quad h_{i+3,5}(t_j) = 0,\quad
 ///    h'_{i+3,5}(t_j) = \delta_{ij}, \qquad i, j = 1, 2, 3. $$
@@ -45,7 +61,12 @@ impl HermiteBasis5 {
     /// # Errors
     /// [`PolyError::NodeOutOfRange`] unless $0 < \tau < 1$.
     pub fn new(tau: f64) -> Result<Self, PolyError> {
-        check_tau(tau)?;
+        Ok(Self::at(InteriorNode::new(tau)?))
+    }
+
+    /// The basis for a middle node known to be interior.
+    pub fn at(node: InteriorNode) -> Self {
+        let tau = node.get();
         let nodes = [0.0, tau, 1.0];
         let (l, slopes) = lagrange(tau);
         let mut h = [Poly::<6>::zero(); 6];
@@ -56,7 +77,7 @@ impl HermiteBasis5 {
             h[i] = value_factor.product(&sq);
             h[i + 3] = slope_factor.product(&sq);
         }
-        Ok(Self { tau, h })
+        Self { tau, h }
     }
 
     /// The middle node τ.
@@ -84,7 +105,8 @@ impl HermiteBasis5 {
     }
 }
 
-/// The sextic Hermite basis $h_{1,6}, \dots, h_{7,6}$ on $(0, \tau, 1)$ (SPEC §5): the
+/// The sextic Hermite basis $h_{1,6}, \dots, h_{7,6}$ on $(0, \tau, 1)$
+/// ([maths §5](crate::maths#hermite-bases)): the
 /// conditions of [`HermiteBasis5`] plus $h''_{k,6}(\tau) = 0$ for $k \le 6$, and
 /// $h_{7,6}$ with zero values and first derivatives at the nodes and $h''_{7,6}(\tau) = 1$.
 ///
@@ -103,7 +125,13 @@ impl HermiteBasis6 {
     /// # Errors
     /// [`PolyError::NodeOutOfRange`] unless $0 < \tau < 1$.
     pub fn new(tau: f64) -> Result<Self, PolyError> {
-        let quintic = HermiteBasis5::new(tau)?;
+        Ok(Self::at(InteriorNode::new(tau)?))
+    }
+
+    /// The basis for a middle node known to be interior.
+    pub fn at(node: InteriorNode) -> Self {
+        let tau = node.get();
+        let quintic = HermiteBasis5::at(node);
         // ω(t) = t(t−τ)(t−1), h7 = ω² / (2 τ² (1−τ)²)
         let omega = Poly::new([0.0, tau, -(1.0 + tau), 1.0]);
         let h7: Poly<7> =
@@ -114,7 +142,7 @@ impl HermiteBasis6 {
             *hk = quintic.h[k].widen::<7>() - h7 * second;
         }
         h[6] = h7;
-        Ok(Self { tau, h })
+        Self { tau, h }
     }
 
     /// The middle node τ.

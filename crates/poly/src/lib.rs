@@ -1,4 +1,6 @@
-//! Polynomials, Hermite bases and quadrature for rational spline motions.
+//! Polynomials, Hermite bases, rational curves and quadrature for rational spline motions:
+//! the bottom layer of [rational-motion](https://docs.rs/rational-motion) and its one home
+//! for shared numerics.
 //!
 //! ```
 //! use rational_motion_poly::{HermiteBasis5, Poly, Tolerance, integrate_adaptive};
@@ -8,7 +10,7 @@
 //! let [v, d1, d2] = p.eval_with_derivatives(0.5);
 //! assert_eq!([v, d1, d2], [0.125, -1.25, 3.0]);
 //!
-//! // The quintic Hermite basis on the nodes (0, τ, 1) reproduces any quintic (SPEC §5).
+//! // The quintic Hermite basis on the nodes (0, τ, 1) reproduces any quintic.
 //! let basis = HermiteBasis5::new(0.3).unwrap();
 //! let q = Poly::new([0.5, -1.0, 2.0, 0.0, 3.0, -1.5]);
 //! let rebuilt = basis.interpolate(
@@ -30,41 +32,65 @@
 //! ```
 //!
 //! - [`Poly`] is a dense polynomial in the monomial basis whose coefficients are scalars
-//!   (`Poly<C>`), vectors of ℝ³ ([`Poly3`]) or quaternions; the capacity `C` is a type
-//!   parameter, so polynomials live on the stack. Evaluation by Horner's scheme (value and
-//!   two derivatives in one pass), derivative, sum, product, scaling, exact integral over
-//!   $\[0, 1\]$, conversion to and from the Bernstein basis and degree elevation
-//!   ([`to_bernstein`], [`from_bernstein`], [`elevate_bernstein`]).
+//!   (`Poly<C>`), vectors of ℝ³ ([`Poly3`]) or quaternions ([`Coefficient`]); the capacity
+//!   `C` is a type parameter, so polynomials live on the stack. Evaluation by Horner's
+//!   scheme (value and two derivatives in one pass), derivative, sum, product, scaling,
+//!   exact integral over $\[0, 1\]$, the squared norm $|p|^2$ of a vector or quaternion
+//!   curve, the cubic Hermite interpolant, conversion to and from the Bernstein basis and
+//!   degree elevation ([`to_bernstein`], [`from_bernstein`], [`elevate_bernstein`]).
+//! - [`RationalCurve`] and [`Quotient`]: $c = w/r$ and the quotient rule for $c'$, $c''$.
 //! - [`HermiteBasis5`] and [`HermiteBasis6`]: the quintic and sextic Hermite bases on the
-//!   nodes $(0, \tau, 1)$ of SPEC §5.
+//!   nodes $(0, \tau, 1)$ ([maths §5](crate::maths#translational-part)).
 //! - [`GaussLegendre`]: Gauss–Legendre rules on $\[0, 1\]$, computed by Newton's method on
-//!   the Legendre polynomials.
+//!   the Legendre polynomials and polished in double-double.
 //! - [`integrate_adaptive`]: globally adaptive Gauss–Kronrod quadrature of vector-valued
 //!   integrands (all entries on shared nodes), with an error estimate and a typed
-//!   failure when the tolerance cannot be met. The Kronrod rules ([`GaussKronrod`]) are
-//!   computed by this crate ([`GaussKronrod::compute`]) and stored as generated tables.
+//!   failure when the tolerance cannot be met ([`GaussKronrod`]: generated tables).
+//! - [`DoubleDouble`]: double-double arithmetic (sums, products, quotients, $2\times2$
+//!   determinants) for the computations that need more than f64.
+//! - [`lagrange_slopes`]: derivative estimates from samples.
+//! - [`locate`] and [`map_pieces`]: the unit-knot convention of piecewise curves, and
+//!   per-piece work (in parallel with the `parallel` feature).
+//!
+//! The mathematics the crates of the workspace implement is in [`maths`].
+
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
 
 mod adaptive;
 mod bernstein;
 mod coefficient;
+mod double_double;
 mod error;
 mod gauss;
 mod hermite;
 mod kronrod;
 mod kronrod_tables;
+mod piecewise;
 mod polynomial;
+mod rational;
+mod stencil;
 
 pub use adaptive::{
     MAX_SUBINTERVALS, MIN_RELATIVE_TOLERANCE, Quadrature, QuadratureError, Tolerance,
     integrate_adaptive, integrate_adaptive_with,
 };
 pub use bernstein::{elevate_bernstein, from_bernstein, to_bernstein};
-pub use coefficient::Coefficient;
+pub use coefficient::{Coefficient, InnerProduct, all_finite};
+pub use double_double::{DoubleDouble, PreSplit};
 pub use error::PolyError;
 pub use gauss::{GaussLegendre, MAX_GAUSS_LEGENDRE_POINTS, legendre};
-pub use hermite::{HermiteBasis5, HermiteBasis6};
-pub use kronrod::{ComputedKronrod, GaussKronrod};
+pub use hermite::{HermiteBasis5, HermiteBasis6, InteriorNode};
+pub use kronrod::GaussKronrod;
+pub use piecewise::{OutOfRange, locate, locate_checked, map_pieces};
 pub use polynomial::{Poly, Poly3, Powers};
+pub use rational::{Quotient, RationalCurve};
+pub use stencil::lagrange_slopes;
+
+#[doc = include_str!("../maths.md")]
+pub mod maths {}
 
 /// The crate README's examples, compiled and run as doctests.
 #[cfg(doctest)]

@@ -1,6 +1,6 @@
 //! Dense polynomials in the monomial basis with stack storage.
 
-use crate::Coefficient;
+use crate::{Coefficient, InnerProduct};
 use nalgebra::Vector3;
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -195,6 +195,34 @@ impl<const A: usize> Poly<A, f64> {
             }
         }
         out
+    }
+}
+
+impl<const C: usize, T: InnerProduct> Poly<C, T> {
+    /// The scalar polynomial $|p(t)|^2 = \sum_{j,k} (a_j\cdot a_k)\, t^{j+k}$ (degree
+    /// $2(C-1)$), with room for `R ≥ 2C − 1` coefficients (checked at compile time).
+    ///
+    /// For a quaternion curve $q$ this is the denominator $r = |q|^2$ of a rational motion
+    /// ([maths §1](crate::maths#kinematic-map)).
+    pub fn norm_squared<const R: usize>(&self) -> Poly<R> {
+        const { assert!(R + 1 >= 2 * C, "norm_squared needs R >= 2C - 1 slots") };
+        let mut out = Poly::<R>::zero();
+        for j in 0..C {
+            out.coeffs[2 * j] += self.coeffs[j].norm_squared();
+            for k in (j + 1)..C {
+                out.coeffs[j + k] += 2.0 * self.coeffs[j].dot(&self.coeffs[k]);
+            }
+        }
+        out
+    }
+}
+
+impl<T: Coefficient> Poly<4, T> {
+    /// The cubic Hermite interpolant on $\[0, 1\]$: $p(0) = p_0$, $p'(0) = v_0$,
+    /// $p(1) = p_1$, $p'(1) = v_1$.
+    pub fn cubic_hermite(p0: T, v0: T, p1: T, v1: T) -> Self {
+        let d = p1 - p0;
+        Self::new([p0, v0, d * 3.0 - v0 * 2.0 - v1, -(d * 2.0) + v0 + v1])
     }
 }
 

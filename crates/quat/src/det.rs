@@ -1,6 +1,7 @@
-//! Determinants of four quaternions as the columns of a 4×4 matrix.
+//! Determinants of four quaternions as the columns of a 4×4 matrix
+//! ([maths, determinants](crate::maths#determinants)).
 //!
-//! The closed form of SPEC (3)–(5) is a quotient of such determinants, and when the data
+//! The closed form [(3)–(5)](crate::maths#eq-3) is a quotient of such determinants, and when the data
 //! positions are close the determinants are tiny differences of large terms. A
 //! straightforward evaluation then loses about $\log_{10}(\prod_j |a_j| / |\det|)$ digits.
 //! [`ColumnMinors`] evaluates all determinants of a set of columns by a Laplace expansion
@@ -11,155 +12,25 @@
 //! the cancellation exceeds $10^{-16}$ relative, far below what f64 data can resolve.
 
 use nalgebra::Quaternion;
-
-/// A number carried as an unevaluated sum `hi + lo` with `|lo| ≤ ulp(hi)/2` (double-double).
-///
-/// Only what determinants need: sums, differences and products, after Dekker (1971),
-/// *A floating-point technique for extending the available precision*, and Knuth's TwoSum.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct DoubleDouble {
-    /// Leading part.
-    pub hi: f64,
-    /// Trailing part.
-    pub lo: f64,
-}
-
-/// Veltkamp's splitting constant $2^{27}+1$.
-const SPLITTER: f64 = 134_217_729.0;
-
-fn split(a: f64) -> (f64, f64) {
-    let c = SPLITTER * a;
-    let hi = c - (c - a);
-    (hi, a - hi)
-}
-
-fn two_sum(a: f64, b: f64) -> DoubleDouble {
-    let s = a + b;
-    let bb = s - a;
-    DoubleDouble {
-        hi: s,
-        lo: (a - (s - bb)) + (b - bb),
-    }
-}
-
-fn fast_two_sum(a: f64, b: f64) -> DoubleDouble {
-    let s = a + b;
-    DoubleDouble {
-        hi: s,
-        lo: b - (s - a),
-    }
-}
-
-fn two_prod(a: f64, b: f64) -> DoubleDouble {
-    two_prod_split(a, split(a), b, split(b))
-}
-
-/// Dekker's exact product of `a` and `b`, given their splits `(ah, al)`, `(bh, bl)`.
-#[inline]
-fn two_prod_split(a: f64, (ah, al): (f64, f64), b: f64, (bh, bl): (f64, f64)) -> DoubleDouble {
-    let p = a * b;
-    DoubleDouble {
-        hi: p,
-        lo: ((ah * bh - p) + ah * bl + al * bh) + al * bl,
-    }
-}
-
-/// The double-double product of `a` and `b`, given the splits of their leading parts.
-#[inline]
-fn mul_split(a: DoubleDouble, sa: (f64, f64), b: DoubleDouble, sb: (f64, f64)) -> DoubleDouble {
-    let p = two_prod_split(a.hi, sa, b.hi, sb);
-    fast_two_sum(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi))
-}
-
-impl DoubleDouble {
-    /// The exact value of `x`.
-    pub fn from_f64(x: f64) -> Self {
-        Self { hi: x, lo: 0.0 }
-    }
-
-    /// The nearest f64.
-    pub fn to_f64(self) -> f64 {
-        self.hi + self.lo
-    }
-
-    /// The exact difference `a·d − b·c` of two products of f64 (rounded to double-double,
-    /// absolute error a few $2^{-106}(|ad| + |bc|)$).
-    pub fn cross(a: f64, d: f64, b: f64, c: f64) -> Self {
-        two_prod(a, d).sloppy_add(-two_prod(b, c))
-    }
-
-    /// A sum whose *absolute* error is a few $2^{-106}(|a| + |b|)$ (Dekker's add: one
-    /// TwoSum of the leading parts). Under cancellation its error relative to the result
-    /// is larger than that of `+`, but for determinants it is the absolute error that
-    /// matters, and this costs half as much.
-    pub fn sloppy_add(self, o: Self) -> Self {
-        let s = two_sum(self.hi, o.hi);
-        fast_two_sum(s.hi, s.lo + self.lo + o.lo)
-    }
-}
-
-impl std::ops::Add for DoubleDouble {
-    type Output = Self;
-    /// Sum, accurate to about $2^{-104}$ relative of the larger operand.
-    fn add(self, o: Self) -> Self {
-        let s = two_sum(self.hi, o.hi);
-        let t = two_sum(self.lo, o.lo);
-        let v = fast_two_sum(s.hi, s.lo + t.hi);
-        fast_two_sum(v.hi, v.lo + t.lo)
-    }
-}
-
-impl std::ops::Neg for DoubleDouble {
-    type Output = Self;
-    fn neg(self) -> Self {
-        Self {
-            hi: -self.hi,
-            lo: -self.lo,
-        }
-    }
-}
-
-impl std::ops::Sub for DoubleDouble {
-    type Output = Self;
-    fn sub(self, o: Self) -> Self {
-        self + (-o)
-    }
-}
-
-impl std::ops::Mul for DoubleDouble {
-    type Output = Self;
-    /// Product, accurate to about $2^{-104}$ relative.
-    fn mul(self, o: Self) -> Self {
-        mul_split(self, split(self.hi), o, split(o.hi))
-    }
-}
-
-impl std::ops::Div for DoubleDouble {
-    type Output = Self;
-    /// Quotient, accurate to about $2^{-104}$ relative (long division with one correction).
-    fn div(self, o: Self) -> Self {
-        let q1 = self.hi / o.hi;
-        let r = self - o * Self::from_f64(q1);
-        let q2 = r.hi / o.hi;
-        let r = r - o * Self::from_f64(q2);
-        let q3 = r.hi / o.hi;
-        fast_two_sum(q1, q2) + Self::from_f64(q3)
-    }
-}
+use rational_motion_poly::{DoubleDouble, PreSplit};
 
 /// Arithmetic in which [`ColumnMinors`] forms its minors and expansions: [`Fast`] (plain
-/// f64) or [`Accurate`] (double-double).
+/// f64) or [`Accurate`] (double-double). Sealed: these two are the choices.
 pub trait MinorArithmetic: sealed::Sealed {
-    /// The number type.
-    type Value: Copy + std::fmt::Debug;
-    /// `a·d − b·c`.
-    fn cross(a: f64, d: f64, b: f64, c: f64) -> Self::Value;
-    /// `x·y + z` style accumulation: `acc + sign·x·y`.
-    fn mul_acc(acc: Self::Value, sign: f64, x: Self::Value, y: Self::Value) -> Self::Value;
-    /// Zero.
-    fn zero() -> Self::Value;
-    /// Rounds to f64.
-    fn to_f64(x: Self::Value) -> f64;
+    /// A $2\times2$ minor.
+    type Minor: Copy + std::fmt::Debug;
+    /// A running sum of products of minors.
+    type Sum: Copy + std::fmt::Debug;
+    /// The minor $a d - b c$.
+    fn cross(a: f64, d: f64, b: f64, c: f64) -> Self::Minor;
+    /// `acc + sign·x·y`.
+    fn mul_acc(acc: Self::Sum, sign: f64, x: Self::Minor, y: Self::Minor) -> Self::Sum;
+    /// The minor of a pair of columns that is never formed (the diagonal of the table).
+    fn no_minor() -> Self::Minor;
+    /// The empty sum.
+    fn zero() -> Self::Sum;
+    /// The sum rounded to f64.
+    fn to_f64(x: Self::Sum) -> f64;
 }
 
 mod sealed {
@@ -174,12 +45,14 @@ pub enum Fast {}
 
 /// Double-double arithmetic: minors and expansion with absolute error about
 /// $2^{-104}$ of the terms, so a determinant $10^{-k}$ below its column norms keeps about
-/// $31 - k$ digits.
+/// $31 - k$ digits. Each minor enters several products, so it is split once
+/// ([`PreSplit`]).
 #[derive(Debug, Clone, Copy)]
 pub enum Accurate {}
 
 impl MinorArithmetic for Fast {
-    type Value = f64;
+    type Minor = f64;
+    type Sum = f64;
     #[inline]
     fn cross(a: f64, d: f64, b: f64, c: f64) -> f64 {
         a * d - b * c
@@ -187,6 +60,10 @@ impl MinorArithmetic for Fast {
     #[inline]
     fn mul_acc(acc: f64, sign: f64, x: f64, y: f64) -> f64 {
         acc + sign * (x * y)
+    }
+    #[inline]
+    fn no_minor() -> f64 {
+        0.0
     }
     #[inline]
     fn zero() -> f64 {
@@ -198,56 +75,29 @@ impl MinorArithmetic for Fast {
     }
 }
 
-/// A double-double minor with its leading part pre-split (Veltkamp), so that the
-/// products of the Laplace expansion, which use each minor several times, split it once.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct SplitDoubleDouble {
-    value: DoubleDouble,
-    /// `split(value.hi)`.
-    hi_split: (f64, f64),
-}
-
-impl SplitDoubleDouble {
-    fn new(value: DoubleDouble) -> Self {
-        Self {
-            value,
-            hi_split: split(value.hi),
-        }
-    }
-
-    /// The product, as `DoubleDouble * DoubleDouble` but with the splits at hand.
-    #[inline]
-    fn mul(&self, o: &Self) -> DoubleDouble {
-        mul_split(self.value, self.hi_split, o.value, o.hi_split)
-    }
-}
-
 impl MinorArithmetic for Accurate {
-    type Value = SplitDoubleDouble;
+    type Minor = PreSplit;
+    type Sum = DoubleDouble;
     #[inline]
-    fn cross(a: f64, d: f64, b: f64, c: f64) -> SplitDoubleDouble {
-        SplitDoubleDouble::new(DoubleDouble::cross(a, d, b, c))
+    fn cross(a: f64, d: f64, b: f64, c: f64) -> PreSplit {
+        PreSplit::new(DoubleDouble::cross(a, d, b, c))
     }
     #[inline]
-    fn mul_acc(
-        acc: SplitDoubleDouble,
-        sign: f64,
-        x: SplitDoubleDouble,
-        y: SplitDoubleDouble,
-    ) -> SplitDoubleDouble {
+    fn mul_acc(acc: DoubleDouble, sign: f64, x: PreSplit, y: PreSplit) -> DoubleDouble {
         let p = x.mul(&y);
-        SplitDoubleDouble {
-            value: acc.value.sloppy_add(if sign < 0.0 { -p } else { p }),
-            ..acc
-        }
+        acc.sloppy_add(if sign < 0.0 { -p } else { p })
     }
     #[inline]
-    fn zero() -> SplitDoubleDouble {
-        SplitDoubleDouble::default()
+    fn no_minor() -> PreSplit {
+        PreSplit::default()
     }
     #[inline]
-    fn to_f64(x: SplitDoubleDouble) -> f64 {
-        x.value.to_f64()
+    fn zero() -> DoubleDouble {
+        DoubleDouble::default()
+    }
+    #[inline]
+    fn to_f64(x: DoubleDouble) -> f64 {
+        x.to_f64()
     }
 }
 
@@ -257,15 +107,15 @@ impl MinorArithmetic for Accurate {
 /// Rows are the quaternion components in nalgebra's scalar-first order $(w, i, j, k)$.
 #[derive(Debug, Clone)]
 pub struct ColumnMinors<const K: usize, A: MinorArithmetic = Fast> {
-    top: [[A::Value; K]; K],
-    bottom: [[A::Value; K]; K],
+    top: [[A::Minor; K]; K],
+    bottom: [[A::Minor; K]; K],
 }
 
 impl<const K: usize, A: MinorArithmetic> ColumnMinors<K, A> {
     /// Forms the minors of `columns`.
     pub fn new(columns: &[Quaternion<f64>; K]) -> Self {
-        let mut top = [[A::zero(); K]; K];
-        let mut bottom = [[A::zero(); K]; K];
+        let mut top = [[A::no_minor(); K]; K];
+        let mut bottom = [[A::no_minor(); K]; K];
         for a in 0..K {
             for b in (a + 1)..K {
                 let (x, y) = (&columns[a], &columns[b]);
@@ -371,16 +221,37 @@ mod tests {
         assert_eq!(det4_accurate(&s, &e[1], &e[2], &(e[3] * 3.0)), 6.0);
     }
 
+    /// The determinant of a 4×4 integer matrix, exactly (cofactor expansion in i64).
+    fn det_exact(m: [[i64; 4]; 4]) -> i64 {
+        let minor3 = |r: [usize; 3], c: [usize; 3]| -> i64 {
+            m[r[0]][c[0]] * (m[r[1]][c[1]] * m[r[2]][c[2]] - m[r[1]][c[2]] * m[r[2]][c[1]])
+                - m[r[0]][c[1]] * (m[r[1]][c[0]] * m[r[2]][c[2]] - m[r[1]][c[2]] * m[r[2]][c[0]])
+                + m[r[0]][c[2]] * (m[r[1]][c[0]] * m[r[2]][c[1]] - m[r[1]][c[1]] * m[r[2]][c[0]])
+        };
+        (0..4)
+            .map(|c| {
+                let cols: Vec<usize> = (0..4).filter(|&k| k != c).collect();
+                let sign = if c % 2 == 0 { 1 } else { -1 };
+                sign * m[0][c] * minor3([1, 2, 3], [cols[0], cols[1], cols[2]])
+            })
+            .sum()
+    }
+
     #[test]
     fn accurate_survives_cancellation() {
-        // Columns a, a + h b, a + 2h b + h² c, d: the determinant is h³ det(a, b, c, d)·…
-        // computed exactly from an integer lattice scaled by powers of two, so the exact
-        // answer is known: det(a, a+hb, a+2hb+h²c, d) = h³ det(a, b, c, d).
+        // Columns a, a + h b, a + 2h b + h² c, d have det = h³ det(a, b, c, d) exactly
+        // (subtract columns). With entries multiples of 1/16, 16⁴ det(a, b, c, d) is an
+        // integer, computed exactly here: an independent reference.
         let a = Quaternion::new(0.5, 0.25, -0.375, 0.75);
         let b = Quaternion::new(0.125, -0.5, 0.25, 0.0625);
         let c = Quaternion::new(-0.25, 0.5, 0.125, 0.375);
         let d = Quaternion::new(0.0625, 0.125, 0.5, -0.25);
-        let exact_unit = det4_accurate(&a, &b, &c, &d);
+        let int = |q: &Quaternion<f64>| [q.w, q.i, q.j, q.k].map(|x| (x * 16.0) as i64);
+        let cols = [int(&a), int(&b), int(&c), int(&d)];
+        let m: [[i64; 4]; 4] = std::array::from_fn(|r| std::array::from_fn(|k| cols[k][r]));
+        let exact_unit = det_exact(m) as f64 / 16f64.powi(4);
+        assert!(exact_unit != 0.0);
+        assert_eq!(det4_accurate(&a, &b, &c, &d), exact_unit);
         for k in [10, 15, 20] {
             let h = 2f64.powi(-k);
             let c1 = a + b * h;
@@ -398,22 +269,5 @@ mod tests {
                 assert!(((fast - exact) / exact).abs() > 1e-6);
             }
         }
-    }
-
-    #[test]
-    fn double_double_products_are_exact() {
-        let a = 1.0 + 2f64.powi(-30);
-        let b = 1.0 - 2f64.powi(-30);
-        // a·b = 1 − 2⁻⁶⁰ exactly, which f64 rounds to 1.
-        let p = DoubleDouble::from_f64(a) * DoubleDouble::from_f64(b);
-        assert_eq!(p.hi, 1.0);
-        assert_eq!(p.lo, -(2f64.powi(-60)));
-        let x = DoubleDouble::cross(a, a, b, b);
-        assert_eq!(x.to_f64(), 4.0 * 2f64.powi(-30));
-        // 1/3 to double-double precision: 3·(1/3) − 1 vanishes to ~1e-32.
-        let third = DoubleDouble::from_f64(1.0) / DoubleDouble::from_f64(3.0);
-        let back = third * DoubleDouble::from_f64(3.0) - DoubleDouble::from_f64(1.0);
-        assert!(back.to_f64().abs() < 1e-31, "{back:?}");
-        assert!(third.hi == 1.0 / 3.0 && third.lo != 0.0);
     }
 }

@@ -1,11 +1,11 @@
-//! The kinematic map χ (SPEC §1).
+//! The kinematic map χ ([maths §1](crate::maths#kinematic-map)).
 
 use nalgebra::{Matrix3, Quaternion};
 
 /// The symmetric bilinear form $B$ with $M(Q) = B(Q, Q)$, the numerator of the kinematic map.
 ///
 /// $M$ is quadratic in $Q$, so $B(P, Q) = \tfrac14\big(M(P+Q) - M(P-Q)\big)$; written out
-/// entry by entry it is the polarisation of the matrix in SPEC §1. The derivative of $M$ at
+/// entry by entry it is the polarisation of the matrix $M$ of [§1](crate::maths#kinematic-map). The derivative of $M$ at
 /// $Q$ in the direction $V$ is $DM_Q\[V\] = 2B(Q, V)$.
 pub fn chi_bilinear(p: &Quaternion<f64>, q: &Quaternion<f64>) -> Matrix3<f64> {
     let (p0, p1, p2, p3) = (p.w, p.i, p.j, p.k);
@@ -33,7 +33,8 @@ pub fn chi_bilinear(p: &Quaternion<f64>, q: &Quaternion<f64>) -> Matrix3<f64> {
     )
 }
 
-/// The numerator $M(Q)$ of the kinematic map, $\chi(Q) = M(Q)/|Q|^2$ (SPEC §1).
+/// The numerator $M(Q)$ of the kinematic map, $\chi(Q) = M(Q)/|Q|^2$
+/// ([maths §1](crate::maths#kinematic-map)).
 ///
 /// $M$ is a homogeneous quadratic in the four components of $Q$; for a polynomial
 /// quaternion curve $q(t)$ of degree $n$, $M(q(t))$ is a matrix polynomial of degree $2n$.
@@ -41,7 +42,7 @@ pub fn chi_numerator(q: &Quaternion<f64>) -> Matrix3<f64> {
     chi_bilinear(q, q)
 }
 
-/// The kinematic map $\chi(Q) = M(Q)/|Q|^2 \in SO(3)$ (SPEC §1).
+/// The kinematic map $\chi(Q) = M(Q)/|Q|^2 \in SO(3)$ ([maths §1](crate::maths#kinematic-map)).
 ///
 /// Defined for every $Q \ne 0$, with $\chi(\lambda Q) = \chi(Q)$ for real $\lambda \ne 0$.
 /// For $Q = 0$ the result is not finite: callers check that first.

@@ -1,4 +1,4 @@
-//! Velocity quaternions and angular velocities (SPEC §1).
+//! Velocity quaternions and angular velocities ([maths §1](crate::maths#velocity)).
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 

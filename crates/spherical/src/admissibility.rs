@@ -1,11 +1,10 @@
-//! The admissibility conditions (6) of SPEC §4.
+//! The admissibility conditions [(6)](crate::maths#eq-6).
 
 use crate::Alphas;
 
-/// One inequality of SPEC (6). A solution of (1) is admissible ($0 < t_2 < 1$,
+/// One inequality of [(6)](crate::maths#eq-6). A solution of [(1)](crate::maths#eq-1) is admissible ($0 < t_2 < 1$,
 /// $\lambda_2 > 0$, $\varphi_i > 0$) exactly when all five hold.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum AdmissibilityCondition {
     /// $\alpha_{0,0}/\alpha_{0,3} > 0$ (the sign of $\varphi_1$).
     Alpha00OverAlpha03Positive,
@@ -28,16 +27,6 @@ impl AdmissibilityCondition {
         AdmissibilityCondition::Alpha14OverAlpha11Negative,
         AdmissibilityCondition::Alpha02Alpha04BelowAlpha12Alpha14,
     ];
-
-    /// The margin of the condition: positive when it holds. For the sign conditions this
-    /// is the ratio itself (negated for the `< 0` one); for the last one it is
-    /// $\alpha_{1,2}/\alpha_{1,4} - \alpha_{0,2}/\alpha_{0,4}$.
-    ///
-    /// The formulas are those of [`Admissibility::evaluate`], which forms all five.
-    pub fn margin(self, a: &Alphas) -> f64 {
-        // the variants are declared in the order of `ALL`, the order of the margins
-        Admissibility::evaluate(a).margins[self as usize]
-    }
 }
 
 impl std::fmt::Display for AdmissibilityCondition {
@@ -52,12 +41,13 @@ impl std::fmt::Display for AdmissibilityCondition {
     }
 }
 
-/// The verdict of SPEC (6) on one segment: each condition's margin (positive = holds).
+/// The verdict of [(6)](crate::maths#eq-6) on one segment: each condition's margin
+/// (positive = holds). For the sign conditions the margin is the ratio itself (negated for
+/// the `< 0` one); for the last one it is $\alpha_{1,2}/\alpha_{1,4} - \alpha_{0,2}/\alpha_{0,4}$.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Admissibility {
     /// Margins in the order of [`AdmissibilityCondition::ALL`].
-    pub margins: [f64; 5],
+    margins: [f64; 5],
 }
 
 impl Admissibility {
@@ -76,6 +66,23 @@ impl Admissibility {
                 a12 * i14 - a02 * i04,
             ],
         }
+    }
+
+    /// The verdict with the given margins, in the order of [`AdmissibilityCondition::ALL`]
+    /// (to restore a verdict that was stored, e.g. in a motion file).
+    pub fn from_margins(margins: [f64; 5]) -> Self {
+        Self { margins }
+    }
+
+    /// The margins, in the order of [`AdmissibilityCondition::ALL`].
+    pub fn margins(&self) -> [f64; 5] {
+        self.margins
+    }
+
+    /// The margin of one condition.
+    pub fn margin(&self, condition: AdmissibilityCondition) -> f64 {
+        // the variants are declared in the order of `ALL`, the order of the margins
+        self.margins[condition as usize]
     }
 
     /// Whether all five conditions hold.
@@ -112,7 +119,7 @@ mod tests {
         for (k, c) in AdmissibilityCondition::ALL.into_iter().enumerate() {
             assert_eq!(c as usize, k);
             assert!((verdict.margins[k] - want[k]).abs() <= 1e-15, "{c}");
-            assert_eq!(c.margin(&a), verdict.margins[k]);
+            assert_eq!(verdict.margin(c), verdict.margins[k]);
         }
         assert!(!verdict.is_admissible());
         let failures: Vec<_> = verdict.failures().collect();

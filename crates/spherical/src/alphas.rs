@@ -1,10 +1,10 @@
-//! The determinants $\alpha_{i,j}$ of SPEC §4.
+//! The determinants $\alpha_{i,j}$ of [maths §4](crate::maths#alphas).
 
 use nalgebra::Quaternion;
 use rational_motion_quat::{Accurate, ColumnMinors, Fast, MinorArithmetic};
 
 /// Below this scale-free size (|α| over the product of its column norms) one of the four
-/// existence determinants is taken as zero: [`SphericalError::VanishingDeterminant`].
+/// existence determinants is taken as zero: [`SegmentError::VanishingDeterminant`].
 ///
 /// The α's are computed to a few ulps (in double-double when needed, see
 /// [`ACCURATE_BELOW`]), so this threshold is about the *data*: rounding the inputs to f64
@@ -14,7 +14,7 @@ use rational_motion_quat::{Accurate, ColumnMinors, Fast, MinorArithmetic};
 /// the smallest ratio falls like $h^5$–$h^6$ with the angular spacing $h$ of the
 /// positions (radians), so positions closer than a few milliradians trip it.
 ///
-/// [`SphericalError::VanishingDeterminant`]: crate::SphericalError::VanishingDeterminant
+/// [`SegmentError::VanishingDeterminant`]: crate::SegmentError::VanishingDeterminant
 pub const DETERMINANT_TOLERANCE: f64 = 1e-13;
 
 /// When the smallest scale-free existence determinant is below this value, all α's of the
@@ -23,10 +23,9 @@ pub const DETERMINANT_TOLERANCE: f64 = 1e-13;
 /// about $\log_{10}(10^{-3}/\text{ratio})$ further digits.
 pub const ACCURATE_BELOW: f64 = 1e-3;
 
-/// One of the four determinants of the existence theorem (SPEC §4). Each is one of the
-/// α's, and each is a denominator of (3)–(5).
+/// One of the four determinants of the [existence theorem](crate::maths#existence). Each
+/// is one of the α's, and each is a denominator of [(3)–(5)](crate::maths#eq-3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum ExistenceDeterminant {
     /// $\det(Q_1,Q_2,Q_3,U_1) = -\alpha_{0,4}$.
     Q1Q2Q3U1,
@@ -39,7 +38,7 @@ pub enum ExistenceDeterminant {
 }
 
 impl ExistenceDeterminant {
-    /// All four, in the order of the SPEC.
+    /// All four, in the order of the theorem.
     pub const ALL: [ExistenceDeterminant; 4] = [
         ExistenceDeterminant::Q1Q2Q3U1,
         ExistenceDeterminant::Q1Q2Q3U3,
@@ -69,22 +68,25 @@ impl std::fmt::Display for ExistenceDeterminant {
     }
 }
 
-/// The determinants $\alpha_{i,j} = \det A^{\[6-5i,\,j+1\]}$ of one segment (SPEC §4), with
+/// The determinants $\alpha_{i,j} = \det A^{\[6-5i,\,j+1\]}$ of one segment
+/// ([maths §4](crate::maths#alphas)), with
 /// $A = (U_1, Q_1, Q_2, Q_3, U_2, U_3) \in \mathbb R^{4\times6}$ and $A^{\[a,b\]}$ the matrix
 /// without columns $a$ and $b$ (1-based): $\alpha_{0,j}$ drops $U_3$ and column $j+1$
 /// ($j = 0..4$), $\alpha_{1,j}$ drops $U_1$ and column $j+1$ ($j = 1..5$).
+///
+/// Read them with [`Alphas::get`]: the storage is offset ($\alpha_{1,1}$ is the first of
+/// the second row), so the fields are private.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Alphas {
     /// $\alpha_{0,0}, \dots, \alpha_{0,4}$.
-    pub alpha0: [f64; 5],
+    pub(crate) alpha0: [f64; 5],
     /// $\alpha_{1,1}, \dots, \alpha_{1,5}$.
-    pub alpha1: [f64; 5],
+    pub(crate) alpha1: [f64; 5],
     /// The four existence determinants divided by the products of their column norms, in
     /// the order of [`ExistenceDeterminant::ALL`] (Hadamard: in [−1, 1]).
-    pub relative: [f64; 4],
+    pub(crate) relative: [f64; 4],
     /// Whether double-double arithmetic was used ([`ACCURATE_BELOW`]).
-    pub accurate: bool,
+    pub(crate) accurate: bool,
 }
 
 /// The 0-based columns of $A$ kept by $\alpha_{i,j}$ (the definition; [`KEPT`] tabulates
@@ -128,6 +130,11 @@ const KEPT: [[usize; 4]; 10] = [
     [1, 2, 3, 5],
     [1, 2, 3, 4],
 ];
+
+/// The smallest absolute value of the scale-free existence determinants.
+fn smallest(relative: &[f64; 4]) -> f64 {
+    relative.iter().fold(f64::INFINITY, |m, r| m.min(r.abs()))
+}
 
 /// Where the four existence determinants are in the α list: α₀₄, α₁₄, α₀₃, α₁₁.
 const EXISTENCE: [usize; 4] = [4, 8, 3, 5];
@@ -207,8 +214,7 @@ impl Alphas {
     #[inline(always)]
     fn in_f64(cols: &[Quaternion<f64>; 6], norms: &[f64; 6], scale: &[f64; 6]) -> Option<Self> {
         let (values, relative) = determinants(&ColumnMinors::<6, Fast>::new(cols), norms, scale);
-        let smallest = relative.iter().fold(f64::INFINITY, |m, r| m.min(r.abs()));
-        (smallest >= ACCURATE_BELOW).then(|| Self::from_values(values, relative, false))
+        (smallest(&relative) >= ACCURATE_BELOW).then(|| Self::from_values(values, relative, false))
     }
 
     fn from_values(values: [f64; 10], relative: [f64; 4], accurate: bool) -> Self {
@@ -248,6 +254,16 @@ impl Alphas {
     pub fn existence_relative(&self, which: ExistenceDeterminant) -> f64 {
         // the variants are declared in the order of `ExistenceDeterminant::ALL`
         self.relative[which as usize].abs()
+    }
+
+    /// The smallest scale-free existence determinant ([`Alphas::existence_relative`]).
+    pub fn smallest_relative(&self) -> f64 {
+        smallest(&self.relative)
+    }
+
+    /// Whether the α's were computed in double-double arithmetic ([`ACCURATE_BELOW`]).
+    pub fn accurate(&self) -> bool {
+        self.accurate
     }
 }
 

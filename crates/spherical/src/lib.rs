@@ -1,75 +1,83 @@
 //! The spherical part of a rational spline motion of degree six: the unique cubic
 //! quaternion spline that interpolates rotations and velocity data with $G^1$ continuity,
-//! in closed form (SPEC §3–§4, after Krajnc, Počkaj, Vitrih, *Construction of low degree
-//! rational motions*, JCAM 256 (2014) 92–103).
+//! in closed form ([maths §3–§4](crate::maths#spherical-part), after Krajnc, Počkaj,
+//! Vitrih, *Construction of low degree rational motions*, JCAM 256 (2014) 92–103).
 //!
 //! ```
 //! use nalgebra::Quaternion;
-//! use rational_motion_spherical::{Mode, SphericalSpline};
+//! use rational_motion_spherical::{Mode, RotationKey, RotationKeys, SphericalSpline, Velocity};
 //!
-//! // Three positions of the SPEC §6 example: q̃(s) = q(s)/|q(s)| at s = 0, 1, 2, with
+//! // Three positions of the worked example: q̃(s) = q(s)/|q(s)| at s = 0, 1, 2, with
 //! // q(s) = (s + cos(πs/4), s³, s + sin(πs/4), √(s²+1)), and U = q̃'(s).
 //! let pi = std::f64::consts::PI;
-//! let sample = |s: f64| {
+//! let key = |s: f64| {
 //!     let q = Quaternion::new(s + (pi * s / 4.0).cos(), s * s * s, s + (pi * s / 4.0).sin(), (s * s + 1.0).sqrt());
 //!     let dq = Quaternion::new(1.0 - pi / 4.0 * (pi * s / 4.0).sin(), 3.0 * s * s,
 //!                              1.0 + pi / 4.0 * (pi * s / 4.0).cos(), s / (s * s + 1.0).sqrt());
 //!     let n = q.norm();
-//!     (q / n, dq / n - q * (q.dot(&dq) / (n * n * n)))
+//!     let u = dq / n - q * (q.dot(&dq) / (n * n * n));
+//!     RotationKey { rotation: q / n, velocity: Some(Velocity::Quaternion(u)) }
 //! };
-//! let (rotations, velocities): (Vec<_>, Vec<_>) = [0.0, 1.0, 2.0].iter().map(|s| sample(*s)).unzip();
+//! let keys = RotationKeys::new(&[key(0.0), key(1.0), key(2.0)])?;
 //!
-//! let spline = SphericalSpline::fit(&rotations, &velocities, Mode::Strict)?;
+//! let spline = SphericalSpline::fit(&keys, Mode::Strict)?;
 //! let seg = &spline.segments()[0];
-//! assert!((seg.t2 - 0.660460240777).abs() < 1e-11);      // SPEC §6: t₂ = 0.66
-//! assert!((seg.lambda2 - 0.770188832083).abs() < 1e-11); // λ₂ = 0.77
+//! assert!((seg.t2() - 0.660460240777).abs() < 1e-11);      // the source prints t₂ = 0.66
+//! assert!((seg.lambda2() - 0.770188832083).abs() < 1e-11); // λ₂ = 0.77
 //! // The cubic passes through λ₂ Q₂ at t₂, and the spline's rotation there is Q₂'s.
-//! assert!((seg.q.eval(seg.t2) - rotations[1] * seg.lambda2).norm() < 1e-14);
-//! let r = spline.rotation(seg.t2)?;
-//! assert!(r.angle_to(&nalgebra::UnitQuaternion::from_quaternion(rotations[1])) < 1e-14);
-//! # Ok::<(), rational_motion_spherical::SphericalError>(())
+//! let q2 = keys.rotations()[1];
+//! assert!((seg.q().eval(seg.t2()) - q2 * seg.lambda2()).norm() < 1e-14);
+//! let r = spline.rotation(seg.t2())?;
+//! assert!(r.angle_to(&nalgebra::UnitQuaternion::from_quaternion(q2)) < 1e-14);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
-//! For each segment with positions $1, 2, 3$, conditions (1) ask for a cubic $q$ and
-//! unknowns $t_2, \lambda_2, \varphi_i, \mu_i$ with
+//! For each segment with positions $1, 2, 3$, [conditions (1)](crate::maths#eq-1) ask for
+//! a cubic $q$ and unknowns $t_2, \lambda_2, \varphi_i, \mu_i$ with
 //! $q(t_i) = \lambda_i Q_i$ and $q'(t_i) = \mu_i Q_i + \lambda_i\varphi_i U_i$,
-//! $t_1 = 0$, $t_3 = 1$, $\lambda_1 = \lambda_3 = 1$. The solution (3)–(5) is a quotient
-//! of the determinants $\alpha_{i,j}$ ([`Alphas`]); it exists and is unique when the four
-//! determinants of the existence theorem ([`ExistenceDeterminant`]) do not vanish, and it
-//! is *admissible* ($0 < t_2 < 1$, $\lambda_2 > 0$, $\varphi_i > 0$) iff (6) holds
-//! ([`Admissibility`]). The cubic is the Hermite interpolant of the end data, and meets
-//! the middle conditions to rounding.
+//! $t_1 = 0$, $t_3 = 1$, $\lambda_1 = \lambda_3 = 1$. The solution
+//! [(3)–(5)](crate::maths#eq-3) is a quotient of the determinants $\alpha_{i,j}$
+//! ([`Alphas`]); it exists and is unique when the four determinants of the
+//! [existence theorem](crate::maths#existence) ([`ExistenceDeterminant`]) do not vanish,
+//! and it is *admissible* ($0 < t_2 < 1$, $\lambda_2 > 0$, $\varphi_i > 0$) iff
+//! [(6)](crate::maths#eq-6) holds ([`Admissibility`]). The cubic is the Hermite
+//! interpolant of the end data, and meets the middle conditions to rounding.
 //!
-//! When is smooth data admissible? Dense sampling alone does not guarantee (6): as the
-//! spacing shrinks the signs in (6) are set by $\det(Q, Q', Q'', Q''')$, the torsion of the
-//! rotation's curve on $S^3$, and a segment whose three positions straddle a sign change
-//! of it is inadmissible at any spacing (typically $t_2 \notin (0,1)$ or $\lambda_2 < 0$).
-//! Moving a knot (an even-numbered position) onto such a sign change avoids it.
+//! The input is validated once, by [`RotationKeys::new`]: counts, finiteness,
+//! normalisation, sign alignment, and velocity estimates for pose-only rotations.
 //!
-//! Numerics. The determinants are tiny differences of large terms when positions are
-//! close; they are evaluated by a Laplace expansion over $2\times2$ minors, in
-//! double-double arithmetic when the smallest is below [`ACCURATE_BELOW`] of its column
-//! norms, so the closed form keeps its residuals at the rounding level down to angular
-//! spacings of a few milliradians. Determinants below [`DETERMINANT_TOLERANCE`] of their
-//! column norms are refused as vanishing, and so are cubics whose $|q|^2$ falls below
-//! [`NORM_TOLERANCE`] of its maximum. (Exactly vanishing $|q|$ cannot occur once the
-//! existence determinants are nonzero: a real zero of $q$ makes its four coefficient
-//! vectors linearly dependent, which puts all $Q_i$, $U_i$ in a 3-space and every
-//! determinant to zero. The norm check guards the nearly dependent case.)
+//! When is smooth data admissible? Dense sampling alone does not guarantee (6): a segment
+//! whose three positions straddle a sign change of $\det(Q, Q', Q'', Q''')$, the torsion
+//! of the rotation's curve on $S^3$, is inadmissible at any spacing
+//! ([maths](crate::maths#torsion)). Moving a knot (an even-numbered position) onto such a
+//! sign change avoids it.
+//!
+//! Numerics ([maths §9](crate::maths#determinants)). The determinants are tiny differences
+//! of large terms when positions are close; they are evaluated by a Laplace expansion over
+//! $2\times2$ minors, in double-double arithmetic when the smallest is below
+//! [`ACCURATE_BELOW`] of its column norms. Determinants below [`DETERMINANT_TOLERANCE`] of
+//! their column norms are refused as vanishing, and so are cubics whose $|q|^2$ falls
+//! below [`NORM_TOLERANCE`] of its maximum.
+
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
 
 mod admissibility;
 mod alphas;
-mod error;
-mod parallel;
+mod keys;
 mod segment;
 mod spline;
 
 pub use admissibility::{Admissibility, AdmissibilityCondition};
 pub use alphas::{ACCURATE_BELOW, Alphas, DETERMINANT_TOLERANCE, ExistenceDeterminant};
-pub use error::{Quantity, SphericalError};
-pub use parallel::{map_indices, map_segments};
-pub use segment::{NORM_TOLERANCE, SphericalSegment, check_norm};
-pub use spline::{Mode, SphericalSpline, segment_of};
+pub use keys::{KeyError, RotationKey, RotationKeys, SAME_ROTATION, Velocity};
+pub use segment::{NORM_TOLERANCE, SegmentError, SphericalSegment, check_norm};
+pub use spline::{Mode, SphericalError, SphericalSpline};
+
+#[doc = include_str!("../maths.md")]
+pub mod maths {}
 
 /// The crate README's examples, compiled and run as doctests.
 #[cfg(doctest)]

@@ -1,41 +1,104 @@
-//! One segment of the spherical spline: the closed form (3)–(5) of SPEC §4.
+//! One segment of the spherical spline: the closed form [(3)–(5)](crate::maths#eq-3).
 
-use crate::{Admissibility, Alphas, DETERMINANT_TOLERANCE, ExistenceDeterminant, SphericalError};
+use crate::{
+    Admissibility, AdmissibilityCondition, Alphas, DETERMINANT_TOLERANCE, ExistenceDeterminant,
+};
 use nalgebra::Quaternion;
-use rational_motion_poly::{Poly, to_bernstein};
+use rational_motion_poly::{InteriorNode, Poly, to_bernstein};
 use rational_motion_quat::QuatPoly;
+use thiserror::Error;
 
 /// Below this value of $\min r/\max r$ on $\[0, 1\]$, $r = |q|^2$ counts as vanishing:
-/// [`SphericalError::VanishingNorm`]. At $10^{-8}$ the cubic passes within $10^{-4}$ of
-/// the origin of ℍ relative to its size, and $c = w/r$ would amplify rounding by $10^8$.
+/// [`SegmentError::VanishingNorm`]. At $10^{-8}$ the cubic passes within $10^{-4}$ of
+/// the origin of ℍ relative to its size, and $c = w/r$ would amplify rounding by $10^8$
+/// ([maths §9](crate::maths#norm-check)).
 pub const NORM_TOLERANCE: f64 = 1e-8;
 
-/// One solved segment: the unknowns of (1) and the cubic $q$ on the local parameter
-/// $t \in \[0, 1\]$.
+/// Why one segment's cubic cannot be built. The loop over segments adds the segment
+/// index ([`SphericalError`](crate::SphericalError)); the positions here are the
+/// segment's own, 1 to 3, as in [(1)](crate::maths#eq-1).
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+#[non_exhaustive]
+pub enum SegmentError {
+    /// A determinant of the [existence theorem](crate::maths#existence) vanishes relative
+    /// to the product of its column norms: the cubic through the data is not unique or
+    /// does not exist.
+    #[error(
+        "{determinant} = {value:.3e} vanishes ({relative:.2e} of the product of its column norms, threshold {threshold:.0e}); the positions are too close to each other or the motion is degenerate there",
+        threshold = DETERMINANT_TOLERANCE
+    )]
+    VanishingDeterminant {
+        /// Which of the four determinants.
+        determinant: ExistenceDeterminant,
+        /// Its value.
+        value: f64,
+        /// Its value divided by the product of its column norms (Hadamard: in [−1, 1]).
+        relative: f64,
+    },
+    /// The parameter of the middle position, $t_2 = u/(1+u)$ with
+    /// $u^3 = -\alpha_{0,3}\alpha_{1,4}/(\alpha_{0,4}\alpha_{1,1})$ ([(3)](crate::maths#eq-3)),
+    /// is not in (0, 1).
+    #[error(
+        "the middle parameter t₂ = {t2} is outside (0, 1) (cube-root argument {cube_root_argument:.6e} ≤ 0); the data admit no admissible cubic"
+    )]
+    T2OutOfRange {
+        /// $-\alpha_{0,3}\alpha_{1,4}/(\alpha_{0,4}\alpha_{1,1})$.
+        cube_root_argument: f64,
+        /// The resulting $t_2$ (may be infinite).
+        t2: f64,
+    },
+    /// The scale $\lambda_2$ of the middle quaternion is not positive
+    /// ([(4)](crate::maths#eq-4)): the cubic would reach the middle rotation through
+    /// $-Q_2$, the long way round.
+    #[error("λ₂ = {lambda2:.6e} is not positive")]
+    NonPositiveLambda2 {
+        /// $\lambda_2$.
+        lambda2: f64,
+    },
+    /// The cubic comes close to the origin of ℍ on its segment, so $r = |q|^2$ nearly
+    /// vanishes and $c = w/r$ would blow up ([`NORM_TOLERANCE`]).
+    #[error(
+        "|q(t)|² falls to {relative:.2e} of its maximum at t = {t:.6} (threshold {threshold:.0e})",
+        threshold = NORM_TOLERANCE
+    )]
+    VanishingNorm {
+        /// Where on the segment (local parameter).
+        t: f64,
+        /// $\min r / \max r$ on $\[0, 1\]$.
+        relative: f64,
+    },
+    /// Strict mode: the data violate a condition of [(6)](crate::maths#eq-6).
+    #[error("inadmissible data, {condition} fails (value {value:.6e})")]
+    Inadmissible {
+        /// The first failing condition.
+        condition: AdmissibilityCondition,
+        /// Its margin (positive when it holds).
+        value: f64,
+    },
+}
+
+/// One solved segment: the unknowns of [(1)](crate::maths#eq-1) and the cubic $q$ on the
+/// local parameter $t \in \[0, 1\]$.
 ///
 /// Conditions (1), $i = 1, 2, 3$, $t_1 = 0$, $t_3 = 1$, $\lambda_1 = \lambda_3 = 1$:
 /// $$ q(t_i) = \lambda_i Q_i, \qquad q'(t_i) = \mu_i Q_i + \lambda_i \varphi_i U_i. $$
+///
+/// Made by [`SphericalSegment::solve`]; its parts are consistent with each other, so the
+/// fields are private.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SphericalSegment {
-    /// The determinants of (3)–(5).
-    pub alphas: Alphas,
-    /// The parameter $t_2 \in (0, 1)$ of the middle position, (3).
-    pub t2: f64,
-    /// The scale $\lambda_2 > 0$ of the middle quaternion, (4).
-    pub lambda2: f64,
-    /// $\varphi_1, \varphi_2, \varphi_3$, (4): the speed factors of the velocity data.
-    pub phi: [f64; 3],
-    /// $\mu_1, \mu_2, \mu_3$, (5): the components of $q'$ along $Q_i$.
-    pub mu: [f64; 3],
-    /// The cubic $q(t)$ in the monomial basis.
-    pub q: QuatPoly<4>,
-    /// The verdict of (6).
-    pub admissibility: Admissibility,
+    alphas: Alphas,
+    t2: InteriorNode,
+    lambda2: f64,
+    phi: [f64; 3],
+    mu: [f64; 3],
+    q: QuatPoly<4>,
+    admissibility: Admissibility,
 }
 
 /// The parameters of the middle node and the scales: what (3)–(5) give from the α's.
 struct ClosedForm {
-    t2: f64,
+    t2: InteriorNode,
     lambda2: f64,
     phi: [f64; 3],
     mu: [f64; 3],
@@ -43,24 +106,19 @@ struct ClosedForm {
 
 impl SphericalSegment {
     /// Solves one segment from its three rotations `q` (unit quaternions, sign aligned) and
-    /// velocity quaternions `u`. `segment` is only used to name the segment in errors.
+    /// velocity quaternions `u`, by the closed form (3)–(5).
     ///
     /// # Errors
-    /// [`SphericalError::VanishingDeterminant`] when an existence determinant is below
-    /// [`DETERMINANT_TOLERANCE`] of its column norms, [`SphericalError::T2OutOfRange`],
-    /// [`SphericalError::NonPositiveLambda2`], and [`SphericalError::VanishingNorm`] when
+    /// [`SegmentError::VanishingDeterminant`] when an existence determinant is below
+    /// [`DETERMINANT_TOLERANCE`] of its column norms, [`SegmentError::T2OutOfRange`],
+    /// [`SegmentError::NonPositiveLambda2`], and [`SegmentError::VanishingNorm`] when
     /// $|q|^2$ nearly vanishes on the segment.
-    pub fn solve(
-        segment: usize,
-        q: &[Quaternion<f64>; 3],
-        u: &[Quaternion<f64>; 3],
-    ) -> Result<Self, SphericalError> {
+    pub fn solve(q: &[Quaternion<f64>; 3], u: &[Quaternion<f64>; 3]) -> Result<Self, SegmentError> {
         let alphas = Alphas::new(q, u);
         for determinant in ExistenceDeterminant::ALL {
             let relative = alphas.existence_relative(determinant);
             if !(relative > DETERMINANT_TOLERANCE) {
-                return Err(SphericalError::VanishingDeterminant {
-                    segment,
+                return Err(SegmentError::VanishingDeterminant {
                     determinant,
                     value: alphas.existence(determinant),
                     relative,
@@ -72,11 +130,11 @@ impl SphericalSegment {
             lambda2,
             phi,
             mu,
-        } = closed_form(segment, &alphas)?;
+        } = closed_form(&alphas)?;
         let v1 = q[0] * mu[0] + u[0] * phi[0];
         let v3 = q[2] * mu[2] + u[2] * phi[2];
-        let cubic = QuatPoly::cubic_hermite(&q[0], &v1, &q[2], &v3);
-        check_norm(segment, &cubic)?;
+        let cubic = QuatPoly::cubic_hermite(q[0], v1, q[2], v3);
+        check_norm(&cubic)?;
         Ok(Self {
             alphas,
             t2,
@@ -88,34 +146,78 @@ impl SphericalSegment {
         })
     }
 
+    /// The determinants of (3)–(5).
+    pub fn alphas(&self) -> &Alphas {
+        &self.alphas
+    }
+
+    /// The parameter $t_2 \in (0, 1)$ of the middle position, [(3)](crate::maths#eq-3).
+    pub fn t2(&self) -> f64 {
+        self.t2.get()
+    }
+
+    /// $t_2$ as the middle node of the Hermite bases on $(0, t_2, 1)$.
+    pub fn node(&self) -> InteriorNode {
+        self.t2
+    }
+
+    /// The scale $\lambda_2 > 0$ of the middle quaternion, [(4)](crate::maths#eq-4).
+    pub fn lambda2(&self) -> f64 {
+        self.lambda2
+    }
+
     /// $\lambda_1, \lambda_2, \lambda_3 = 1, \lambda_2, 1$.
     pub fn lambda(&self) -> [f64; 3] {
         [1.0, self.lambda2, 1.0]
     }
 
+    /// $\varphi_1, \varphi_2, \varphi_3$, [(4)](crate::maths#eq-4): the speed factors of the
+    /// velocity data.
+    pub fn phi(&self) -> [f64; 3] {
+        self.phi
+    }
+
+    /// $\mu_1, \mu_2, \mu_3$, [(5)](crate::maths#eq-5): the components of $q'$ along $Q_i$.
+    pub fn mu(&self) -> [f64; 3] {
+        self.mu
+    }
+
+    /// The cubic $q(t)$ in the monomial basis.
+    pub fn q(&self) -> &QuatPoly<4> {
+        &self.q
+    }
+
+    /// The verdict of [(6)](crate::maths#eq-6).
+    pub fn admissibility(&self) -> &Admissibility {
+        &self.admissibility
+    }
+
     /// The local parameters $(t_1, t_2, t_3) = (0, t_2, 1)$ of the three positions.
     pub fn nodes(&self) -> [f64; 3] {
-        [0.0, self.t2, 1.0]
+        [0.0, self.t2.get(), 1.0]
     }
 
     /// $r(t) = |q(t)|^2$, the denominator of the motion on this segment (degree 6).
     pub fn r(&self) -> Poly<7> {
-        Poly::new(self.q.norm_squared())
+        self.q.norm_squared()
     }
 
     /// The Bézier control quaternions of the cubic (its Bernstein coefficients on [0, 1]).
     pub fn control_quaternions(&self) -> [Quaternion<f64>; 4] {
-        to_bernstein(&Poly::new(self.q.coeffs))
+        to_bernstein(&self.q)
     }
 }
 
-/// The real cube root of a positive `a`: an estimate from the exponent bits (within a few
-/// per cent) and three Halley steps $y \leftarrow y\,(y^3 + 2a)/(2y^3 + a)$ (cubic
-/// convergence: to the last bit). A third of the cost of libm's `cbrt` on this path.
+/// The real cube root of a positive `a` ([maths §9](crate::maths#cube-root)): an estimate
+/// from the exponent bits and three Halley steps $y \leftarrow y\,(y^3 + 2a)/(2y^3 + a)$
+/// (cubic convergence: to the last bit). A third of the cost of libm's `cbrt` on this path.
 fn cube_root(a: f64) -> f64 {
     if !(a.is_normal()) {
         return a.cbrt();
     }
+    // fdlibm's cbrt seed: dividing the bit pattern by three divides the exponent by three;
+    // B1 = 0x2a9f7893 (in the high word) re-biases it and centres the error of the
+    // mantissa's linear approximation, leaving about 5 % for Halley to remove.
     let mut y = f64::from_bits(a.to_bits() / 3 + 0x2a9f_7893_0000_0000);
     for _ in 0..3 {
         let y3 = y * y * y;
@@ -124,9 +226,9 @@ fn cube_root(a: f64) -> f64 {
     y
 }
 
-/// SPEC (3)–(5). The four denominators are the existence determinants, checked nonzero
-/// before: their reciprocals are formed once.
-fn closed_form(segment: usize, a: &Alphas) -> Result<ClosedForm, SphericalError> {
+/// [(3)–(5)](crate::maths#eq-3). The four denominators are the existence determinants,
+/// checked nonzero before: their reciprocals are formed once.
+fn closed_form(a: &Alphas) -> Result<ClosedForm, SegmentError> {
     let [a00, a01, a02, a03, a04] = a.alpha0;
     let [a11, a12, a13, a14, _a15] = a.alpha1;
     let (i03, i11) = (1.0 / a03, 1.0 / a11);
@@ -138,13 +240,14 @@ fn closed_form(segment: usize, a: &Alphas) -> Result<ClosedForm, SphericalError>
         arg.cbrt()
     };
     let t2 = cube / (1.0 + cube);
-    if !(arg > 0.0 && t2 > 0.0 && t2 < 1.0) {
-        return Err(SphericalError::T2OutOfRange {
-            segment,
-            cube_root_argument: arg,
-            t2,
-        });
+    let out_of_range = SegmentError::T2OutOfRange {
+        cube_root_argument: arg,
+        t2,
+    };
+    if !(arg > 0.0) {
+        return Err(out_of_range);
     }
+    let node = InteriorNode::new(t2).map_err(|_| out_of_range)?;
     let s = 1.0 - t2;
     let rho = t2 / s;
     let rho2 = rho * rho;
@@ -152,7 +255,7 @@ fn closed_form(segment: usize, a: &Alphas) -> Result<ClosedForm, SphericalError>
     // (4)
     let lambda2 = -s * s * s * a12 * i11 - t2 * t2 * t2 * a02 * i03;
     if !(lambda2 > 0.0 && lambda2.is_finite()) {
-        return Err(SphericalError::NonPositiveLambda2 { segment, lambda2 });
+        return Err(SegmentError::NonPositiveLambda2 { lambda2 });
     }
     let t2s = t2 * rho; // t₂²/(1 − t₂)
     let phi = [
@@ -167,27 +270,21 @@ fn closed_form(segment: usize, a: &Alphas) -> Result<ClosedForm, SphericalError>
         a13 * i11 * inv_rho2 + (3.0 - t2) / s,
     ];
     Ok(ClosedForm {
-        t2,
+        t2: node,
         lambda2,
         phi,
         mu,
     })
 }
 
-/// Refuses cubics whose squared norm nearly vanishes on $\[0, 1\]$ ([`NORM_TOLERANCE`]).
-///
-/// First a cheap sufficient test: $q(t)$ is a convex combination of its Bézier control
-/// quaternions $b_j$, so with $\hat m$ their normalised sum,
-/// $|q(t)| \ge q(t)\cdot\hat m \ge \min_j b_j\cdot\hat m$ and $|q(t)| \le \max_j |b_j|$;
-/// if the ratio of the squares clears the tolerance, $r$ is fine. Next, positive Bernstein
-/// coefficients of $r$ bound it from below by their minimum; failing both, $r$ is sampled
-/// and the smallest sample refined by golden-section search.
+/// Refuses cubics whose squared norm nearly vanishes on $\[0, 1\]$ ([`NORM_TOLERANCE`];
+/// the three tests of [maths §9](crate::maths#norm-check), cheapest first).
 ///
 /// Public so that cubics from elsewhere (a motion file) are held to the same standard.
 ///
 /// # Errors
-/// [`SphericalError::VanishingNorm`] naming `segment`.
-pub fn check_norm(segment: usize, q: &QuatPoly<4>) -> Result<(), SphericalError> {
+/// [`SegmentError::VanishingNorm`].
+pub fn check_norm(q: &QuatPoly<4>) -> Result<(), SegmentError> {
     let [a0, a1, a2, a3] = q.coeffs;
     let b = [
         a0,
@@ -204,7 +301,7 @@ pub fn check_norm(segment: usize, q: &QuatPoly<4>) -> Result<(), SphericalError>
             return Ok(());
         }
     }
-    let r = Poly::new(q.norm_squared::<7>());
+    let r: Poly<7> = q.norm_squared();
     let bern = to_bernstein(&r);
     let max = bern.iter().fold(0.0f64, |m, b| m.max(*b));
     let min_bern = bern.iter().fold(f64::INFINITY, |m, b| m.min(*b));
@@ -241,8 +338,7 @@ pub fn check_norm(segment: usize, q: &QuatPoly<4>) -> Result<(), SphericalError>
     if relative > NORM_TOLERANCE {
         Ok(())
     } else {
-        Err(SphericalError::VanishingNorm {
-            segment,
+        Err(SegmentError::VanishingNorm {
             t: if r.eval(t) <= best.1 { t } else { best.0 },
             relative,
         })

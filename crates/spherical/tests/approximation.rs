@@ -1,12 +1,13 @@
-//! Approximation order on the SPEC §6 curve: the geometric rotation error falls by at
+//! Approximation order on the worked example's curve (maths §10): the geometric rotation error falls by at
 //! least 32 when the number of segments on [0, 2] doubles from 4 to 8.
 
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+mod common;
 
+use common::fit;
 use nalgebra::Quaternion;
-use rational_motion_spherical::{Mode, SphericalSpline};
-use rational_motion_testkit::{rotation_angle, spec};
+use rational_motion_quat::rotation_angle;
+use rational_motion_spherical::Mode;
+use rational_motion_testkit::spec;
 
 /// The angle between rotation `q` and the nearest rotation of q̃ on [lo, hi], by golden
 /// section search on sin²(angle/2) (smooth at the minimum), then the accurate
@@ -46,7 +47,7 @@ fn max_rotation_error(segments: usize) -> f64 {
         .map(|i| 2.0 * i as f64 / (2 * segments) as f64)
         .collect();
     let d = spec::sample(&s);
-    let spline = SphericalSpline::fit(&d.rotations, &d.velocities, Mode::Strict).unwrap();
+    let spline = fit(&d.rotations, &d.velocities, Mode::Strict).unwrap();
     let mut worst = 0.0f64;
     for k in 0..segments {
         let (s0, s1) = (s[2 * k], s[2 * k + 2]);

@@ -1,12 +1,12 @@
 //! Every error variant of the spherical solver, each from an input made to trigger it.
 
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+mod common;
 
+use common::{Failure, fit};
 use nalgebra::Quaternion;
 use rational_motion_quat::{QuatPoly, det4};
 use rational_motion_spherical::{
-    AdmissibilityCondition, ExistenceDeterminant, Mode, Quantity, SphericalError, SphericalSpline,
+    AdmissibilityCondition, ExistenceDeterminant, KeyError, Mode, SegmentError, SphericalError,
 };
 use rational_motion_testkit::spec;
 
@@ -14,8 +14,16 @@ fn q(w: f64, i: f64, j: f64, k: f64) -> Quaternion<f64> {
     Quaternion::new(w, i, j, k)
 }
 
-fn fit_err(rotations: &[Quaternion<f64>], velocities: &[Quaternion<f64>]) -> SphericalError {
-    SphericalSpline::fit(rotations, velocities, Mode::Lenient).unwrap_err()
+fn fit_err(rotations: &[Quaternion<f64>], velocities: &[Quaternion<f64>]) -> Failure {
+    fit(rotations, velocities, Mode::Lenient).unwrap_err()
+}
+
+/// The segment error of segment 0.
+fn segment_err(rotations: &[Quaternion<f64>], velocities: &[Quaternion<f64>]) -> SegmentError {
+    match fit_err(rotations, velocities) {
+        Failure::Segment(SphericalError { segment: 0, error }) => error,
+        other => panic!("unexpected {other:?}"),
+    }
 }
 
 /// Hermite data (Q, U at t = 0, t₂, 1) of a given cubic, whose unique solution is that
@@ -37,25 +45,25 @@ fn position_counts() {
     let d = spec::five_positions();
     for n in [0, 1, 2, 4] {
         let err = fit_err(&d.rotations[..n], &d.velocities[..n]);
-        assert_eq!(err, SphericalError::PositionCount { count: n });
+        assert_eq!(err, Failure::Keys(KeyError::PositionCount { count: n }));
     }
     assert!(
-        fit_err(&d.rotations[..2], &d.velocities[..2])
+        KeyError::PositionCount { count: 2 }
             .to_string()
             .contains("odd number")
     );
 }
 
 #[test]
-fn length_mismatch() {
+fn velocities_on_some_positions_only() {
     let d = spec::five_positions();
     let err = fit_err(&d.rotations, &d.velocities[..3]);
     assert_eq!(
         err,
-        SphericalError::LengthMismatch {
-            rotations: 5,
-            velocities: 3
-        }
+        Failure::Keys(KeyError::PartialVelocities {
+            position: 3,
+            example: 0
+        })
     );
 }
 
@@ -66,30 +74,25 @@ fn non_finite_and_zero_inputs_name_the_position() {
     r[3].i = f64::NAN;
     assert_eq!(
         fit_err(&r, &d.velocities),
-        SphericalError::NonFinite {
-            position: 3,
-            quantity: Quantity::Rotation
-        }
+        Failure::Keys(KeyError::NonFiniteRotation { position: 3 })
     );
     let mut v = d.velocities.clone();
     v[1].k = f64::INFINITY;
     let err = fit_err(&d.rotations, &v);
+    let want = KeyError::NonFiniteVelocity {
+        position: 1,
+        form: "velocity_quaternion",
+    };
+    assert_eq!(err, Failure::Keys(want.clone()));
     assert_eq!(
-        err,
-        SphericalError::NonFinite {
-            position: 1,
-            quantity: Quantity::Velocity
-        }
-    );
-    assert_eq!(
-        err.to_string(),
-        "position 1: the velocity quaternion has a component that is not finite"
+        want.to_string(),
+        "position 1: the velocity_quaternion is not finite"
     );
     let mut z = d.rotations.clone();
     z[4] = q(0.0, 0.0, 0.0, 0.0);
     assert_eq!(
         fit_err(&z, &d.velocities),
-        SphericalError::ZeroQuaternion { position: 4 }
+        Failure::Keys(KeyError::ZeroRotation { position: 4 })
     );
 }
 
@@ -99,9 +102,8 @@ fn repeated_rotations_make_a_determinant_vanish() {
     let d = spec::three_positions();
     let mut r = d.rotations.clone();
     r[1] = r[0];
-    match fit_err(&r, &d.velocities) {
-        SphericalError::VanishingDeterminant {
-            segment: 0,
+    match segment_err(&r, &d.velocities) {
+        SegmentError::VanishingDeterminant {
             determinant,
             relative,
             ..
@@ -119,9 +121,9 @@ fn antipodal_rotations_are_the_same_rotation_and_vanish_too() {
     let d = spec::three_positions();
     let mut r = d.rotations.clone();
     r[2] = -r[0];
-    let err = fit_err(&r, &d.velocities);
+    let err = segment_err(&r, &d.velocities);
     assert!(
-        matches!(err, SphericalError::VanishingDeterminant { segment: 0, .. }),
+        matches!(err, SegmentError::VanishingDeterminant { .. }),
         "{err:?}"
     );
 }
@@ -132,8 +134,8 @@ fn velocity_in_the_span_of_the_rotations_vanishes_in_the_named_determinant() {
     let d = spec::three_positions();
     let mut v = d.velocities.clone();
     v[2] = d.rotations[0] * 0.3 - d.rotations[1] * 0.7 + d.rotations[2] * 0.4;
-    match fit_err(&d.rotations, &v) {
-        SphericalError::VanishingDeterminant {
+    match segment_err(&d.rotations, &v) {
+        SegmentError::VanishingDeterminant {
             determinant,
             relative,
             value,
@@ -176,9 +178,8 @@ fn cube_root_argument_of_the_wrong_sign() {
     let gamma = -2.0 * n.dot(&u1) / n.dot(&p);
     let mut v = d.velocities.clone();
     v[0] = u1 + p * gamma;
-    match fit_err(&d.rotations, &v) {
-        SphericalError::T2OutOfRange {
-            segment: 0,
+    match segment_err(&d.rotations, &v) {
+        SegmentError::T2OutOfRange {
             cube_root_argument,
             t2,
         } => {
@@ -195,15 +196,11 @@ fn a_looping_cubic_gives_negative_lambda2() {
     // alignment the unique solution has λ₂ = −|q(½)| < 0.
     let q1 = q(1.0, 0.0, 0.0, 0.0);
     let q3 = q(0.8, 0.6, 0.0, 0.0);
-    let cubic =
-        QuatPoly::cubic_hermite(&q1, &q(-5.6, 0.5, 2.4, 0.8), &q3, &q(5.6, 0.5, -2.0, -1.2));
+    let cubic = QuatPoly::cubic_hermite(q1, q(-5.6, 0.5, 2.4, 0.8), q3, q(5.6, 0.5, -2.0, -1.2));
     let (r, v) = data_of_cubic(&cubic, 0.5);
     assert!(r[0].dot(&r[1]) < 0.0 && r[1].dot(&r[2]) < 0.0);
-    match fit_err(&r, &v) {
-        SphericalError::NonPositiveLambda2 {
-            segment: 0,
-            lambda2,
-        } => {
+    match segment_err(&r, &v) {
+        SegmentError::NonPositiveLambda2 { lambda2 } => {
             let expected = -cubic.eval(0.5).norm();
             assert!(
                 (lambda2 - expected).abs() < 1e-12,
@@ -243,12 +240,8 @@ fn a_cubic_passing_next_to_the_origin() {
     ]);
     let (r, v) = data_of_cubic(&cubic, t2);
     assert!(r[0].dot(&r[1]) > 0.0 && r[1].dot(&r[2]) > 0.0);
-    match fit_err(&r, &v) {
-        SphericalError::VanishingNorm {
-            segment: 0,
-            t,
-            relative,
-        } => {
+    match segment_err(&r, &v) {
+        SegmentError::VanishingNorm { t, relative } => {
             assert!((t - t_star).abs() < 0.02, "minimum at t = {t}");
             assert!(relative < 1e-8 && relative > 1e-11, "{relative:e}");
         }
@@ -262,13 +255,13 @@ fn strict_mode_refuses_inadmissible_data_and_lenient_mode_reports_it() {
     let d = spec::three_positions();
     let mut v = d.velocities.clone();
     v[0] = -v[0];
-    let err = SphericalSpline::fit(&d.rotations, &v, Mode::Strict).unwrap_err();
-    match &err {
-        SphericalError::Inadmissible {
-            segment: 0,
-            condition,
-            value,
-        } => {
+    let err = fit(&d.rotations, &v, Mode::Strict).unwrap_err();
+    let Failure::Segment(err) = err else {
+        panic!("unexpected {err:?}")
+    };
+    assert_eq!(err.segment, 0);
+    match &err.error {
+        SegmentError::Inadmissible { condition, value } => {
             assert_eq!(
                 *condition,
                 AdmissibilityCondition::Alpha00OverAlpha03Positive
@@ -278,17 +271,17 @@ fn strict_mode_refuses_inadmissible_data_and_lenient_mode_reports_it() {
         other => panic!("unexpected {other:?}"),
     }
     assert!(err.to_string().contains("α₀₀/α₀₃ > 0"), "{err}");
-    let lenient = SphericalSpline::fit(&d.rotations, &v, Mode::Lenient).unwrap();
+    let lenient = fit(&d.rotations, &v, Mode::Lenient).unwrap();
     let seg = &lenient.segments()[0];
-    assert!((seg.t2 - spec::T2).abs() < 1e-10);
+    assert!((seg.t2() - spec::T2).abs() < 1e-10);
     assert!(
-        (seg.phi[0] + spec::PHI[0]).abs() < 1e-9,
+        (seg.phi()[0] + spec::PHI[0]).abs() < 1e-9,
         "φ₁ = {}",
-        seg.phi[0]
+        seg.phi()[0]
     );
     assert!(!lenient.is_admissible());
     assert_eq!(lenient.inadmissible_segments().collect::<Vec<_>>(), vec![0]);
-    let failures: Vec<_> = seg.admissibility.failures().map(|(c, _)| c).collect();
+    let failures: Vec<_> = seg.admissibility().failures().map(|(c, _)| c).collect();
     assert_eq!(
         failures,
         vec![AdmissibilityCondition::Alpha00OverAlpha03Positive]
@@ -298,16 +291,14 @@ fn strict_mode_refuses_inadmissible_data_and_lenient_mode_reports_it() {
 #[test]
 fn parameters_outside_the_range() {
     let d = spec::five_positions();
-    let spline = SphericalSpline::fit(&d.rotations, &d.velocities, Mode::Strict).unwrap();
+    let spline = fit(&d.rotations, &d.velocities, Mode::Strict).unwrap();
     for u in [-1e-12, 2.0 + 1e-12, f64::NAN, f64::INFINITY] {
         let err = spline.q(u).unwrap_err();
-        assert!(matches!(
-            err,
-            SphericalError::ParameterOutOfRange { segments: 2, .. }
-        ));
+        assert_eq!(err.segments, 2);
+        assert!(err.u == u || u.is_nan());
     }
     assert_eq!(
         spline.rotation(3.0).unwrap_err().to_string(),
-        "parameter u = 3 is outside the spline's range [0, 2]"
+        "parameter u = 3 is outside the range [0, 2]"
     );
 }

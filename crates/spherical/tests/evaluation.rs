@@ -1,15 +1,16 @@
 //! Evaluation of the spline: segment lookup, rotation, angular velocity, sign alignment.
 
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+mod common;
 
+use common::fit;
 use nalgebra::UnitQuaternion;
+use rational_motion_quat::rotation_angle;
 use rational_motion_spherical::{Mode, SphericalSpline};
-use rational_motion_testkit::{SmoothMotion, rotation_angle, spec};
+use rational_motion_testkit::{SmoothMotion, spec};
 
 fn five() -> SphericalSpline {
     let d = spec::five_positions();
-    SphericalSpline::fit(&d.rotations, &d.velocities, Mode::Strict).unwrap()
+    fit(&d.rotations, &d.velocities, Mode::Strict).unwrap()
 }
 
 #[test]
@@ -70,7 +71,7 @@ fn at_the_data_the_angular_velocity_is_phi_times_the_data_velocity() {
             let data_w =
                 rational_motion_quat::angular_velocity_fixed(&d.rotations[p], &d.velocities[p]);
             let w = s.angular_velocity_fixed(k as f64 + t).unwrap();
-            assert!((w - data_w * seg.phi[i]).norm() < 1e-12 * w.norm());
+            assert!((w - data_w * seg.phi()[i]).norm() < 1e-12 * w.norm());
         }
     }
 }
@@ -79,16 +80,16 @@ fn at_the_data_the_angular_velocity_is_phi_times_the_data_velocity() {
 fn sign_flips_are_aligned_and_reported() {
     let motion = SmoothMotion::new(3);
     let mut d = motion.sample_uniform(0.0, 0.4, 9);
-    let clean = SphericalSpline::fit(&d.rotations, &d.velocities, Mode::Strict).unwrap();
-    assert!(clean.flipped().is_empty());
+    let clean = fit(&d.rotations, &d.velocities, Mode::Strict).unwrap();
+    assert!(clean.keys().flipped().is_empty());
     for p in [2, 3, 7] {
         d.rotations[p] = -d.rotations[p];
         d.velocities[p] = -d.velocities[p];
     }
-    let flipped = SphericalSpline::fit(&d.rotations, &d.velocities, Mode::Strict).unwrap();
+    let flipped = fit(&d.rotations, &d.velocities, Mode::Strict).unwrap();
     // 2 flipped, 3 then agrees with the flipped 2? No: 3 was flipped too, so relative to
     // the aligned 2 it must be flipped back; 7 likewise.
-    assert_eq!(flipped.flipped(), &[2, 3, 7]);
+    assert_eq!(flipped.keys().flipped(), &[2, 3, 7]);
     for j in 0..=40 {
         let u = j as f64 / 10.0;
         let a = clean.q(u).unwrap();
@@ -101,7 +102,7 @@ fn sign_flips_are_aligned_and_reported() {
 fn scaled_inputs_give_the_same_spline() {
     // Q is normalised with its U; U's length only rescales φ.
     let d = spec::three_positions();
-    let base = SphericalSpline::fit(&d.rotations, &d.velocities, Mode::Strict).unwrap();
+    let base = fit(&d.rotations, &d.velocities, Mode::Strict).unwrap();
     let r: Vec<_> = d.rotations.iter().map(|q| q * 3.0).collect();
     let v: Vec<_> = d
         .velocities
@@ -109,11 +110,11 @@ fn scaled_inputs_give_the_same_spline() {
         .zip([2.0, 5.0, 0.5])
         .map(|(u, s)| u * (3.0 * s))
         .collect();
-    let scaled = SphericalSpline::fit(&r, &v, Mode::Strict).unwrap();
+    let scaled = fit(&r, &v, Mode::Strict).unwrap();
     let (a, b) = (&base.segments()[0], &scaled.segments()[0]);
-    assert!((a.t2 - b.t2).abs() < 1e-14);
+    assert!((a.t2() - b.t2()).abs() < 1e-14);
     for (i, s) in [2.0, 5.0, 0.5].iter().enumerate() {
-        assert!((a.phi[i] - b.phi[i] * s).abs() < 1e-13 * a.phi[i]);
+        assert!((a.phi()[i] - b.phi()[i] * s).abs() < 1e-13 * a.phi()[i]);
     }
-    assert!((a.q.eval(0.4) - b.q.eval(0.4)).norm() < 1e-14);
+    assert!((a.q().eval(0.4) - b.q().eval(0.4)).norm() < 1e-14);
 }

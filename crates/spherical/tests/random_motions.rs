@@ -1,9 +1,9 @@
 //! Random admissible data from seeded smooth motions: the residuals of (1) at t₁, t₂, t₃
 //! and rotational G¹ at every junction.
 
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+mod common;
 
+use common::fit;
 use nalgebra::{Matrix4x2, Vector4};
 use rational_motion_spherical::{Mode, SphericalSpline};
 use rational_motion_testkit::SmoothMotion;
@@ -14,13 +14,13 @@ fn worst_residuals(spline: &SphericalSpline) -> (f64, f64) {
     let (mut value, mut slope) = (0.0f64, 0.0f64);
     for (k, s) in spline.segments().iter().enumerate() {
         for (i, t) in s.nodes().into_iter().enumerate() {
-            let q = spline.rotations()[2 * k + i];
-            let u = spline.velocities()[2 * k + i];
+            let q = spline.keys().rotations()[2 * k + i];
+            let u = spline.keys().velocities()[2 * k + i];
             let lam = s.lambda()[i];
-            let [v, dv, _] = s.q.eval_with_derivatives(t);
+            let [v, dv, _] = s.q().eval_with_derivatives(t);
             value = value.max((v - q * lam).norm() / lam);
-            let want = q * s.mu[i] + u * (lam * s.phi[i]);
-            let scale = s.mu[i].abs() + (lam * s.phi[i]).abs() * u.norm();
+            let want = q * s.mu()[i] + u * (lam * s.phi()[i]);
+            let scale = s.mu()[i].abs() + (lam * s.phi()[i]).abs() * u.norm();
             slope = slope.max((dv - want).norm() / scale);
         }
     }
@@ -41,7 +41,7 @@ fn admissible_fits(
     let fits: Vec<_> = (0..seeds)
         .filter_map(|seed| {
             let d = SmoothMotion::new(seed).sample_uniform(-1.0, spacing, positions);
-            SphericalSpline::fit(&d.rotations, &d.velocities, Mode::Strict).ok()
+            fit(&d.rotations, &d.velocities, Mode::Strict).ok()
         })
         .collect();
     assert!(
@@ -75,7 +75,7 @@ fn close_positions_switch_to_double_double_and_stay_accurate() {
     // At 0.03 spacing the existence determinants are ~1e-10 of their column norms: f64
     // would leave residuals near 1e-9; double-double keeps them at rounding level.
     for (n, spline) in admissible_fits(20, 10, 0.03, 7).iter().enumerate() {
-        assert!(spline.segments().iter().all(|s| s.alphas.accurate));
+        assert!(spline.segments().iter().all(|s| s.alphas().accurate()));
         let (value, slope) = worst_residuals(spline);
         assert!(
             value <= 1e-12 && slope <= 1e-12,
@@ -89,8 +89,8 @@ fn rotational_g1_at_every_junction() {
     for (seed, spline) in admissible_fits(40, 12, 0.4, 13).iter().enumerate() {
         let segs = spline.segments();
         for k in 0..segs.len() - 1 {
-            let [q_left, d_left, _] = segs[k].q.eval_with_derivatives(1.0);
-            let [q_right, d_right, _] = segs[k + 1].q.eval_with_derivatives(0.0);
+            let [q_left, d_left, _] = segs[k].q().eval_with_derivatives(1.0);
+            let [q_right, d_right, _] = segs[k + 1].q().eval_with_derivatives(0.0);
             assert!((q_left - q_right).norm() <= 1e-14, "C⁰ at junction {k}");
             // least squares for q'₋ = a Q + b q'₊
             let m = Matrix4x2::from_columns(&[q_left.coords, d_right.coords]);
@@ -106,7 +106,7 @@ fn rotational_g1_at_every_junction() {
                 "seed {seed} junction {k}: residual {residual:.2e}"
             );
             assert!(b > 0.0, "seed {seed} junction {k}: b = {b}");
-            let expected_b = segs[k].phi[2] / segs[k + 1].phi[0];
+            let expected_b = segs[k].phi()[2] / segs[k + 1].phi()[0];
             assert!(
                 (b - expected_b).abs() <= 1e-10 * expected_b,
                 "b = φ₃/φ₁' ({b} vs {expected_b}, a = {a})"

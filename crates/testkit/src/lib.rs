@@ -1,9 +1,9 @@
-//! Test data shared by the tests and benches of the rational-motion workspace (not
-//! published).
+//! Reference data for rational-motion: the source's worked example and seeded smooth test
+//! motions, shared by the tests, the benchmarks and `ratmotion demo`.
 //!
-//! - [`spec`]: the curves of the project's SPEC §6 example with their analytic
-//!   derivatives, and the reference values recomputed there (copied here so that no test
-//!   reads the SPEC at build or test time).
+//! - [`spec`]: the curves of the source's worked example with their analytic derivatives,
+//!   and the reference values recomputed independently (the project's `docs/maths.md`,
+//!   §10).
 //! - [`SmoothMotion`]: seeded random smooth motions (sums of a few sinusoids) with exact
 //!   derivatives, to sample Hermite data from.
 //!
@@ -17,11 +17,24 @@
 //! assert!(q.dot(&u).abs() < 1e-14); // velocity quaternions of unit curves are ⟂ Q
 //! ```
 
-use nalgebra::{Quaternion, Vector3};
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
+
+use nalgebra::{Quaternion, Unit, Vector3};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 
 pub mod spec;
+
+/// The relative error with which a quadrature rule on $[0, 1]$ (nodes, weights)
+/// integrates the monomial $t^k$, whose integral is $1/(k+1)$.
+pub fn monomial_error(nodes: &[f64], weights: &[f64], k: i32) -> f64 {
+    let got: f64 = nodes.iter().zip(weights).map(|(t, w)| w * t.powi(k)).sum();
+    let exact = 1.0 / (k as f64 + 1.0);
+    ((got - exact) / exact).abs()
+}
 
 /// Hermite data sampled from a motion: rotations $Q_\ell$, velocity quaternions $U_\ell$,
 /// centres $C_\ell$ and unit tangents $d_\ell$, all with respect to the sampling parameter.
@@ -52,6 +65,26 @@ impl Samples {
         let three = |v: &[Quaternion<f64>]| [v[first], v[first + 1], v[first + 2]];
         (three(&self.rotations), three(&self.velocities))
     }
+
+    /// The centres of positions `first`, `first + 1`, `first + 2`.
+    ///
+    /// # Panics
+    /// When fewer than `first + 3` positions were sampled.
+    pub fn segment_centres(&self, first: usize) -> [Vector3<f64>; 3] {
+        [
+            self.centers[first],
+            self.centers[first + 1],
+            self.centers[first + 2],
+        ]
+    }
+
+    /// The unit tangents of positions `first`, `first + 1`, `first + 2`.
+    ///
+    /// # Panics
+    /// When fewer than `first + 3` positions were sampled.
+    pub fn segment_tangents(&self, first: usize) -> [Unit<Vector3<f64>>; 3] {
+        std::array::from_fn(|i| Unit::new_normalize(self.tangents[first + i]))
+    }
 }
 
 pub use spec::normalize_with_derivative;
@@ -59,8 +92,9 @@ pub use spec::normalize_with_derivative;
 /// A seeded random smooth motion: each quaternion component is a constant (together a
 /// vector of length 1.5) plus three sinusoids $a \sin(f s + p)$ with $|a| < 0.4$ and
 /// frequencies in $\[0.2, 0.9\]$; each centre component a linear drift plus three sinusoids
-/// with $|a| < 2$. The rotation turns by well under a radian per unit of $s$, so sampling
-/// at spacings up to about 0.5 gives admissible data (SPEC (6)).
+/// with $|a| < 2$. The rotation turns by well under a radian per unit of $s$; sampled at
+/// spacings up to about 0.5, most seeds give admissible data (the rest have a torsion sign
+/// change inside a segment, see the spherical crate).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SmoothMotion {
     rot: [[(f64, f64, f64); 3]; 4],
@@ -83,8 +117,9 @@ impl SmoothMotion {
         let rot = std::array::from_fn(|_| std::array::from_fn(|_| wave(0.4)));
         let pos = std::array::from_fn(|_| std::array::from_fn(|_| wave(2.0)));
         let mut rng = StdRng::seed_from_u64(seed ^ 0x9e37_79b9_7f4a_7c15);
-        // a base of length 1.5 keeps |q| ≥ 1.5 − 4·3·0.4·… well away from zero in practice,
-        // so the normalised curve turns smoothly
+        // a base of length 1.5 against waves of at most 3 · 0.4 per component: |q| can
+        // dip towards zero only when all twelve waves conspire, which the seeds used do
+        // not do, so the normalised curve turns smoothly
         let dir: [f64; 4] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
         let len = dir.iter().map(|x| x * x).sum::<f64>().sqrt().max(1e-3);
         let rot_base = dir.map(|x| 1.5 * x / len);
@@ -246,11 +281,4 @@ pub fn sample_with(
         out.tangents.push(dc.normalize());
     }
     out
-}
-
-/// The rotation angle between two rotations given by nonzero quaternions, accurate for
-/// tiny angles: $2\,\mathrm{atan2}(|\operatorname{vec}(\bar a b)|, |\operatorname{re}(\bar a b)|)$.
-pub fn rotation_angle(a: &Quaternion<f64>, b: &Quaternion<f64>) -> f64 {
-    let r = a.conjugate() * b;
-    2.0 * r.imag().norm().atan2(r.w.abs())
 }

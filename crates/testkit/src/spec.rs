@@ -1,4 +1,5 @@
-//! The reference example of SPEC §6: curves, derivatives and recomputed reference values.
+//! The source's worked example (maths §10): curves, derivatives and the reference values
+//! recomputed independently.
 //!
 //! $q(s) = (s + \cos(\pi s/4),\ s^3,\ s + \sin(\pi s/4),\ \sqrt{s^2+1})$, $\tilde q = q/|q|$,
 //! $\tilde c(s) = 3(\log(s+1)\sin(\pi s/3),\ \log(s+1)\cos(\pi s/3),\ \sqrt{s^2+1})$.
@@ -6,12 +7,54 @@
 //! $d_\ell = \tilde c'(s_\ell)/|\tilde c'(s_\ell)|$.
 
 use crate::{Samples, sample_with};
+use nalgebra::{Quaternion, Vector3};
+use std::f64::consts::PI;
 
-// The curves are the facade's own (its `demo` uses them); one source file serves both
-// without making this test kit depend on the facade.
-#[path = "../../motion/src/example/curves.rs"]
-mod curves;
-pub use curves::{center, normalize_with_derivative, q_raw, rotation};
+/// The unit quaternion curve $\tilde q = q/|q|$ and its derivative
+/// $\tilde q' = q'/|q| - q\,(q\cdot q')/|q|^3$, from $q$ and $q'$.
+pub fn normalize_with_derivative(
+    q: Quaternion<f64>,
+    dq: Quaternion<f64>,
+) -> (Quaternion<f64>, Quaternion<f64>) {
+    let n = q.norm();
+    (q / n, dq / n - q * (q.dot(&dq) / (n * n * n)))
+}
+
+/// The (not unit) quaternion curve $q(s)$ and $q'(s)$.
+pub fn q_raw(s: f64) -> (Quaternion<f64>, Quaternion<f64>) {
+    let a = PI * s / 4.0;
+    let root = (s * s + 1.0).sqrt();
+    (
+        Quaternion::new(s + a.cos(), s * s * s, s + a.sin(), root),
+        Quaternion::new(
+            1.0 - PI / 4.0 * a.sin(),
+            3.0 * s * s,
+            1.0 + PI / 4.0 * a.cos(),
+            s / root,
+        ),
+    )
+}
+
+/// $\tilde q(s)$ and $\tilde q'(s)$: the rotation and its velocity quaternion.
+pub fn rotation(s: f64) -> (Quaternion<f64>, Quaternion<f64>) {
+    let (q, dq) = q_raw(s);
+    normalize_with_derivative(q, dq)
+}
+
+/// $\tilde c(s)$ and $\tilde c'(s)$: the centre and its derivative.
+pub fn center(s: f64) -> (Vector3<f64>, Vector3<f64>) {
+    let b = PI * s / 3.0;
+    let l = (s + 1.0).ln();
+    let root = (s * s + 1.0).sqrt();
+    (
+        Vector3::new(l * b.sin(), l * b.cos(), root) * 3.0,
+        Vector3::new(
+            b.sin() / (s + 1.0) + l * PI / 3.0 * b.cos(),
+            b.cos() / (s + 1.0) - l * PI / 3.0 * b.sin(),
+            s / root,
+        ) * 3.0,
+    )
+}
 
 /// Hermite data of the example at `s_values`.
 pub fn sample(s_values: &[f64]) -> Samples {
@@ -34,7 +77,7 @@ pub fn five_positions() -> Samples {
     sample(&[0.0, 0.5, 1.0, 1.5, 2.0])
 }
 
-/// $\alpha_{0,0}, \dots, \alpha_{0,4}$ (SPEC §6 table).
+/// $\alpha_{0,0}, \dots, \alpha_{0,4}$ (the worked example's table).
 pub const ALPHA0: [f64; 5] = [
     -0.0262134056514,
     0.0796303697097,
@@ -42,7 +85,7 @@ pub const ALPHA0: [f64; 5] = [
     -0.0865702658617,
     -0.112464475759,
 ];
-/// $\alpha_{1,1}, \dots, \alpha_{1,5}$ (SPEC §6 table).
+/// $\alpha_{1,1}, \dots, \alpha_{1,5}$ (the worked example's table).
 pub const ALPHA1: [f64; 5] = [
     -0.00168648226156,
     0.0309313285511,
@@ -59,11 +102,11 @@ pub const PHI: [f64; 3] = [1.145689100195, 2.166966091935, 4.107991972417];
 /// $\mu_1, \mu_2, \mu_3$.
 pub const MU: [f64; 3] = [-0.547848224674, -0.169039602158, 1.883502683807];
 
-/// β forced by the degree-4 method, SPEC (9).
+/// β forced by the degree-4 method, (9).
 pub const BETA_DEG4: [f64; 3] = [-4.504771789669, 3.457231343480, 1.703226937938];
-/// β of the degree-5 energy minimiser, SPEC (10), at δ = ½.
+/// β of the degree-5 energy minimiser, (10), at δ = ½.
 pub const BETA_DEG5: [f64; 3] = [3.11175983, 3.89644761, 2.94703960];
-/// β of the degree-6 energy minimiser, SPEC (11), at δ = ½.
+/// β of the degree-6 energy minimiser, (11), at δ = ½.
 pub const BETA_DEG6: [f64; 3] = [2.94481549, 3.92900531, 3.16021343];
 /// e = w''(t₂) of the degree-6 minimiser at δ = ½.
 pub const E_DEG6: [f64; 3] = [7.20320580, -12.13073284, 22.42011905];
@@ -74,7 +117,8 @@ pub const ENERGY_FIXED: f64 = 2200.2041840901;
 pub const ENERGY_DEG4: f64 = 916.3220006053;
 /// Energy at δ = ½ of method (c).
 pub const ENERGY_DEG5: f64 = 443.8328508475;
-/// Energy at δ = ½ of method (d) (the source prints 433.09; see the translation crate).
+/// Energy at δ = ½ of method (d) (the source prints 433.09; see maths.md, "the source's
+/// degree-6 energy").
 pub const ENERGY_DEG6: f64 = 422.8687842542;
 /// The source's degree-6 energy, which is not reproduced.
 pub const SOURCE_ENERGY_DEG6: f64 = 433.09;
@@ -82,13 +126,13 @@ pub const SOURCE_ENERGY_DEG6: f64 = 433.09;
 /// The body point of the kink check.
 pub const KINK_POINT: [f64; 3] = [1.0, 0.5, -0.7];
 /// The kink at the junction (degrees) of the trajectory of [`KINK_POINT`], five-position
-/// example, local degree 5, δ = ½ (SPEC: 2.62°).
+/// example, local degree 5, δ = ½ (the source's value: 2.62°).
 pub const FIVE_LOCAL_DEG5_KINK_DEGREES: f64 = 2.620396911766;
 
 /// Reference values recomputed independently of this project's code, by
 /// `tests/reference/translation.py` (numpy for the spherical part and the Hermite bases
 /// via confluent Vandermonde systems, mpmath quadrature at 30 digits, numpy solves).
-/// They agree with every value the SPEC prints.
+/// They agree with every value the source prints.
 pub mod independent {
     /// (c) at δ = ½, three positions: β.
     pub const BETA_DEG5: [f64; 3] = [3.111759834349488, 3.8964476052937402, 2.947039603549577];
@@ -134,10 +178,10 @@ pub mod independent {
     ];
 }
 
-/// Five-position example, δ = ½, as printed in SPEC §5: local degree 5 junction β
+/// Five-position example, δ = ½, as printed in the source: local degree 5 junction β
 /// (β₃ of segment 0, β₁ of segment 1).
 pub const FIVE_LOCAL_DEG5_JUNCTION_BETA: [f64; 2] = [2.9403, 3.7358];
-/// Five-position example: total energies as printed in SPEC §5 (local deg 5, coupled
+/// Five-position example: total energies as printed in the source (local deg 5, coupled
 /// deg 5, local deg 6, coupled deg 6).
 pub const FIVE_TOTAL_ENERGY: [f64; 4] = [49.0698, 49.8331, 48.8375, 49.6490];
 /// Five-position example, coupled degree 5: the shared junction β as printed.

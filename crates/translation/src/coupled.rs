@@ -1,5 +1,5 @@
 //! The coupled mode: one β per position, shared across junctions, minimising the total
-//! energy (SPEC §5, "Beyond the source").
+//! energy ([maths §6](crate::maths#coupled)).
 //!
 //! Each segment's energy is a quadratic in its unknowns $x^k$ (three β for degree 5; three
 //! β and $e^k$ for degree 6) with Hessian $2K^k$ and minimiser $K^k x^k = b^k$, the local
@@ -10,17 +10,21 @@
 //! symmetric positive definite (a sum of positive definite blocks covering every unknown)
 //! and banded; it is solved with faer's sparse Cholesky factorisation (AMD ordering).
 
-use crate::TranslationError;
+use crate::systems::LocalSystem;
 use faer::Side;
 use faer::linalg::solvers::Solve;
 use faer::sparse::{SparseColMat, Triplet};
 
+/// The assembled system could not be factorised.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct NotFactorised;
+
 /// Solves the assembled system. `blocks[k]` is segment `k`'s local system in the order
-/// (β₁, β₂, β₃, e…); returns the β per position (2N + 1) and each segment's unknowns in
-/// its local order (its three β, then its own extra unknowns).
+/// (β₁, β₂, β₃, e…); returns each segment's unknowns in its local order (its three β, then
+/// its own extra unknowns): the junction β agree between neighbours by construction.
 pub(crate) fn solve_coupled<const S: usize>(
-    blocks: &[([[f64; S]; S], [f64; S])],
-) -> Result<(Vec<f64>, Vec<[f64; S]>), TranslationError> {
+    blocks: &[&LocalSystem<S>],
+) -> Result<Vec<[f64; S]>, NotFactorised> {
     let n_seg = blocks.len();
     let n_beta = 2 * n_seg + 1;
     let extra = S - 3;
@@ -34,31 +38,28 @@ pub(crate) fn solve_coupled<const S: usize>(
     };
     let mut triplets = Vec::with_capacity(n_seg * S * (S + 1) / 2);
     let mut rhs = faer::Mat::<f64>::zeros(n, 1);
-    for (k, (m, b)) in blocks.iter().enumerate() {
+    for (k, block) in blocks.iter().enumerate() {
         for a in 0..S {
-            rhs[(index(k, a), 0)] += b[a];
+            rhs[(index(k, a), 0)] += block.rhs[a];
             for c in 0..S {
                 let (i, j) = (index(k, a), index(k, c));
                 if i >= j {
                     // lower triangle; duplicates (shared β) are summed by faer
-                    triplets.push(Triplet::new(i, j, m[c][a]));
+                    triplets.push(Triplet::new(i, j, block.matrix[c][a]));
                 }
             }
         }
     }
     let mat = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &triplets)
-        .map_err(|_| TranslationError::CoupledSingular)?;
-    let llt = mat
-        .sp_cholesky(Side::Lower)
-        .map_err(|_| TranslationError::CoupledSingular)?;
+        .map_err(|_| NotFactorised)?;
+    let llt = mat.sp_cholesky(Side::Lower).map_err(|_| NotFactorised)?;
     llt.solve_in_place(rhs.as_mut());
-    let x: Vec<f64> = (0..n).map(|i| rhs[(i, 0)]).collect();
-    if !x.iter().all(|v| v.is_finite()) {
-        return Err(TranslationError::CoupledSingular);
-    }
-    let beta = x[..n_beta].to_vec();
-    let per_segment = (0..n_seg)
-        .map(|k| std::array::from_fn(|a| x[index(k, a)]))
+    let per_segment: Vec<[f64; S]> = (0..n_seg)
+        .map(|k| std::array::from_fn(|a| rhs[(index(k, a), 0)]))
         .collect();
-    Ok((beta, per_segment))
+    if per_segment.iter().flatten().all(|v| v.is_finite()) {
+        Ok(per_segment)
+    } else {
+        Err(NotFactorised)
+    }
 }

@@ -1,14 +1,12 @@
-//! The shape energy (8) of a segment's centre curve $c = w/r$.
+//! The shape energy [(8)](crate::maths#eq-8) of a segment's centre curve $c = w/r$.
 
-use crate::TranslationError;
 use crate::gram::accept;
-use nalgebra::Vector3;
-use rational_motion_poly::{Poly, Poly3, Powers, Tolerance, integrate_adaptive};
+use crate::{IntegralError, Settings};
+use rational_motion_poly::{Poly, Poly3, RationalCurve, Tolerance, integrate_adaptive};
 
-/// The energy (8) of one segment: $E_1 = \int_0^1 |c'|^2$, $E_2 = \int_0^1 |c''|^2$ and
-/// $E = \delta E_1 + (1-\delta) E_2$.
+/// The energy [(8)](crate::maths#eq-8) of one segment: $E_1 = \int_0^1 |c'|^2$,
+/// $E_2 = \int_0^1 |c''|^2$ and $E = \delta E_1 + (1-\delta) E_2$.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Energy {
     /// The stretch energy $E_1$.
     pub e1: f64,
@@ -24,7 +22,7 @@ pub struct Energy {
 }
 
 impl Energy {
-    /// The energies of several segments added up (their errors too).
+    /// The energies of several segments added up (their errors too); `None` for none.
     pub fn sum<'a>(parts: impl IntoIterator<Item = &'a Energy>) -> Option<Energy> {
         let mut it = parts.into_iter();
         let first = *it.next()?;
@@ -38,69 +36,28 @@ impl Energy {
     }
 }
 
-/// Checks that δ lies in [0, 1].
-pub(crate) fn check_delta(delta: f64) -> Result<(), TranslationError> {
-    if (0.0..=1.0).contains(&delta) {
-        Ok(())
-    } else {
-        Err(TranslationError::Delta { delta })
-    }
-}
-
-/// $c'$ and $c''$ of $c = w/r$ at `t`:
-/// $c' = (w'r - wr')/r^2$, $c'' = (w''r^2 - 2w'r'r - wr''r + 2wr'^2)/r^3$.
-#[inline]
-pub(crate) fn centre_derivatives(w: &Poly3<7>, r: &Poly<7>, t: f64) -> [Vector3<f64>; 3] {
-    let powers = Powers::<7>::new(t);
-    let [w0, w1, w2] = w.eval_with_powers(&powers);
-    let [r0, r1, r2] = r.eval_with_powers(&powers);
-    let inv = 1.0 / r0;
-    let c = w0 * inv;
-    let c1 = (w1 - c * r1) * inv;
-    let c2 = (w2 - c1 * (2.0 * r1) - c * r2) * inv;
-    [c, c1, c2]
-}
-
-/// The energy (8) of the centre curve $c = w/r$ on $\[0, 1\]$ for the weight `delta`, by
-/// adaptive Gauss–Kronrod quadrature to relative tolerance `tolerance` (relative to the
-/// larger of $E_1$, $E_2$).
+/// The energy (8) of the centre curve $c = w/r$ on $\[0, 1\]$ at the settings' weight δ,
+/// by adaptive Gauss–Kronrod quadrature to their relative tolerance (relative to the
+/// larger of $E_1$, $E_2$; [maths §9](crate::maths#energy-integrals)).
 ///
 /// # Errors
-/// [`TranslationError::Delta`] for δ outside [0, 1], [`TranslationError::Tolerance`] for a
-/// tolerance that is not a positive number, [`TranslationError::NonFiniteIntegrand`] where
-/// $r$ vanishes, [`TranslationError::Quadrature`] if the tolerance cannot be met.
-pub fn energy(
-    w: &Poly3<7>,
-    r: &Poly<7>,
-    delta: f64,
-    tolerance: f64,
-) -> Result<Energy, TranslationError> {
-    energy_of(w, r, delta, tolerance, None)
-}
-
-pub(crate) fn energy_of(
-    w: &Poly3<7>,
-    r: &Poly<7>,
-    delta: f64,
-    tolerance: f64,
-    segment: Option<usize>,
-) -> Result<Energy, TranslationError> {
-    check_delta(delta)?;
-    if !(tolerance > 0.0 && tolerance.is_finite()) {
-        return Err(TranslationError::Tolerance { tolerance });
-    }
+/// [`IntegralError::NonFinite`] where $r$ vanishes, [`IntegralError::NotConverged`] if the
+/// tolerance cannot be met.
+pub fn energy(w: &Poly3<7>, r: &Poly<7>, settings: &Settings) -> Result<Energy, IntegralError> {
+    let curve = RationalCurve::new(*w, *r);
     let q = integrate_adaptive(
         0.0,
         1.0,
-        &Tolerance::relative(tolerance),
+        &Tolerance::relative(settings.tolerance()),
         |t, out: &mut [f64; 2]| {
-            let [_, c1, c2] = centre_derivatives(w, r, t);
+            let [_, c1, c2] = curve.eval_with_derivatives(t);
             out[0] = c1.norm_squared();
             out[1] = c2.norm_squared();
         },
     );
-    let q = accept(q, segment)?;
+    let q = accept(q)?;
     let [e1, e2] = q.value;
+    let delta = settings.delta();
     Ok(Energy {
         e1,
         e2,

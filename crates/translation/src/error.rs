@@ -1,80 +1,24 @@
-use crate::Method;
+//! The translational part's errors: of the centre keys, of the options, of one segment,
+//! and of a whole fit.
+
 use thiserror::Error;
 
-/// Which input of a position is meant.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[non_exhaustive]
-pub enum Input {
-    /// The centre $C_\ell$.
-    Center,
-    /// The centre tangent $d_\ell$.
-    Tangent,
-    /// A fixed tangent length $\beta_\ell$.
-    Beta,
-    /// A given $e = w''(t_2)$ (at the segment's middle position).
-    SecondDerivative,
-}
-
-impl std::fmt::Display for Input {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            Input::Center => "centre",
-            Input::Tangent => "tangent",
-            Input::Beta => "β",
-            Input::SecondDerivative => "second derivative e = w''(t₂)",
-        })
-    }
-}
-
-/// The linear system a singularity was found in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[non_exhaustive]
-pub enum System {
-    /// SPEC (9), the forced β of the degree-4 method.
-    Degree4,
-    /// SPEC (10), $D\beta = g$.
-    Degree5,
-    /// SPEC (11), the bordered system in β and e.
-    Degree6,
-    /// The assembled system of the coupled mode.
-    Coupled,
-}
-
-impl std::fmt::Display for System {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            System::Degree4 => "the degree-4 system (9)",
-            System::Degree5 => "the degree-5 system (10)",
-            System::Degree6 => "the degree-6 system (11)",
-            System::Coupled => "the coupled system",
-        })
-    }
-}
-
-/// Errors of the translational solver. Positions and segments are numbered from 0;
-/// segment `k` interpolates positions `2k`, `2k + 1`, `2k + 2`.
+/// Why centre keys were refused ([`CentreKeys::new`](crate::CentreKeys::new)). Positions
+/// are numbered from 0.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
-pub enum TranslationError {
-    /// The centres or tangents do not match the spline's 2N + 1 positions.
-    #[error("{given} {input}s given for a spline through {expected} positions")]
-    Count {
-        /// Which list.
-        input: Input,
-        /// Its length.
-        given: usize,
-        /// The number of positions.
-        expected: usize,
-    },
-    /// A centre, tangent or β is NaN or infinite.
-    #[error("position {position}: the {input} is not finite")]
-    NonFinite {
+pub enum CentreKeyError {
+    /// A centre component is NaN or infinite.
+    #[error("position {position}: the center is not finite")]
+    NonFiniteCentre {
         /// The position.
         position: usize,
-        /// Which input.
-        input: Input,
+    },
+    /// A tangent component is NaN or infinite.
+    #[error("position {position}: the tangent is not finite")]
+    NonFiniteTangent {
+        /// The position.
+        position: usize,
     },
     /// A tangent of zero length has no direction.
     #[error("position {position}: the tangent has zero length")]
@@ -82,90 +26,178 @@ pub enum TranslationError {
         /// The position.
         position: usize,
     },
-    /// A fixed β is not positive: it would reverse or stop the centre there.
-    #[error("position {position}: the fixed tangent length β = {beta} must be positive")]
-    NonPositiveFixedBeta {
+    /// Tangents on some positions but not on others.
+    #[error(
+        "position {position}: the tangent is missing here but given at position {example}; give it at every position or at none"
+    )]
+    PartialTangents {
+        /// The first position lacking it.
+        position: usize,
+        /// A position that has it.
+        example: usize,
+    },
+    /// Two consecutive centres coincide, so the tangent between them cannot be estimated.
+    #[error(
+        "position {position}: cannot estimate the tangent because positions {position} and {next} coincide"
+    )]
+    CannotEstimate {
         /// The position.
         position: usize,
-        /// The value given.
-        beta: f64,
+        /// The position it coincides with.
+        next: usize,
     },
-    /// The weight δ of the energy is outside [0, 1].
+}
+
+/// Options that cannot be used ([`Settings::new`](crate::Settings::new)).
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+#[non_exhaustive]
+pub enum OptionsError {
+    /// The energy weight δ is outside [0, 1].
     #[error("the energy weight δ = {delta} must lie in [0, 1]")]
     Delta {
         /// The value given.
         delta: f64,
     },
-    /// The quadrature tolerance is not a usable number.
+    /// The quadrature tolerance is not a positive number.
     #[error("the quadrature tolerance {tolerance} must be a positive number")]
     Tolerance {
         /// The value given.
         tolerance: f64,
     },
-    /// The method cannot be coupled across junctions (only degrees 5 and 6 minimise an
-    /// energy over the tangent lengths; fixed β are shared already).
+}
+
+/// The linear system a singularity was found in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum System {
+    /// [(9)](crate::maths#eq-9), the forced β of the degree-4 method.
+    Degree4,
+    /// [(10)](crate::maths#eq-10), $D\beta = g$.
+    Degree5,
+    /// [(11)](crate::maths#eq-11), the bordered system in β and e.
+    Degree6,
+}
+
+impl std::fmt::Display for System {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            System::Degree4 => "the system that makes w quartic (method deg4)",
+            System::Degree5 => "the energy system of method deg5",
+            System::Degree6 => "the energy system of method deg6",
+        })
+    }
+}
+
+/// Why an energy integral could not be evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+#[non_exhaustive]
+pub enum IntegralError {
+    /// The integral did not reach [`ACCEPTABLE_RELATIVE_ERROR`](crate::ACCEPTABLE_RELATIVE_ERROR).
     #[error(
-        "{method} cannot be coupled across junctions: use Degree5 or Degree6, or the local mode"
+        "the energy integrals did not converge (error estimate {estimate:.2e}, requested {requested:.2e})"
     )]
-    UnsupportedCoupling {
-        /// The method asked for.
-        method: Method,
-    },
-    /// A linear system is singular or too ill conditioned to solve.
-    #[error("segment {segment} (positions {}–{}): {system} is singular (reciprocal condition {rcond:.2e})", 2 * segment, 2 * segment + 2)]
-    Singular {
-        /// The segment (for the coupled system: the segment whose block failed).
-        segment: usize,
-        /// Which system.
-        system: System,
-        /// Its equilibrated reciprocal condition estimate.
-        rcond: f64,
-    },
-    /// The assembled system of the coupled mode could not be factorised although every
-    /// segment's block is positive definite (only under severe rounding).
-    #[error("the coupled system could not be factorised")]
-    CoupledSingular,
-    /// Strict mode: the method gave a β ≤ 0, which reverses the centre's tangent there
-    /// (the result is not a G¹ interpolant). Degree 4 forces β by (9); the energy
-    /// minimisers of degrees 5 and 6 are unconstrained and can go negative on wild data.
-    #[error(
-        "segment {segment}, position {position}: {method} gives β = {beta:.6} ≤ 0 (the tangent is reversed)"
-    )]
-    NonPositiveBeta {
-        /// The segment.
-        segment: usize,
-        /// The position.
-        position: usize,
-        /// The method.
-        method: Method,
-        /// The value.
-        beta: f64,
-    },
-    /// A segment's middle parameter is not in (0, 1) (only possible for hand-made
-    /// [`SegmentInput`](crate::SegmentInput)s: the spherical solver guarantees it).
-    #[error("segment {segment}: the middle parameter t₂ = {t2} must lie in (0, 1)")]
-    MiddleParameter {
-        /// The segment.
-        segment: usize,
-        /// The value given.
-        t2: f64,
-    },
-    /// An integral did not reach the requested accuracy.
-    #[error("{}the energy integrals did not converge (error estimate {estimate:.2e}, requested {requested:.2e})", match segment { Some(k) => format!("segment {k}: "), None => String::new() })]
-    Quadrature {
-        /// The segment, when the integral belongs to one.
-        segment: Option<usize>,
+    NotConverged {
         /// The error estimate reached.
         estimate: f64,
         /// The error requested.
         requested: f64,
     },
-    /// The integrand was not finite: $r = |q|^2$ vanished or the data overflowed.
-    #[error("{}the energy integrand is not finite at t = {t}", match segment { Some(k) => format!("segment {k}: "), None => String::new() })]
-    NonFiniteIntegrand {
-        /// The segment, when the integral belongs to one.
-        segment: Option<usize>,
-        /// Where.
+    /// The integrand is not finite: $r = |q|^2$ vanished or the data overflowed.
+    #[error("the energy integrand is not finite at t = {t}")]
+    NonFinite {
+        /// Where (local parameter).
         t: f64,
+    },
+    /// The quadrature refused the request (an interval or tolerance it cannot use).
+    #[error("the energy integral was refused: {reason}")]
+    Refused {
+        /// The quadrature's reason.
+        reason: &'static str,
+    },
+}
+
+/// Why one segment's translational part cannot be built. The loop over segments adds the
+/// segment index ([`TranslationError::Segment`]).
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+#[non_exhaustive]
+pub enum SegmentError {
+    /// A linear system is singular or too ill conditioned to solve
+    /// ([maths §9](crate::maths#conditioning)).
+    #[error("{system} is singular (reciprocal condition {rcond:.2e})")]
+    Singular {
+        /// Which system.
+        system: System,
+        /// Its equilibrated reciprocal condition estimate.
+        rcond: f64,
+    },
+    /// An energy integral failed.
+    #[error(transparent)]
+    Integral(#[from] IntegralError),
+}
+
+/// Errors of a translational fit. Positions and segments are numbered from 0; segment `k`
+/// interpolates positions `2k`, `2k + 1`, `2k + 2`.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum TranslationError {
+    /// The options cannot be used.
+    #[error(transparent)]
+    Options(#[from] OptionsError),
+    /// The centre keys do not belong to the spline: their count differs from its positions.
+    #[error("{centres} centres given for a spline through {positions} positions")]
+    LengthMismatch {
+        /// The number of centre keys.
+        centres: usize,
+        /// The number of positions of the spline.
+        positions: usize,
+    },
+    /// Fixed tangent lengths of the wrong count.
+    #[error(
+        "{given} fixed tangent lengths β given for {expected} positions (give one per position)"
+    )]
+    FixedBetaCount {
+        /// The number given.
+        given: usize,
+        /// The number of positions.
+        expected: usize,
+    },
+    /// A fixed β is not a positive number: it would reverse or stop the centre there.
+    #[error("position {position}: the fixed tangent length β = {beta} must be a positive number")]
+    FixedBeta {
+        /// The position.
+        position: usize,
+        /// The value given.
+        beta: f64,
+    },
+    /// One segment failed.
+    #[error("segment {segment} (positions {}–{}): {error}", 2 * segment, 2 * segment + 2)]
+    Segment {
+        /// The segment.
+        segment: usize,
+        /// Why.
+        error: SegmentError,
+    },
+    /// Strict mode: a β ≤ 0 (a reversed tangent: not G¹ there).
+    #[error(
+        "position {position}: the method gives β = {beta:.6} ≤ 0 (the tangent is reversed, not G¹); use another method, or the lenient mode, which reports it instead"
+    )]
+    NonPositiveBeta {
+        /// The position.
+        position: usize,
+        /// The value.
+        beta: f64,
+    },
+    /// The assembled system of the coupled mode could not be factorised, although each
+    /// segment's block is positive definite (only under severe rounding): the segment
+    /// whose block is worst conditioned is named.
+    #[error(
+        "the coupled system could not be factorised; the worst-conditioned segment is {segment} (positions {}–{}, reciprocal condition {rcond:.2e}): fit it locally or add positions there",
+        2 * segment, 2 * segment + 2
+    )]
+    CoupledSingular {
+        /// The segment with the smallest reciprocal condition estimate.
+        segment: usize,
+        /// That estimate.
+        rcond: f64,
     },
 }

@@ -1,46 +1,43 @@
 //! The translational part over all segments of a spherical spline.
 
 use crate::coupled::solve_coupled;
-use crate::energy::check_delta;
-use crate::segment::{DEGREE5, DEGREE6, Family, checked_tangent};
+use crate::family::{Family, QUINTIC, SEXTIC};
+use crate::solve::build_member;
 use crate::{
-    Coupling, Energy, Input, Method, SegmentInput, SegmentMethod, TranslationError,
-    TranslationOptions, TranslationalSegment, solve_segment,
+    CentreKeys, Coupling, Energy, FitOptions, Method, SegmentError, SegmentInput, SegmentMethod,
+    Settings, TranslationError, TranslationalSegment, solve_segment,
 };
-use nalgebra::Vector3;
-use rational_motion_spherical::{SphericalSpline, map_segments};
+use rational_motion_poly::map_pieces;
+use rational_motion_spherical::{Mode, SphericalSpline};
 
 /// A β ≤ 0 given by a method ([`Method::Degree4`] forces it; the energy minimisers can
 /// land there on wild data): the centre's tangent is reversed at that position, so the
 /// result is not a G¹ interpolant there.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct NonPositiveBetaFlag {
+pub struct NonPositiveBeta {
     /// The segment.
     pub segment: usize,
     /// The position.
     pub position: usize,
-    /// The forced β.
+    /// The β.
     pub beta: f64,
 }
 
 /// The translational part of a motion: $w$ on every segment, with the choices made.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Translation {
+pub struct TranslationalPart {
     /// One per segment of the spherical spline.
     pub segments: Vec<TranslationalSegment>,
     /// The method used.
     pub method: Method,
-    /// The coupling used.
-    pub coupling: Coupling,
     /// The energy weight δ.
     pub delta: f64,
-    /// The β ≤ 0 the method gave, per position (never for [`Method::Fixed`], whose β are
-    /// checked positive).
-    pub nonpositive_beta: Vec<NonPositiveBetaFlag>,
+    /// The β ≤ 0 the method gave (never for [`Method::FixedBeta`], whose β are checked
+    /// positive).
+    pub nonpositive_beta: Vec<NonPositiveBeta>,
 }
 
-impl Translation {
+impl TranslationalPart {
     /// The total energy $\sum_k E^k$.
     pub fn total_energy(&self) -> Option<Energy> {
         Energy::sum(self.segments.iter().map(|s| &s.energy))
@@ -50,192 +47,143 @@ impl Translation {
     /// there, from the segment starting there). Interior middle positions have only the
     /// first; the end positions only one of the two.
     pub fn beta_at(&self, position: usize) -> (Option<f64>, Option<f64>) {
-        let n = self.segments.len();
         if position % 2 == 1 {
-            let s = self.segments.get(position / 2).map(|s| s.beta[1]);
-            return (s, None);
+            return (self.segments.get(position / 2).map(|s| s.beta[1]), None);
         }
         let k = position / 2;
-        let left = if k >= 1 && k <= n {
-            Some(self.segments[k - 1].beta[2])
-        } else {
-            None
-        };
-        let right = self.segments.get(k).map(|s| s.beta[0]);
-        (left, right)
+        let left = k
+            .checked_sub(1)
+            .and_then(|j| self.segments.get(j))
+            .map(|s| s.beta[2]);
+        (left, self.segments.get(k).map(|s| s.beta[0]))
     }
 }
 
-/// Checks and normalises the per-position inputs.
-fn prepare(
-    positions: usize,
-    centers: &[Vector3<f64>],
-    tangents: &[Vector3<f64>],
-    options: &TranslationOptions,
-) -> Result<(Vec<Vector3<f64>>, Vec<f64>), TranslationError> {
-    check_delta(options.delta)?;
-    if !(options.tolerance > 0.0 && options.tolerance.is_finite()) {
-        return Err(TranslationError::Tolerance {
-            tolerance: options.tolerance,
-        });
-    }
-    for (input, given) in [
-        (Input::Center, centers.len()),
-        (Input::Tangent, tangents.len()),
-    ] {
-        if given != positions {
-            return Err(TranslationError::Count {
-                input,
-                given,
-                expected: positions,
-            });
-        }
-    }
-    if options.method == Method::Degree4 && options.coupling == Coupling::Coupled {
-        return Err(TranslationError::UnsupportedCoupling {
-            method: options.method,
-        });
-    }
-    let mut unit = Vec::with_capacity(positions);
-    for (position, (c, d)) in centers.iter().zip(tangents).enumerate() {
-        if !c.iter().all(|x| x.is_finite()) {
-            return Err(TranslationError::NonFinite {
-                position,
-                input: Input::Center,
-            });
-        }
-        unit.push(checked_tangent(d, position)?);
-    }
-    let beta = match (&options.beta, options.method) {
-        (Some(b), Method::Fixed) => {
-            if b.len() != positions {
-                return Err(TranslationError::Count {
-                    input: Input::Beta,
-                    given: b.len(),
-                    expected: positions,
-                });
-            }
-            for (position, v) in b.iter().enumerate() {
-                if !v.is_finite() {
-                    return Err(TranslationError::NonFinite {
-                        position,
-                        input: Input::Beta,
-                    });
-                }
-                if !(*v > 0.0) {
-                    return Err(TranslationError::NonPositiveFixedBeta { position, beta: *v });
-                }
-            }
-            b.clone()
-        }
-        _ => vec![1.0; positions],
+/// The fixed β of every position: the given ones, checked, or all 1.
+fn fixed_beta(given: Option<&Vec<f64>>, positions: usize) -> Result<Vec<f64>, TranslationError> {
+    let Some(beta) = given else {
+        return Ok(vec![1.0; positions]);
     };
-    Ok((unit, beta))
+    if beta.len() != positions {
+        return Err(TranslationError::FixedBetaCount {
+            given: beta.len(),
+            expected: positions,
+        });
+    }
+    if let Some((position, &b)) = beta
+        .iter()
+        .enumerate()
+        .find(|(_, b)| !(**b > 0.0 && b.is_finite()))
+    {
+        return Err(TranslationError::FixedBeta { position, beta: b });
+    }
+    Ok(beta.clone())
 }
 
-/// The translational part for a spherical spline, centres $C_\ell$ and tangents $d_\ell$
-/// (one per position, any positive length), by the method, coupling and δ of `options`.
+/// The translational part for a spherical spline and centre keys (one per position), by
+/// the method, δ, mode and tolerance of `options`.
 ///
 /// # Errors
-/// Input errors ([`TranslationError::Count`], [`TranslationError::NonFinite`],
-/// [`TranslationError::ZeroTangent`], [`TranslationError::NonPositiveFixedBeta`],
-/// [`TranslationError::Delta`], [`TranslationError::Tolerance`],
-/// [`TranslationError::UnsupportedCoupling`]), singular systems
-/// ([`TranslationError::Singular`] naming the segment), quadrature failures, and in
-/// strict mode [`TranslationError::NonPositiveBeta`] for any β ≤ 0.
+/// [`TranslationError::Options`], [`TranslationError::LengthMismatch`], bad fixed β
+/// ([`TranslationError::FixedBetaCount`], [`TranslationError::FixedBeta`]), the first
+/// failing segment ([`TranslationError::Segment`]), a coupled system that cannot be
+/// factorised, and in strict mode [`TranslationError::NonPositiveBeta`] for any β ≤ 0.
 pub fn fit(
     spline: &SphericalSpline,
-    centers: &[Vector3<f64>],
-    tangents: &[Vector3<f64>],
-    options: &TranslationOptions,
-) -> Result<Translation, TranslationError> {
+    centres: &CentreKeys,
+    options: &FitOptions,
+) -> Result<TranslationalPart, TranslationError> {
+    let settings = options.settings()?;
     let positions = 2 * spline.segment_count() + 1;
-    let (tangents, beta) = prepare(positions, centers, tangents, options)?;
+    if centres.len() != positions {
+        return Err(TranslationError::LengthMismatch {
+            centres: centres.len(),
+            positions,
+        });
+    }
+    let (c, d) = (centres.centres(), centres.tangents());
     let inputs: Vec<SegmentInput> = spline
         .segments()
         .iter()
         .enumerate()
         .map(|(k, s)| {
-            SegmentInput::new(
-                s,
-                [centers[2 * k], centers[2 * k + 1], centers[2 * k + 2]],
-                [tangents[2 * k], tangents[2 * k + 1], tangents[2 * k + 2]],
-                2 * k,
-            )
+            let p = 2 * k;
+            SegmentInput::new(s, [c[p], c[p + 1], c[p + 2]], [d[p], d[p + 1], d[p + 2]])
         })
-        .collect::<Result<_, _>>()?;
-
-    let (delta, tol) = (options.delta, options.tolerance);
-    let coupled = options.coupling == Coupling::Coupled;
-    let segments = match options.method {
-        Method::Degree5 if coupled => fit_coupled(&DEGREE5, &inputs, delta, tol)?,
-        Method::Degree6 if coupled => fit_coupled(&DEGREE6, &inputs, delta, tol)?,
-        method => map_segments(&inputs, |k, input| {
-            let m = match method {
-                Method::Fixed => {
-                    SegmentMethod::Fixed([beta[2 * k], beta[2 * k + 1], beta[2 * k + 2]])
-                }
-                Method::Degree4 => SegmentMethod::Degree4,
-                Method::Degree5 => SegmentMethod::Degree5,
-                Method::Degree6 => SegmentMethod::Degree6,
+        .collect();
+    let in_segment = |segment| move |error| TranslationError::Segment { segment, error };
+    let segments = match &options.method {
+        Method::Degree5(Coupling::Coupled) => fit_coupled(&QUINTIC, &inputs, &settings)?,
+        Method::Degree6(Coupling::Coupled) => fit_coupled(&SEXTIC, &inputs, &settings)?,
+        method => {
+            let beta = match method {
+                Method::FixedBeta(given) => fixed_beta(given.as_ref(), positions)?,
+                _ => Vec::new(),
             };
-            solve_segment(input, m, delta, tol, k)
-        })?,
+            map_pieces(inputs.len(), |k| {
+                let m = match method {
+                    Method::FixedBeta(_) => {
+                        SegmentMethod::FixedBeta([beta[2 * k], beta[2 * k + 1], beta[2 * k + 2]])
+                    }
+                    Method::Degree4 => SegmentMethod::Degree4,
+                    Method::Degree6(_) => SegmentMethod::Degree6,
+                    _ => SegmentMethod::Degree5,
+                };
+                solve_segment(&inputs[k], m, &settings).map_err(in_segment(k))
+            })?
+        }
     };
     let mut nonpositive_beta = Vec::new();
     // Only fixed β are known positive (checked above); every other method may give β ≤ 0.
-    if options.method != Method::Fixed {
+    if !matches!(options.method, Method::FixedBeta(_)) {
         for (k, s) in segments.iter().enumerate() {
             for (i, b) in s.beta.iter().enumerate() {
                 if !(*b > 0.0) {
-                    let flag = NonPositiveBetaFlag {
+                    if options.mode == Mode::Strict {
+                        return Err(TranslationError::NonPositiveBeta {
+                            position: 2 * k + i,
+                            beta: *b,
+                        });
+                    }
+                    nonpositive_beta.push(NonPositiveBeta {
                         segment: k,
                         position: 2 * k + i,
                         beta: *b,
-                    };
-                    if options.strict {
-                        return Err(TranslationError::NonPositiveBeta {
-                            segment: flag.segment,
-                            position: flag.position,
-                            method: options.method,
-                            beta: flag.beta,
-                        });
-                    }
-                    nonpositive_beta.push(flag);
+                    });
                 }
             }
         }
     }
-    Ok(Translation {
+    Ok(TranslationalPart {
         segments,
-        method: options.method,
-        coupling: if coupled && matches!(options.method, Method::Degree5 | Method::Degree6) {
-            Coupling::Coupled
-        } else if options.method == Method::Fixed {
-            options.coupling
-        } else {
-            Coupling::Local
-        },
-        delta,
+        method: options.method.clone(),
+        delta: settings.delta(),
         nonpositive_beta,
     })
 }
 
 /// The coupled mode in one family: every segment's local system, assembled and solved
 /// for shared β, then each segment built from the global solution.
-fn fit_coupled<const K: usize, const M: usize, const S: usize>(
-    family: &Family<K, M, S>,
+fn fit_coupled<const K: usize, const S: usize>(
+    family: &Family<K, S>,
     inputs: &[SegmentInput],
-    delta: f64,
-    tol: f64,
+    settings: &Settings,
 ) -> Result<Vec<TranslationalSegment>, TranslationError> {
-    let models = map_segments(inputs, |k, input| family.model(input, delta, tol, k))?;
-    let blocks: Vec<_> = models
-        .iter()
-        .map(|m| (m.system.matrix, m.system.rhs))
-        .collect();
-    let (_, x) = solve_coupled(&blocks)?;
-    map_segments(&models, |k, model| {
-        model.build(&inputs[k], &x[k], delta, tol, k)
+    let in_segment =
+        |segment| move |error: SegmentError| TranslationError::Segment { segment, error };
+    let models = map_pieces(inputs.len(), |k| {
+        family.model(&inputs[k], settings).map_err(in_segment(k))
+    })?;
+    let blocks: Vec<_> = models.iter().map(|m| &m.system).collect();
+    let x = solve_coupled(&blocks).map_err(|_| {
+        // name the segment whose block is worst conditioned
+        let (segment, rcond) = models.iter().map(|m| m.solution.rcond).enumerate().fold(
+            (0, f64::INFINITY),
+            |best, (k, r)| if r < best.1 { (k, r) } else { best },
+        );
+        TranslationError::CoupledSingular { segment, rcond }
+    })?;
+    map_pieces(models.len(), |k| {
+        build_member(&inputs[k], &models[k], &x[k], settings).map_err(in_segment(k))
     })
 }

@@ -1,90 +1,205 @@
-//! Methods, coupling modes and options.
+//! The fit's options: the method (carrying its own data), the energy weight, the mode,
+//! the quadrature tolerance.
 
-/// How the tangent lengths β (and, for degree 6, $e = w''(t_2)$) are chosen (SPEC §5).
+use crate::OptionsError;
+use rational_motion_spherical::Mode;
+
+/// Whether the segments choose their tangent lengths independently
+/// ([maths §6](crate::maths#coupled)).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub enum Method {
-    /// (a) Given β (default 1 at every position), $w$ of degree 5. Cheapest; the shape
-    /// depends on how well the β suit the data.
-    #[cfg_attr(feature = "serde", serde(rename = "fixed"))]
-    Fixed,
-    /// (b) $w$ of degree 4: the 18 conditions fix β by the 3×3 system (9). No energy is
-    /// minimised and β may come out ≤ 0 (reported; refused in strict mode).
-    #[cfg_attr(feature = "serde", serde(rename = "deg4"))]
-    Degree4,
-    /// (c) $w$ of degree 5 with β minimising $E$, system (10).
-    #[default]
-    #[cfg_attr(feature = "serde", serde(rename = "deg5"))]
-    Degree5,
-    /// (d) $w$ of degree 6 with β and $e = w''(t_2)$ minimising $E$, system (11). Its
-    /// family contains degree 5, so its energy is never higher; it is also invariant
-    /// under translation of the data (degree 5 is not: $r$ has degree 6).
-    #[cfg_attr(feature = "serde", serde(rename = "deg6"))]
-    Degree6,
-}
-
-impl std::fmt::Display for Method {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            Method::Fixed => "Fixed (a)",
-            Method::Degree4 => "Degree4 (b)",
-            Method::Degree5 => "Degree5 (c)",
-            Method::Degree6 => "Degree6 (d)",
-        })
-    }
-}
-
-/// Whether the segments choose their tangent lengths independently.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Coupling {
     /// Each segment minimises its own energy (the source's method). The centre path is
     /// G¹, but at a junction the two segments generally pick different β, so the paths of
     /// other body points kink there.
     #[default]
-    #[cfg_attr(feature = "serde", serde(rename = "local"))]
     Local,
     /// One β per position, shared by the two segments that meet there, minimising the
-    /// total energy $\sum_k E^k$ (SPEC §5, "Beyond the source"): every point of the body
-    /// moves G¹. Costs a little energy against the local optimum.
-    #[cfg_attr(feature = "serde", serde(rename = "coupled"))]
+    /// total energy $\sum_k E^k$: every point of the body moves G¹. Costs a little energy
+    /// against the local optimum.
     Coupled,
+}
+
+impl std::fmt::Display for Coupling {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Coupling::Local => "local",
+            Coupling::Coupled => "coupled",
+        })
+    }
+}
+
+/// How the tangent lengths β (and, for degree 6, $e = w''(t_2)$) are chosen
+/// ([maths §5](crate::maths#translational-part)). Each method carries what it needs: the
+/// fixed β, or the coupling of the energy minimisers (the other combinations mean
+/// nothing, so they cannot be written down).
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Method {
+    /// [(a)](crate::maths#method-a): the given β, $w$ of degree 5. `None`: β = 1 at every
+    /// position (the source's default); otherwise one β > 0 per position. The β are per
+    /// position, so every body point moves G¹.
+    FixedBeta(Option<Vec<f64>>),
+    /// [(b)](crate::maths#eq-9): $w$ of degree 4; the 18 conditions force β by (9). No
+    /// energy is minimised and β may come out ≤ 0 (reported; refused in strict mode).
+    Degree4,
+    /// [(c)](crate::maths#eq-10): $w$ of degree 5 with β minimising the energy, system (10),
+    /// locally or coupled across junctions.
+    Degree5(Coupling),
+    /// [(d)](crate::maths#eq-11): $w$ of degree 6 with β and $e = w''(t_2)$ minimising the
+    /// energy, system (11), locally or coupled. Its family contains degree 5, so its
+    /// energy is never higher.
+    Degree6(Coupling),
+}
+
+impl Method {
+    /// The method's name as the command line spells it: `fixed`, `deg4`, `deg5`, `deg6`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Method::FixedBeta(_) => "fixed",
+            Method::Degree4 => "deg4",
+            Method::Degree5(_) => "deg5",
+            Method::Degree6(_) => "deg6",
+        }
+    }
+
+    /// The coupling: [`Coupling::Coupled`] only for a coupled energy minimiser.
+    pub fn coupling(&self) -> Coupling {
+        match self {
+            Method::Degree5(c) | Method::Degree6(c) => *c,
+            Method::FixedBeta(_) | Method::Degree4 => Coupling::Local,
+        }
+    }
+}
+
+impl std::fmt::Display for Method {
+    /// `deg5`, `deg5 --coupled`, … (the command line's spelling).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())?;
+        if self.coupling() == Coupling::Coupled {
+            f.write_str(" --coupled")?;
+        }
+        Ok(())
+    }
 }
 
 /// The default relative tolerance of the energy integrals.
 pub const QUADRATURE_TOLERANCE: f64 = 1e-12;
 
-/// Options of [`fit`](crate::fit).
+/// The options of a fit ([`fit`](crate::fit)), built from [`FitOptions::DEFAULT`] with the
+/// `with_*` methods:
+///
+/// ```
+/// use rational_motion_translation::{Coupling, FitOptions, Method};
+/// let options = FitOptions::DEFAULT
+///     .with_method(Method::Degree6(Coupling::Coupled))
+///     .with_delta(0.25);
+/// assert_eq!(options.delta, 0.25);
+/// assert_eq!(FitOptions::default(), FitOptions::DEFAULT);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct TranslationOptions {
-    /// The method.
+#[non_exhaustive]
+pub struct FitOptions {
+    /// How the tangent lengths are chosen.
+    ///
+    /// Default value: `Method::Degree5(Coupling::Local)`.
     pub method: Method,
-    /// Local or coupled tangent lengths (coupling needs [`Method::Degree5`] or
-    /// [`Method::Degree6`]; for [`Method::Fixed`] the β are shared anyway).
-    pub coupling: Coupling,
-    /// The weight δ ∈ [0, 1] of the stretch energy in $E = \delta E_1 + (1-\delta)E_2$.
+    /// The weight δ ∈ [0, 1] of the stretch energy in $E = \delta E_1 + (1-\delta)E_2$
+    /// ([(8)](crate::maths#eq-8)): δ near 1 favours short, taut paths, near 0 gently
+    /// bending ones.
+    ///
+    /// Default value: 0.5.
     pub delta: f64,
-    /// For [`Method::Fixed`]: one β > 0 per position (`None`: all 1). Ignored otherwise.
-    pub beta: Option<Vec<f64>>,
-    /// Refuse a β ≤ 0 (a reversed tangent: not G¹) instead of reporting it. Degree 4
-    /// forces β; the energy minimisers of degrees 5 and 6 are unconstrained and can give
-    /// β ≤ 0 on wild data.
-    pub strict: bool,
-    /// Relative tolerance of the energy integrals (default [`QUADRATURE_TOLERANCE`]).
+    /// [`Mode::Strict`] refuses inadmissible rotation data ([(6)](crate::maths#eq-6)) and
+    /// any β ≤ 0 (a reversed tangent); [`Mode::Lenient`] reports them.
+    ///
+    /// Default value: [`Mode::Lenient`].
+    pub mode: Mode,
+    /// Relative tolerance of the energy integrals.
+    ///
+    /// Default value: [`QUADRATURE_TOLERANCE`] = 1e-12.
     pub tolerance: f64,
 }
 
-impl Default for TranslationOptions {
+impl FitOptions {
+    /// The defaults (see each field).
+    pub const DEFAULT: Self = Self {
+        method: Method::Degree5(Coupling::Local),
+        delta: 0.5,
+        mode: Mode::Lenient,
+        tolerance: QUADRATURE_TOLERANCE,
+    };
+
+    /// With another method.
+    pub fn with_method(mut self, method: Method) -> Self {
+        self.method = method;
+        self
+    }
+
+    /// With another energy weight δ.
+    pub fn with_delta(mut self, delta: f64) -> Self {
+        self.delta = delta;
+        self
+    }
+
+    /// With another mode.
+    pub fn with_mode(mut self, mode: Mode) -> Self {
+        self.mode = mode;
+        self
+    }
+
+    /// With another quadrature tolerance.
+    pub fn with_tolerance(mut self, tolerance: f64) -> Self {
+        self.tolerance = tolerance;
+        self
+    }
+
+    /// The validated energy weight and tolerance.
+    ///
+    /// # Errors
+    /// [`OptionsError`] for δ outside [0, 1] or a tolerance that is not a positive number.
+    pub fn settings(&self) -> Result<Settings, OptionsError> {
+        Settings::new(self.delta, self.tolerance)
+    }
+}
+
+impl Default for FitOptions {
     fn default() -> Self {
-        Self {
-            method: Method::Degree5,
-            coupling: Coupling::Local,
-            delta: 0.5,
-            beta: None,
-            strict: false,
-            tolerance: QUADRATURE_TOLERANCE,
+        Self::DEFAULT
+    }
+}
+
+/// A validated energy weight δ ∈ [0, 1] and quadrature tolerance > 0: what one segment's
+/// solve needs besides its method. Checked once, here.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    delta: f64,
+    tolerance: f64,
+}
+
+impl Settings {
+    /// The settings, if usable.
+    ///
+    /// # Errors
+    /// [`OptionsError::Delta`] for δ outside [0, 1] (or NaN), [`OptionsError::Tolerance`]
+    /// for a tolerance that is not a positive finite number.
+    pub fn new(delta: f64, tolerance: f64) -> Result<Self, OptionsError> {
+        if !(0.0..=1.0).contains(&delta) {
+            return Err(OptionsError::Delta { delta });
         }
+        if !(tolerance > 0.0 && tolerance.is_finite()) {
+            return Err(OptionsError::Tolerance { tolerance });
+        }
+        Ok(Self { delta, tolerance })
+    }
+
+    /// δ.
+    pub fn delta(&self) -> f64 {
+        self.delta
+    }
+
+    /// The relative quadrature tolerance.
+    pub fn tolerance(&self) -> f64 {
+        self.tolerance
     }
 }
 
@@ -92,17 +207,17 @@ impl Default for TranslationOptions {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SegmentMethod {
     /// (a) with the segment's three β.
-    Fixed([f64; 3]),
-    /// (b).
+    FixedBeta([f64; 3]),
+    /// (b), [(9)](crate::maths#eq-9).
     Degree4,
-    /// (c).
+    /// (c), [(10)](crate::maths#eq-10).
     Degree5,
-    /// (d).
+    /// (d), [(11)](crate::maths#eq-11).
     Degree6,
     /// The degree-6 family of (d) at given β and $e = w''(t_2)$ (no minimisation): to
     /// evaluate or adjust a member of the family by hand.
     Sextic {
-        /// $\beta_1, \beta_2, \beta_3$ (positive).
+        /// $\beta_1, \beta_2, \beta_3$.
         beta: [f64; 3],
         /// $e = w''(t_2)$.
         e: [f64; 3],

@@ -1,275 +1,238 @@
-//! The translational solver's errors, each from an input made to trigger it.
-
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+//! The translational part's errors through its public API, each from an input made to
+//! trigger it. (Singular systems and failing integrals need inputs no valid spline gives;
+//! they are triggered in the crate's unit tests, `src/solve.rs`.)
 
 mod common;
 
-use common::spline;
+use common::{centre_keys, options, spline};
 use nalgebra::Vector3;
 use rational_motion_poly::{Poly, Poly3};
-use rational_motion_testkit::spec;
+use rational_motion_spherical::Mode;
+use rational_motion_testkit::{Samples, spec};
 use rational_motion_translation::{
-    Coupling, Input, Method, QUADRATURE_TOLERANCE, SegmentInput, SegmentMethod, System,
-    TranslationError, TranslationOptions, energy, fit, solve_segment,
+    CentreKeyError, CentreKeys, Coupling, FitOptions, IntegralError, Method, OptionsError,
+    SegmentError, Settings, System, TranslationError, energy, fit,
 };
 
-fn spec_input() -> SegmentInput {
-    let d = spec::three_positions();
-    let s = spline(&d);
-    SegmentInput::new(
-        &s.segments()[0],
-        [d.centers[0], d.centers[1], d.centers[2]],
-        [d.tangents[0], d.tangents[1], d.tangents[2]],
-        0,
-    )
-    .unwrap()
-}
-
-fn fit_err(
-    f: impl FnOnce(&mut rational_motion_testkit::Samples, &mut TranslationOptions),
-) -> TranslationError {
+fn centre_err(f: impl FnOnce(&mut Samples)) -> CentreKeyError {
     let mut d = spec::five_positions();
-    let s = spline(&d);
-    let mut o = TranslationOptions::default();
-    f(&mut d, &mut o);
-    fit(&s, &d.centers, &d.tangents, &o).unwrap_err()
+    f(&mut d);
+    let tangents: Vec<_> = d.tangents.iter().map(|t| Some(*t)).collect();
+    CentreKeys::new(&d.centers, &tangents).unwrap_err()
+}
+
+fn fit_err(options: &FitOptions) -> TranslationError {
+    let d = spec::five_positions();
+    fit(&spline(&d), &centre_keys(&d), options).unwrap_err()
 }
 
 #[test]
-fn counts() {
-    let e = fit_err(|d, _| {
-        d.centers.pop();
-    });
+fn centres_and_tangents_are_checked_once_by_their_keys() {
     assert_eq!(
-        e,
-        TranslationError::Count {
-            input: Input::Center,
-            given: 4,
-            expected: 5
-        }
+        centre_err(|d| d.centers[2].y = f64::NAN),
+        CentreKeyError::NonFiniteCentre { position: 2 }
     );
-    let e = fit_err(|d, _| d.tangents.push(Vector3::x()));
     assert_eq!(
-        e,
-        TranslationError::Count {
-            input: Input::Tangent,
-            given: 6,
-            expected: 5
-        }
+        centre_err(|d| d.tangents[4].z = f64::INFINITY),
+        CentreKeyError::NonFiniteTangent { position: 4 }
     );
-    let e = fit_err(|_, o| {
-        o.method = Method::Fixed;
-        o.beta = Some(vec![1.0; 3]);
-    });
-    assert_eq!(
-        e,
-        TranslationError::Count {
-            input: Input::Beta,
-            given: 3,
-            expected: 5
-        }
-    );
-    assert_eq!(e.to_string(), "3 βs given for a spline through 5 positions");
-}
-
-#[test]
-fn non_finite_and_zero_inputs() {
-    let e = fit_err(|d, _| d.centers[2].y = f64::NAN);
-    assert_eq!(
-        e,
-        TranslationError::NonFinite {
-            position: 2,
-            input: Input::Center
-        }
-    );
-    let e = fit_err(|d, _| d.tangents[4].z = f64::INFINITY);
-    assert_eq!(
-        e,
-        TranslationError::NonFinite {
-            position: 4,
-            input: Input::Tangent
-        }
-    );
-    let e = fit_err(|d, _| d.tangents[1] = Vector3::zeros());
-    assert_eq!(e, TranslationError::ZeroTangent { position: 1 });
+    let e = centre_err(|d| d.tangents[1] = Vector3::zeros());
+    assert_eq!(e, CentreKeyError::ZeroTangent { position: 1 });
     assert_eq!(e.to_string(), "position 1: the tangent has zero length");
-    let e = fit_err(|_, o| {
-        o.method = Method::Fixed;
-        o.beta = Some(vec![1.0, 1.0, f64::NAN, 1.0, 1.0]);
-    });
+    let d = spec::five_positions();
+    let mut partial: Vec<_> = d.tangents.iter().map(|t| Some(*t)).collect();
+    partial[3] = None;
     assert_eq!(
-        e,
-        TranslationError::NonFinite {
-            position: 2,
-            input: Input::Beta
+        CentreKeys::new(&d.centers, &partial).unwrap_err(),
+        CentreKeyError::PartialTangents {
+            position: 3,
+            example: 0
         }
     );
-    let sextic = SegmentMethod::Sextic {
-        beta: [1.0; 3],
-        e: [0.0, f64::NAN, 0.0],
-    };
-    let e = solve_segment(&spec_input(), sextic, 0.5, QUADRATURE_TOLERANCE, 3).unwrap_err();
+    // without tangents they are estimated, which needs distinct consecutive centres
+    let mut c = d.centers.clone();
+    c[2] = c[1];
     assert_eq!(
-        e,
-        TranslationError::NonFinite {
-            position: 7,
-            input: Input::SecondDerivative
+        CentreKeys::new(&c, &[None; 5]).unwrap_err(),
+        CentreKeyError::CannotEstimate {
+            position: 1,
+            next: 2
         }
     );
+    let estimated = CentreKeys::new(&d.centers, &[None; 5]).unwrap();
+    assert!(estimated.estimated() && !centre_keys(&d).estimated());
 }
 
 #[test]
 fn tangents_of_any_length_are_normalised() {
     let d = spec::five_positions();
     let s = spline(&d);
-    let o = TranslationOptions::default();
-    let a = fit(&s, &d.centers, &d.tangents, &o).unwrap();
+    let a = fit(&s, &centre_keys(&d), &FitOptions::DEFAULT).unwrap();
     let long: Vec<_> = d
         .tangents
         .iter()
         .enumerate()
-        .map(|(i, t)| t * (1.0 + 10.0 * i as f64))
+        .map(|(i, t)| Some(t * (1.0 + 10.0 * i as f64)))
         .collect();
-    let b = fit(&s, &d.centers, &long, &o).unwrap();
+    let keys = CentreKeys::new(&d.centers, &long).unwrap();
+    let b = fit(&s, &keys, &FitOptions::DEFAULT).unwrap();
     for (x, y) in a.segments[1].beta.iter().zip(b.segments[1].beta) {
         assert!((x - y).abs() < 1e-13 * x, "{x} vs {y}");
     }
 }
 
 #[test]
-fn fixed_beta_must_be_positive() {
-    let e = fit_err(|_, o| {
-        o.method = Method::Fixed;
-        o.beta = Some(vec![1.0, 1.0, 1.0, 0.0, 1.0]);
-    });
+fn centre_keys_must_belong_to_the_spline() {
+    let d = spec::five_positions();
+    let three = spec::three_positions();
+    let e = fit(&spline(&three), &centre_keys(&d), &FitOptions::DEFAULT).unwrap_err();
     assert_eq!(
         e,
-        TranslationError::NonPositiveFixedBeta {
-            position: 3,
-            beta: 0.0
-        }
-    );
-    let e = solve_segment(
-        &spec_input(),
-        SegmentMethod::Fixed([1.0, -2.0, 1.0]),
-        0.5,
-        1e-12,
-        1,
-    )
-    .unwrap_err();
-    assert_eq!(
-        e,
-        TranslationError::NonPositiveFixedBeta {
-            position: 3,
-            beta: -2.0
+        TranslationError::LengthMismatch {
+            centres: 5,
+            positions: 3
         }
     );
 }
 
 #[test]
-fn delta_and_tolerance() {
-    for delta in [-0.1, 1.5, f64::NAN] {
-        let e = fit_err(|_, o| o.delta = delta);
-        assert!(matches!(e, TranslationError::Delta { .. }), "{e:?}");
-        let w = Poly3::<7>::zero();
-        let r = Poly::<7>::constant(1.0);
-        assert!(matches!(
-            energy(&w, &r, delta, 1e-12),
-            Err(TranslationError::Delta { .. })
-        ));
-    }
-    assert_eq!(
-        fit_err(|_, o| o.delta = 2.0).to_string(),
-        "the energy weight δ = 2 must lie in [0, 1]"
-    );
-    let e = fit_err(|_, o| o.tolerance = 0.0);
-    assert_eq!(e, TranslationError::Tolerance { tolerance: 0.0 });
-}
-
-#[test]
-fn degree4_cannot_be_coupled() {
-    let e = fit_err(|_, o| {
-        o.method = Method::Degree4;
-        o.coupling = Coupling::Coupled;
-    });
+fn fixed_beta_must_be_one_positive_number_per_position() {
+    let e = fit_err(&options(Method::FixedBeta(Some(vec![1.0, 2.0])), 0.5));
     assert_eq!(
         e,
-        TranslationError::UnsupportedCoupling {
-            method: Method::Degree4
+        TranslationError::FixedBetaCount {
+            given: 2,
+            expected: 5
         }
     );
-}
-
-#[test]
-fn singular_systems_name_segment_and_system() {
-    // φ₂ = 0 makes the middle tangent's basis function vanish: its row of D is zero.
-    let mut input = spec_input();
-    input.phi[1] = 0.0;
-    for (method, system) in [
-        (SegmentMethod::Degree5, System::Degree5),
-        (SegmentMethod::Degree6, System::Degree6),
-        (SegmentMethod::Degree4, System::Degree4),
-    ] {
-        let e = solve_segment(&input, method, 0.5, QUADRATURE_TOLERANCE, 4).unwrap_err();
-        match e {
-            TranslationError::Singular {
-                segment: 4,
-                system: s,
-                rcond,
-            } => {
-                assert_eq!(s, system);
-                assert!(rcond <= rational_motion_translation::SINGULAR_TOLERANCE);
-            }
-            other => panic!("{method:?}: {other:?}"),
-        }
-    }
-    let e = solve_segment(&input, SegmentMethod::Degree5, 0.5, 1e-12, 4).unwrap_err();
     assert!(
         e.to_string()
-            .starts_with("segment 4 (positions 8–10): the degree-5 system (10) is singular"),
+            .contains("2 fixed tangent lengths β given for 5 positions"),
+        "{e}"
+    );
+    for bad in [0.0, -2.0, f64::NAN, f64::INFINITY] {
+        let e = fit_err(&options(
+            Method::FixedBeta(Some(vec![1.0, 1.0, 1.0, bad, 1.0])),
+            0.5,
+        ));
+        assert!(
+            matches!(e, TranslationError::FixedBeta { position: 3, beta } if beta == bad || bad.is_nan()),
+            "{e:?}"
+        );
+    }
+}
+
+#[test]
+fn delta_and_tolerance_are_checked_once_by_the_settings() {
+    for delta in [-0.1, 1.5, f64::NAN] {
+        let e = fit_err(&FitOptions::DEFAULT.with_delta(delta));
+        assert!(
+            matches!(e, TranslationError::Options(OptionsError::Delta { .. })),
+            "{e:?}"
+        );
+        assert!(Settings::new(delta, 1e-12).is_err());
+    }
+    assert_eq!(
+        fit_err(&FitOptions::DEFAULT.with_delta(2.0)).to_string(),
+        "the energy weight δ = 2 must lie in [0, 1]"
+    );
+    for tolerance in [0.0, -1e-12, f64::NAN, f64::INFINITY] {
+        assert!(matches!(
+            fit_err(&FitOptions::DEFAULT.with_tolerance(tolerance)),
+            TranslationError::Options(OptionsError::Tolerance { .. })
+        ));
+    }
+}
+
+#[test]
+fn degree4_on_a_planar_path_is_singular_and_names_the_segment() {
+    // All centres and tangents in the plane z = 0: the 3×3 system of (9) has the tangents
+    // as its columns' directions, so it is singular.
+    let mut d = spec::five_positions();
+    for (c, t) in d.centers.iter_mut().zip(&mut d.tangents) {
+        c.z = 0.0;
+        t.z = 0.0;
+    }
+    let e = fit(
+        &spline(&d),
+        &centre_keys(&d),
+        &options(Method::Degree4, 0.5),
+    )
+    .unwrap_err();
+    match e {
+        TranslationError::Segment {
+            segment: 0,
+            error: SegmentError::Singular { system, rcond },
+        } => {
+            assert_eq!(system, System::Degree4);
+            assert!(rcond <= rational_motion_translation::SINGULAR_TOLERANCE);
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(
+        e_to_string(&d).starts_with("segment 0 (positions 0–2): the system that makes w quartic")
+    );
+    // the energy minimisers fit planar paths
+    for m in [
+        Method::Degree5(Coupling::Local),
+        Method::Degree6(Coupling::Coupled),
+    ] {
+        assert!(fit(&spline(&d), &centre_keys(&d), &options(m, 0.5)).is_ok());
+    }
+}
+
+fn e_to_string(d: &Samples) -> String {
+    fit(&spline(d), &centre_keys(d), &options(Method::Degree4, 0.5))
+        .unwrap_err()
+        .to_string()
+}
+
+#[test]
+fn strict_mode_refuses_a_reversed_tangent_by_position() {
+    let d = spec::three_positions();
+    let strict = options(Method::Degree4, 0.5).with_mode(Mode::Strict);
+    let e = fit(&spline(&d), &centre_keys(&d), &strict).unwrap_err();
+    assert!(
+        matches!(e, TranslationError::NonPositiveBeta { position: 0, beta } if beta < 0.0),
+        "{e:?}"
+    );
+    assert!(
+        e.to_string()
+            .starts_with("position 0: the method gives β = -4.504772"),
         "{e}"
     );
 }
 
 #[test]
-fn middle_parameter_outside_the_interval() {
-    let mut input = spec_input();
-    input.t2 = 1.2;
-    let e = solve_segment(&input, SegmentMethod::Degree5, 0.5, 1e-12, 0).unwrap_err();
-    assert_eq!(
-        e,
-        TranslationError::MiddleParameter {
-            segment: 0,
-            t2: 1.2
-        }
-    );
-}
-
-#[test]
-fn vanishing_denominator_and_unreachable_tolerance() {
+fn energies_of_curves_whose_denominator_vanishes() {
     // r = (t − ½)² vanishes at the middle Kronrod node: the integrand is infinite there.
-    let mut input = spec_input();
-    input.r = Poly::new([0.25, -1.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
-    let e = solve_segment(&input, SegmentMethod::Degree5, 0.5, 1e-12, 2).unwrap_err();
+    let w = Poly3::<7>::constant(Vector3::new(1.0, 0.0, 0.0));
+    let r = Poly::new([0.25, -1.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
+    let s = Settings::new(0.5, 1e-12).unwrap();
     assert_eq!(
-        e,
-        TranslationError::NonFiniteIntegrand {
-            segment: Some(2),
-            t: 0.5
-        }
+        energy(&w, &r, &s).unwrap_err(),
+        IntegralError::NonFinite { t: 0.5 }
     );
-    // r = (t − ½)² + 1e-20: finite but far too sharp to integrate to 1e-12
-    input.r = Poly::new([0.25 + 1e-20, -1.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
-    let e = solve_segment(&input, SegmentMethod::Degree5, 0.5, 1e-12, 2).unwrap_err();
-    assert!(
-        matches!(
-            e,
-            TranslationError::Quadrature {
-                segment: Some(2),
-                ..
-            } | TranslationError::NonFiniteIntegrand { .. }
-        ),
-        "{e:?}"
-    );
+    // r = (t − ½)² + 1e-12: finite, but far too sharp a peak to integrate to 1e-12
+    let r = Poly::new([0.25 + 1e-12, -1.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
+    match energy(&w, &r, &s).unwrap_err() {
+        IntegralError::NotConverged {
+            estimate,
+            requested,
+        } => assert!(estimate > requested),
+        other => panic!("{other:?}"),
+    }
+    // a well-behaved curve integrates
+    let r = Poly::<7>::constant(2.0);
+    let w = Poly3::new([
+        Vector3::zeros(),
+        Vector3::new(2.0, 0.0, 0.0),
+        Vector3::zeros(),
+        Vector3::zeros(),
+        Vector3::zeros(),
+        Vector3::zeros(),
+        Vector3::zeros(),
+    ]);
+    let e = energy(&w, &r, &s).unwrap();
+    assert!((e.e1 - 1.0).abs() < 1e-14 && e.e2.abs() < 1e-14);
 }

@@ -1,8 +1,5 @@
-//! G¹ on the SPEC's five-position example (s = 0, ½, 1, 3/2, 2), δ = ½: the local method
+//! G¹ on the worked example's five positions (s = 0, ½, 1, 3/2, 2), δ = ½: the local method
 //! kinks the paths of body points, the coupled one does not.
-
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod common;
 
@@ -22,8 +19,7 @@ fn cube_corners() -> Vec<Vector3<f64>> {
 fn local_degree5_kinks_the_path_of_a_body_point() {
     let (s, t) = fit_samples(
         &spec::five_positions(),
-        Method::Degree5,
-        Coupling::Local,
+        Method::Degree5(Coupling::Local),
         0.5,
     );
     let (left, right) = t.beta_at(2);
@@ -39,7 +35,7 @@ fn local_degree5_kinks_the_path_of_a_body_point() {
     );
     assert!(
         (kink - 2.62).abs() < 0.005,
-        "SPEC quotes ≈ 2.62°, got {kink}°"
+        "the source quotes ≈ 2.62°, got {kink}°"
     );
     // the centre itself (p̂ = 0) is G¹ even in the local mode
     assert!(junction_angles(&s, &t, &Vector3::zeros())[0] < 1e-12);
@@ -52,20 +48,20 @@ fn local_degree5_kinks_the_path_of_a_body_point() {
 fn coupled_modes_share_beta_and_keep_every_point_g1() {
     let cases = [
         (
-            Method::Degree5,
+            Method::Degree5(Coupling::Coupled),
             independent::FIVE_COUPLED_DEG5,
             spec::FIVE_TOTAL_ENERGY[1],
             independent::FIVE_COUPLED_DEG5_BETA,
         ),
         (
-            Method::Degree6,
+            Method::Degree6(Coupling::Coupled),
             independent::FIVE_COUPLED_DEG6,
             spec::FIVE_TOTAL_ENERGY[3],
             independent::FIVE_COUPLED_DEG6_BETA,
         ),
     ];
     for (method, energy, printed, beta) in cases {
-        let (s, t) = fit_samples(&spec::five_positions(), method, Coupling::Coupled, 0.5);
+        let (s, t) = fit_samples(&spec::five_positions(), method.clone(), 0.5);
         let (left, right) = t.beta_at(2);
         assert_eq!(left, right, "{method}: β shared at the junction");
         for (p, b) in beta.iter().enumerate() {
@@ -79,7 +75,7 @@ fn coupled_modes_share_beta_and_keep_every_point_g1() {
         );
         assert!(
             (e - printed).abs() < 5e-5,
-            "{method}: E = {e}, SPEC prints {printed}"
+            "{method}: E = {e}, the source prints {printed}"
         );
         for p in cube_corners() {
             let angle = junction_angles(&s, &t, &p)[0];
@@ -91,8 +87,7 @@ fn coupled_modes_share_beta_and_keep_every_point_g1() {
     }
     let (_, t5) = fit_samples(
         &spec::five_positions(),
-        Method::Degree5,
-        Coupling::Coupled,
+        Method::Degree5(Coupling::Coupled),
         0.5,
     );
     assert!((t5.beta_at(2).0.unwrap() - spec::FIVE_COUPLED_DEG5_JUNCTION_BETA).abs() < 5e-5);
@@ -102,8 +97,7 @@ fn coupled_modes_share_beta_and_keep_every_point_g1() {
 fn local_degree6_energy_and_kink() {
     let (s, t) = fit_samples(
         &spec::five_positions(),
-        Method::Degree6,
-        Coupling::Local,
+        Method::Degree6(Coupling::Local),
         0.5,
     );
     let e = t.total_energy().unwrap().total;

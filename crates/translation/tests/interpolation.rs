@@ -1,9 +1,6 @@
 //! c(tᵢ) = Cᵢ and c'(tᵢ) = φᵢβᵢdᵢ to 1e-12 relative on random admissible data, every
 //! method, local and coupled.
 
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
-
 mod common;
 
 use common::{admissible_samples, centre, fit_samples};
@@ -40,35 +37,35 @@ fn derivative_floor(w: &rational_motion_poly::Poly3<7>, r: &Poly<7>, c: f64, t: 
 #[test]
 fn every_method_interpolates_centres_and_tangents() {
     let cases = [
-        (Method::Fixed, Coupling::Local),
-        (Method::Degree4, Coupling::Local),
-        (Method::Degree5, Coupling::Local),
-        (Method::Degree6, Coupling::Local),
-        (Method::Degree5, Coupling::Coupled),
-        (Method::Degree6, Coupling::Coupled),
+        Method::FixedBeta(None),
+        Method::Degree4,
+        Method::Degree5(Coupling::Local),
+        Method::Degree6(Coupling::Local),
+        Method::Degree5(Coupling::Coupled),
+        Method::Degree6(Coupling::Coupled),
     ];
     let samples = admissible_samples(30, 10, 0.4, 9);
     for d in &samples {
-        for (method, coupling) in cases {
+        for method in &cases {
             for delta in [0.0, 0.5, 1.0] {
-                let (s, t) = fit_samples(d, method, coupling, delta);
+                let (s, t) = fit_samples(d, method.clone(), delta);
                 let scale = d.centers.iter().map(|c| c.norm()).fold(1.0, f64::max);
                 for (k, seg) in s.segments().iter().enumerate() {
                     for (i, at) in seg.nodes().into_iter().enumerate() {
                         let p = 2 * k + i;
                         let (c, dc) = centre(&s, &t, k, at);
-                        let want = d.tangents[p] * (seg.phi[i] * t.segments[k].beta[i]);
+                        let want = d.tangents[p] * (seg.phi()[i] * t.segments[k].beta[i]);
                         let e0 = (c - d.centers[p]).norm() / scale;
                         let r = seg.r();
                         let floor = derivative_floor(&t.segments[k].w, &r, c.norm(), at);
                         let e1 = (dc - want).norm();
                         assert!(
                             e0 <= 1e-12,
-                            "{method} {coupling:?} δ={delta} position {p}: c error {e0:.1e}"
+                            "{method} δ={delta} position {p}: c error {e0:.1e}"
                         );
                         assert!(
                             e1 <= 1e-12 * want.norm() + floor,
-                            "{method} {coupling:?} δ={delta} position {p}: c' error {:.1e} relative (floor {:.1e})",
+                            "{method} δ={delta} position {p}: c' error {:.1e} relative (floor {:.1e})",
                             e1 / want.norm(),
                             floor / want.norm()
                         );
@@ -89,11 +86,14 @@ fn every_method_interpolates_centres_and_tangents() {
 #[test]
 fn any_number_of_segments() {
     let d = &admissible_samples(30, 3, 0.3, 3)[0];
-    let (_, t) = fit_samples(d, Method::Degree6, Coupling::Coupled, 0.5);
+    let (_, t) = fit_samples(d, Method::Degree6(Coupling::Coupled), 0.5);
     assert_eq!(t.segments.len(), 1);
     let d = &admissible_samples(30, 3, 0.3, 41)[0];
-    for m in [Method::Degree5, Method::Degree6] {
-        let (_, t) = fit_samples(d, m, Coupling::Coupled, 0.5);
+    for m in [
+        Method::Degree5(Coupling::Coupled),
+        Method::Degree6(Coupling::Coupled),
+    ] {
+        let (_, t) = fit_samples(d, m, 0.5);
         assert_eq!(t.segments.len(), 20);
         for k in 0..19 {
             assert_eq!(

@@ -1,18 +1,15 @@
 //! The minimisers minimise: random perturbations never lower E, and the gradient at the
 //! solution vanishes (central differences).
 
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
-
 mod common;
 
-use common::{admissible_samples, fit_samples};
+use common::{admissible_samples, fit_samples, segment_input, settings};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use rational_motion_spherical::SphericalSpline;
 use rational_motion_testkit::{Samples, spec};
 use rational_motion_translation::{
-    Coupling, Method, QUADRATURE_TOLERANCE, SegmentInput, SegmentMethod, Translation, solve_segment,
+    Coupling, Method, SegmentMethod, TranslationalPart, solve_segment,
 };
 
 const DELTA: f64 = 0.5;
@@ -25,29 +22,18 @@ fn energy_at(
     beta: [f64; 3],
     e: Option<[f64; 3]>,
 ) -> f64 {
-    let input = SegmentInput::new(
-        &s.segments()[k],
-        [d.centers[2 * k], d.centers[2 * k + 1], d.centers[2 * k + 2]],
-        [
-            d.tangents[2 * k],
-            d.tangents[2 * k + 1],
-            d.tangents[2 * k + 2],
-        ],
-        2 * k,
-    )
-    .unwrap();
     let method = match e {
-        None => SegmentMethod::Fixed(beta),
+        None => SegmentMethod::FixedBeta(beta),
         Some(e) => SegmentMethod::Sextic { beta, e },
     };
-    solve_segment(&input, method, DELTA, QUADRATURE_TOLERANCE, k)
+    solve_segment(&segment_input(s, d, k), method, &settings(DELTA))
         .unwrap()
         .energy
         .total
 }
 
 /// The unknowns of a fit: β per position, then e per segment (degree 6).
-fn unknowns(t: &Translation) -> Vec<f64> {
+fn unknowns(t: &TranslationalPart) -> Vec<f64> {
     let mut x: Vec<f64> = t
         .segments
         .iter()
@@ -105,8 +91,11 @@ fn local_degree5_and_degree6_are_minima() {
     let mut cases = admissible_samples(20, 4, 0.4, 3);
     cases.push(spec::three_positions());
     for d in &cases {
-        for (method, sextic) in [(Method::Degree5, false), (Method::Degree6, true)] {
-            let (s, t) = fit_samples(d, method, Coupling::Local, DELTA);
+        for (method, sextic) in [
+            (Method::Degree5(Coupling::Local), false),
+            (Method::Degree6(Coupling::Local), true),
+        ] {
+            let (s, t) = fit_samples(d, method, DELTA);
             check_minimum(&s, d, &unknowns(&t), sextic, &mut rng);
         }
     }
@@ -118,8 +107,11 @@ fn coupled_fits_minimise_the_total_energy() {
     let mut cases = admissible_samples(20, 3, 0.4, 7);
     cases.push(spec::five_positions());
     for d in &cases {
-        for (method, sextic) in [(Method::Degree5, false), (Method::Degree6, true)] {
-            let (s, t) = fit_samples(d, method, Coupling::Coupled, DELTA);
+        for (method, sextic) in [
+            (Method::Degree5(Coupling::Coupled), false),
+            (Method::Degree6(Coupling::Coupled), true),
+        ] {
+            let (s, t) = fit_samples(d, method, DELTA);
             check_minimum(&s, d, &unknowns(&t), sextic, &mut rng);
         }
     }
@@ -128,14 +120,14 @@ fn coupled_fits_minimise_the_total_energy() {
 #[test]
 fn coupling_costs_energy_and_local_degree6_never_exceeds_degree5() {
     for d in admissible_samples(20, 4, 0.4, 7) {
-        let e = |m, c| fit_samples(&d, m, c, DELTA).1.total_energy().unwrap().total;
+        let e = |m| fit_samples(&d, m, DELTA).1.total_energy().unwrap().total;
         let (l5, c5) = (
-            e(Method::Degree5, Coupling::Local),
-            e(Method::Degree5, Coupling::Coupled),
+            e(Method::Degree5(Coupling::Local)),
+            e(Method::Degree5(Coupling::Coupled)),
         );
         let (l6, c6) = (
-            e(Method::Degree6, Coupling::Local),
-            e(Method::Degree6, Coupling::Coupled),
+            e(Method::Degree6(Coupling::Local)),
+            e(Method::Degree6(Coupling::Coupled)),
         );
         assert!(l5 <= c5 * (1.0 + 1e-12) && l6 <= c6 * (1.0 + 1e-12));
         assert!(l6 <= l5 * (1.0 + 1e-12) && c6 <= c5 * (1.0 + 1e-12));

@@ -1,8 +1,5 @@
-//! SPEC §6 at δ = ½: β and energies of the four methods against the SPEC's table, and an
-//! independent brute-force check of the degree-6 energy.
-
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+//! The worked example at δ = ½ (maths §10): β and energies of the four methods against the
+//! reference table, and an independent brute-force check of the degree-6 energy.
 
 mod common;
 
@@ -12,7 +9,7 @@ use rational_motion_testkit::spec;
 use rational_motion_translation::{Coupling, Method};
 
 fn run(method: Method) -> rational_motion_translation::TranslationalSegment {
-    let (_, t) = fit_samples(&spec::three_positions(), method, Coupling::Local, 0.5);
+    let (_, t) = fit_samples(&spec::three_positions(), method, 0.5);
     t.segments[0]
 }
 
@@ -26,7 +23,7 @@ fn assert_close(got: f64, want: f64, tol: f64, what: &str) {
 
 #[test]
 fn fixed_beta_energy() {
-    let s = run(Method::Fixed);
+    let s = run(Method::FixedBeta(None));
     assert_eq!(s.beta, [1.0, 1.0, 1.0]);
     assert_close(s.energy.total, spec::ENERGY_FIXED, 1e-8, "E (a)");
 }
@@ -42,7 +39,7 @@ fn degree4_beta_and_energy() {
 
 #[test]
 fn degree5_beta_and_energy() {
-    let s = run(Method::Degree5);
+    let s = run(Method::Degree5(Coupling::Local));
     for i in 0..3 {
         assert_close(s.beta[i], spec::BETA_DEG5[i], 1e-8, "β (c)");
         assert_close(
@@ -59,7 +56,7 @@ fn degree5_beta_and_energy() {
 
 #[test]
 fn degree6_beta_e_and_energy() {
-    let s = run(Method::Degree6);
+    let s = run(Method::Degree6(Coupling::Local));
     let e = s.e.unwrap();
     for i in 0..3 {
         assert_close(s.beta[i], spec::BETA_DEG6[i], 1e-8, "β (d)");
@@ -83,8 +80,7 @@ fn degree6_energy_by_brute_force_gauss_legendre() {
     // with the energy evaluator beyond polynomial evaluation.
     let (sph, t) = fit_samples(
         &spec::three_positions(),
-        Method::Degree6,
-        Coupling::Local,
+        Method::Degree6(Coupling::Local),
         0.5,
     );
     let w = t.segments[0].w;
@@ -115,10 +111,10 @@ fn degree6_energy_by_brute_force_gauss_legendre() {
 #[test]
 fn the_energies_are_ordered_as_the_families_are_nested() {
     let e = [
-        Method::Fixed,
+        Method::FixedBeta(None),
         Method::Degree4,
-        Method::Degree5,
-        Method::Degree6,
+        Method::Degree5(Coupling::Local),
+        Method::Degree6(Coupling::Local),
     ]
     .map(|m| run(m).energy.total);
     // degree 4 ⊂ degree 5 ⊂ degree 6; (c) and (d) minimise over their families

@@ -1,79 +1,89 @@
 //! Shared helpers: one place makes the API calls, the tests feed it data.
-#![allow(
-    dead_code,
-    missing_docs,
-    clippy::unwrap_used,
-    clippy::expect_used,
-    clippy::panic
-)]
+#![allow(dead_code)]
 
 use nalgebra::Vector3;
 use rational_motion_quat::chi_derivative;
-use rational_motion_spherical::{Mode, SphericalSpline};
+use rational_motion_spherical::{Mode, RotationKeys, SphericalSpline};
 use rational_motion_testkit::{Samples, SmoothMotion};
-use rational_motion_translation::{Coupling, Method, Translation, TranslationOptions, fit};
+use rational_motion_translation::{
+    CentreKeys, FitOptions, Method, SegmentInput, Settings, TranslationalPart, fit,
+};
 
-pub(crate) fn spline(d: &Samples) -> SphericalSpline {
-    SphericalSpline::fit(&d.rotations, &d.velocities, Mode::Strict).unwrap()
+/// The rotation keys of sampled data (with their velocity quaternions).
+pub(crate) fn rotation_keys(d: &Samples) -> RotationKeys {
+    RotationKeys::from_quaternions(&d.rotations, &d.velocities).unwrap()
 }
 
-pub(crate) fn options(method: Method, coupling: Coupling, delta: f64) -> TranslationOptions {
-    TranslationOptions {
-        method,
-        coupling,
-        delta,
-        ..Default::default()
-    }
+/// The centre keys of sampled data (with their tangents).
+pub(crate) fn centre_keys(d: &Samples) -> CentreKeys {
+    let tangents: Vec<Option<Vector3<f64>>> = d.tangents.iter().map(|t| Some(*t)).collect();
+    CentreKeys::new(&d.centers, &tangents).unwrap()
+}
+
+pub(crate) fn spline(d: &Samples) -> SphericalSpline {
+    SphericalSpline::fit(&rotation_keys(d), Mode::Strict).unwrap()
+}
+
+pub(crate) fn options(method: Method, delta: f64) -> FitOptions {
+    FitOptions::DEFAULT.with_method(method).with_delta(delta)
+}
+
+pub(crate) fn settings(delta: f64) -> Settings {
+    Settings::new(delta, rational_motion_translation::QUADRATURE_TOLERANCE).unwrap()
 }
 
 /// Spherical and translational fit of sampled data.
 pub(crate) fn fit_samples(
     d: &Samples,
     method: Method,
-    coupling: Coupling,
     delta: f64,
-) -> (SphericalSpline, Translation) {
+) -> (SphericalSpline, TranslationalPart) {
     let s = spline(d);
-    let t = fit(
-        &s,
-        &d.centers,
-        &d.tangents,
-        &options(method, coupling, delta),
-    )
-    .unwrap_or_else(|e| panic!("{method} {coupling:?}: {e}"));
+    let t = fit(&s, &centre_keys(d), &options(method.clone(), delta))
+        .unwrap_or_else(|e| panic!("{method}: {e}"));
     (s, t)
+}
+
+/// Segment `k`'s input of sampled data.
+pub(crate) fn segment_input(s: &SphericalSpline, d: &Samples, k: usize) -> SegmentInput {
+    SegmentInput::new(
+        &s.segments()[k],
+        d.segment_centres(2 * k),
+        d.segment_tangents(2 * k),
+    )
 }
 
 /// c and c' of segment k at local t.
 pub(crate) fn centre(
     s: &SphericalSpline,
-    t: &Translation,
+    t: &TranslationalPart,
     k: usize,
     at: f64,
 ) -> (Vector3<f64>, Vector3<f64>) {
-    let w = &t.segments[k].w;
-    let r = s.segments()[k].r();
-    let [w0, w1, _] = w.eval_with_derivatives(at);
-    let [r0, r1, _] = r.eval_with_derivatives(at);
-    let c = w0 / r0;
-    (c, (w1 - c * r1) / r0)
+    let curve = rational_motion_poly::RationalCurve::new(t.segments[k].w, s.segments()[k].r());
+    let [c, dc, _] = curve.eval_with_derivatives(at);
+    (c, dc)
 }
 
 /// The velocity of the body point p̂ on segment k at local t: c' + R' p̂.
 pub(crate) fn point_velocity(
     s: &SphericalSpline,
-    t: &Translation,
+    t: &TranslationalPart,
     k: usize,
     at: f64,
     p: &Vector3<f64>,
 ) -> Vector3<f64> {
     let (_, dc) = centre(s, t, k, at);
-    let [q, dq, _] = s.segments()[k].q.eval_with_derivatives(at);
+    let [q, dq, _] = s.segments()[k].q().eval_with_derivatives(at);
     dc + chi_derivative(&q, &dq) * p
 }
 
 /// The angle between the one-sided velocities of p̂ at every junction.
-pub(crate) fn junction_angles(s: &SphericalSpline, t: &Translation, p: &Vector3<f64>) -> Vec<f64> {
+pub(crate) fn junction_angles(
+    s: &SphericalSpline,
+    t: &TranslationalPart,
+    p: &Vector3<f64>,
+) -> Vec<f64> {
     (0..s.segment_count() - 1)
         .map(|k| {
             let a = point_velocity(s, t, k, 1.0, p);
@@ -93,7 +103,7 @@ pub(crate) fn admissible_samples(
 ) -> Vec<Samples> {
     let out: Vec<_> = (0..seeds)
         .map(|seed| SmoothMotion::new(seed).sample_uniform(-1.0, spacing, positions))
-        .filter(|d| SphericalSpline::fit(&d.rotations, &d.velocities, Mode::Strict).is_ok())
+        .filter(|d| SphericalSpline::fit(&rotation_keys(d), Mode::Strict).is_ok())
         .collect();
     assert!(
         out.len() >= min,

@@ -1,18 +1,20 @@
-//! G¹ diagnostics at junctions and the check report.
+//! G¹ diagnostics at junctions, and the check report built on them.
 
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+use nalgebra::Point3;
+use rational_motion::{Coupling, FitOptions, HermiteData, Method, box_corners, fit};
+use rational_motion_cli::check::check_report;
+use rational_motion_tests::{five_positions, spec_positions};
 
-use nalgebra::Vector3;
-use rational_motion::example::five_positions;
-use rational_motion::{Coupling, FitOptions, HermiteData, Method, fit};
+fn unit_cube() -> [Point3<f64>; 8] {
+    box_corners(&Point3::origin(), &Point3::new(1.0, 1.0, 1.0))
+}
 
 #[test]
 fn local_fits_kink_and_coupled_fits_do_not() {
-    let data = HermiteData::new(&five_positions()).unwrap();
-    let (lo, hi) = (Vector3::zeros(), Vector3::new(1.0, 1.0, 1.0));
-    let local = fit(&data, Method::Degree5, &FitOptions::default()).unwrap();
-    let j = local.junctions(&lo, &hi);
+    let data = five_positions();
+    let (lo, hi) = (Point3::origin(), Point3::new(1.0, 1.0, 1.0));
+    let local = fit(&data, &FitOptions::DEFAULT).unwrap();
+    let j = local.junctions(&unit_cube());
     assert_eq!(j.len(), 1);
     assert_eq!(j[0].position, 2);
     assert!(
@@ -29,7 +31,7 @@ fn local_fits_kink_and_coupled_fits_do_not() {
         (j[0].beta[0] - 2.9403469171187138).abs() < 1e-9
             && (j[0].beta[1] - 3.7358240049250333).abs() < 1e-9
     );
-    let report = local.check(&lo, &hi);
+    let report = check_report(&local, lo, hi);
     assert!(!report.ok);
     assert!(
         report
@@ -40,30 +42,25 @@ fn local_fits_kink_and_coupled_fits_do_not() {
 
     let coupled = fit(
         &data,
-        Method::Degree5,
-        &FitOptions {
-            coupling: Coupling::Coupled,
-            ..Default::default()
-        },
+        &FitOptions::DEFAULT.with_method(Method::Degree5(Coupling::Coupled)),
     )
     .unwrap();
-    let j = coupled.junctions(&lo, &hi);
+    let j = coupled.junctions(&unit_cube());
     assert!(
         j[0].worst_corner_angle < 1e-8,
         "{:e}",
         j[0].worst_corner_angle
     );
     assert_eq!(j[0].beta[0], j[0].beta[1]);
-    assert!(coupled.check(&lo, &hi).ok);
+    assert!(check_report(&coupled, lo, hi).ok);
 }
 
 #[test]
 fn degree4_flags_reach_the_check_report() {
-    let three: Vec<_> = rational_motion::example::three_positions();
-    let data = HermiteData::new(&three).unwrap();
-    let m = fit(&data, Method::Degree4, &FitOptions::default()).unwrap();
+    let data = HermiteData::new(&spec_positions(&[0.0, 1.0, 2.0])).unwrap();
+    let m = fit(&data, &FitOptions::DEFAULT.with_method(Method::Degree4)).unwrap();
     assert_eq!(m.diagnostics()[0].nonpositive_beta, [true, false, false]);
-    let r = m.check(&Vector3::zeros(), &Vector3::new(1.0, 1.0, 1.0));
+    let r = check_report(&m, Point3::origin(), Point3::new(1.0, 1.0, 1.0));
     assert_eq!(r.segments[0].nonpositive_beta, vec![0]);
     assert!(!r.ok);
     assert!(r.junctions.is_empty());

@@ -1,43 +1,33 @@
 //! Evaluating a fitted motion: poses, body points, velocities, batch sampling.
 
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
-
-use nalgebra::{Isometry3, UnitQuaternion, Vector3};
-use rational_motion::example::five_positions;
+use nalgebra::{Isometry3, Point3, UnitQuaternion};
+use rational_motion::poly::OutOfRange;
 use rational_motion::{Coupling, Error, FitOptions, HermiteData, Method, RationalMotion, fit};
+use rational_motion_tests::five_positions;
 
-fn motion(method: Method, coupling: Coupling) -> (HermiteData, RationalMotion) {
-    let data = HermiteData::new(&five_positions()).unwrap();
-    let m = fit(
-        &data,
-        method,
-        &FitOptions {
-            coupling,
-            ..Default::default()
-        },
-    )
-    .unwrap();
+fn motion(method: Method) -> (HermiteData, RationalMotion) {
+    let data = five_positions();
+    let m = fit(&data, &FitOptions::DEFAULT.with_method(method)).unwrap();
     (data, m)
 }
 
 #[test]
 fn the_motion_passes_through_the_data() {
     for method in [
-        Method::Fixed,
+        Method::FixedBeta(None),
         Method::Degree4,
-        Method::Degree5,
-        Method::Degree6,
+        Method::Degree5(Coupling::Local),
+        Method::Degree6(Coupling::Local),
     ] {
-        let (data, m) = motion(method, Coupling::Local);
+        let (data, m) = motion(method);
         assert_eq!(m.segment_count(), 2);
         assert_eq!(m.range(), (0.0, 2.0));
         for (k, d) in m.diagnostics().iter().enumerate() {
             for (i, t) in [0.0, d.t2, 1.0].into_iter().enumerate() {
                 let p = 2 * k + i;
                 let pose = m.pose(k as f64 + t).unwrap();
-                assert!((pose.translation.vector - data.centers()[p]).norm() < 1e-12);
-                let q = UnitQuaternion::from_quaternion(data.rotations()[p]);
+                assert!((pose.translation.vector - data.centres().centres()[p]).norm() < 1e-12);
+                let q = UnitQuaternion::from_quaternion(data.rotations().rotations()[p]);
                 assert!(pose.rotation.angle_to(&q) < 1e-13);
                 let (r, c) = m.rotation_translation(k as f64 + t).unwrap();
                 assert!(
@@ -51,12 +41,12 @@ fn the_motion_passes_through_the_data() {
 
 #[test]
 fn velocities_match_finite_differences() {
-    let (_, m) = motion(Method::Degree6, Coupling::Coupled);
-    let p = Vector3::new(0.3, -0.2, 0.5);
+    let (_, m) = motion(Method::Degree6(Coupling::Coupled));
+    let p = Point3::new(0.3, -0.2, 0.5);
     let h = 1e-6;
     for u in [0.2, 0.9, 1.4, 1.8] {
-        let fd = (m.point(u + h, &p).unwrap() - m.point(u - h, &p).unwrap()) / (2.0 * h);
-        let v = m.point_velocity(u, &p).unwrap();
+        let fd = (m.point(u + h, p).unwrap() - m.point(u - h, p).unwrap()) / (2.0 * h);
+        let v = m.point_velocity(u, p).unwrap();
         assert!(
             (fd - v).norm() < 1e-7 * v.norm().max(1.0),
             "u = {u}: {fd} vs {v}"
@@ -79,8 +69,9 @@ fn velocities_match_finite_differences() {
         // the point of the body is pose · p̂
         let q = m.quaternion(u).unwrap();
         assert!(
-            (m.point(u, &p).unwrap()
-                - (m.pose(u).unwrap().translation.vector + rational_motion::quat::chi(&q) * p))
+            (m.point(u, p).unwrap().coords
+                - (m.pose(u).unwrap().translation.vector
+                    + rational_motion::quat::chi(&q) * p.coords))
                 .norm()
                 < 1e-14
         );
@@ -89,7 +80,7 @@ fn velocities_match_finite_differences() {
 
 #[test]
 fn batch_sampling_into_buffers() {
-    let (_, m) = motion(Method::Degree5, Coupling::Local);
+    let (_, m) = motion(Method::Degree5(Coupling::Local));
     let us: Vec<f64> = m.uniform_parameters(4).collect();
     assert_eq!(us.len(), 9);
     assert_eq!(us[4], 1.0);
@@ -122,21 +113,27 @@ fn batch_sampling_into_buffers() {
     );
     let bad = [0.5, 2.5];
     let mut two = vec![Isometry3::identity(); 2];
-    assert!(matches!(
+    assert_eq!(
         m.sample_into(&bad, &mut two),
-        Err(Error::ParameterOutOfRange { segments: 2, .. })
-    ));
+        Err(Error::OutOfRange(OutOfRange {
+            u: 2.5,
+            segments: 2
+        }))
+    );
 }
 
 #[test]
 fn parameters_outside_the_range() {
-    let (_, m) = motion(Method::Degree5, Coupling::Local);
+    let (_, m) = motion(Method::Degree5(Coupling::Local));
     for u in [-0.1, 2.0001, f64::NAN] {
-        assert!(matches!(m.pose(u), Err(Error::ParameterOutOfRange { .. })));
+        assert!(matches!(
+            m.pose(u),
+            Err(Error::OutOfRange(OutOfRange { segments: 2, .. }))
+        ));
     }
     assert_eq!(
         m.pose(3.0).unwrap_err().to_string(),
-        "parameter u = 3 is outside the motion's range [0, 2]"
+        "parameter u = 3 is outside the range [0, 2]"
     );
     assert_eq!(m.locate(0.0).unwrap(), (0, 0.0));
     assert_eq!(m.locate(-0.0).unwrap(), (0, 0.0));

@@ -1,18 +1,13 @@
-//! JSON input and the versioned motion file (feature `serde`).
-#![cfg(feature = "serde")]
-// Test code: a panic here is a failing test, not a crash a user can reach.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+//! JSON input and the versioned motion file.
 
-use rational_motion::example::five_positions;
 use rational_motion::format::{MOTION_VERSION, positions_from_json, positions_to_json};
-use rational_motion::{
-    Coupling, Error, FitOptions, HermiteData, Method, RationalMotion, Velocity, fit,
-};
+use rational_motion::{Coupling, Error, FitOptions, Method, RationalMotion, Velocity, fit};
+use rational_motion_tests::{five_positions, spec_positions};
 
 #[test]
 fn input_round_trip_and_velocity_variants() {
-    let p = five_positions();
-    let text = positions_to_json(&p);
+    let p = spec_positions(&[0.0, 0.5, 1.0, 1.5, 2.0]);
+    let text = positions_to_json(&p).unwrap();
     assert_eq!(positions_from_json(&text).unwrap(), p);
     let text = r#"{"positions": [
         {"center": [0, 0, 0], "rotation": [1, 0, 0, 0], "tangent": [1, 0, 0], "velocity_quaternion": [0, 0, 0, 0.5]},
@@ -56,35 +51,28 @@ fn input_errors() {
 
 #[test]
 fn motion_files_round_trip_exactly() {
-    let data = HermiteData::new(&five_positions()).unwrap();
-    for (method, coupling) in [
-        (Method::Degree5, Coupling::Local),
-        (Method::Degree6, Coupling::Coupled),
-        (Method::Degree4, Coupling::Local),
-        (Method::Fixed, Coupling::Local),
+    let data = five_positions();
+    for method in [
+        Method::Degree5(Coupling::Local),
+        Method::Degree6(Coupling::Coupled),
+        Method::Degree4,
+        Method::FixedBeta(None),
+        Method::FixedBeta(Some(vec![1.0, 2.0, 0.5, 3.0, 1.5])),
     ] {
-        let m = fit(
-            &data,
-            method,
-            &FitOptions {
-                coupling,
-                ..Default::default()
-            },
-        )
-        .unwrap();
-        let text = m.to_json();
+        let m = fit(&data, &FitOptions::DEFAULT.with_method(method.clone())).unwrap();
+        let text = m.to_json().unwrap();
         let back = RationalMotion::from_json(&text).unwrap();
         assert_eq!(back, m, "{method}");
-        assert_eq!(back.to_json(), text);
+        assert_eq!(back.to_json().unwrap(), text);
     }
 }
 
 #[test]
 fn motion_file_errors() {
-    let data = HermiteData::new(&five_positions()).unwrap();
-    let text = fit(&data, Method::Degree5, &FitOptions::default())
+    let text = fit(&five_positions(), &FitOptions::DEFAULT)
         .unwrap()
-        .to_json();
+        .to_json()
+        .unwrap();
     let v2 = text.replacen(
         &format!("\"version\": {MOTION_VERSION}"),
         "\"version\": 2",
@@ -122,6 +110,15 @@ fn motion_file_errors() {
         RationalMotion::from_json(&v.to_string()),
         Err(Error::InvalidMotion { .. })
     ));
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["method"] = serde_json::json!("deg7");
+    assert_eq!(
+        RationalMotion::from_json(&v.to_string()).unwrap_err(),
+        Error::InvalidMotion {
+            segment: 0,
+            reason: "unknown method or coupling (methods: fixed, deg4, deg5, deg6; couplings: local, coupled)"
+        }
+    );
     let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
     v["extra"] = serde_json::json!(1);
     assert!(matches!(

@@ -1,0 +1,55 @@
+//! Instruction counts of the hot paths, for `valgrind --tool=callgrind`: the timings of
+//! a shared VM vary by ±30 %, instruction counts do not.
+//!
+//! `cargo build --profile bench -p rational-motion-benches --example instructions`, then
+//! run `valgrind --tool=callgrind target/release/examples/instructions OP N` for two
+//! iteration counts N₁ < N₂: (I₂ − I₁)/(N₂ − N₁) is the cost of one operation without
+//! the set-up. OP is `spherical_segment`, `translation_deg5` or `motion_pose`.
+
+use rational_motion::{FitOptions, fit};
+use rational_motion_benches::{SEED, SPACING, data};
+use rational_motion_spherical::SphericalSegment;
+use rational_motion_testkit::{HelicalMotion, spec};
+use rational_motion_translation::{
+    QUADRATURE_TOLERANCE, SegmentInput, SegmentMethod, Settings, solve_segment,
+};
+use std::hint::black_box;
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let op = args.get(1).map_or("", String::as_str);
+    let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1000);
+    match op {
+        "spherical_segment" => {
+            let (q, u) = spec::three_positions().segment_quaternions(0);
+            for _ in 0..n {
+                black_box(SphericalSegment::solve(black_box(&q), black_box(&u)).unwrap());
+            }
+        }
+        "translation_deg5" => {
+            let d = HelicalMotion::new(SEED).sample_uniform(SPACING, 3);
+            let (q, u) = d.segment_quaternions(0);
+            let s = SphericalSegment::solve(&q, &u).unwrap();
+            let input = SegmentInput::new(&s, d.segment_centres(0), d.segment_tangents(0));
+            let settings = Settings::new(0.5, QUADRATURE_TOLERANCE).unwrap();
+            for _ in 0..n {
+                black_box(
+                    solve_segment(black_box(&input), SegmentMethod::Degree5, &settings).unwrap(),
+                );
+            }
+        }
+        "motion_pose" => {
+            let m = fit(&data(2001), &FitOptions::DEFAULT).unwrap();
+            let mut u = 0.0;
+            for _ in 0..n {
+                // a deterministic walk over the segments (no RNG cost inside the loop)
+                u += 0.618_033_988_749_894_9 * 997.0;
+                if u >= 1000.0 {
+                    u -= 1000.0;
+                }
+                black_box(m.pose(black_box(u)).unwrap());
+            }
+        }
+        _ => panic!("usage: instructions spherical_segment|translation_deg5|motion_pose N"),
+    }
+}

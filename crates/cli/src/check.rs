@@ -1,0 +1,85 @@
+//! `ratmotion check`: the report on a motion.
+
+use rational_motion::nalgebra::Point3;
+use rational_motion::spherical::AdmissibilityCondition;
+use rational_motion::{JunctionDiagnostics, RationalMotion, box_corners};
+use serde::Serialize;
+
+/// Angle (radians) below which a junction counts as G¹ in [`CheckReport::ok`].
+pub const G1_TOLERANCE: f64 = 1e-8;
+
+/// One segment's verdict.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SegmentCheck {
+    /// The segment.
+    pub segment: usize,
+    /// Whether the admissibility conditions (6) hold.
+    pub admissible: bool,
+    /// The conditions of (6) that fail, as formulas.
+    pub failed_conditions: Vec<String>,
+    /// Positions where β ≤ 0 (the centre reverses: not G¹ there).
+    pub nonpositive_beta: Vec<usize>,
+    /// $t_2$.
+    pub t2: f64,
+    /// The segment's energy.
+    pub energy: f64,
+}
+
+/// The whole check.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CheckReport {
+    /// Per segment.
+    pub segments: Vec<SegmentCheck>,
+    /// Per junction, with the corners of the box as body points.
+    pub junctions: Vec<JunctionDiagnostics>,
+    /// The body box's lower corner.
+    pub box_lo: [f64; 3],
+    /// The body box's upper corner.
+    pub box_hi: [f64; 3],
+    /// Whether every segment is admissible, every β positive, and every junction G¹ for
+    /// every corner to [`G1_TOLERANCE`] radians.
+    pub ok: bool,
+}
+
+/// Checks `motion` with the corners of the box $[\text{lo}, \text{hi}]$ (body coordinates)
+/// as the body points of the G¹ test.
+pub fn check_report(motion: &RationalMotion, lo: Point3<f64>, hi: Point3<f64>) -> CheckReport {
+    let segments: Vec<SegmentCheck> = motion
+        .diagnostics()
+        .iter()
+        .enumerate()
+        .map(|(k, d)| SegmentCheck {
+            segment: k,
+            admissible: d.admissible,
+            failed_conditions: AdmissibilityCondition::ALL
+                .iter()
+                .zip(d.admissibility_margins)
+                .filter(|(_, m)| !(*m > 0.0))
+                .map(|(c, _)| c.to_string())
+                .collect(),
+            nonpositive_beta: d
+                .nonpositive_beta
+                .iter()
+                .enumerate()
+                .filter(|(_, f)| **f)
+                .map(|(i, _)| 2 * k + i)
+                .collect(),
+            t2: d.t2,
+            energy: d.energy.total,
+        })
+        .collect();
+    let junctions = motion.junctions(&box_corners(&lo, &hi));
+    let ok = segments
+        .iter()
+        .all(|s| s.admissible && s.nonpositive_beta.is_empty())
+        && junctions
+            .iter()
+            .all(|j| j.worst_corner_angle < G1_TOLERANCE && j.center_angle < G1_TOLERANCE);
+    CheckReport {
+        segments,
+        junctions,
+        box_lo: [lo.x, lo.y, lo.z],
+        box_hi: [hi.x, hi.y, hi.z],
+        ok,
+    }
+}

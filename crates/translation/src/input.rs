@@ -1,0 +1,97 @@
+//! What one segment's translational part depends on.
+
+use nalgebra::{Unit, Vector3};
+use rational_motion_poly::{InteriorNode, Poly};
+use rational_motion_spherical::SphericalSegment;
+
+/// One segment's data: the spherical part's $t_2$, $\varphi_i$ and $r = |q|^2$, and the three
+/// centres and unit tangents ([(2)](crate::maths#eq-2)).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SegmentInput {
+    t2: InteriorNode,
+    phi: [f64; 3],
+    r: Poly<7>,
+    centres: [Vector3<f64>; 3],
+    tangents: [Vector3<f64>; 3],
+    /// $r(t_i)$ and $r'(t_i)$ at the three nodes.
+    r_nodes: [[f64; 2]; 3],
+}
+
+impl SegmentInput {
+    /// The input of a segment from its spherical part and its three centres and tangents.
+    /// The centres must be finite (as [`CentreKeys`](crate::CentreKeys) ensures); unit
+    /// tangents are unit by type.
+    pub fn new(
+        spherical: &SphericalSegment,
+        centres: [Vector3<f64>; 3],
+        tangents: [Unit<Vector3<f64>>; 3],
+    ) -> Self {
+        let r = spherical.r();
+        let t2 = spherical.node();
+        let r_nodes = [0.0, t2.get(), 1.0].map(|t| {
+            let [v, d, _] = r.eval_with_derivatives(t);
+            [v, d]
+        });
+        Self {
+            t2,
+            phi: spherical.phi(),
+            r,
+            centres,
+            tangents: tangents.map(Unit::into_inner),
+            r_nodes,
+        }
+    }
+
+    /// The middle parameter $t_2 \in (0, 1)$.
+    pub fn t2(&self) -> f64 {
+        self.t2.get()
+    }
+
+    /// $t_2$ as the middle node of the Hermite bases.
+    pub(crate) fn node(&self) -> InteriorNode {
+        self.t2
+    }
+
+    /// The speed factors $\varphi_1, \varphi_2, \varphi_3$.
+    pub fn phi(&self) -> [f64; 3] {
+        self.phi
+    }
+
+    /// The denominator $r = |q|^2$ (degree 6).
+    pub fn r(&self) -> &Poly<7> {
+        &self.r
+    }
+
+    /// The centres $C_1, C_2, C_3$.
+    pub fn centres(&self) -> &[Vector3<f64>; 3] {
+        &self.centres
+    }
+
+    /// The unit tangents $d_1, d_2, d_3$.
+    pub fn tangents(&self) -> &[Vector3<f64>; 3] {
+        &self.tangents
+    }
+
+    /// The same input with other speed factors and denominator: inputs no spline gives,
+    /// for the tests of singular systems and failing integrals.
+    #[cfg(test)]
+    pub(crate) fn altered(mut self, phi: [f64; 3], r: Poly<7>) -> Self {
+        self.phi = phi;
+        self.r_nodes = [0.0, self.t2.get(), 1.0].map(|t| {
+            let [v, d, _] = r.eval_with_derivatives(t);
+            [v, d]
+        });
+        self.r = r;
+        self
+    }
+
+    /// $r(t_i)$ at the three nodes.
+    pub(crate) fn r0(&self, i: usize) -> f64 {
+        self.r_nodes[i][0]
+    }
+
+    /// $r'(t_i)$ at the three nodes.
+    pub(crate) fn r1(&self, i: usize) -> f64 {
+        self.r_nodes[i][1]
+    }
+}

@@ -1,0 +1,230 @@
+//! Input validation and preparation through the facade: one validator, `HermiteData::new`,
+//! whose errors come from the layer that owns each check.
+
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
+use rational_motion::quat::{angular_velocity_body, angular_velocity_fixed};
+use rational_motion::spherical::KeyError;
+use rational_motion::translation::CentreKeyError;
+use rational_motion::{Error, HermiteData, Position, Velocity};
+use rational_motion_tests::spec_positions;
+
+fn five() -> Vec<Position> {
+    spec_positions(&[0.0, 0.5, 1.0, 1.5, 2.0])
+}
+
+fn err(f: impl FnOnce(&mut Vec<Position>)) -> Error {
+    let mut p = five();
+    f(&mut p);
+    HermiteData::new(&p).unwrap_err()
+}
+
+#[test]
+fn angular_velocities_in_either_frame_give_the_velocity_quaternion() {
+    let base = five();
+    let data = HermiteData::new(&base).unwrap();
+    let us = data.rotations().velocities();
+    let with = |f: &dyn Fn(&Quaternion<f64>, &Quaternion<f64>) -> Velocity| -> Vec<Position> {
+        base.iter()
+            .zip(us)
+            .map(|(p, u)| Position {
+                velocity: Some(f(&p.rotation.normalize(), u)),
+                ..*p
+            })
+            .collect()
+    };
+    let fixed = with(&|q, u| Velocity::Fixed(angular_velocity_fixed(q, u)));
+    let body = with(&|q, u| Velocity::Body(angular_velocity_body(q, u)));
+    for variant in [fixed, body] {
+        let d = HermiteData::new(&variant).unwrap();
+        for (a, b) in d.rotations().velocities().iter().zip(us) {
+            assert!((a - b).norm() < 1e-14, "{a} vs {b}");
+        }
+    }
+}
+
+#[test]
+fn raw_quaternions_are_normalised_with_their_velocities() {
+    let base = five();
+    let scaled: Vec<Position> = base
+        .iter()
+        .map(|p| match p.velocity {
+            Some(Velocity::Quaternion(u)) => Position {
+                rotation: p.rotation * 4.0,
+                velocity: Some(Velocity::Quaternion(u * 4.0)),
+                tangent: p.tangent.map(|t| t * 9.0),
+                ..*p
+            },
+            _ => *p,
+        })
+        .collect();
+    let (a, b) = (
+        HermiteData::new(&base).unwrap(),
+        HermiteData::new(&scaled).unwrap(),
+    );
+    for i in 0..5 {
+        assert!((a.rotations().rotations()[i] - b.rotations().rotations()[i]).norm() < 1e-15);
+        assert!((a.rotations().velocities()[i] - b.rotations().velocities()[i]).norm() < 1e-15);
+        assert!(
+            (a.centres().tangents()[i].into_inner() - b.centres().tangents()[i].into_inner())
+                .norm()
+                < 1e-15
+        );
+    }
+    let u = Position::new(Vector3::zeros(), UnitQuaternion::identity());
+    assert_eq!(u.rotation, Quaternion::new(1.0, 0.0, 0.0, 0.0));
+}
+
+#[test]
+fn a_position_from_an_isometry() {
+    let r = UnitQuaternion::from_euler_angles(0.1, -0.4, 1.2);
+    let pose = Isometry3::from_parts(Translation3::new(1.0, 2.0, -3.0), r);
+    let p = Position::from(pose);
+    assert_eq!(p.center, Vector3::new(1.0, 2.0, -3.0));
+    assert_eq!(p.rotation, *r.quaternion());
+    assert!(p.velocity.is_none() && p.tangent.is_none());
+}
+
+#[test]
+fn signs_are_aligned_and_reported() {
+    let mut p = five();
+    for i in [1, 2] {
+        p[i].rotation = -p[i].rotation;
+        if let Some(Velocity::Quaternion(u)) = p[i].velocity {
+            p[i].velocity = Some(Velocity::Quaternion(-u));
+        }
+    }
+    let d = HermiteData::new(&p).unwrap();
+    // 1 is flipped back; 2 then agrees with the new 1 after its own flip
+    assert_eq!(d.rotations().flipped(), &[1, 2]);
+    let clean = HermiteData::new(&five()).unwrap();
+    assert_eq!(d.rotations().rotations(), clean.rotations().rotations());
+    assert_eq!(d.rotations().velocities(), clean.rotations().velocities());
+}
+
+#[test]
+fn bad_inputs_name_the_position() {
+    assert_eq!(
+        err(|p| p.truncate(4)),
+        Error::Rotations(KeyError::PositionCount { count: 4 })
+    );
+    assert_eq!(
+        err(|p| p[2].center.x = f64::NAN),
+        Error::Centres(CentreKeyError::NonFiniteCentre { position: 2 })
+    );
+    assert_eq!(
+        err(|p| p[3].rotation.j = f64::INFINITY),
+        Error::Rotations(KeyError::NonFiniteRotation { position: 3 })
+    );
+    for (position, velocity, form) in [
+        (
+            1,
+            Velocity::Quaternion(Quaternion::new(f64::NAN, 0.0, 0.0, 0.0)),
+            "velocity_quaternion",
+        ),
+        (
+            4,
+            Velocity::Fixed(Vector3::new(0.0, f64::NAN, 0.0)),
+            "angular_velocity",
+        ),
+        (
+            0,
+            Velocity::Body(Vector3::new(0.0, 0.0, f64::NEG_INFINITY)),
+            "angular_velocity_body",
+        ),
+    ] {
+        let e = err(|p| p[position].velocity = Some(velocity));
+        assert_eq!(
+            e,
+            Error::Rotations(KeyError::NonFiniteVelocity { position, form })
+        );
+        assert_eq!(
+            e.to_string(),
+            format!("position {position}: the {form} is not finite")
+        );
+    }
+    assert_eq!(
+        err(|p| p[2].tangent = Some(Vector3::new(1.0, f64::NAN, 0.0))),
+        Error::Centres(CentreKeyError::NonFiniteTangent { position: 2 })
+    );
+    assert_eq!(
+        err(|p| p[2].rotation = Quaternion::new(0.0, 0.0, 0.0, 0.0)),
+        Error::Rotations(KeyError::ZeroRotation { position: 2 })
+    );
+    assert_eq!(
+        err(|p| p[1].tangent = Some(Vector3::zeros())),
+        Error::Centres(CentreKeyError::ZeroTangent { position: 1 })
+    );
+    let e = err(|p| p[3].velocity = None);
+    assert_eq!(
+        e,
+        Error::Rotations(KeyError::PartialVelocities {
+            position: 3,
+            example: 0
+        })
+    );
+    assert_eq!(
+        e.to_string(),
+        "position 3: velocity data is missing here but given at position 0; give it at every position or at none"
+    );
+    assert_eq!(
+        err(|p| p[0].tangent = None),
+        Error::Centres(CentreKeyError::PartialTangents {
+            position: 0,
+            example: 1
+        })
+    );
+}
+
+#[test]
+fn estimation_failures() {
+    let pose_only = |p: &mut Vec<Position>| {
+        for x in p.iter_mut() {
+            x.velocity = None;
+            x.tangent = None;
+        }
+    };
+    let e = err(|p| {
+        pose_only(p);
+        p[3].center = p[2].center;
+    });
+    assert_eq!(
+        e,
+        Error::Centres(CentreKeyError::CannotEstimate {
+            position: 2,
+            next: 3
+        })
+    );
+    let e = err(|p| {
+        pose_only(p);
+        p[1].rotation = p[0].rotation;
+    });
+    assert_eq!(
+        e,
+        Error::Rotations(KeyError::CannotEstimate {
+            position: 0,
+            next: 1
+        })
+    );
+    let three: Vec<Position> = five()
+        .into_iter()
+        .take(3)
+        .map(|p| Position {
+            velocity: None,
+            ..p
+        })
+        .collect();
+    assert_eq!(
+        HermiteData::new(&three).unwrap_err(),
+        Error::Rotations(KeyError::TooFewToEstimate {
+            count: 3,
+            needed: 5
+        })
+    );
+    // tangents alone can be estimated from three
+    let three: Vec<Position> = five()
+        .into_iter()
+        .take(3)
+        .map(|p| Position { tangent: None, ..p })
+        .collect();
+    assert!(HermiteData::new(&three).unwrap().centres().estimated());
+}

@@ -1,0 +1,143 @@
+//! Repository hygiene, as a test (rust-analyzer's `tidy`): the maths the code cites is in
+//! the repository and every citation resolves; nothing refers to documents outside it.
+
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+/// The text files of the repository that people read: sources, manifests, docs, scripts.
+fn text_files() -> Vec<PathBuf> {
+    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            let name = path.file_name().unwrap().to_string_lossy().into_owned();
+            if name.starts_with('.') && name != ".ci" || name == "target" {
+                continue;
+            }
+            if path.is_dir() {
+                walk(&path, out);
+            } else if ["rs", "md", "toml", "py", "sh", "html", "json"]
+                .iter()
+                .any(|e| name.ends_with(&format!(".{e}")))
+                || name == "run"
+            {
+                out.push(path);
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk(&root(), &mut out);
+    out
+}
+
+/// The anchors `<a id="…">` of docs/maths.md.
+fn anchors() -> BTreeSet<String> {
+    let text = std::fs::read_to_string(root().join("docs/maths.md")).unwrap();
+    text.split("<a id=\"")
+        .skip(1)
+        .map(|s| s[..s.find('"').unwrap()].to_string())
+        .collect()
+}
+
+/// The anchors cited in `text`: `maths#x` (intra-doc links and file links) and, in the
+/// maths itself, `](#x)`.
+fn citations(text: &str, own: bool) -> Vec<String> {
+    let mut out = Vec::new();
+    let patterns: &[&str] = if own {
+        &["](#"]
+    } else {
+        &["maths#", "maths.md#"]
+    };
+    for pattern in patterns {
+        for piece in text.split(pattern).skip(1) {
+            let end = piece
+                .find(|c: char| !(c.is_ascii_alphanumeric() || c == '-'))
+                .unwrap_or(piece.len());
+            out.push(piece[..end].to_string());
+        }
+    }
+    out
+}
+
+#[test]
+fn every_equation_citation_resolves_to_an_anchor_of_the_maths() {
+    let anchors = anchors();
+    assert!(anchors.len() > 30, "{anchors:?}");
+    for eq in [
+        "eq-1", "eq-2", "eq-3", "eq-4", "eq-5", "eq-6", "eq-8", "eq-9", "eq-10", "eq-11",
+    ] {
+        assert!(anchors.contains(eq), "docs/maths.md has no anchor {eq}");
+    }
+    let mut cited = 0;
+    for path in text_files() {
+        let Ok(text) = std::fs::read_to_string(&path) else {
+            continue;
+        };
+        if path.ends_with("tests/tests/tidy.rs") {
+            continue;
+        }
+        let own = path.ends_with("docs/maths.md");
+        for anchor in citations(&text, own) {
+            cited += 1;
+            assert!(
+                anchors.contains(&anchor),
+                "{}: cites maths#{anchor}, which docs/maths.md does not define",
+                path.display()
+            );
+        }
+    }
+    assert!(cited > 100, "only {cited} citations found");
+}
+
+#[test]
+fn nothing_refers_to_documents_outside_the_repository() {
+    for path in text_files() {
+        let Ok(text) = std::fs::read_to_string(&path) else {
+            continue;
+        };
+        if path.ends_with("tests/tests/tidy.rs") {
+            continue;
+        }
+        for (n, line) in text.lines().enumerate() {
+            let at = format!("{}:{}", path.display(), n + 1);
+            assert!(
+                !line.contains("../shared"),
+                "{at} refers to ../shared: {line}"
+            );
+            // the source's restatement was called SPEC; the repository has docs/maths.md
+            let spec = line
+                .split(|c: char| !c.is_ascii_alphanumeric())
+                .any(|w| w == "SPEC");
+            assert!(
+                !spec,
+                "{at} cites SPEC, a document outside the repository: {line}"
+            );
+        }
+    }
+}
+
+#[test]
+fn every_crate_documents_the_same_maths() {
+    let maths = std::fs::read_to_string(root().join("docs/maths.md")).unwrap();
+    for krate in ["poly", "quat", "spherical", "translation", "motion"] {
+        let copy = root().join("crates").join(krate).join("maths.md");
+        assert_eq!(
+            std::fs::read_to_string(&copy).unwrap(),
+            maths,
+            "{} must be a link to docs/maths.md",
+            copy.display()
+        );
+        let lib =
+            std::fs::read_to_string(root().join("crates").join(krate).join("src/lib.rs")).unwrap();
+        assert!(
+            lib.contains("#[doc = include_str!(\"../maths.md\")]\npub mod maths {}"),
+            "crates/{krate} does not expose the maths"
+        );
+    }
+}
