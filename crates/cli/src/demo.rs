@@ -75,7 +75,7 @@ pub struct DemoReport {
 /// `delta`.
 ///
 /// # Errors
-/// [`Error::Translation`] for δ outside [0, 1]; nothing else fails on this data.
+/// [`Error::TranslationalPart`] for δ outside [0, 1]; nothing else fails on this data.
 pub fn demo(delta: f64) -> Result<DemoReport, Error> {
     let data = HermiteData::new(&positions(&[0.0, 1.0, 2.0]))?;
     let run = |method| -> Result<SegmentDiagnostics, Error> {
