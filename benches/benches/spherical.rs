@@ -13,7 +13,12 @@ fn segment(c: &mut Criterion) {
     });
     // the double-double path, taken when positions are close (0.03 apart)
     let (q, u) = spec::close_positions().segment_quaternions(0);
-    assert!(SphericalSegment::solve(&q, &u).unwrap().alphas().accurate());
+    assert!(
+        SphericalSegment::solve(&q, &u)
+            .unwrap()
+            .alphas()
+            .is_some_and(|a| a.accurate())
+    );
     c.bench_function("spherical/segment_close", |b| {
         b.iter(|| SphericalSegment::solve(black_box(&q), black_box(&u)).unwrap())
     });

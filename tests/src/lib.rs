@@ -35,6 +35,18 @@ pub fn five_positions() -> HermiteData {
     }
 }
 
+/// The given velocity quaternions of data whose velocities are all given (sign aligned
+/// and normalised with their rotations).
+pub fn given_velocities(d: &HermiteData) -> Vec<Quaternion<f64>> {
+    let r = d.rotations();
+    (0..r.position_count())
+        .map(|p| match r.given(p) {
+            Some(u) => u,
+            None => panic!("position {p} has no given velocity"),
+        })
+        .collect()
+}
+
 /// Rotations and centres only (no derivative data) of sampled data.
 pub fn poses(d: &Samples) -> Vec<Position> {
     d.rotations

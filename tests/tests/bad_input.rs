@@ -5,9 +5,7 @@
 use nalgebra::{Isometry3, Quaternion, Vector3};
 use rational_motion::format::positions_from_json;
 use rational_motion::poly::OutOfRange;
-use rational_motion::spherical::{
-    AdmissibilityCondition, ExistenceDeterminant, KeyError, SegmentError, SphericalError,
-};
+use rational_motion::spherical::{AdmissibilityCondition, KeyError, SegmentError, SphericalError};
 use rational_motion::translation::{CentreKeyError, OptionsError, TranslationError};
 use rational_motion::{
     Coupling, Error, FitOptions, HermiteData, Method, Mode, Position, RationalMotion, Velocity, fit,
@@ -97,18 +95,12 @@ fn nan_or_infinite_coordinates_anywhere() {
 }
 
 #[test]
-fn zero_quaternion_and_zero_tangent() {
+fn zero_quaternion() {
     let e = prepare(|p| p[1].rotation = Quaternion::new(0.0, 0.0, 0.0, 0.0)).unwrap_err();
     check(
         e,
         Error::Rotations(KeyError::ZeroRotation { position: 1 }),
         "position 1: the rotation quaternion is zero",
-    );
-    let e = prepare(|p| p[3].tangent = Some(Vector3::zeros())).unwrap_err();
-    check(
-        e,
-        Error::Centres(CentreKeyError::ZeroTangent { position: 3 }),
-        "position 3: the tangent has zero length",
     );
 }
 
@@ -147,57 +139,76 @@ fn two_kinds_of_velocity_on_one_position() {
 }
 
 #[test]
-fn derivative_data_on_some_positions_only() {
-    let e = prepare(|p| p[2].velocity = None).unwrap_err();
-    check(
-        e,
-        Error::Rotations(KeyError::PartialVelocities {
-            position: 2,
-            example: 0,
-        }),
-        "position 2: velocity data is missing here but given at position 0; give it at every position or at none",
-    );
-    let e = prepare(|p| p[4].tangent = None).unwrap_err();
-    assert_eq!(
-        e,
-        Error::Centres(CentreKeyError::PartialTangents {
-            position: 4,
-            example: 0
-        })
-    );
-}
-
-#[test]
-fn repeated_and_antipodal_rotations() {
+fn given_velocities_no_cubic_can_meet() {
+    // position 1 repeats position 0, velocity included: the body would have to leave
+    // position 0 along U₀ and be back there at the middle, moving along U₀ again
     let mut p = three();
     p[1].rotation = p[0].rotation;
     p[1].velocity = p[0].velocity;
-    match fit_with(&p, FitOptions::DEFAULT) {
+    let e = fit_with(&p, FitOptions::DEFAULT);
+    match &e {
         Error::Spherical(SphericalError {
             segment: 0,
-            error: SegmentError::VanishingDeterminant { determinant, .. },
-        }) => {
-            assert_eq!(determinant, ExistenceDeterminant::Q1Q2Q3U1);
-        }
+            error: SegmentError::Contradictory { residual },
+        }) => assert!(*residual > 1e-9, "{residual:e}"),
         other => panic!("{other:?}"),
     }
-    let mut p = three();
-    p[2].rotation = -p[0].rotation; // the same rotation as position 0
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "segment 0 (positions 0–2): the given velocities (or rests) of this segment contradict each other: no cubic meets them all (residual {:.2e}); drop the velocity of its middle position, or put a knot (an even-numbered position) where the body rests",
+            match &e {
+                Error::Spherical(SphericalError {
+                    error: SegmentError::Contradictory { residual },
+                    ..
+                }) => *residual,
+                _ => 0.0,
+            }
+        )
+    );
+    // without the repeated position's velocity data the body rests at 0 and 1 — and then
+    // no cubic from that rest reaches position 2 along its given velocity either (the
+    // direction of arrival is forced), which names position 2's velocity
+    p[0].velocity = None;
+    p[1].velocity = None;
     let e = fit_with(&p, FitOptions::DEFAULT);
     assert!(
         matches!(
             e,
             Error::Spherical(SphericalError {
                 segment: 0,
-                error: SegmentError::VanishingDeterminant { .. }
+                error: SegmentError::GivenVelocityBackwards { node: 2, .. }
             })
         ),
         "{e:?}"
     );
+    // without it as well, it fits
+    p[2].velocity = None;
+    let m = fit(&HermiteData::new(&p).unwrap(), &FitOptions::DEFAULT).unwrap();
+    assert!(m.diagnostics()[0].admissible && !m.diagnostics()[0].closed_form);
+    // position 2 the same rotation as position 0: out and back, which needs a stop at the
+    // middle and a return the given velocities do not describe; the error names a
+    // velocity to drop
+    let mut p = three();
+    p[2].rotation = -p[0].rotation;
+    let e = fit_with(&p, FitOptions::DEFAULT);
     assert!(
-        e.to_string().starts_with("segment 0 (positions 0–2): det("),
-        "{e}"
+        matches!(
+            e,
+            Error::Spherical(SphericalError {
+                segment: 0,
+                error: SegmentError::GivenVelocityBackwards { .. }
+            })
+        ),
+        "{e:?}"
     );
+    assert!(e.to_string().contains("drop that velocity"), "{e}");
+    // as poses only, the body goes out and comes back
+    for x in &mut p {
+        x.velocity = None;
+    }
+    let m = fit(&HermiteData::new(&p).unwrap(), &FitOptions::DEFAULT).unwrap();
+    assert!(m.diagnostics()[0].admissible);
 }
 
 #[test]

@@ -5,7 +5,6 @@
 
 use nalgebra::Vector3;
 use rational_motion::quat::rotation_angle;
-use rational_motion::spherical::{SegmentError, SphericalError};
 use rational_motion::translation::{
     SegmentError as TranslationSegmentError, System, TranslationError,
 };
@@ -40,8 +39,8 @@ fn residual(m: &RationalMotion, d: &HermiteData) -> f64 {
             if g.beta[i] > 0.0 {
                 let (seg, local) = m.locate(u).unwrap();
                 let v = m.segments()[seg].center(local).1;
-                let t = &tangents[p];
-                worst = worst.max(v.cross(t).norm().atan2(v.dot(t)));
+                let t = tangents[p].vector();
+                worst = worst.max(v.cross(&t).norm().atan2(v.dot(&t)));
             }
         }
     }
@@ -91,37 +90,49 @@ fn outcome(name: &str, p: &[Position], method: Method) -> bool {
     }
 }
 
+/// The worst angle between the fitted angular velocity at a position and the given one.
+fn velocity_direction_error(m: &RationalMotion, d: &HermiteData) -> f64 {
+    let mut worst = 0.0f64;
+    for (k, g) in m.diagnostics().iter().enumerate() {
+        for (i, t) in [0.0, g.t2, 1.0].into_iter().enumerate() {
+            let p = 2 * k + i;
+            let (Some(u), q) = (d.rotations().given(p), d.rotations().rotations()[p]) else {
+                continue;
+            };
+            let given = rational_motion::quat::angular_velocity_fixed(&q, &u);
+            // one-sided at the knots: the segment's own derivative
+            let [v, dv, _] = m.segments()[k].q().eval_with_derivatives(t);
+            let fitted = rational_motion::quat::angular_velocity_fixed(&v, &dv);
+            worst = worst.max(fitted.cross(&given).norm().atan2(fitted.dot(&given)));
+        }
+    }
+    worst
+}
+
 #[test]
 fn tiny_rotations_between_positions() {
-    // This motion turns by about half a radian per unit of s. Down to steps of ~15 mrad
-    // the fit succeeds (double-double determinants keep the residuals small); at ~5 mrad
-    // and below the existence determinants fall under 1e-13 of their column norms and the
-    // positions are refused as too close, naming the segment.
+    // This motion turns by about half a radian per unit of s. Down to steps of ~15 mrad the
+    // closed form takes the given velocities (double-double determinants keep the
+    // residuals small); below, its determinants fall under 1e-13 of their column norms and
+    // the minimal-energy construction takes the segments, meeting the given velocities to
+    // its consistency tolerance.
     for h in [0.1, 0.03, 0.01, 3e-3, 1e-3, 3e-4, 1e-4] {
         let p = positions(&HelicalMotion::new(2).sample_uniform(h, 9));
+        let data = HermiteData::new(&p).unwrap();
         for method in [
             Method::Degree5(Coupling::Local),
             Method::Degree6(Coupling::Local),
         ] {
-            let fitted = outcome(&format!("spacing {h}"), &p, method.clone());
-            assert_eq!(fitted, h > 0.02, "spacing {h}, {method}");
-            if !fitted {
-                let e = fit(
-                    &HermiteData::new(&p).unwrap(),
-                    &FitOptions::DEFAULT.with_method(method),
-                )
-                .unwrap_err();
-                assert!(
-                    matches!(
-                        e,
-                        Error::Spherical(SphericalError {
-                            segment: 0,
-                            error: SegmentError::VanishingDeterminant { .. }
-                        })
-                    ),
-                    "{e:?}"
-                );
-            }
+            assert!(
+                outcome(&format!("spacing {h}"), &p, method.clone()),
+                "{h} {method}"
+            );
+            let m = fit(&data, &FitOptions::DEFAULT.with_method(method)).unwrap();
+            let closed = m.diagnostics().iter().filter(|d| d.closed_form).count();
+            let err = velocity_direction_error(&m, &data);
+            println!("spacing {h}: {closed} of 4 closed form, velocity direction error {err:.1e}");
+            assert_eq!(closed == 4, h > 0.02, "spacing {h}");
+            assert!(err < 1e-9, "spacing {h}: {err:e}");
         }
     }
 }

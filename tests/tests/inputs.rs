@@ -6,7 +6,7 @@ use rational_motion::quat::{angular_velocity_body, angular_velocity_fixed};
 use rational_motion::spherical::KeyError;
 use rational_motion::translation::CentreKeyError;
 use rational_motion::{Error, HermiteData, Position, Velocity};
-use rational_motion_tests::spec_positions;
+use rational_motion_tests::{given_velocities, spec_positions};
 
 fn five() -> Vec<Position> {
     spec_positions(&[0.0, 0.5, 1.0, 1.5, 2.0])
@@ -22,7 +22,8 @@ fn err(f: impl FnOnce(&mut Vec<Position>)) -> Error {
 fn angular_velocities_in_either_frame_give_the_velocity_quaternion() {
     let base = five();
     let data = HermiteData::new(&base).unwrap();
-    let us = data.rotations().velocities();
+    let us = given_velocities(&data);
+    let us = &us;
     let with = |f: &dyn Fn(&Quaternion<f64>, &Quaternion<f64>) -> Velocity| -> Vec<Position> {
         base.iter()
             .zip(us)
@@ -36,7 +37,7 @@ fn angular_velocities_in_either_frame_give_the_velocity_quaternion() {
     let body = with(&|q, u| Velocity::Body(angular_velocity_body(q, u)));
     for variant in [fixed, body] {
         let d = HermiteData::new(&variant).unwrap();
-        for (a, b) in d.rotations().velocities().iter().zip(us) {
+        for (a, b) in given_velocities(&d).iter().zip(us) {
             assert!((a - b).norm() < 1e-14, "{a} vs {b}");
         }
     }
@@ -63,10 +64,9 @@ fn raw_quaternions_are_normalised_with_their_velocities() {
     );
     for i in 0..5 {
         assert!((a.rotations().rotations()[i] - b.rotations().rotations()[i]).norm() < 1e-15);
-        assert!((a.rotations().velocities()[i] - b.rotations().velocities()[i]).norm() < 1e-15);
+        assert!((given_velocities(&a)[i] - given_velocities(&b)[i]).norm() < 1e-15);
         assert!(
-            (a.centres().tangents()[i].into_inner() - b.centres().tangents()[i].into_inner())
-                .norm()
+            (a.centres().tangents()[i].vector() - b.centres().tangents()[i].vector()).norm()
                 < 1e-15
         );
     }
@@ -98,7 +98,7 @@ fn signs_are_aligned_and_reported() {
     assert_eq!(d.rotations().flipped(), &[1, 2]);
     let clean = HermiteData::new(&five()).unwrap();
     assert_eq!(d.rotations().rotations(), clean.rotations().rotations());
-    assert_eq!(d.rotations().velocities(), clean.rotations().velocities());
+    assert_eq!(given_velocities(&d), given_velocities(&clean));
 }
 
 #[test]
@@ -150,81 +150,52 @@ fn bad_inputs_name_the_position() {
         err(|p| p[2].rotation = Quaternion::new(0.0, 0.0, 0.0, 0.0)),
         Error::Rotations(KeyError::ZeroRotation { position: 2 })
     );
-    assert_eq!(
-        err(|p| p[1].tangent = Some(Vector3::zeros())),
-        Error::Centres(CentreKeyError::ZeroTangent { position: 1 })
-    );
-    let e = err(|p| p[3].velocity = None);
-    assert_eq!(
-        e,
-        Error::Rotations(KeyError::PartialVelocities {
-            position: 3,
-            example: 0
-        })
-    );
-    assert_eq!(
-        e.to_string(),
-        "position 3: velocity data is missing here but given at position 0; give it at every position or at none"
-    );
-    assert_eq!(
-        err(|p| p[0].tangent = None),
-        Error::Centres(CentreKeyError::PartialTangents {
-            position: 0,
-            example: 1
-        })
-    );
 }
 
 #[test]
-fn estimation_failures() {
-    let pose_only = |p: &mut Vec<Position>| {
-        for x in p.iter_mut() {
-            x.velocity = None;
-            x.tangent = None;
-        }
-    };
-    let e = err(|p| {
-        pose_only(p);
-        p[3].center = p[2].center;
-    });
-    assert_eq!(
-        e,
-        Error::Centres(CentreKeyError::CannotEstimate {
-            position: 2,
-            next: 3
-        })
-    );
-    let e = err(|p| {
-        pose_only(p);
-        p[1].rotation = p[0].rotation;
-    });
-    assert_eq!(
-        e,
-        Error::Rotations(KeyError::CannotEstimate {
-            position: 0,
-            next: 1
-        })
-    );
-    let three: Vec<Position> = five()
-        .into_iter()
-        .take(3)
-        .map(|p| Position {
-            velocity: None,
-            ..p
-        })
+fn partial_derivative_data_and_rests_are_accepted() {
+    // velocity data and tangents at some positions only: the given ones are kept, the
+    // others estimated (or, at a rest, zero)
+    let mut p = five();
+    p[3].velocity = None;
+    p[0].tangent = None;
+    p[1].tangent = Some(Vector3::zeros()); // a given rest of the centre
+    let d = HermiteData::new(&p).unwrap();
+    let full = HermiteData::new(&five()).unwrap();
+    for i in [0, 1, 2, 4] {
+        assert_eq!(d.rotations().given(i), full.rotations().given(i));
+    }
+    assert_eq!(d.rotations().given(3), None);
+    assert!(d.rotations().estimate(3).is_some() && !d.rotations().pose_only());
+    use rational_motion::translation::{Tangent, TangentSource};
+    assert_eq!(d.centres().sources()[0], TangentSource::Estimated);
+    assert_eq!(d.centres().tangents()[1], Tangent::Rest);
+    assert_eq!(d.centres().sources()[1], TangentSource::Given);
+    // the estimate at 0 is close to the true tangent of the worked example (a one-sided
+    // five-point stencil at spacing ½: 0.065 rad)
+    let angle = d.centres().tangents()[0]
+        .vector()
+        .angle(&full.centres().tangents()[0].vector());
+    assert!(angle < 0.1, "{angle}");
+    // repeated centres and rotations are rests, not errors
+    let mut p = five();
+    for x in p.iter_mut() {
+        x.velocity = None;
+        x.tangent = None;
+    }
+    p[3].center = p[2].center;
+    p[1].rotation = p[0].rotation;
+    let d = HermiteData::new(&p).unwrap();
+    let rests: Vec<bool> = d
+        .centres()
+        .tangents()
+        .iter()
+        .map(Tangent::is_rest)
         .collect();
-    assert_eq!(
-        HermiteData::new(&three).unwrap_err(),
-        Error::Rotations(KeyError::TooFewToEstimate {
-            count: 3,
-            needed: 5
-        })
-    );
-    // tangents alone can be estimated from three
-    let three: Vec<Position> = five()
-        .into_iter()
-        .take(3)
-        .map(|p| Position { tangent: None, ..p })
-        .collect();
-    assert!(HermiteData::new(&three).unwrap().centres().estimated());
+    assert_eq!(rests, [false, false, true, true, false]);
+    assert!(d.rotations().rests_next_to(0) && d.rotations().rests_next_to(1));
+    assert!(!d.rotations().rests_next_to(2));
+    // three poses are enough
+    let three: Vec<Position> = p.into_iter().skip(2).collect();
+    assert!(HermiteData::new(&three).unwrap().rotations().pose_only());
 }

@@ -18,7 +18,9 @@ fn local_fits_kink_and_coupled_fits_do_not() {
     assert_eq!(j.len(), 1);
     assert_eq!(j[0].position, 2);
     assert!(
-        j[0].rotation_gap < 1e-14 && j[0].rotation_g1_residual < 1e-12 && j[0].speed_ratio > 0.0
+        j[0].rotation_gap < 1e-14
+            && j[0].rotation_g1_residual < 1e-12
+            && j[0].speed_ratio.is_some_and(|b| b > 0.0)
     );
     assert!(j[0].center_gap < 1e-12 && j[0].center_angle < 1e-12);
     // the local β differ at the junction, so body points kink (by degrees)

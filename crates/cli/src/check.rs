@@ -1,19 +1,37 @@
 //! `ratmotion check`: the report on a motion.
 
 use rational_motion::nalgebra::Point3;
-use rational_motion::spherical::AdmissibilityCondition;
+use rational_motion::spherical::{AdmissibilityCondition, VelocitySource};
 use rational_motion::{JunctionDiagnostics, RationalMotion, box_corners};
 use serde::Serialize;
 
 /// Angle (radians) below which a junction counts as G¹ in [`CheckReport::ok`].
 pub const G1_TOLERANCE: f64 = 1e-8;
 
+/// The construction name of the closed form.
+pub const CLOSED_FORM: &str = "closed form";
+
+fn is_closed_form(construction: &&'static str) -> bool {
+    *construction == CLOSED_FORM
+}
+
 /// One segment's verdict.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SegmentCheck {
     /// The segment.
     pub segment: usize,
-    /// Whether the admissibility conditions (6) hold.
+    /// How the rotation was built: `closed form` (the data determine it, (3)–(5)) or
+    /// `minimal energy` (velocity directions chosen, maths §4b). The JSON report omits it
+    /// for the closed form, the source's case.
+    #[serde(skip_serializing_if = "is_closed_form")]
+    pub construction: &'static str,
+    /// Where the velocities of the segment's three positions come from: `given`,
+    /// `estimated`, `chosen` or `rest`; `None` (omitted from the JSON report) when all three
+    /// are given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub velocity_sources: Option<[String; 3]>,
+    /// Whether the segment is admissible ((6) for the closed form; minimal-energy segments
+    /// always are).
     pub admissible: bool,
     /// The conditions of (6) that fail, as formulas.
     pub failed_conditions: Vec<String>,
@@ -50,13 +68,28 @@ pub fn check_report(motion: &RationalMotion, lo: Point3<f64>, hi: Point3<f64>) -
         .enumerate()
         .map(|(k, d)| SegmentCheck {
             segment: k,
-            admissible: d.admissible,
-            failed_conditions: AdmissibilityCondition::ALL
+            construction: if d.closed_form {
+                CLOSED_FORM
+            } else {
+                "minimal energy"
+            },
+            velocity_sources: d
+                .velocity_sources
                 .iter()
-                .zip(d.admissibility_margins)
-                .filter(|(_, m)| !(*m > 0.0))
-                .map(|(c, _)| c.to_string())
-                .collect(),
+                .any(|s| *s != VelocitySource::Given)
+                .then(|| d.velocity_sources.map(|s| s.to_string())),
+            admissible: d.admissible,
+            failed_conditions: d
+                .admissibility_margins
+                .map(|margins| {
+                    AdmissibilityCondition::ALL
+                        .iter()
+                        .zip(margins)
+                        .filter(|(_, m)| !(*m > 0.0))
+                        .map(|(c, _)| c.to_string())
+                        .collect()
+                })
+                .unwrap_or_default(),
             nonpositive_beta: d
                 .nonpositive_beta
                 .iter()

@@ -1,7 +1,8 @@
 //! Per-segment and per-junction diagnostics.
 
-use nalgebra::{Point3, Vector3};
-use rational_motion_spherical::SphericalSegment;
+use nalgebra::{Point3, Quaternion, Vector3};
+use rational_motion_quat::QuatPoly;
+use rational_motion_spherical::{SphericalSegment, VelocitySource};
 use rational_motion_translation::{Energy, TranslationalSegment};
 
 /// What the construction found on one segment.
@@ -21,13 +22,26 @@ pub struct SegmentDiagnostics {
     pub e: Option<Vector3<f64>>,
     /// The energy [(8)](crate::maths#eq-8).
     pub energy: Energy,
+    /// Whether the rotation is the closed form's [(3)–(5)](crate::maths#eq-3) (otherwise
+    /// the minimal-energy construction's, [maths §4b](crate::maths#spherical-energy)).
+    pub closed_form: bool,
+    /// The velocity quaternions of the cubic at the segment's three positions, read from
+    /// it through [(1)](crate::maths#eq-1): $U_i = (q'(t_i) - \mu_i Q_i)/(\lambda_i\varphi_i)$
+    /// with $Q_i = q(t_i)/\lambda_i$ (zero at a rest). Given velocities are met to rounding.
+    pub velocities: [Quaternion<f64>; 3],
+    /// Where they come from: given, estimated, chosen, or a rest.
+    pub velocity_sources: [VelocitySource; 3],
     /// The margins of the five conditions of [(6)](crate::maths#eq-6), positive when they
-    /// hold.
-    pub admissibility_margins: [f64; 5],
-    /// Whether (6) holds.
+    /// hold (closed-form segments only).
+    pub admissibility_margins: Option<[f64; 5]>,
+    /// Whether the segment is admissible ((6) for the closed form; the minimal-energy
+    /// construction makes only admissible segments).
     pub admissible: bool,
-    /// Which β are ≤ 0 (the centre's direction reverses there: not G¹).
+    /// Which β are ≤ 0 where the centre moves (its direction reverses there: not G¹).
     pub nonpositive_beta: [bool; 3],
+    /// Where the centre rests: no tangent was given and the centre does not move next to
+    /// the position (or reverses there), or a zero tangent was given. β is 0 there.
+    pub center_rests: [bool; 3],
     /// The error estimate of the energy-system integrals.
     pub quadrature_error: f64,
     /// The reciprocal condition estimate of the translational system.
@@ -37,7 +51,11 @@ pub struct SegmentDiagnostics {
 }
 
 impl SegmentDiagnostics {
-    pub(crate) fn new(s: &SphericalSegment, t: &TranslationalSegment) -> Self {
+    pub(crate) fn new(
+        s: &SphericalSegment,
+        sources: [VelocitySource; 3],
+        t: &TranslationalSegment,
+    ) -> Self {
         Self {
             t2: s.t2(),
             lambda2: s.lambda2(),
@@ -46,14 +64,40 @@ impl SegmentDiagnostics {
             beta: t.beta,
             e: t.e,
             energy: t.energy,
-            admissibility_margins: s.admissibility().margins(),
-            admissible: s.admissibility().is_admissible(),
-            nonpositive_beta: t.beta.map(|b| !(b > 0.0)),
+            closed_form: s.is_closed_form(),
+            velocities: cubic_velocities(s.q(), s.t2(), s.lambda2(), s.mu(), s.phi()),
+            velocity_sources: sources,
+            admissibility_margins: s.admissibility().map(|a| a.margins()),
+            admissible: s.is_admissible(),
+            nonpositive_beta: t.nonpositive_beta(),
+            center_rests: t.rests,
             quadrature_error: t.quadrature_error,
             rcond: t.rcond,
-            accurate_determinants: s.alphas().accurate(),
+            accurate_determinants: s.alphas().is_some_and(|a| a.accurate()),
         }
     }
+}
+
+/// The velocity quaternions of a segment's cubic at $t = 0, t_2, 1$ through (1) (zero where
+/// $\lambda_i\varphi_i = 0$): the one formula for fits and for motion files, so that a
+/// motion file reads back exactly what was written.
+pub(crate) fn cubic_velocities(
+    q: &QuatPoly<4>,
+    t2: f64,
+    lambda2: f64,
+    mu: [f64; 3],
+    phi: [f64; 3],
+) -> [Quaternion<f64>; 3] {
+    let lambda = [1.0, lambda2, 1.0];
+    let mut out = [Quaternion::new(0.0, 0.0, 0.0, 0.0); 3];
+    for (i, t) in [0.0, t2, 1.0].into_iter().enumerate() {
+        let [v, dv, _] = q.eval_with_derivatives(t);
+        let scale = lambda[i] * phi[i];
+        if scale != 0.0 {
+            out[i] = (dv - v * (mu[i] / lambda[i])) / scale;
+        }
+    }
+    out
 }
 
 /// G¹ diagnostics at one junction, from the two segments' one-sided derivatives
@@ -70,8 +114,9 @@ pub struct JunctionDiagnostics {
     pub rotation_gap: f64,
     /// Relative residual of $q'_- = a\,Q + b\,q'_+$ (rotational G¹; 0 up to rounding).
     pub rotation_g1_residual: f64,
-    /// The ratio $b$ of the parametrisation speeds, $\varphi_3^{(k)}/\varphi_1^{(k+1)}$ (> 0).
-    pub speed_ratio: f64,
+    /// The ratio $b$ of the parametrisation speeds, $\varphi_3^{(k)}/\varphi_1^{(k+1)}$ (> 0);
+    /// `None` where the rotation rests (no ratio is defined there).
+    pub speed_ratio: Option<f64>,
     /// Distance between the two sides' centres.
     pub center_gap: f64,
     /// Angle (radians) between the centre's one-sided velocities.

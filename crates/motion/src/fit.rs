@@ -1,7 +1,7 @@
 //! Fitting a rational motion to validated data.
 
 use crate::{Error, FitOptions, HermiteData, MotionSegment, RationalMotion, SegmentDiagnostics};
-use rational_motion_spherical::SphericalSpline;
+use rational_motion_spherical::{Spacing, SphericalSpline, VelocitySource};
 use rational_motion_translation::Method;
 
 /// How a motion was made: everything needed to reproduce it from its data.
@@ -14,7 +14,8 @@ pub struct FitInfo {
     pub delta: f64,
     /// Positions whose quaternion sign was flipped by alignment.
     pub flipped: Vec<usize>,
-    /// Whether velocities were estimated (pose-only rotations).
+    /// Whether some velocities were not given (estimated or chosen; see each segment's
+    /// [`SegmentDiagnostics::velocity_sources`]).
     pub estimated_velocities: bool,
     /// Whether tangents were estimated (pose-only centres).
     pub estimated_tangents: bool,
@@ -29,13 +30,20 @@ pub struct FitInfo {
 /// inadmissible data in strict mode) and [`Error::TranslationalPart`] (bad options, singular
 /// systems, β ≤ 0 in strict mode), each naming the segment or position.
 pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, Error> {
-    let spline = SphericalSpline::fit(data.rotations(), options.mode)?;
+    let spline = SphericalSpline::fit_with(data.rotations(), &spacing(data), options.mode)?;
     let translation = rational_motion_translation::fit(&spline, data.centres(), options)?;
     let mut segments = Vec::with_capacity(spline.segment_count());
     let mut diagnostics = Vec::with_capacity(spline.segment_count());
-    for (sph, tr) in spline.segments().iter().zip(&translation.segments) {
+    let sources = spline.sources();
+    for (k, (sph, tr)) in spline
+        .segments()
+        .iter()
+        .zip(&translation.segments)
+        .enumerate()
+    {
         segments.push(MotionSegment::new(*sph.q(), tr.w));
-        diagnostics.push(SegmentDiagnostics::new(sph, tr));
+        let s = [sources[2 * k], sources[2 * k + 1], sources[2 * k + 2]];
+        diagnostics.push(SegmentDiagnostics::new(sph, s, tr));
     }
     // the β of the fixed method, one per position, so that the record is complete
     let method = match translation.method {
@@ -55,8 +63,23 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
             method,
             delta: translation.delta,
             flipped: data.rotations().flipped().to_vec(),
-            estimated_velocities: data.rotations().estimated(),
+            estimated_velocities: sources.iter().any(|s| *s != VelocitySource::Given),
             estimated_tangents: data.centres().estimated(),
         },
     ))
+}
+
+/// The interval sizes of the spherical part's minimal-energy segments: rotation angles, with
+/// the centre's steps where the rotation barely moves ([`Spacing`]).
+fn spacing(data: &HermiteData) -> Spacing {
+    let rotations = data.rotations().rotations();
+    let steps: Vec<f64> = data
+        .centres()
+        .centres()
+        .windows(2)
+        .map(|w| (w[1] - w[0]).norm())
+        .collect();
+    // the centres are finite (checked by their keys), so the steps are finite or, for
+    // coordinates near f64's limits, infinite: then the rotations alone decide
+    Spacing::new(rotations, &steps).unwrap_or_else(|| Spacing::of_rotations(rotations))
 }

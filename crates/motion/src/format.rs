@@ -37,7 +37,7 @@ use crate::{
 use nalgebra::{Quaternion, Vector3};
 use rational_motion_poly::{Coefficient, Poly, Poly3};
 use rational_motion_quat::QuatPoly;
-use rational_motion_spherical::check_norm;
+use rational_motion_spherical::{VelocitySource, check_norm};
 use rational_motion_translation::{Coupling, Energy, Method};
 use serde::{Deserialize, Serialize};
 
@@ -220,12 +220,73 @@ struct DiagnosticsFile {
     beta: [f64; 3],
     e: Option<[f64; 3]>,
     energy: EnergyFile,
-    admissibility_margins: [f64; 5],
+    /// Written only when false (a minimal-energy segment); absent means the closed form.
+    #[serde(default = "yes", skip_serializing_if = "is_true")]
+    closed_form: bool,
+    /// Written only when some velocity was not given; absent means the three given ones,
+    /// which the cubic itself determines (read back through (4)).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    velocities: Option<[[f64; 4]; 3]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    velocity_sources: Option<[SourceFile; 3]>,
+    /// `null` for a minimal-energy segment.
+    admissibility_margins: Option<[f64; 5]>,
     admissible: bool,
     nonpositive_beta: [bool; 3],
+    /// Written only when the centre rests at a node.
+    #[serde(default, skip_serializing_if = "no_rest")]
+    center_rests: [bool; 3],
     quadrature_error: f64,
     rcond: f64,
     accurate_determinants: bool,
+}
+
+fn yes() -> bool {
+    true
+}
+
+#[expect(
+    clippy::trivially_copy_pass_by_ref,
+    reason = "serde's skip_serializing_if signature"
+)]
+fn is_true(b: &bool) -> bool {
+    *b
+}
+
+fn no_rest(rests: &[bool; 3]) -> bool {
+    !rests.iter().any(|r| *r)
+}
+
+/// [`VelocitySource`] as the file spells it.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+enum SourceFile {
+    Given,
+    Estimated,
+    Chosen,
+    Rest,
+}
+
+impl From<VelocitySource> for SourceFile {
+    fn from(s: VelocitySource) -> Self {
+        match s {
+            VelocitySource::Given => SourceFile::Given,
+            VelocitySource::Estimated => SourceFile::Estimated,
+            VelocitySource::Chosen => SourceFile::Chosen,
+            VelocitySource::Rest => SourceFile::Rest,
+        }
+    }
+}
+
+impl From<SourceFile> for VelocitySource {
+    fn from(s: SourceFile) -> Self {
+        match s {
+            SourceFile::Given => VelocitySource::Given,
+            SourceFile::Estimated => VelocitySource::Estimated,
+            SourceFile::Chosen => VelocitySource::Chosen,
+            SourceFile::Rest => VelocitySource::Rest,
+        }
+    }
 }
 
 /// [`Energy`] as the file spells it.
@@ -240,6 +301,10 @@ struct EnergyFile {
 
 impl From<&SegmentDiagnostics> for DiagnosticsFile {
     fn from(d: &SegmentDiagnostics) -> Self {
+        let informative = d
+            .velocity_sources
+            .iter()
+            .any(|s| *s != VelocitySource::Given);
         Self {
             t2: d.t2,
             lambda2: d.lambda2,
@@ -254,9 +319,13 @@ impl From<&SegmentDiagnostics> for DiagnosticsFile {
                 total: d.energy.total,
                 error: d.energy.error,
             },
+            closed_form: d.closed_form,
+            velocities: informative.then(|| d.velocities.map(|u| quat_array(&u))),
+            velocity_sources: informative.then(|| d.velocity_sources.map(SourceFile::from)),
             admissibility_margins: d.admissibility_margins,
             admissible: d.admissible,
             nonpositive_beta: d.nonpositive_beta,
+            center_rests: d.center_rests,
             quadrature_error: d.quadrature_error,
             rcond: d.rcond,
             accurate_determinants: d.accurate_determinants,
@@ -264,9 +333,19 @@ impl From<&SegmentDiagnostics> for DiagnosticsFile {
     }
 }
 
-impl From<DiagnosticsFile> for SegmentDiagnostics {
-    fn from(d: DiagnosticsFile) -> Self {
-        Self {
+impl DiagnosticsFile {
+    /// The diagnostics of segment `q`; velocities the file omits (all given) are read back
+    /// from the cubic as [`SegmentDiagnostics::velocities`] defines them.
+    fn into_diagnostics(self, q: &QuatPoly<4>) -> SegmentDiagnostics {
+        let d = self;
+        let velocities = d.velocities.map_or_else(
+            || crate::diagnostics::cubic_velocities(q, d.t2, d.lambda2, d.mu, d.phi),
+            |u| u.map(quat),
+        );
+        let sources = d
+            .velocity_sources
+            .map_or([VelocitySource::Given; 3], |s| s.map(VelocitySource::from));
+        SegmentDiagnostics {
             t2: d.t2,
             lambda2: d.lambda2,
             phi: d.phi,
@@ -280,9 +359,13 @@ impl From<DiagnosticsFile> for SegmentDiagnostics {
                 total: d.energy.total,
                 error: d.energy.error,
             },
+            closed_form: d.closed_form,
+            velocities,
+            velocity_sources: sources,
             admissibility_margins: d.admissibility_margins,
             admissible: d.admissible,
             nonpositive_beta: d.nonpositive_beta,
+            center_rests: d.center_rests,
             quadrature_error: d.quadrature_error,
             rcond: d.rcond,
             accurate_determinants: d.accurate_determinants,
@@ -421,8 +504,8 @@ impl RationalMotion {
             {
                 return Err(invalid("r is not |q|² of the segment's cubic"));
             }
+            diagnostics.push(s.diagnostics.into_diagnostics(segment.q()));
             segments.push(segment);
-            diagnostics.push(SegmentDiagnostics::from(s.diagnostics));
         }
         let method = method_from_file(&file.method, &file.coupling, &diagnostics).ok_or(
             Error::InvalidMotion {

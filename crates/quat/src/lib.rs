@@ -53,7 +53,7 @@ mod velocity;
 pub use align::align_signs;
 pub use det::{Accurate, ColumnMinors, Fast, MinorArithmetic, det4, det4_accurate};
 pub use kinematic::{chi, chi_bilinear, chi_derivative, chi_numerator};
-pub use rotation::{TangentSplit, rotation_angle, split_tangent};
+pub use rotation::{REST_SPEED, TangentSplit, rotation_angle, split_tangent};
 pub use velocity::{
     angular_velocity_body, angular_velocity_fixed, velocity_from_body, velocity_from_fixed,
 };

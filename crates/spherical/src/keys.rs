@@ -87,41 +87,11 @@ pub enum KeyError {
         /// The position.
         position: usize,
     },
-    /// Velocity data on some positions but not on others.
-    #[error(
-        "position {position}: velocity data is missing here but given at position {example}; give it at every position or at none"
-    )]
-    PartialVelocities {
-        /// The first position lacking it.
-        position: usize,
-        /// A position that has it.
-        example: usize,
-    },
-    /// Pose-only rotations need five positions for a velocity estimate accurate enough for
-    /// the closed form ([maths §7](crate::maths#pose-only)).
-    #[error(
-        "{count} positions given without velocity data: estimating velocities needs at least {needed}; give velocity quaternions or angular velocities"
-    )]
-    TooFewToEstimate {
-        /// Positions given.
-        count: usize,
-        /// Positions needed.
-        needed: usize,
-    },
-    /// Two consecutive rotations coincide, so the velocity between them cannot be
-    /// estimated.
-    #[error(
-        "position {position}: cannot estimate the velocity data because positions {position} and {next} coincide"
-    )]
-    CannotEstimate {
-        /// The position.
-        position: usize,
-        /// The position it coincides with.
-        next: usize,
-    },
 }
 
-/// The points of a velocity estimate: five (error $O(h^4)$; [maths §7](crate::maths#pose-only)).
+/// The points of a velocity estimate: five where the rotation moves through five
+/// consecutive positions (error $O(h^4)$; [maths §7](crate::maths#pose-only)), fewer where it
+/// moves through fewer.
 const VELOCITY_STENCIL: usize = 5;
 
 /// Rotations closer than this (radians) count as the same: unit quaternions of one
@@ -129,30 +99,39 @@ const VELOCITY_STENCIL: usize = 5;
 /// and a velocity estimate across such a gap would divide by rounding noise.
 pub const SAME_ROTATION: f64 = 64.0 * f64::EPSILON;
 
+/// Two consecutive rotations closer than this (radians) mean the body rests between them:
+/// a knot next to such a gap is a rest when its velocity is not given
+/// ([maths §4b](crate::maths#spherical-energy)). Far above the rounding of float32 data
+/// (about $10^{-7}$), far below any turn a motion means to make between keys.
+pub const REST_ANGLE: f64 = 1e-6;
+
 /// Validated rotation data of $2N + 1$ positions: unit quaternions with consecutive dot
-/// products $\ge 0$ and one velocity quaternion each (given, or estimated from the
-/// rotations when none is given).
+/// products $\ge 0$, the velocity quaternions given (at some, all or none of the positions),
+/// and estimates of the missing ones where the rotation moves.
 ///
 /// Built only by [`RotationKeys::new`], which checks everything the solver relies on, so
 /// the fields are private.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RotationKeys {
     rotations: Vec<Quaternion<f64>>,
-    velocities: Vec<Quaternion<f64>>,
+    given: Vec<Option<Quaternion<f64>>>,
+    estimates: Vec<Option<Quaternion<f64>>>,
     flipped: Vec<usize>,
-    estimated: bool,
 }
 
 impl RotationKeys {
     /// Validates and prepares rotation keys:
     ///
     /// 1. checks the count (2N + 1, N ≥ 1) and that every number is finite;
-    /// 2. normalises each rotation $Q$ (a zero quaternion is an error) and converts its
+    /// 2. normalises each rotation $Q$ (a zero quaternion is an error) and converts a given
     ///    derivative to a velocity quaternion $U$ of the unit curve (a given $U$ is divided
-    ///    by $|Q|$; angular velocities give $\tfrac12\omega\hat Q$ or $\tfrac12\hat Q\omega$);
+    ///    by $|Q|$; angular velocities give $\tfrac12\omega\hat Q$ or $\tfrac12\hat Q\omega$;
+    ///    a zero one is a rest);
     /// 3. aligns signs so that $Q_\ell\cdot Q_{\ell+1} \ge 0$, negating $U$ with $Q$
     ///    ([maths §3](crate::maths#sign-alignment), [`RotationKeys::flipped`]);
-    /// 4. estimates the velocities when none is given ([maths §7](crate::maths#pose-only)).
+    /// 4. estimates the velocities that are not given, wherever the rotation moves
+    ///    ([maths §7](crate::maths#pose-only)); the spline uses them where they are
+    ///    consistent with a cubic and chooses the others ([maths §4b](crate::maths#spherical-energy)).
     ///
     /// # Errors
     /// [`KeyError`] naming the first position at fault.
@@ -161,14 +140,8 @@ impl RotationKeys {
         if count < 3 || count % 2 == 0 {
             return Err(KeyError::PositionCount { count });
         }
-        let given = keys.iter().filter(|k| k.velocity.is_some()).count();
-        if given != 0 && given != count {
-            let position = keys.iter().position(|k| k.velocity.is_none()).unwrap_or(0);
-            let example = keys.iter().position(|k| k.velocity.is_some()).unwrap_or(0);
-            return Err(KeyError::PartialVelocities { position, example });
-        }
         let mut rotations = Vec::with_capacity(count);
-        let mut velocities = Vec::with_capacity(given);
+        let mut given = Vec::with_capacity(count);
         for (position, key) in keys.iter().enumerate() {
             if !key.rotation.is_finite() {
                 return Err(KeyError::NonFiniteRotation { position });
@@ -178,41 +151,38 @@ impl RotationKeys {
                 return Err(KeyError::ZeroRotation { position });
             }
             let q = UnitQuaternion::new_unchecked(key.rotation / len);
-            if let Some(v) = key.velocity {
-                if !v.is_finite() {
+            given.push(match key.velocity {
+                Some(v) if !v.is_finite() => {
                     return Err(KeyError::NonFiniteVelocity {
                         position,
                         form: v.name(),
                     });
                 }
-                velocities.push(v.quaternion(&q, len));
-            }
+                Some(v) => Some(v.quaternion(&q, len)),
+                None => None,
+            });
             rotations.push(q.into_inner());
         }
         let flipped = align_signs(&mut rotations);
         for &i in &flipped {
-            if let Some(u) = velocities.get_mut(i) {
+            if let Some(u) = &mut given[i] {
                 *u = -*u;
             }
         }
-        let estimated = given == 0;
-        if estimated {
-            velocities = estimate_velocities(&rotations)?;
-        }
+        let estimates = estimate_velocities(&rotations, &given);
         Ok(Self {
             rotations,
-            velocities,
+            given,
+            estimates,
             flipped,
-            estimated,
         })
     }
 
-    /// [`RotationKeys::new`] for rotations with velocity quaternions at every position
-    /// (`velocities` as long as `rotations`), or with none (`velocities` empty).
+    /// [`RotationKeys::new`] for rotations with velocity quaternions at the first
+    /// `velocities.len()` positions (all of them, or none when `velocities` is empty).
     ///
     /// # Errors
-    /// As [`RotationKeys::new`]; a `velocities` list of another length gives velocities to
-    /// its first positions only, and so [`KeyError::PartialVelocities`].
+    /// As [`RotationKeys::new`].
     pub fn from_quaternions(
         rotations: &[Quaternion<f64>],
         velocities: &[Quaternion<f64>],
@@ -243,9 +213,20 @@ impl RotationKeys {
         &self.rotations
     }
 
-    /// Velocity quaternions (given or estimated), negated with their rotations.
-    pub fn velocities(&self) -> &[Quaternion<f64>] {
-        &self.velocities
+    /// The given velocity quaternion of a position (negated with its rotation; zero for a
+    /// given rest), or `None`.
+    pub fn given(&self, position: usize) -> Option<Quaternion<f64>> {
+        self.given.get(position).copied().flatten()
+    }
+
+    /// The estimate of a velocity that is not given, where the rotation moves.
+    pub fn estimate(&self, position: usize) -> Option<Quaternion<f64>> {
+        self.estimates.get(position).copied().flatten()
+    }
+
+    /// Whether no velocity is given at any position (pose-only rotations).
+    pub fn pose_only(&self) -> bool {
+        self.given.iter().all(Option::is_none)
     }
 
     /// The positions whose quaternion (and velocity) was negated by sign alignment.
@@ -253,126 +234,57 @@ impl RotationKeys {
         &self.flipped
     }
 
-    /// Whether the velocities were estimated from the rotations.
-    pub fn estimated(&self) -> bool {
-        self.estimated
-    }
-
-    /// Segment `k`'s three rotations and velocities.
-    pub(crate) fn segment(&self, k: usize) -> ([Quaternion<f64>; 3], [Quaternion<f64>; 3]) {
-        let p = 2 * k;
-        let three = |v: &[Quaternion<f64>]| [v[p], v[p + 1], v[p + 2]];
-        (three(&self.rotations), three(&self.velocities))
+    /// Whether the body rests next to `position`: a neighbouring rotation is within
+    /// [`REST_ANGLE`] of its own.
+    pub fn rests_next_to(&self, position: usize) -> bool {
+        let q = &self.rotations[position];
+        let near = |j: usize| rotation_angle(q, &self.rotations[j]) <= REST_ANGLE;
+        (position > 0 && near(position - 1))
+            || (position + 1 < self.rotations.len() && near(position + 1))
     }
 }
 
-/// Velocity quaternions of pose-only rotations: five-point estimates in ℝ⁴ with the
-/// rotation angle as spacing, projected orthogonally to each $Q_\ell$
-/// ([maths §7](crate::maths#pose-only)). `rotations` are unit and sign aligned.
-fn estimate_velocities(rotations: &[Quaternion<f64>]) -> Result<Vec<Quaternion<f64>>, KeyError> {
-    if rotations.len() < VELOCITY_STENCIL {
-        return Err(KeyError::TooFewToEstimate {
-            count: rotations.len(),
-            needed: VELOCITY_STENCIL,
-        });
+/// Velocity quaternions of the positions without given velocity data: polynomial slopes in
+/// ℝ⁴ with the rotation angle as spacing, projected orthogonally to each $Q_\ell$
+/// ([maths §7](crate::maths#pose-only)), within each stretch where consecutive rotations
+/// are more than [`REST_ANGLE`] apart (a stencil across a rest would divide by its
+/// nearly vanishing gap). Positions in a stretch of one get none. `rotations` are unit and
+/// sign aligned.
+fn estimate_velocities(
+    rotations: &[Quaternion<f64>],
+    given: &[Option<Quaternion<f64>>],
+) -> Vec<Option<Quaternion<f64>>> {
+    let n = rotations.len();
+    let mut out = vec![None; n];
+    if given.iter().all(Option::is_some) {
+        return out;
     }
-    let mut spacing = Vec::with_capacity(rotations.len() - 1);
-    for (i, w) in rotations.windows(2).enumerate() {
-        let h = rotation_angle(&w[0], &w[1]);
-        if !(h > SAME_ROTATION && h.is_finite()) {
-            return Err(KeyError::CannotEstimate {
-                position: i,
-                next: i + 1,
-            });
-        }
-        spacing.push(h);
-    }
-    let velocities: Vec<Quaternion<f64>> = lagrange_slopes(rotations, &spacing, VELOCITY_STENCIL)
-        .into_iter()
-        .zip(rotations)
-        .map(|(u, q)| u - q * q.dot(&u))
+    let spacing: Vec<f64> = rotations
+        .windows(2)
+        .map(|w| rotation_angle(&w[0], &w[1]))
         .collect();
-    match velocities.iter().position(|u| !u.is_finite()) {
-        // unreachable with spacings above SAME_ROTATION; kept so that no NaN ever leaves
-        Some(position) => Err(KeyError::CannotEstimate {
-            position,
-            next: (position + 1).min(rotations.len() - 1),
-        }),
-        None => Ok(velocities),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use rational_motion_testkit::spec;
-
-    /// Worst angle between estimated and true velocity directions, with `n` + 1 samples of
-    /// the worked example's rotation on [0, 2].
-    fn worst_error(n: usize) -> f64 {
-        let s: Vec<f64> = (0..=n).map(|i| 2.0 * i as f64 / n as f64).collect();
-        let q: Vec<Quaternion<f64>> = s.iter().map(|s| spec::rotation(*s).0).collect();
-        let u = estimate_velocities(&q).unwrap();
-        s.iter()
-            .zip(u)
-            .map(|(s, u)| {
-                u.coords
-                    .normalize()
-                    .angle(&spec::rotation(*s).1.coords.normalize())
-            })
-            .fold(0.0, f64::max)
-    }
-
-    #[test]
-    fn velocity_estimates_converge_at_fourth_order() {
-        let (coarse, fine, finer) = (worst_error(32), worst_error(64), worst_error(128));
-        // five-point estimates: error ∝ h⁴, so two halvings divide it by ≈ 256; a
-        // second-order scheme would give 16. Measured: 336.
-        assert!(
-            coarse > fine && fine > finer,
-            "{coarse:e} {fine:e} {finer:e}"
-        );
-        assert!(
-            coarse / finer > 100.0,
-            "ratio {} over two halvings",
-            coarse / finer
-        );
-        assert!(finer < 1e-5);
-    }
-
-    #[test]
-    fn pose_only_keys_are_estimated_and_need_five_positions() {
-        let keys = |n: usize| -> Vec<RotationKey> {
-            (0..n)
-                .map(|i| RotationKey {
-                    rotation: spec::rotation(i as f64 * 0.25).0,
-                    velocity: None,
-                })
-                .collect()
-        };
-        let k = RotationKeys::new(&keys(5)).unwrap();
-        assert!(k.estimated());
-        assert!(
-            k.velocities()
-                .iter()
-                .zip(k.rotations())
-                .all(|(u, q)| u.dot(q).abs() < 1e-15)
-        );
-        assert_eq!(
-            RotationKeys::new(&keys(3)).unwrap_err(),
-            KeyError::TooFewToEstimate {
-                count: 3,
-                needed: 5
+    let mut start = 0;
+    while start < n {
+        let mut end = start;
+        while end + 1 < n && spacing[end] > REST_ANGLE {
+            end += 1;
+        }
+        if end > start {
+            let slopes = lagrange_slopes(
+                &rotations[start..=end],
+                &spacing[start..end],
+                VELOCITY_STENCIL,
+            );
+            for (i, u) in slopes.into_iter().enumerate() {
+                let p = start + i;
+                let q = &rotations[p];
+                let u = u - q * q.dot(&u);
+                if given[p].is_none() && u.is_finite() {
+                    out[p] = Some(u);
+                }
             }
-        );
-        let mut repeated = keys(5);
-        repeated[3].rotation = repeated[2].rotation * 2.0;
-        assert_eq!(
-            RotationKeys::new(&repeated).unwrap_err(),
-            KeyError::CannotEstimate {
-                position: 2,
-                next: 3
-            }
-        );
+        }
+        start = end + 1;
     }
+    out
 }

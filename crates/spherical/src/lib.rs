@@ -66,15 +66,20 @@
 
 mod admissibility;
 mod alphas;
+mod energy;
 mod keys;
 mod segment;
+mod spacing;
 mod spline;
 
 pub use admissibility::{Admissibility, AdmissibilityCondition};
 pub use alphas::{ACCURATE_BELOW, Alphas, DETERMINANT_TOLERANCE, ExistenceDeterminant};
-pub use keys::{KeyError, RotationKey, RotationKeys, SAME_ROTATION, Velocity};
+pub use keys::{KeyError, REST_ANGLE, RotationKey, RotationKeys, SAME_ROTATION, Velocity};
 pub use segment::{NORM_TOLERANCE, SegmentError, SphericalSegment, check_norm};
-pub use spline::{Mode, SphericalError, SphericalSpline};
+pub use spacing::{ANGLE_FLOOR, Spacing};
+pub use spline::{
+    Mode, SphericalError, SphericalSpline, TRUST_ESTIMATES_ABOVE, TRUST_SHAPE_ABOVE, VelocitySource,
+};
 
 #[doc = include_str!("../maths.md")]
 pub mod maths {}

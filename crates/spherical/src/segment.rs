@@ -39,7 +39,7 @@ pub enum SegmentError {
     /// $u^3 = -\alpha_{0,3}\alpha_{1,4}/(\alpha_{0,4}\alpha_{1,1})$ ([(3)](crate::maths#eq-3)),
     /// is not in (0, 1).
     #[error(
-        "the middle parameter t₂ = {t2} is outside (0, 1) (cube-root argument {cube_root_argument:.6e} ≤ 0); the data admit no admissible cubic"
+        "the middle parameter t₂ = {t2} is outside (0, 1) (cube-root argument {cube_root_argument:.6e} ≤ 0): the given velocities admit no admissible cubic; drop the velocity data of this segment's positions (they are then chosen), or add positions between them"
     )]
     T2OutOfRange {
         /// $-\alpha_{0,3}\alpha_{1,4}/(\alpha_{0,4}\alpha_{1,1})$.
@@ -50,7 +50,9 @@ pub enum SegmentError {
     /// The scale $\lambda_2$ of the middle quaternion is not positive
     /// ([(4)](crate::maths#eq-4)): the cubic would reach the middle rotation through
     /// $-Q_2$, the long way round.
-    #[error("λ₂ = {lambda2:.6e} is not positive")]
+    #[error(
+        "λ₂ = {lambda2:.6e} is not positive: the cubic would pass the middle rotation the long way round; drop the velocity data of this segment's positions (they are then chosen), or add positions between them"
+    )]
     NonPositiveLambda2 {
         /// $\lambda_2$.
         lambda2: f64,
@@ -58,7 +60,7 @@ pub enum SegmentError {
     /// The cubic comes close to the origin of ℍ on its segment, so $r = |q|^2$ nearly
     /// vanishes and $c = w/r$ would blow up ([`NORM_TOLERANCE`]).
     #[error(
-        "|q(t)|² falls to {relative:.2e} of its maximum at t = {t:.6} (threshold {threshold:.0e})",
+        "|q(t)|² falls to {relative:.2e} of its maximum at t = {t:.6} (threshold {threshold:.0e}), so the centre would blow up; drop the velocity data of this segment's positions, or add positions between them",
         threshold = NORM_TOLERANCE
     )]
     VanishingNorm {
@@ -68,32 +70,66 @@ pub enum SegmentError {
         relative: f64,
     },
     /// Strict mode: the data violate a condition of [(6)](crate::maths#eq-6).
-    #[error("inadmissible data, {condition} fails (value {value:.6e})")]
+    #[error(
+        "inadmissible data, {condition} fails (value {value:.6e}): the rotation would reverse its turn there; drop or correct the velocity data of this segment, or use the lenient mode to build it anyway"
+    )]
     Inadmissible {
         /// The first failing condition.
         condition: AdmissibilityCondition,
         /// Its margin (positive when it holds).
         value: f64,
     },
+    /// A given velocity would make the body turn backwards through its position: no cubic
+    /// through the rotations moves along it ([maths §4b](crate::maths#spherical-energy)).
+    #[error(
+        "the given velocity at the segment's {} position points against the turn the rotations make (speed factor φ = {phi:.3e}); drop that velocity (it is then chosen) or check its sign and frame",
+        NODE_NAMES[*node]
+    )]
+    GivenVelocityBackwards {
+        /// The segment's position, 0 to 2.
+        node: usize,
+        /// The speed factor it would need.
+        phi: f64,
+    },
+    /// The given velocities and rests contradict each other: no cubic meets them all
+    /// (for example a rest at the middle position of a segment that must turn).
+    #[error(
+        "the given velocities (or rests) of this segment contradict each other: no cubic meets them all (residual {residual:.2e}); drop the velocity of its middle position, or put a knot (an even-numbered position) where the body rests"
+    )]
+    Contradictory {
+        /// The largest residual of the conditions.
+        residual: f64,
+    },
+    /// The minimal-energy system could not be factorised (only under severe rounding,
+    /// such as coordinates near the limits of f64).
+    #[error("the minimal-energy system of this segment could not be solved")]
+    Unsolvable,
 }
+
+/// The names of a segment's three positions in messages.
+const NODE_NAMES: [&str; 3] = ["first", "middle", "last"];
 
 /// One solved segment: the unknowns of [(1)](crate::maths#eq-1) and the cubic $q$ on the
 /// local parameter $t \in \[0, 1\]$.
 ///
 /// Conditions (1), $i = 1, 2, 3$, $t_1 = 0$, $t_3 = 1$, $\lambda_1 = \lambda_3 = 1$:
-/// $$ q(t_i) = \lambda_i Q_i, \qquad q'(t_i) = \mu_i Q_i + \lambda_i \varphi_i U_i. $$
+/// $$ q(t_i) = \lambda_i Q_i, \qquad q'(t_i) = \mu_i Q_i + \lambda_i \varphi_i U_i, $$
+/// with the velocity quaternions $U_i$ it uses ([`SphericalSegment::velocities`]): the
+/// data's, or chosen by the minimal-energy construction.
 ///
-/// Made by [`SphericalSegment::solve`]; its parts are consistent with each other, so the
-/// fields are private.
+/// Made by [`SphericalSegment::solve`] (the closed form) or by the spline's
+/// minimal-energy construction; its parts are consistent with each other, so the fields
+/// are private.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SphericalSegment {
-    alphas: Alphas,
     t2: InteriorNode,
     lambda2: f64,
     phi: [f64; 3],
     mu: [f64; 3],
     q: QuatPoly<4>,
-    admissibility: Admissibility,
+    velocities: [Quaternion<f64>; 3],
+    /// The determinants and the verdict of (6), for the closed form.
+    closed_form: Option<(Alphas, Admissibility)>,
 }
 
 /// The parameters of the middle node and the scales: what (3)–(5) give from the α's.
@@ -136,19 +172,50 @@ impl SphericalSegment {
         let cubic = QuatPoly::cubic_hermite(q[0], v1, q[2], v3);
         check_norm(&cubic)?;
         Ok(Self {
-            alphas,
             t2,
             lambda2,
             phi,
             mu,
             q: cubic,
-            admissibility: Admissibility::evaluate(&alphas),
+            velocities: *u,
+            closed_form: Some((alphas, Admissibility::evaluate(&alphas))),
         })
     }
 
-    /// The determinants of (3)–(5).
-    pub fn alphas(&self) -> &Alphas {
-        &self.alphas
+    /// A segment of the minimal-energy construction: its parts satisfy (1) with the
+    /// velocities given, and are admissible ($\lambda_2 > 0$, $\varphi_i > 0$, checked by
+    /// the construction); the cubic's norm is checked here.
+    pub(crate) fn chosen(
+        t2: InteriorNode,
+        solved: &crate::energy::Solved,
+    ) -> Result<Self, SegmentError> {
+        check_norm(&solved.q)?;
+        Ok(Self {
+            t2,
+            lambda2: solved.lambda2,
+            phi: solved.phi,
+            mu: solved.mu,
+            q: solved.q,
+            velocities: solved.velocities,
+            closed_form: None,
+        })
+    }
+
+    /// The determinants of (3)–(5), for a segment of the closed form.
+    pub fn alphas(&self) -> Option<&Alphas> {
+        self.closed_form.as_ref().map(|(a, _)| a)
+    }
+
+    /// Whether the segment is the closed form's (otherwise the minimal-energy
+    /// construction's, [maths §4b](crate::maths#spherical-energy)).
+    pub fn is_closed_form(&self) -> bool {
+        self.closed_form.is_some()
+    }
+
+    /// The velocity quaternions $U_1, U_2, U_3$ the segment's conditions (1) use: the
+    /// data's, or chosen (zero at a rest).
+    pub fn velocities(&self) -> [Quaternion<f64>; 3] {
+        self.velocities
     }
 
     /// The parameter $t_2 \in (0, 1)$ of the middle position, [(3)](crate::maths#eq-3).
@@ -187,9 +254,16 @@ impl SphericalSegment {
         &self.q
     }
 
-    /// The verdict of [(6)](crate::maths#eq-6).
-    pub fn admissibility(&self) -> &Admissibility {
-        &self.admissibility
+    /// The verdict of [(6)](crate::maths#eq-6) for a segment of the closed form.
+    pub fn admissibility(&self) -> Option<&Admissibility> {
+        self.closed_form.as_ref().map(|(_, a)| a)
+    }
+
+    /// Whether the segment is admissible: (6) for the closed form; always for the
+    /// minimal-energy construction, which only makes admissible segments.
+    pub fn is_admissible(&self) -> bool {
+        self.admissibility()
+            .is_none_or(Admissibility::is_admissible)
     }
 
     /// The local parameters $(t_1, t_2, t_3) = (0, t_2, 1)$ of the three positions.
@@ -275,6 +349,18 @@ fn closed_form(a: &Alphas) -> Result<ClosedForm, SegmentError> {
         phi,
         mu,
     })
+}
+
+/// A lower bound on $\min r/\max r$ over $\[0, 1\]$ for $r = |q|^2$: the ratio of the
+/// smallest to the largest Bernstein coefficient of $r$ (the curve of $r$ lies in their
+/// convex hull). Near 1 for a cubic that keeps its length; small for one that swings
+/// towards the origin of ℍ.
+pub(crate) fn norm_ratio_bound(q: &QuatPoly<4>) -> f64 {
+    let r: Poly<7> = q.norm_squared();
+    let bern = to_bernstein(&r);
+    let max = bern.iter().fold(0.0f64, |m, b| m.max(*b));
+    let min = bern.iter().fold(f64::INFINITY, |m, b| m.min(*b));
+    if max > 0.0 { min / max } else { 0.0 }
 }
 
 /// Refuses cubics whose squared norm nearly vanishes on $\[0, 1\]$ ([`NORM_TOLERANCE`];

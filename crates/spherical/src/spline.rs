@@ -1,9 +1,12 @@
-//! The cubic quaternion spline over all segments.
+//! The cubic quaternion spline over all segments: the closed form where the data determine
+//! the cubic, the minimal-energy construction elsewhere ([maths §4b](crate::maths#spherical-energy)).
 
-use crate::{RotationKeys, SegmentError, SphericalSegment};
+use crate::energy::{self, Infeasible, Knot, Middle, Run};
+use crate::segment::norm_ratio_bound;
+use crate::{REST_ANGLE, RotationKeys, SegmentError, Spacing, SphericalSegment};
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
-use rational_motion_poly::{OutOfRange, locate_checked, map_pieces};
-use rational_motion_quat::{angular_velocity_body, angular_velocity_fixed, chi};
+use rational_motion_poly::{InteriorNode, OutOfRange, locate_checked, map_pieces};
+use rational_motion_quat::{angular_velocity_body, angular_velocity_fixed, chi, rotation_angle};
 use thiserror::Error;
 
 /// How inadmissible data ([(6)](crate::maths#eq-6) violated) are treated.
@@ -20,6 +23,31 @@ pub enum Mode {
     Lenient,
 }
 
+/// Where a position's velocity quaternion comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VelocitySource {
+    /// Given with the data.
+    Given,
+    /// Estimated from the rotations, and used by the closed form.
+    Estimated,
+    /// Chosen by the minimal-energy construction.
+    Chosen,
+    /// A rest (zero angular velocity): given as zero, or because the rotation does not
+    /// move next to the position.
+    Rest,
+}
+
+impl std::fmt::Display for VelocitySource {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            VelocitySource::Given => "given",
+            VelocitySource::Estimated => "estimated",
+            VelocitySource::Chosen => "chosen",
+            VelocitySource::Rest => "rest",
+        })
+    }
+}
+
 /// A segment of the spline could not be built: the segment-local reason
 /// ([`SegmentError`]) with the segment it belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Error)]
@@ -31,6 +59,35 @@ pub struct SphericalError {
     pub error: SegmentError,
 }
 
+/// Closed-form segments that use estimated velocities are kept only where the smallest
+/// scale-free existence determinant, divided by $\theta^5$ for the segment's rotation angle
+/// $\theta$ (the determinants of smooth data shrink like $\theta^5$), is at least this.
+/// Measured: $1.2\cdot10^{-4}$ on a tumbling body at every key density from 9 to 257 keys,
+/// at least $6\cdot10^{-7}$ on 300 random smooth motions; data within $10^{-6}$ rad of a
+/// rotation about one axis stay below $6\cdot10^{-8}$ (and within $10^{-7}$ rad their
+/// determinants vanish outright). Below it the closed form's $t_2$ and $\varphi$ would be
+/// decided by the estimates' errors and the data's rounding, and the minimal-energy
+/// construction, which depends continuously on the data, takes over
+/// ([maths §4b](crate::maths#spherical-energy)).
+pub const TRUST_ESTIMATES_ABOVE: f64 = 1e-6;
+
+/// The determinant measure [`TRUST_ESTIMATES_ABOVE`] bounds.
+fn normalised_determinant(seg: &SphericalSegment, q: &[Quaternion<f64>; 3]) -> f64 {
+    let theta = rotation_angle(&q[0], &q[1]) + rotation_angle(&q[1], &q[2]);
+    // estimates exist only where consecutive rotations are more than REST_ANGLE apart, so
+    // θ⁵ ≥ 3·10⁻²⁹ and the quotient is finite
+    seg.alphas().map_or(0.0, |a| {
+        a.smallest_relative() / theta.max(REST_ANGLE).powi(5)
+    })
+}
+
+/// Closed-form segments that use estimated velocities are kept only where the Bernstein
+/// bound on $\min|q|^2/\max|q|^2$ is at least this: a cubic that swings towards the origin
+/// of ℍ (measured down to 0.03 on large pose-only steps, where the estimates are poor)
+/// makes the centre $c = w/|q|^2$ hard to integrate and to trust; smooth data give bounds
+/// near 1.
+pub const TRUST_SHAPE_ABOVE: f64 = 0.1;
+
 /// The $G^1$ cubic quaternion spline $q_S : \[0, N\] \to \mathbb H$ with integer knots through
 /// $2N + 1$ rotations ([maths §3–§4](crate::maths#problem)). Segment $k$ (0-based) lives on
 /// $\[k, k+1\]$ with local parameter $t = u - k$ and interpolates positions $2k, 2k+1, 2k+2$
@@ -38,35 +95,201 @@ pub struct SphericalError {
 ///
 /// Rotational $G^1$ holds at every junction by construction: both sides have $q = Q$ and
 /// $q' \in \mu Q + \varphi U$ with the same $U$, so $q'_- = aQ + b\,q'_+$ with
-/// $b = \varphi_3^{(k)}/\varphi_1^{(k+1)}$.
+/// $b = \varphi_3^{(k)}/\varphi_1^{(k+1)}$ (at a rest both sides have $q' \parallel Q$).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SphericalSpline {
     segments: Vec<SphericalSegment>,
-    keys: RotationKeys,
+    rotations: Vec<Quaternion<f64>>,
+    velocities: Vec<Quaternion<f64>>,
+    sources: Vec<VelocitySource>,
+}
+
+/// What one position's velocity is before the fit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Known {
+    Given(Quaternion<f64>),
+    Rest,
+    Estimated(Quaternion<f64>),
+    Unknown,
+}
+
+impl Known {
+    fn of(keys: &RotationKeys, p: usize, knot: bool) -> Self {
+        match keys.given(p) {
+            Some(u) if u.norm_squared() == 0.0 => Known::Rest,
+            Some(u) => Known::Given(u),
+            None if knot && keys.rests_next_to(p) => Known::Rest,
+            None => keys.estimate(p).map_or(Known::Unknown, Known::Estimated),
+        }
+    }
+
+    /// The velocity the closed form can use.
+    fn for_closed_form(self) -> Option<(Quaternion<f64>, bool)> {
+        match self {
+            Known::Given(u) => Some((u, true)),
+            Known::Estimated(u) => Some((u, false)),
+            Known::Rest | Known::Unknown => None,
+        }
+    }
 }
 
 impl SphericalSpline {
-    /// Solves every segment of validated rotation keys, by the closed form.
+    /// Fits every segment of validated rotation keys, with interval sizes from the rotations
+    /// alone ([`Spacing::new`] without centres).
     ///
     /// # Errors
-    /// The first segment (lowest index) that fails, with its [`SegmentError`]
-    /// ([`SphericalSegment::solve`]); in [`Mode::Strict`] also
-    /// [`SegmentError::Inadmissible`] for the first violated condition of (6).
+    /// As [`SphericalSpline::fit_with`].
     pub fn fit(keys: &RotationKeys, mode: Mode) -> Result<Self, SphericalError> {
-        let segments = map_pieces(keys.segment_count(), |k| {
-            let (q, u) = keys.segment(k);
-            solve_checked(&q, &u, mode).map_err(|error| SphericalError { segment: k, error })
-        })?;
-        Ok(Self {
-            segments,
-            keys: keys.clone(),
-        })
+        Self::fit_with(keys, &Spacing::of_rotations(keys.rotations()), mode)
     }
 
-    /// The keys the spline interpolates: unit, sign-aligned rotations and the velocity
-    /// quaternions used, one per position.
-    pub fn keys(&self) -> &RotationKeys {
-        &self.keys
+    /// Fits every segment ([maths §4b](crate::maths#spherical-energy)): by the closed form
+    /// where the velocities are given, or estimated and consistent with a cubic (admissible,
+    /// and the determinants above [`TRUST_ESTIMATES_ABOVE`]); by the minimal-energy
+    /// construction on the other segments, which honours every given velocity and chooses
+    /// the others, with middle parameters and speeds from `spacing` (one size per interval).
+    ///
+    /// # Errors
+    /// The first segment (lowest index) that cannot be built, with its [`SegmentError`]:
+    /// given velocities that admit no admissible cubic (naming the position and what to do),
+    /// a cubic through the origin of ℍ, and in [`Mode::Strict`]
+    /// [`SegmentError::Inadmissible`] for the first violated condition of (6) of a
+    /// closed-form segment whose velocities are all given.
+    pub fn fit_with(
+        keys: &RotationKeys,
+        spacing: &Spacing,
+        mode: Mode,
+    ) -> Result<Self, SphericalError> {
+        let n = keys.segment_count();
+        let rotations = keys.rotations();
+        let known: Vec<Known> = (0..rotations.len())
+            .map(|p| Known::of(keys, p, p % 2 == 0))
+            .collect();
+        // 1. the closed form where the velocities allow it
+        let closed = map_pieces(n, |k| {
+            let p = 2 * k;
+            let velocities: Option<Vec<(Quaternion<f64>, bool)>> =
+                (p..p + 3).map(|i| known[i].for_closed_form()).collect();
+            let Some(velocities) = velocities else {
+                return Ok(None);
+            };
+            let all_given = velocities.iter().all(|(_, given)| *given);
+            let u = [velocities[0].0, velocities[1].0, velocities[2].0];
+            let q = [rotations[p], rotations[p + 1], rotations[p + 2]];
+            let in_segment = |error| SphericalError { segment: k, error };
+            match SphericalSegment::solve(&q, &u) {
+                Ok(seg) if all_given => {
+                    if mode == Mode::Strict {
+                        if let Some((condition, value)) =
+                            seg.admissibility().and_then(|a| a.failures().next())
+                        {
+                            return Err(in_segment(SegmentError::Inadmissible {
+                                condition,
+                                value,
+                            }));
+                        }
+                    }
+                    Ok(Some(seg))
+                }
+                Ok(seg) => {
+                    let trusted = normalised_determinant(&seg, &q) >= TRUST_ESTIMATES_ABOVE;
+                    let shapely = norm_ratio_bound(seg.q()) >= TRUST_SHAPE_ABOVE;
+                    Ok((trusted && shapely && seg.is_admissible()).then_some(seg))
+                }
+                // degenerate data (a rotation about one axis, repeated rotations): the
+                // cubic is not determined, and the minimal-energy construction chooses
+                Err(SegmentError::VanishingDeterminant { .. }) => Ok(None),
+                // given velocities determine the cubic uniquely, and it is unusable
+                Err(error) if all_given => Err(in_segment(error)),
+                Err(_) => Ok(None),
+            }
+        })?;
+        let mut closed: Vec<Option<SphericalSegment>> = closed;
+        // 2. the minimal-energy construction on the rest, in runs of consecutive segments;
+        //    a run that cannot follow a direction it shares with a closed-form neighbour
+        //    takes that neighbour in, and only the runs that changed are solved again
+        let mut chosen: Vec<Option<SphericalSegment>> = vec![None; n];
+        loop {
+            let mut demoted = Vec::new();
+            let mut k = 0;
+            while k < n {
+                if closed[k].is_some() || chosen[k].is_some() {
+                    k += 1;
+                    continue;
+                }
+                let first = k;
+                while k < n && closed[k].is_none() {
+                    k += 1;
+                }
+                let last = k - 1;
+                match solve_run(keys, spacing, &known, &closed, first, last) {
+                    Ok(segments) => {
+                        for (s, seg) in segments.into_iter().enumerate() {
+                            chosen[first + s] = Some(seg);
+                        }
+                    }
+                    Err(RunError::Demote(neighbours)) => demoted.extend(neighbours),
+                    Err(RunError::Fail(e)) => return Err(e),
+                }
+            }
+            if demoted.is_empty() {
+                break;
+            }
+            for &j in &demoted {
+                closed[j] = None;
+            }
+            // the runs that now take in a demoted segment are solved again
+            for &j in &demoted {
+                let mut lo = j;
+                while lo > 0 && closed[lo - 1].is_none() {
+                    lo -= 1;
+                }
+                let mut hi = j;
+                while hi + 1 < n && closed[hi + 1].is_none() {
+                    hi += 1;
+                }
+                for c in &mut chosen[lo..=hi] {
+                    *c = None;
+                }
+            }
+        }
+        let segments: Vec<SphericalSegment> = closed
+            .into_iter()
+            .zip(chosen)
+            .filter_map(|(a, b)| a.or(b))
+            .collect();
+        // the velocity each position ended with, and where it came from
+        let mut velocities = vec![Quaternion::new(0.0, 0.0, 0.0, 0.0); rotations.len()];
+        let mut sources = vec![VelocitySource::Chosen; rotations.len()];
+        for (k, seg) in segments.iter().enumerate() {
+            for (i, u) in seg.velocities().into_iter().enumerate() {
+                let p = 2 * k + i;
+                velocities[p] = u;
+                sources[p] = match known[p] {
+                    Known::Given(_) => VelocitySource::Given,
+                    Known::Rest => VelocitySource::Rest,
+                    Known::Estimated(_) if seg.is_closed_form() => VelocitySource::Estimated,
+                    _ if u.norm_squared() == 0.0 => VelocitySource::Rest,
+                    _ => VelocitySource::Chosen,
+                };
+            }
+        }
+        // a knot shared by a closed-form and a chosen segment keeps the estimate
+        for k in 1..segments.len() {
+            let p = 2 * k;
+            if segments[k - 1].is_closed_form() || segments[k].is_closed_form() {
+                if let Known::Estimated(u) = known[p] {
+                    velocities[p] = u;
+                    sources[p] = VelocitySource::Estimated;
+                }
+            }
+        }
+        Ok(Self {
+            segments,
+            rotations: rotations.to_vec(),
+            velocities,
+            sources,
+        })
     }
 
     /// The segments, in order.
@@ -79,19 +302,35 @@ impl SphericalSpline {
         self.segments.len()
     }
 
-    /// Whether every segment satisfies (6).
-    pub fn is_admissible(&self) -> bool {
-        self.segments
-            .iter()
-            .all(|s| s.admissibility().is_admissible())
+    /// The rotations it interpolates (unit, sign aligned), one per position.
+    pub fn rotations(&self) -> &[Quaternion<f64>] {
+        &self.rotations
     }
 
-    /// The segments that violate (6) (only possible in [`Mode::Lenient`]).
+    /// The velocity quaternion at each position: given, estimated (and used by the closed
+    /// form), or chosen (zero at a rest); see [`SphericalSpline::sources`].
+    pub fn velocities(&self) -> &[Quaternion<f64>] {
+        &self.velocities
+    }
+
+    /// Where each position's velocity comes from.
+    pub fn sources(&self) -> &[VelocitySource] {
+        &self.sources
+    }
+
+    /// Whether every segment is admissible ((6) for the closed form; the minimal-energy
+    /// segments always are).
+    pub fn is_admissible(&self) -> bool {
+        self.segments.iter().all(SphericalSegment::is_admissible)
+    }
+
+    /// The segments that violate (6) (only possible in [`Mode::Lenient`], for closed-form
+    /// segments whose velocities are all given).
     pub fn inadmissible_segments(&self) -> impl Iterator<Item = usize> + '_ {
         self.segments
             .iter()
             .enumerate()
-            .filter(|(_, s)| !s.admissibility().is_admissible())
+            .filter(|(_, s)| !s.is_admissible())
             .map(|(k, _)| k)
     }
 
@@ -165,17 +404,149 @@ impl SphericalSpline {
     }
 }
 
-/// One segment by the closed form, refused in strict mode when (6) fails.
-fn solve_checked(
-    q: &[Quaternion<f64>; 3],
-    u: &[Quaternion<f64>; 3],
-    mode: Mode,
-) -> Result<SphericalSegment, SegmentError> {
-    let seg = SphericalSegment::solve(q, u)?;
-    if mode == Mode::Strict {
-        if let Some((condition, value)) = seg.admissibility().failures().next() {
-            return Err(SegmentError::Inadmissible { condition, value });
+/// A minimal-energy segment whose speed factor at a direction it shares with a
+/// closed-form neighbour differs from its natural one (its size) by more than this factor
+/// takes that neighbour in: the estimated direction suits the closed form but not the
+/// run (measured: ×1250 where the run balloons, |q|² up to 10⁵; within ×3 on smooth data).
+const SPEED_MISMATCH: f64 = 10.0;
+
+/// Why a run was not built.
+enum RunError {
+    /// These closed-form segments share estimated directions the run cannot follow: they
+    /// join the run.
+    Demote(Vec<usize>),
+    /// The run cannot be built at all.
+    Fail(SphericalError),
+}
+/// Solves segments `first..=last` by the minimal-energy construction. Knot directions are
+/// fixed where given or shared with a closed-form neighbour (which uses the estimate there)
+/// and chosen elsewhere; a shared estimate the run cannot follow forward at a sensible
+/// speed sends its neighbour into the run ([maths §4b](crate::maths#spherical-energy)).
+fn solve_run(
+    keys: &RotationKeys,
+    spacing: &Spacing,
+    known: &[Known],
+    closed: &[Option<SphericalSegment>],
+    first: usize,
+    last: usize,
+) -> Result<Vec<SphericalSegment>, RunError> {
+    let count = last + 1 - first;
+    let closed_at = |k: usize| closed.get(k).is_some_and(Option::is_some);
+    // the closed-form neighbour sharing the run's knot `knot`, if any
+    let neighbour = |knot: usize| {
+        let j = first + knot;
+        match knot {
+            0 => j.checked_sub(1).filter(|&k| closed_at(k)),
+            k if k == count => Some(j).filter(|&k| closed_at(k)),
+            _ => None,
         }
-    }
-    Ok(seg)
+    };
+    let knots: Vec<Knot> = (first..=last + 1)
+        .enumerate()
+        .map(|(knot, j)| match known[2 * j] {
+            Known::Given(u) => Knot::Fixed(u),
+            Known::Rest => Knot::Rest,
+            Known::Estimated(u) if neighbour(knot).is_some() => Knot::Fixed(u),
+            Known::Estimated(_) | Known::Unknown => Knot::Free,
+        })
+        .collect();
+    let shared = |knot: usize| matches!(known[2 * (first + knot)], Known::Estimated(_));
+    let middles: Vec<Middle> = (first..=last)
+        .map(|k| match known[2 * k + 1] {
+            Known::Given(u) => Middle::Fixed(u),
+            Known::Rest => Middle::Rest,
+            _ => Middle::Free,
+        })
+        .collect();
+    let (t2, sizes): (Vec<f64>, Vec<f64>) = (first..=last).map(|k| spacing.segment(k)).unzip();
+    let fail = |segment: usize, error| RunError::Fail(SphericalError { segment, error });
+    let run = Run {
+        rotations: keys.rotations(),
+        first,
+        knots: knots.clone(),
+        middles,
+        t2: t2.clone(),
+        sizes: sizes.clone(),
+    };
+    // the shared estimates the run cannot follow
+    let rejected: Vec<usize> = match energy::solve(&run) {
+        Ok(solved) => {
+            // followed only at a speed far from the natural one (the segment's size)
+            let mut out = Vec::new();
+            for (s, seg) in solved.iter().enumerate() {
+                for (node, knot) in [(0, s), (2, s + 1)] {
+                    let ratio = seg.phi[node] / sizes[s];
+                    let fixed = matches!(knots[knot], Knot::Fixed(_)) && shared(knot);
+                    if fixed && !(1.0 / SPEED_MISMATCH..=SPEED_MISMATCH).contains(&ratio) {
+                        out.push(knot);
+                    }
+                }
+            }
+            if out.is_empty() {
+                return build_chosen(&solved, &t2, first, &fail);
+            }
+            out
+        }
+        Err(Infeasible::Backwards(list)) => {
+            if let Some(b) = list.iter().find(|b| !shared(b.knot)) {
+                // a given direction the body would turn against
+                let j = first + b.knot;
+                let (segment, node) = if b.side == 0 { (j - 1, 2) } else { (j, 0) };
+                return Err(fail(
+                    segment,
+                    SegmentError::GivenVelocityBackwards { node, phi: b.phi },
+                ));
+            }
+            list.iter().map(|b| b.knot).collect()
+        }
+        Err(Infeasible::BackwardsMiddle { segment, phi }) => {
+            return Err(fail(
+                first + segment,
+                SegmentError::GivenVelocityBackwards { node: 1, phi },
+            ));
+        }
+        Err(Infeasible::Inconsistent { segment, residual }) => {
+            return Err(fail(
+                first + segment,
+                SegmentError::Contradictory { residual },
+            ));
+        }
+        Err(Infeasible::NegativeLambda { segment, lambda2 }) => {
+            return Err(fail(
+                first + segment,
+                SegmentError::NonPositiveLambda2 { lambda2 },
+            ));
+        }
+        Err(Infeasible::Singular) => return Err(fail(first, SegmentError::Unsolvable)),
+    };
+    // estimates are fixed only where shared with a closed-form neighbour
+    let mut demote: Vec<usize> = rejected.into_iter().filter_map(neighbour).collect();
+    demote.sort_unstable();
+    demote.dedup();
+    Err(RunError::Demote(demote))
+}
+
+/// The segments of a solved run.
+fn build_chosen(
+    solved: &[energy::Solved],
+    t2: &[f64],
+    first: usize,
+    fail: &impl Fn(usize, SegmentError) -> RunError,
+) -> Result<Vec<SphericalSegment>, RunError> {
+    solved
+        .iter()
+        .enumerate()
+        .map(|(s, seg)| {
+            let node = InteriorNode::new(t2[s]).map_err(|_| {
+                fail(
+                    first + s,
+                    SegmentError::T2OutOfRange {
+                        cube_root_argument: 0.0,
+                        t2: t2[s],
+                    },
+                )
+            })?;
+            SphericalSegment::chosen(node, seg).map_err(|e| fail(first + s, e))
+        })
+        .collect()
 }

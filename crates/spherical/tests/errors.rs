@@ -6,7 +6,8 @@ use common::{Failure, fit};
 use nalgebra::Quaternion;
 use rational_motion_quat::{QuatPoly, det4};
 use rational_motion_spherical::{
-    AdmissibilityCondition, ExistenceDeterminant, KeyError, Mode, SegmentError, SphericalError,
+    AdmissibilityCondition, ExistenceDeterminant, KeyError, Mode, RotationKey, RotationKeys,
+    SegmentError, SphericalError, SphericalSegment, SphericalSpline, Velocity, VelocitySource,
 };
 use rational_motion_testkit::spec;
 
@@ -55,16 +56,22 @@ fn position_counts() {
 }
 
 #[test]
-fn velocities_on_some_positions_only() {
+fn velocities_on_some_positions_only_are_honoured() {
+    // given at 0, 1, 2, missing at 3, 4: the first segment is the closed form's, the second
+    // is chosen through the given direction at its first knot
     let d = spec::five_positions();
-    let err = fit_err(&d.rotations, &d.velocities[..3]);
-    assert_eq!(
-        err,
-        Failure::Keys(KeyError::PartialVelocities {
-            position: 3,
-            example: 0
-        })
-    );
+    let spline = fit(&d.rotations, &d.velocities[..3], Mode::Strict).unwrap();
+    let whole = fit(&d.rotations, &d.velocities, Mode::Strict).unwrap();
+    assert_eq!(spline.segments()[0], whole.segments()[0]);
+    assert!(!spline.segments()[1].is_closed_form() || spline.sources()[3] != VelocitySource::Given);
+    let [q, dq, _] = spline.segments()[1].q().eval_with_derivatives(0.0);
+    let perp = dq - q * (q.dot(&dq) / q.norm_squared());
+    let u = d.velocities[2];
+    // q'⊥ is a positive multiple of the given U at the shared knot (G¹ on both sides)
+    assert!(perp.dot(&u) > 0.0);
+    assert!((perp - u * (perp.dot(&u) / u.norm_squared())).norm() < 1e-12 * perp.norm());
+    assert_eq!(spline.sources()[..3], [VelocitySource::Given; 3]);
+    assert!(spline.is_admissible());
 }
 
 #[test]
@@ -97,56 +104,79 @@ fn non_finite_and_zero_inputs_name_the_position() {
 }
 
 #[test]
-fn repeated_rotations_make_a_determinant_vanish() {
-    // Q₁ = Q₂: det(Q₁, Q₂, Q₃, U₁) = 0 exactly.
+fn repeated_rotations_with_given_velocities_name_what_to_drop() {
+    // Q₁ = Q₂: the closed form's determinants vanish, so the minimal-energy construction
+    // takes the segment; with the velocities given at all three positions no cubic leaves
+    // Q₁ along U₁ and is back at Q₁ at t₂ moving along U₂
     let d = spec::three_positions();
     let mut r = d.rotations.clone();
     r[1] = r[0];
     match segment_err(&r, &d.velocities) {
-        SegmentError::VanishingDeterminant {
+        SegmentError::Contradictory { residual } => assert!(residual > 1e-9, "{residual:e}"),
+        other => panic!("unexpected {other:?}"),
+    }
+    // the closed form alone reports the vanishing determinant
+    let q = [r[0], r[1], r[2]];
+    let u = [d.velocities[0], d.velocities[1], d.velocities[2]];
+    match SphericalSegment::solve(&q, &u) {
+        Err(SegmentError::VanishingDeterminant {
             determinant,
             relative,
             ..
-        } => {
+        }) => {
             assert_eq!(determinant, ExistenceDeterminant::Q1Q2Q3U1);
             assert!(relative <= 1e-13);
+        }
+        other => panic!("unexpected {other:?}"),
+    }
+    let e = fit_err(&r, &d.velocities);
+    assert!(
+        e_string(&e).contains("contradict each other")
+            && e_string(&e).contains("drop the velocity of its middle position"),
+        "{e:?}"
+    );
+    // without the repeated position's velocity data it fits: the body rests at 0 and 1
+    let v = [d.velocities[0], d.velocities[1], d.velocities[2]];
+    let keys = RotationKeys::new(&[0, 1, 2].map(|i| RotationKey {
+        rotation: r[i],
+        velocity: (i == 2).then(|| Velocity::Quaternion(v[i])),
+    }))
+    .unwrap();
+    let spline = SphericalSpline::fit(&keys, Mode::Strict).unwrap();
+    assert!(!spline.segments()[0].is_closed_form());
+}
+
+fn e_string(e: &Failure) -> String {
+    match e {
+        Failure::Keys(k) => k.to_string(),
+        Failure::Segment(s) => s.to_string(),
+    }
+}
+
+#[test]
+fn antipodal_rotations_are_the_same_rotation() {
+    // Q₃ = −Q₁ is Q₁'s rotation: after sign alignment the segment goes out to Q₂ and back,
+    // which needs the body to stop at Q₂; the given middle velocity does not
+    let d = spec::three_positions();
+    let mut r = d.rotations.clone();
+    r[2] = -r[0];
+    match segment_err(&r, &d.velocities) {
+        SegmentError::GivenVelocityBackwards { node: 1, phi } => {
+            assert!(phi <= 0.0 && phi > -1e-9, "{phi:e}");
         }
         other => panic!("unexpected {other:?}"),
     }
 }
 
 #[test]
-fn antipodal_rotations_are_the_same_rotation_and_vanish_too() {
-    // Q₃ = −Q₁ is Q₁'s rotation; after sign alignment the determinants see Q₁ twice.
-    let d = spec::three_positions();
-    let mut r = d.rotations.clone();
-    r[2] = -r[0];
-    let err = segment_err(&r, &d.velocities);
-    assert!(
-        matches!(err, SegmentError::VanishingDeterminant { .. }),
-        "{err:?}"
-    );
-}
-
-#[test]
-fn velocity_in_the_span_of_the_rotations_vanishes_in_the_named_determinant() {
-    // U₃ ∈ span(Q₁, Q₂, Q₃) makes det(Q₁, Q₂, Q₃, U₃) vanish while the others stay.
+fn a_velocity_in_the_span_of_the_rotations_contradicts_the_others() {
+    // U₃ ∈ span(Q₁, Q₂, Q₃) makes det(Q₁, Q₂, Q₃, U₃) vanish; the minimal-energy
+    // construction then finds that no cubic meets all the given velocities
     let d = spec::three_positions();
     let mut v = d.velocities.clone();
     v[2] = d.rotations[0] * 0.3 - d.rotations[1] * 0.7 + d.rotations[2] * 0.4;
     match segment_err(&d.rotations, &v) {
-        SegmentError::VanishingDeterminant {
-            determinant,
-            relative,
-            value,
-            ..
-        } => {
-            assert_eq!(determinant, ExistenceDeterminant::Q1Q2Q3U3);
-            assert!(
-                relative <= 1e-13 && value.abs() <= 1e-13,
-                "{relative:e} {value:e}"
-            );
-        }
+        SegmentError::Contradictory { residual } => assert!(residual > 1e-3, "{residual:e}"),
         other => panic!("unexpected {other:?}"),
     }
 }
@@ -281,7 +311,12 @@ fn strict_mode_refuses_inadmissible_data_and_lenient_mode_reports_it() {
     );
     assert!(!lenient.is_admissible());
     assert_eq!(lenient.inadmissible_segments().collect::<Vec<_>>(), vec![0]);
-    let failures: Vec<_> = seg.admissibility().failures().map(|(c, _)| c).collect();
+    let failures: Vec<_> = seg
+        .admissibility()
+        .unwrap()
+        .failures()
+        .map(|(c, _)| c)
+        .collect();
     assert_eq!(
         failures,
         vec![AdmissibilityCondition::Alpha00OverAlpha03Positive]

@@ -81,7 +81,12 @@ fn sign_flips_are_aligned_and_reported() {
     let motion = SmoothMotion::new(3);
     let mut d = motion.sample_uniform(0.0, 0.4, 9);
     let clean = fit(&d.rotations, &d.velocities, Mode::Strict).unwrap();
-    assert!(clean.keys().flipped().is_empty());
+    assert!(
+        common::keys(&d.rotations, &d.velocities)
+            .unwrap()
+            .flipped()
+            .is_empty()
+    );
     for p in [2, 3, 7] {
         d.rotations[p] = -d.rotations[p];
         d.velocities[p] = -d.velocities[p];
@@ -89,7 +94,10 @@ fn sign_flips_are_aligned_and_reported() {
     let flipped = fit(&d.rotations, &d.velocities, Mode::Strict).unwrap();
     // 2 flipped, 3 then agrees with the flipped 2? No: 3 was flipped too, so relative to
     // the aligned 2 it must be flipped back; 7 likewise.
-    assert_eq!(flipped.keys().flipped(), &[2, 3, 7]);
+    assert_eq!(
+        common::keys(&d.rotations, &d.velocities).unwrap().flipped(),
+        &[2, 3, 7]
+    );
     for j in 0..=40 {
         let u = j as f64 / 10.0;
         let a = clean.q(u).unwrap();

@@ -14,8 +14,8 @@ fn worst_residuals(spline: &SphericalSpline) -> (f64, f64) {
     let (mut value, mut slope) = (0.0f64, 0.0f64);
     for (k, s) in spline.segments().iter().enumerate() {
         for (i, t) in s.nodes().into_iter().enumerate() {
-            let q = spline.keys().rotations()[2 * k + i];
-            let u = spline.keys().velocities()[2 * k + i];
+            let q = spline.rotations()[2 * k + i];
+            let u = spline.velocities()[2 * k + i];
             let lam = s.lambda()[i];
             let [v, dv, _] = s.q().eval_with_derivatives(t);
             value = value.max((v - q * lam).norm() / lam);
@@ -75,7 +75,12 @@ fn close_positions_switch_to_double_double_and_stay_accurate() {
     // At 0.03 spacing the existence determinants are ~1e-10 of their column norms: f64
     // would leave residuals near 1e-9; double-double keeps them at rounding level.
     for (n, spline) in admissible_fits(20, 10, 0.03, 7).iter().enumerate() {
-        assert!(spline.segments().iter().all(|s| s.alphas().accurate()));
+        assert!(
+            spline
+                .segments()
+                .iter()
+                .all(|s| s.alphas().is_some_and(|a| a.accurate()))
+        );
         let (value, slope) = worst_residuals(spline);
         assert!(
             value <= 1e-12 && slope <= 1e-12,

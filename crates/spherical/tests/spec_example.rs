@@ -22,7 +22,7 @@ fn solve_spec() -> SphericalSpline {
 #[test]
 fn alphas_match_the_reference_table() {
     let spline = solve_spec();
-    let a = spline.segments()[0].alphas();
+    let a = spline.segments()[0].alphas().unwrap();
     for j in 0..5 {
         assert_rel(a.get(0, j).unwrap(), spec::ALPHA0[j], &format!("α₀{j}"));
         assert_rel(
@@ -49,7 +49,8 @@ fn closed_form_matches_the_reference_table() {
         assert_rel(s.phi()[i], spec::PHI[i], &format!("φ{}", i + 1));
         assert_rel(s.mu()[i], spec::MU[i], &format!("μ{}", i + 1));
     }
-    assert!(s.admissibility().is_admissible());
+    assert!(s.admissibility().unwrap().is_admissible());
+    assert!(s.is_closed_form());
     assert!(spline.is_admissible());
     assert!(
         common::keys(

@@ -6,6 +6,8 @@
 //!   §10).
 //! - [`SmoothMotion`]: seeded random smooth motions (sums of a few sinusoids) with exact
 //!   derivatives, to sample Hermite data from.
+//! - [`TumblingBody`]: a torque-free rigid body (the accuracy measurements' motion), and
+//!   [`distance_to_curve`], the geometric error of a rotation against a reference curve.
 //!
 //! ```
 //! use rational_motion_testkit::{spec, SmoothMotion};
@@ -27,6 +29,9 @@ use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 
 pub mod spec;
+mod tumbling;
+
+pub use tumbling::{TumblingBody, distance_to_curve};
 
 /// The relative error with which a quadrature rule on $[0, 1]$ (nodes, weights)
 /// integrates the monomial $t^k$, whose integral is $1/(k+1)$.

@@ -20,31 +20,13 @@ pub enum CentreKeyError {
         /// The position.
         position: usize,
     },
-    /// A tangent of zero length has no direction.
-    #[error("position {position}: the tangent has zero length")]
-    ZeroTangent {
-        /// The position.
-        position: usize,
-    },
-    /// Tangents on some positions but not on others.
-    #[error(
-        "position {position}: the tangent is missing here but given at position {example}; give it at every position or at none"
-    )]
-    PartialTangents {
-        /// The first position lacking it.
-        position: usize,
-        /// A position that has it.
-        example: usize,
-    },
-    /// Two consecutive centres coincide, so the tangent between them cannot be estimated.
-    #[error(
-        "position {position}: cannot estimate the tangent because positions {position} and {next} coincide"
-    )]
-    CannotEstimate {
-        /// The position.
-        position: usize,
-        /// The position it coincides with.
-        next: usize,
+    /// More tangents than centres.
+    #[error("{tangents} tangents given for {centres} centres: give at most one per position")]
+    TangentCount {
+        /// Tangents given.
+        tangents: usize,
+        /// Centres given.
+        centres: usize,
     },
 }
 
@@ -133,6 +115,25 @@ pub enum SegmentError {
     /// An energy integral failed.
     #[error(transparent)]
     Integral(#[from] IntegralError),
+    /// Method (b) forces β through (9), which has no solution when the centre rests at a
+    /// node (its β drops out of three equations).
+    #[error(
+        "the centre rests at the segment's {} position, and method deg4 cannot hold it still there; use deg5 or deg6",
+        node_name(*node)
+    )]
+    RestForDegree4 {
+        /// The node (0, 1, 2) where the centre rests.
+        node: usize,
+    },
+}
+
+/// The name of a segment's node 0, 1 or 2.
+fn node_name(node: usize) -> &'static str {
+    match node {
+        0 => "first",
+        1 => "middle",
+        _ => "last",
+    }
 }
 
 /// Errors of a translational fit. Positions and segments are numbered from 0; segment `k`

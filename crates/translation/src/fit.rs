@@ -137,8 +137,8 @@ pub fn fit(
     // Only fixed β are known positive (checked above); every other method may give β ≤ 0.
     if !matches!(options.method, Method::FixedBeta(_)) {
         for (k, s) in segments.iter().enumerate() {
-            for (i, b) in s.beta.iter().enumerate() {
-                if !(*b > 0.0) {
+            for (i, (b, reversed)) in s.beta.iter().zip(s.nonpositive_beta()).enumerate() {
+                if reversed {
                     if options.mode == Mode::Strict {
                         return Err(TranslationError::NonPositiveBeta {
                             position: 2 * k + i,

@@ -1,11 +1,12 @@
 //! What one segment's translational part depends on.
 
-use nalgebra::{Unit, Vector3};
+use crate::Tangent;
+use nalgebra::Vector3;
 use rational_motion_poly::{InteriorNode, Poly};
 use rational_motion_spherical::SphericalSegment;
 
 /// One segment's data: the spherical part's $t_2$, $\varphi_i$ and $r = |q|^2$, and the three
-/// centres and unit tangents ([(2)](crate::maths#eq-2)).
+/// centres and tangents ([(2)](crate::maths#eq-2)): unit directions, or zero at a rest.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SegmentInput {
     t2: InteriorNode,
@@ -18,13 +19,13 @@ pub struct SegmentInput {
 }
 
 impl SegmentInput {
-    /// The input of a segment from its spherical part and its three centres and tangents.
-    /// The centres must be finite (as [`CentreKeys`](crate::CentreKeys) ensures); unit
-    /// tangents are unit by type.
-    pub fn new(
+    /// The input of a segment from its spherical part and its three centres and tangents
+    /// (unit directions, [`Unit`](nalgebra::Unit), or [`Tangent`]s). The centres must be
+    /// finite (as [`CentreKeys`](crate::CentreKeys) ensures).
+    pub fn new<T: Into<Tangent>>(
         spherical: &SphericalSegment,
         centres: [Vector3<f64>; 3],
-        tangents: [Unit<Vector3<f64>>; 3],
+        tangents: [T; 3],
     ) -> Self {
         let r = spherical.r();
         let t2 = spherical.node();
@@ -37,7 +38,7 @@ impl SegmentInput {
             phi: spherical.phi(),
             r,
             centres,
-            tangents: tangents.map(Unit::into_inner),
+            tangents: tangents.map(|t| t.into().vector()),
             r_nodes,
         }
     }
@@ -67,7 +68,7 @@ impl SegmentInput {
         &self.centres
     }
 
-    /// The unit tangents $d_1, d_2, d_3$.
+    /// The tangents $d_1, d_2, d_3$: unit, or zero where the centre rests.
     pub fn tangents(&self) -> &[Vector3<f64>; 3] {
         &self.tangents
     }
@@ -83,6 +84,11 @@ impl SegmentInput {
         });
         self.r = r;
         self
+    }
+
+    /// Whether the centre rests at node `i` (its tangent is zero).
+    pub(crate) fn rests(&self, i: usize) -> bool {
+        self.tangents[i] == Vector3::zeros()
     }
 
     /// $r(t_i)$ at the three nodes.

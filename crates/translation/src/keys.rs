@@ -4,25 +4,78 @@ use crate::CentreKeyError;
 use nalgebra::{Unit, Vector3};
 use rational_motion_poly::{Coefficient, lagrange_slopes};
 
-/// The points of a tangent estimate: five when there are five positions, else three
-/// ([maths §7](crate::maths#pose-only)).
+/// The points of a tangent estimate: five when the centre moves through five consecutive
+/// positions, fewer where it moves through fewer ([maths §7](crate::maths#pose-only)).
 const TANGENT_STENCIL: usize = 5;
 
-/// Validated centre data: one finite centre and one unit tangent per position (given, or
-/// estimated from the centres when none is given).
+/// A centre step at most this times the largest step of the data is a rest: the centre
+/// stays put between those two positions ([maths §7](crate::maths#pose-only)). Far above
+/// the rounding of float32 data (a relative $6\cdot10^{-8}$ of the coordinates), far below
+/// any step a motion means to make.
+pub const REST_STEP: f64 = 1e-6;
+
+/// An estimated tangent (chord-length slope, of unit size where the centre moves steadily)
+/// shorter than this is a turning point of the centre's path: the centre reverses there,
+/// and a smooth path stops to do so.
+const TURNING_POINT: f64 = 1e-9;
+
+/// The centre's direction of motion at one position.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Tangent {
+    /// The centre moves along this unit direction: $c'(t_i) = \varphi_i\beta_i d_i$.
+    Along(Unit<Vector3<f64>>),
+    /// The centre rests: $c'(t_i) = 0$ (β has no meaning and is 0).
+    Rest,
+}
+
+impl Tangent {
+    /// The unit direction, or the zero vector at a rest.
+    pub fn vector(&self) -> Vector3<f64> {
+        match self {
+            Tangent::Along(d) => d.into_inner(),
+            Tangent::Rest => Vector3::zeros(),
+        }
+    }
+
+    /// Whether the centre rests.
+    pub fn is_rest(&self) -> bool {
+        matches!(self, Tangent::Rest)
+    }
+}
+
+impl From<Unit<Vector3<f64>>> for Tangent {
+    fn from(d: Unit<Vector3<f64>>) -> Self {
+        Tangent::Along(d)
+    }
+}
+
+/// Where a position's tangent comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TangentSource {
+    /// Given with the data (a zero tangent given is a rest).
+    Given,
+    /// Estimated from the centres.
+    Estimated,
+    /// Not given, and the centre does not move next to the position (or reverses there).
+    Rest,
+}
+
+/// Validated centre data: one finite centre and one tangent per position, given where the
+/// data have one, estimated from the centres elsewhere, a rest where the centre stays put.
 ///
 /// Built only by [`CentreKeys::new`], so the fields are private.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CentreKeys {
     centres: Vec<Vector3<f64>>,
-    tangents: Vec<Unit<Vector3<f64>>>,
-    estimated: bool,
+    tangents: Vec<Tangent>,
+    sources: Vec<TangentSource>,
 }
 
 impl CentreKeys {
-    /// Validates centres $C_\ell$ and tangents $d_\ell$ (any positive length; they are
-    /// normalised). The tangents are either given at every position or at none; then they
-    /// are estimated from the centres by chord-length stencils
+    /// Validates centres $C_\ell$ and tangents $d_\ell$ (any length; they are normalised,
+    /// and a zero one is a rest). Tangents may be given at any of the positions; the others
+    /// are estimated by chord-length stencils within each stretch where the centre moves,
+    /// and are rests next to a step of at most [`REST_STEP`] times the largest
     /// ([maths §7](crate::maths#pose-only)).
     ///
     /// # Errors
@@ -31,15 +84,13 @@ impl CentreKeys {
         centres: &[Vector3<f64>],
         tangents: &[Option<Vector3<f64>>],
     ) -> Result<Self, CentreKeyError> {
-        let given = tangents.iter().filter(|t| t.is_some()).count();
-        if given != 0 && given != centres.len() {
-            let position = (0..centres.len())
-                .find(|&i| tangents.get(i).is_none_or(Option::is_none))
-                .unwrap_or(0);
-            let example = tangents.iter().position(Option::is_some).unwrap_or(0);
-            return Err(CentreKeyError::PartialTangents { position, example });
+        if tangents.len() > centres.len() {
+            return Err(CentreKeyError::TangentCount {
+                tangents: tangents.len(),
+                centres: centres.len(),
+            });
         }
-        let mut unit = Vec::with_capacity(given);
+        let mut given = vec![None; centres.len()];
         for (position, c) in centres.iter().enumerate() {
             if !c.is_finite() {
                 return Err(CentreKeyError::NonFiniteCentre { position });
@@ -49,20 +100,18 @@ impl CentreKeys {
                     return Err(CentreKeyError::NonFiniteTangent { position });
                 }
                 let len = d.norm();
-                if !(len > 0.0 && len.is_finite()) {
-                    return Err(CentreKeyError::ZeroTangent { position });
-                }
-                unit.push(Unit::new_unchecked(d / len));
+                given[position] = Some(if len > 0.0 {
+                    Tangent::Along(Unit::new_unchecked(d / len))
+                } else {
+                    Tangent::Rest
+                });
             }
         }
-        let estimated = given == 0;
-        if estimated {
-            unit = estimate_tangents(centres)?;
-        }
+        let (tangents, sources) = complete_tangents(centres, &given);
         Ok(Self {
             centres: centres.to_vec(),
-            tangents: unit,
-            estimated,
+            tangents,
+            sources,
         })
     }
 
@@ -81,46 +130,83 @@ impl CentreKeys {
         &self.centres
     }
 
-    /// The unit tangents (given or estimated).
-    pub fn tangents(&self) -> &[Unit<Vector3<f64>>] {
+    /// The tangents (given, estimated, or rests).
+    pub fn tangents(&self) -> &[Tangent] {
         &self.tangents
     }
 
-    /// Whether the tangents were estimated from the centres.
+    /// Where each tangent comes from.
+    pub fn sources(&self) -> &[TangentSource] {
+        &self.sources
+    }
+
+    /// Whether some tangent was not given (estimated, or a rest found in the centres).
     pub fn estimated(&self) -> bool {
-        self.estimated
+        self.sources.iter().any(|s| *s != TangentSource::Given)
     }
 }
 
-/// Unit tangents of the centre path: chord-length polynomial estimates (five points when
-/// available).
-fn estimate_tangents(centres: &[Vector3<f64>]) -> Result<Vec<Unit<Vector3<f64>>>, CentreKeyError> {
-    let mut spacing = Vec::with_capacity(centres.len().saturating_sub(1));
-    for (i, w) in centres.windows(2).enumerate() {
-        let h = (w[1] - w[0]).norm();
-        if !(h > 0.0 && h.is_finite()) {
-            return Err(CentreKeyError::CannotEstimate {
-                position: i,
-                next: i + 1,
-            });
-        }
-        spacing.push(h);
-    }
-    lagrange_slopes(centres, &spacing, TANGENT_STENCIL)
-        .into_iter()
-        .enumerate()
-        .map(|(i, d)| {
-            let n = d.norm();
-            if n > 0.0 && n.is_finite() {
-                Ok(Unit::new_unchecked(d / n))
+/// The tangents of the positions without one: chord-length polynomial slopes within each
+/// stretch of moving centres, rests next to a resting step.
+fn complete_tangents(
+    centres: &[Vector3<f64>],
+    given: &[Option<Tangent>],
+) -> (Vec<Tangent>, Vec<TangentSource>) {
+    let n = centres.len();
+    let mut tangents: Vec<Tangent> = given.iter().map(|t| t.unwrap_or(Tangent::Rest)).collect();
+    let mut sources: Vec<TangentSource> = given
+        .iter()
+        .map(|t| {
+            if t.is_some() {
+                TangentSource::Given
             } else {
-                Err(CentreKeyError::CannotEstimate {
-                    position: i,
-                    next: (i + 1).min(centres.len() - 1),
-                })
+                TangentSource::Rest
             }
         })
-        .collect()
+        .collect();
+    if given.iter().all(Option::is_some) {
+        return (tangents, sources);
+    }
+    let steps: Vec<f64> = centres.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
+    let largest = steps.iter().fold(0.0f64, |m, h| m.max(*h));
+    // an infinite step (coordinates near f64's limits) moves; a zero largest step rests
+    let moves = |h: f64| h > REST_STEP * largest && h > 0.0;
+    let mut start = 0;
+    while start < n {
+        let mut end = start;
+        while end + 1 < n && moves(steps[end]) {
+            end += 1;
+        }
+        if end > start {
+            let slopes =
+                lagrange_slopes(&centres[start..=end], &steps[start..end], TANGENT_STENCIL);
+            for (i, d) in slopes.into_iter().enumerate() {
+                let p = start + i;
+                if given[p].is_some() {
+                    continue;
+                }
+                let len = d.norm();
+                if len > TURNING_POINT && len.is_finite() {
+                    tangents[p] = Tangent::Along(Unit::new_unchecked(d / len));
+                    sources[p] = TangentSource::Estimated;
+                }
+            }
+        }
+        start = end + 1;
+    }
+    // a position next to a resting step rests, whatever its stretch's slope
+    for p in 0..n {
+        if given[p].is_some() {
+            continue;
+        }
+        let rests_left = p > 0 && !moves(steps[p - 1]);
+        let rests_right = p + 1 < n && !moves(steps[p]);
+        if rests_left || rests_right {
+            tangents[p] = Tangent::Rest;
+            sources[p] = TangentSource::Rest;
+        }
+    }
+    (tangents, sources)
 }
 
 #[cfg(test)]
@@ -132,10 +218,11 @@ mod tests {
     /// example's centre.
     fn worst_error(s: &[f64]) -> f64 {
         let c: Vec<Vector3<f64>> = s.iter().map(|s| spec::center(*s).0).collect();
-        let d = estimate_tangents(&c).unwrap();
+        let (d, sources) = complete_tangents(&c, &vec![None; c.len()]);
+        assert!(sources.iter().all(|s| *s == TangentSource::Estimated));
         s.iter()
             .zip(d)
-            .map(|(s, d)| d.angle(&spec::center(*s).1))
+            .map(|(s, d)| d.vector().angle(&spec::center(*s).1))
             .fold(0.0, f64::max)
     }
 
@@ -162,5 +249,70 @@ mod tests {
         let err = |h: f64| worst_error(&[1.0 - h, 1.0, 1.0 + h]);
         let (a, b) = (err(0.2), err(0.1));
         assert!(a / b > 3.0, "{a:e} {b:e}");
+    }
+}
+
+#[cfg(test)]
+mod rests {
+    use super::*;
+
+    fn keys(centres: &[[f64; 3]], tangents: &[Option<[f64; 3]>]) -> CentreKeys {
+        let c: Vec<Vector3<f64>> = centres.iter().map(|c| Vector3::from(*c)).collect();
+        let t: Vec<Option<Vector3<f64>>> = tangents.iter().map(|t| t.map(Vector3::from)).collect();
+        CentreKeys::new(&c, &t).unwrap()
+    }
+
+    #[test]
+    fn a_constant_centre_rests_everywhere() {
+        let k = keys(&[[1.0, 2.0, 3.0]; 5], &[]);
+        assert!(k.tangents().iter().all(Tangent::is_rest));
+        assert!(k.sources().iter().all(|s| *s == TangentSource::Rest));
+        assert!(k.estimated());
+    }
+
+    #[test]
+    fn a_stop_rests_at_both_ends_of_the_resting_step() {
+        let c = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [2.0, 1.0, 0.0],
+            [3.0, 1.0, 0.0],
+        ];
+        let k = keys(&c, &[]);
+        let rest: Vec<bool> = k.tangents().iter().map(Tangent::is_rest).collect();
+        assert_eq!(rest, [false, true, true, false, false]);
+        // the moving stretches are estimated on their own: 0 → 1 is a straight line
+        let d0 = k.tangents()[0].vector();
+        assert!((d0 - Vector3::x()).norm() < 1e-15, "{d0}");
+    }
+
+    #[test]
+    fn given_tangents_are_kept_and_the_others_estimated() {
+        let c = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]];
+        let k = keys(&c, &[None, Some([0.0, 3.0, 0.0]), None]);
+        assert_eq!(
+            k.sources(),
+            [
+                TangentSource::Estimated,
+                TangentSource::Given,
+                TangentSource::Estimated
+            ]
+        );
+        assert_eq!(k.tangents()[1].vector(), Vector3::y());
+        assert!((k.tangents()[0].vector() - Vector3::x()).norm() < 1e-15);
+        // a zero tangent given is a rest
+        let k = keys(&c, &[Some([0.0; 3]), None, None]);
+        assert_eq!(k.tangents()[0], Tangent::Rest);
+        assert_eq!(k.sources()[0], TangentSource::Given);
+    }
+
+    #[test]
+    fn a_symmetric_reversal_is_a_turning_point() {
+        // out and back along x: the slope at the far end vanishes
+        let c = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 0.0]];
+        let k = keys(&c, &[]);
+        assert_eq!(k.tangents()[1], Tangent::Rest);
+        assert!(!k.tangents()[0].is_rest() && !k.tangents()[2].is_rest());
     }
 }

@@ -99,7 +99,7 @@ pub use error::{
 pub use fit::{NonPositiveBeta, TranslationalPart, fit};
 pub use gram::ACCEPTABLE_RELATIVE_ERROR;
 pub use input::SegmentInput;
-pub use keys::CentreKeys;
+pub use keys::{CentreKeys, REST_STEP, Tangent, TangentSource};
 pub use options::{Coupling, FitOptions, Method, QUADRATURE_TOLERANCE, SegmentMethod, Settings};
 pub use solve::{TranslationalSegment, solve_segment};
 

@@ -24,6 +24,16 @@ pub struct TranslationalSegment {
     /// The equilibrated reciprocal condition estimate of the segment's linear system (1
     /// for the methods without one).
     pub rcond: f64,
+    /// Where the centre rests (zero tangent): β is 0 there for the energy methods and has
+    /// no effect for any method.
+    pub rests: [bool; 3],
+}
+
+impl TranslationalSegment {
+    /// The nodes whose β is ≤ 0 where the centre moves: its tangent is reversed there.
+    pub fn nonpositive_beta(&self) -> [bool; 3] {
+        std::array::from_fn(|i| !self.rests[i] && !(self.beta[i] > 0.0))
+    }
 }
 
 /// How a segment's unknowns were found: what the result reports besides them.
@@ -72,6 +82,9 @@ pub fn solve_segment(
             settings,
         ),
         SegmentMethod::Degree4 => {
+            if let Some(node) = (0..3).find(|&i| input.rests(i)) {
+                return Err(SegmentError::RestForDegree4 { node });
+            }
             let solved = degree4_beta(input).map_err(|s| SegmentError::Singular {
                 system: System::Degree4,
                 rcond: s.rcond,
@@ -138,6 +151,7 @@ fn build<const K: usize>(
         energy,
         quadrature_error: provenance.quadrature_error,
         rcond: provenance.rcond,
+        rests: [0, 1, 2].map(|i| input.rests(i)),
     })
 }
 

@@ -14,6 +14,10 @@ pub(crate) struct LocalSystem<const S: usize> {
 }
 
 /// $D_{ij} = d_i^\top d_j \int F_{i+3,j+3}$, $g_k = -d_k^\top \sum_i (\int F_{i,k+3}) C_i$.
+///
+/// Where the centre rests ($d_i = 0$) β_i does not enter $w$: its row and column of $D$
+/// vanish, and the row becomes $(\int F_{i+3,i+3})\,\beta_i = 0$, which pins β_i to 0
+/// without changing the scale of the matrix ([maths §5](crate::maths#translational-part)).
 fn d_and_g<const K: usize>(input: &SegmentInput, g: &Gram<K>) -> ([[f64; 3]; 3], [f64; 3]) {
     let (d, c) = (input.tangents(), input.centres());
     let mut dm = [[0.0; 3]; 3];
@@ -23,6 +27,9 @@ fn d_and_g<const K: usize>(input: &SegmentInput, g: &Gram<K>) -> ([[f64; 3]; 3],
             dm[j][i] = d[i].dot(&d[j]) * g.f[i + 3][j + 3];
         }
         rhs[i] = -(0..3).map(|k| d[i].dot(&c[k]) * g.f[k][i + 3]).sum::<f64>();
+        if input.rests(i) {
+            dm[i][i] = g.f[i + 3][i + 3];
+        }
     }
     (dm, rhs)
 }

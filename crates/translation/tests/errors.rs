@@ -36,28 +36,77 @@ fn centres_and_tangents_are_checked_once_by_their_keys() {
         centre_err(|d| d.tangents[4].z = f64::INFINITY),
         CentreKeyError::NonFiniteTangent { position: 4 }
     );
-    let e = centre_err(|d| d.tangents[1] = Vector3::zeros());
-    assert_eq!(e, CentreKeyError::ZeroTangent { position: 1 });
-    assert_eq!(e.to_string(), "position 1: the tangent has zero length");
     let d = spec::five_positions();
-    let mut partial: Vec<_> = d.tangents.iter().map(|t| Some(*t)).collect();
-    partial[3] = None;
+    let tangents: Vec<_> = d.tangents.iter().map(|t| Some(*t)).chain([None]).collect();
+    let e = CentreKeys::new(&d.centers, &tangents).unwrap_err();
     assert_eq!(
-        CentreKeys::new(&d.centers, &partial).unwrap_err(),
-        CentreKeyError::PartialTangents {
-            position: 3,
-            example: 0
+        e,
+        CentreKeyError::TangentCount {
+            tangents: 6,
+            centres: 5
         }
     );
-    // without tangents they are estimated, which needs distinct consecutive centres
+    assert_eq!(
+        e.to_string(),
+        "6 tangents given for 5 centres: give at most one per position"
+    );
+}
+
+#[test]
+fn rests_of_the_centre_pin_beta_to_zero_for_every_energy_method() {
+    // the centre stops at positions 1 and 2 (equal centres, no tangents there)
+    let d = spec::five_positions();
     let mut c = d.centers.clone();
     c[2] = c[1];
-    assert_eq!(
-        CentreKeys::new(&c, &[None; 5]).unwrap_err(),
-        CentreKeyError::CannotEstimate {
-            position: 1,
-            next: 2
+    let tangents: Vec<_> = (0..5)
+        .map(|i| (i != 1 && i != 2).then(|| d.tangents[i]))
+        .collect();
+    let keys = CentreKeys::new(&c, &tangents).unwrap();
+    assert!(keys.tangents()[1].is_rest() && keys.tangents()[2].is_rest());
+    let s = spline(&d);
+    for method in [
+        Method::FixedBeta(None),
+        Method::Degree5(Coupling::Local),
+        Method::Degree5(Coupling::Coupled),
+        Method::Degree6(Coupling::Local),
+        Method::Degree6(Coupling::Coupled),
+    ] {
+        let part = fit(&s, &keys, &FitOptions::DEFAULT.with_method(method.clone())).unwrap();
+        assert!(part.nonpositive_beta.is_empty(), "{method}");
+        for (k, seg) in part.segments.iter().enumerate() {
+            let r = s.segments()[k].r();
+            for (i, t) in s.segments()[k].nodes().into_iter().enumerate() {
+                let p = 2 * k + i;
+                // c interpolates, and its velocity vanishes exactly where the centre rests
+                let [w0, w1, _] = seg.w.eval_with_derivatives(t);
+                let [r0, r1, _] = r.eval_with_derivatives(t);
+                let centre = w0 / r0;
+                let velocity = (w1 * r0 - w0 * r1) / (r0 * r0);
+                assert!((centre - c[p]).norm() < 1e-12, "{method} {p}");
+                if p == 1 || p == 2 {
+                    assert!(velocity.norm() < 1e-11, "{method} {p}: {velocity}");
+                    assert!(seg.rests[i]);
+                    if !matches!(method, Method::FixedBeta(_)) {
+                        assert_eq!(seg.beta[i], 0.0, "{method} {p}");
+                    }
+                } else {
+                    assert!(velocity.norm() > 1e-3, "{method} {p}");
+                }
+            }
         }
+    }
+    // method (b) cannot keep it still, and says so
+    let e = fit(&s, &keys, &FitOptions::DEFAULT.with_method(Method::Degree4)).unwrap_err();
+    assert_eq!(
+        e,
+        TranslationError::Segment {
+            segment: 0,
+            error: SegmentError::RestForDegree4 { node: 1 }
+        }
+    );
+    assert_eq!(
+        e.to_string(),
+        "segment 0 (positions 0–2): the centre rests at the segment's middle position, and method deg4 cannot hold it still there; use deg5 or deg6"
     );
     let estimated = CentreKeys::new(&d.centers, &[None; 5]).unwrap();
     assert!(estimated.estimated() && !centre_keys(&d).estimated());
