@@ -82,7 +82,8 @@ pub(crate) enum Infeasible {
     BackwardsMiddle { segment: usize, phi: f64 },
     /// The conditions contradict each other (given velocities no cubic can meet).
     Inconsistent { segment: usize, residual: f64 },
-    /// A given middle velocity makes the cubic reach the middle rotation through $-Q_2$.
+    /// The scale λ₂, where it is an unknown, is not positive: the cubic reaches the middle
+    /// rotation through $-Q_2$.
     NegativeLambda { segment: usize, lambda2: f64 },
     /// The factorisation failed (only under severe rounding).
     Singular,
@@ -153,10 +154,8 @@ struct Layout {
     omega: Vec<Option<usize>>,
     /// Per segment: μ₂, φ₂ of a given middle velocity (μ₂ alone at a given rest).
     middle: Vec<[Option<usize>; 2]>,
-    /// Per segment: λ₂ where the middle velocity is given (else λ₂ = 1).
+    /// Per segment: λ₂ where it is an unknown (else λ₂ = 1).
     lambda: Vec<Option<usize>>,
-    /// Per knot: the first unknown of the knot and of the segment after it.
-    starts: Vec<usize>,
     count: usize,
 }
 
@@ -172,9 +171,7 @@ impl Layout {
         let (mut mu, mut phi, mut omega) = (Vec::new(), Vec::new(), Vec::new());
         let mut middle = Vec::new();
         let mut lambda = Vec::new();
-        let mut starts = Vec::with_capacity(n + 1);
         for j in 0..=n {
-            starts.push(count.get());
             let sides = [j > 0, j < n];
             let m = sides.map(|s| s.then(&mut next));
             mu.push(m);
@@ -196,7 +193,15 @@ impl Layout {
                 }
             }
             if j < n {
-                lambda.push((!matches!(run.middles[j], Middle::Free)).then(&mut next));
+                // λ₂ is an unknown where the middle velocity is given, and where a rest and
+                // no chosen direction bound the segment (a rest leaves one unknown, μ, for
+                // its side: without λ₂ the four value equations would have three)
+                let chosen =
+                    matches!(run.knots[j], Knot::Free) || matches!(run.knots[j + 1], Knot::Free);
+                let rest =
+                    matches!(run.knots[j], Knot::Rest) || matches!(run.knots[j + 1], Knot::Rest);
+                let free_scale = !matches!(run.middles[j], Middle::Free) || (rest && !chosen);
+                lambda.push(free_scale.then(&mut next));
                 middle.push(match run.middles[j] {
                     Middle::Fixed(_) => [Some(next()), Some(next())],
                     Middle::Rest => [Some(next()), None],
@@ -210,7 +215,6 @@ impl Layout {
             omega,
             middle,
             lambda,
-            starts,
             count: count.get(),
         }
     }
@@ -304,8 +308,8 @@ impl Problem {
             let (h, dh) = hermite(run.t2[s]);
             // q(t₂) = λ₂Q₂: with a free middle the chosen cubic passes through the unit
             // quaternion itself (λ₂ = 1; a free scale would let the energy shrink the cubic
-            // towards the origin, maths §4b); with a given middle velocity λ₂ is an unknown,
-            // as in (1)
+            // towards the origin, maths §4b); with a given middle velocity, or between a
+            // rest and no chosen direction, λ₂ is an unknown, as in (1)
             let fixed_scale = if layout.lambda[s].is_some() { 0.0 } else { 1.0 };
             let value_rhs = q2 * fixed_scale - (q1 * h[0] + q3 * h[2]);
             let slope_rhs = -(q1 * dh[0] + q3 * dh[2]);
@@ -430,77 +434,19 @@ fn independent(rows: &[(Vec<(usize, f64)>, f64)]) -> Independent {
     Independent { columns, rows: out }
 }
 
-/// The regularisation of the quasi-definite factorisation relative to the energy's scale:
-/// small enough that the refinement steps remove its effect to rounding (each divides the
-/// error by about $10^{10}$ over the system's condition), large enough to keep every pivot
-/// away from zero where the energy alone does not involve an unknown.
-const REGULARISATION: f64 = 1e-10;
-
-/// Solves the symmetric indefinite system of `triplets` (both triangles, duplicates
-/// summed, in a banded order; `signs` +1 for the unknowns and −1 for the conditions'
-/// multipliers) for `rhs`: a sparse $LDL^\top$ of the quasi-definite matrix with $+\delta$
-/// added on the unknowns' diagonal and $-\delta$ on the multipliers' (faer; quasi-definite
-/// matrices factor stably in any order, so the banded order is kept), then
-/// [`REFINEMENTS`] steps of iterative refinement against the unregularised matrix.
-fn solve_quasi_definite(
-    signs: &[i8],
+/// Solves the system of `triplets` (duplicates summed) for `rhs` by faer's sparse LU with
+/// partial pivoting, then iterative refinement until the residual stops falling.
+fn solve_lu(
     triplets: &[Triplet<usize, usize, f64>],
     rhs: &faer::Mat<f64>,
-    energy_scale: f64,
 ) -> Result<faer::Mat<f64>, Infeasible> {
-    use faer::dyn_stack::{MemBuffer, MemStack};
-    use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
-    use faer::sparse::linalg::cholesky::{
-        CholeskySymbolicParams, SymmetricOrdering, factorize_symbolic_cholesky,
-    };
-    use faer::{Conj, Par, Side};
-    let delta = REGULARISATION * energy_scale.max(1e-300);
-    let mut upper: Vec<Triplet<usize, usize, f64>> = triplets
-        .iter()
-        .filter(|t| t.row <= t.col)
-        .copied()
-        .collect();
-    let n = signs.len();
-    for (i, s) in signs.iter().enumerate() {
-        upper.push(Triplet::new(i, i, f64::from(*s) * delta));
-    }
-    let matrix = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &upper)
+    use faer::linalg::solvers::Solve;
+    let n = rhs.nrows();
+    let matrix = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, triplets)
         .map_err(|_| Infeasible::Singular)?;
-    // the upper triangle: faer's simplicial factorisation works on it, and without a
-    // permutation it takes the matrix as given
-    let symbolic = factorize_symbolic_cholesky(
-        matrix.symbolic(),
-        Side::Upper,
-        SymmetricOrdering::Identity,
-        CholeskySymbolicParams::default(),
-    )
-    .map_err(|_| Infeasible::Singular)?;
-    let mut values = vec![0.0; symbolic.len_val()];
-    let mut buffer = MemBuffer::new(
-        symbolic
-            .factorize_numeric_ldlt_scratch::<f64>(Par::Seq, Default::default())
-            .or(symbolic.solve_in_place_scratch::<f64>(1, Par::Seq)),
-    );
-    let stack = MemStack::new(&mut buffer);
-    let ldlt = symbolic
-        .factorize_numeric_ldlt(
-            &mut values,
-            matrix.as_ref(),
-            Side::Upper,
-            LdltRegularization {
-                dynamic_regularization_signs: Some(signs),
-                dynamic_regularization_delta: delta,
-                dynamic_regularization_epsilon: delta * 1e-3,
-            },
-            Par::Seq,
-            stack,
-            Default::default(),
-        )
-        .map_err(|_| Infeasible::Singular)?;
+    let lu = matrix.sp_lu().map_err(|_| Infeasible::Singular)?;
     let mut solution = rhs.clone();
-    ldlt.solve_in_place_with_conj(Conj::No, solution.as_mut(), Par::Seq, stack);
-    // refinement until the residual stops falling (it falls by the regularisation over the
-    // system's condition per step: fast for well-posed runs, slower near singular ones)
+    lu.solve_in_place(solution.as_mut());
     let mut last = f64::INFINITY;
     for _ in 0..REFINEMENTS {
         let mut residual = rhs.clone();
@@ -512,7 +458,7 @@ fn solve_quasi_definite(
             break;
         }
         last = size;
-        ldlt.solve_in_place_with_conj(Conj::No, residual.as_mut(), Par::Seq, stack);
+        lu.solve_in_place(residual.as_mut());
         for i in 0..n {
             solution[(i, 0)] += residual[(i, 0)];
         }
@@ -549,56 +495,32 @@ pub(crate) fn solve(run: &Run) -> Result<Vec<Solved>, Infeasible> {
     let scale = (diag_h / diagonal_entries.max(1) as f64).sqrt().max(1e-150);
     let n_y: usize = blocks.iter().map(|b| b.rows.len()).sum();
     let n = n_x + n_y;
-    // a banded order: each knot's unknowns (with the next segment's), then the conditions
-    // of the segment before it, so that the factorisation needs no fill-reducing ordering
-    let mut position = vec![0usize; n];
-    let mut signs = Vec::with_capacity(n);
-    let mut next = 0;
-    let mut multiplier = n_x;
-    for j in 0..p.layout.starts.len() {
-        let end = p.layout.starts.get(j + 1).copied().unwrap_or(n_x);
-        for i in p.layout.starts[j]..end {
-            position[i] = next;
-            signs.push(1i8);
-            next += 1;
-        }
-        if let Some(block) = j.checked_sub(1).and_then(|s| blocks.get(s)) {
-            for _ in &block.rows {
-                position[multiplier] = next;
-                signs.push(-1i8);
-                multiplier += 1;
-                next += 1;
-            }
-        }
-    }
     let mut triplets = Vec::with_capacity(2 * p.hessian.len() + 2 * n_y * 16);
     for t in &p.hessian {
-        let (r, c) = (position[t.row], position[t.col]);
-        triplets.push(Triplet::new(r, c, t.val));
-        if r != c {
-            triplets.push(Triplet::new(c, r, t.val));
+        triplets.push(Triplet::new(t.row, t.col, t.val));
+        if t.row != t.col {
+            triplets.push(Triplet::new(t.col, t.row, t.val));
         }
     }
     let mut rhs = faer::Mat::<f64>::zeros(n, 1);
     for i in 0..n_x {
-        rhs[(position[i], 0)] = -p.gradient[i];
+        rhs[(i, 0)] = -p.gradient[i];
     }
     let mut row = n_x;
     for block in &blocks {
         for (coefficients, b) in &block.rows {
-            let r = position[row];
             for (c, a) in block.columns.iter().zip(coefficients) {
                 if *a != 0.0 {
-                    triplets.push(Triplet::new(r, position[*c], scale * a));
-                    triplets.push(Triplet::new(position[*c], r, scale * a));
+                    triplets.push(Triplet::new(row, *c, scale * a));
+                    triplets.push(Triplet::new(*c, row, scale * a));
                 }
             }
-            rhs[(r, 0)] = scale * b;
+            rhs[(row, 0)] = scale * b;
             row += 1;
         }
     }
-    let solution = solve_quasi_definite(&signs, &triplets, &rhs, scale * scale)?;
-    let x: Vec<f64> = (0..n_x).map(|i| solution[(position[i], 0)]).collect();
+    let solution = solve_lu(&triplets, &rhs)?;
+    let x: Vec<f64> = (0..n_x).map(|i| solution[(i, 0)]).collect();
     if !x.iter().all(|v| v.is_finite()) {
         return Err(Infeasible::Singular);
     }

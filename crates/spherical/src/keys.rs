@@ -288,3 +288,72 @@ fn estimate_velocities(
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rational_motion_testkit::spec;
+
+    /// The worst angle between the estimated and the exact velocity directions of the
+    /// worked example's rotations on $[0, 2]$ at `n + 1` equally spaced parameters.
+    fn worst_error(n: usize) -> f64 {
+        let s: Vec<f64> = (0..=n).map(|i| 2.0 * i as f64 / n as f64).collect();
+        let d = spec::sample(&s);
+        let keys = RotationKeys::from_quaternions(&d.rotations, &[]).unwrap();
+        (0..=n)
+            .map(|i| {
+                let (u, exact) = (keys.estimate(i).unwrap(), d.velocities[i]);
+                let (a, b) = (u.coords, exact.coords);
+                a.angle(&b)
+            })
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn velocity_estimates_converge_at_fourth_order() {
+        let (a, b, c) = (worst_error(16), worst_error(32), worst_error(64));
+        // five-point stencils: 16 per halving asymptotically (second order would give 4);
+        // measured 9.7 and 18.6, still approaching it at these spacings
+        assert!(a / b > 8.0 && b / c > 12.0, "{a:e} {b:e} {c:e}");
+        assert!(c < 1e-4, "{c:e}");
+    }
+
+    #[test]
+    fn rests_split_the_estimates_and_given_data_are_kept() {
+        let d = spec::sample(&[0.0, 0.3, 0.6, 0.6, 0.9, 1.2, 1.5]);
+        let mut keys: Vec<RotationKey> = d
+            .rotations
+            .iter()
+            .map(|q| RotationKey {
+                rotation: *q,
+                velocity: None,
+            })
+            .collect();
+        keys[5].velocity = Some(Velocity::Quaternion(d.velocities[5] * 3.0));
+        keys[6].velocity = Some(Velocity::Fixed(Vector3::zeros()));
+        let k = RotationKeys::new(&keys).unwrap();
+        // positions 2 and 3 coincide: each is next to a rest, the others are not
+        let rests: Vec<bool> = (0..7).map(|p| k.rests_next_to(p)).collect();
+        assert_eq!(rests, [false, false, true, true, false, false, false]);
+        // estimates within 0..=2 and 3..=6, none where the velocity is given
+        assert!((0..5).all(|p| k.estimate(p).is_some()));
+        assert!(k.estimate(5).is_none() && k.estimate(6).is_none());
+        // a given velocity is kept (its length too), a zero angular velocity is a rest
+        assert!((k.given(5).unwrap() - d.velocities[5] * 3.0).norm() < 1e-15);
+        assert_eq!(k.given(6).unwrap().norm_squared(), 0.0);
+        assert!(!k.pose_only());
+        // the stencil at 2 uses 0, 1, 2 only (three points, one-sided, spacing 0.3):
+        // second-order, measured 0.18 rad
+        let angle = k.estimate(2).unwrap().coords.angle(&d.velocities[2].coords);
+        assert!(angle < 0.25, "{angle}");
+    }
+
+    #[test]
+    fn a_lone_position_between_rests_has_no_estimate() {
+        let q = Quaternion::new(1.0, 0.0, 0.0, 0.0);
+        let r = *UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.5).quaternion();
+        let k = RotationKeys::from_quaternions(&[q, q, r], &[]).unwrap();
+        assert!(k.estimate(0).is_none() && k.estimate(1).is_some());
+        assert!(k.rests_next_to(0) && k.rests_next_to(1) && !k.rests_next_to(2));
+    }
+}

@@ -1,7 +1,10 @@
-//! The spherical part of a rational spline motion of degree six: the unique cubic
-//! quaternion spline that interpolates rotations and velocity data with $G^1$ continuity,
-//! in closed form ([maths §3–§4](crate::maths#spherical-part), after Krajnc, Počkaj,
-//! Vitrih, *Construction of low degree rational motions*, JCAM 256 (2014) 92–103).
+//! The spherical part of a rational spline motion of degree six: a cubic quaternion spline
+//! that interpolates rotations, and the velocity data where they are given, with $G^1$
+//! continuity — in closed form where the data determine it
+//! ([maths §3–§4](crate::maths#spherical-part), after Krajnc, Počkaj, Vitrih,
+//! *Construction of low degree rational motions*, JCAM 256 (2014) 92–103), and as the
+//! fairest cubic spline meeting the data everywhere else
+//! ([maths §4b](crate::maths#spherical-energy)).
 //!
 //! ```
 //! use nalgebra::Quaternion;
@@ -44,7 +47,42 @@
 //! interpolant of the end data, and meets the middle conditions to rounding.
 //!
 //! The input is validated once, by [`RotationKeys::new`]: counts, finiteness,
-//! normalisation, sign alignment, and velocity estimates for pose-only rotations.
+//! normalisation, sign alignment, and velocity estimates where velocities are missing.
+//!
+//! # Every input
+//!
+//! Velocities may be given at all, some or none of the positions; a zero angular velocity,
+//! or (where none is given) two consecutive rotations within [`REST_ANGLE`], is a rest.
+//! [`SphericalSpline::fit_with`] uses the closed form where the given velocities determine
+//! the cubic, or where estimated ones make a trustworthy one ([`TRUST_ESTIMATES_ABOVE`],
+//! [`TRUST_SHAPE_ABOVE`]); on every other segment it chooses the cubic of least
+//! $\sum_k L_k^{-3}\int|q_k''|^2$ that interpolates the rotations, honours every given
+//! velocity and rest, and keeps $G^1$ at the knots, for middle parameters from the rotation
+//! angles ([`Spacing`]). Constant orientations stay exactly constant, rotations about one
+//! axis stay on it, and data near such configurations give nearly the same spline.
+//! [`SphericalSpline::sources`] says where each velocity came from.
+//!
+//! ```
+//! use nalgebra::{UnitQuaternion, Vector3};
+//! use rational_motion_spherical::{Mode, RotationKey, RotationKeys, SphericalSpline, VelocitySource};
+//!
+//! // A turntable: five poses about z, no velocities. The closed form's determinants vanish
+//! // (every rotation lies in one plane of ℍ); the chosen spline stays on the axis.
+//! let keys: Vec<RotationKey> = [0.0, 0.3, 0.7, 1.2, 1.5]
+//!     .map(|a| RotationKey {
+//!         rotation: *UnitQuaternion::from_axis_angle(&Vector3::z_axis(), a).quaternion(),
+//!         velocity: None,
+//!     })
+//!     .to_vec();
+//! let spline = SphericalSpline::fit(&RotationKeys::new(&keys)?, Mode::Strict)?;
+//! assert!(spline.segments().iter().all(|s| !s.is_closed_form()));
+//! assert_eq!(spline.sources()[2], VelocitySource::Chosen);
+//! for j in 0..=20 {
+//!     let q = spline.q(j as f64 / 10.0)?;
+//!     assert!(q.i.abs() < 1e-15 && q.j.abs() < 1e-15);
+//! }
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 //!
 //! When is smooth data admissible? Dense sampling alone does not guarantee (6): a segment
 //! whose three positions straddle a sign change of $\det(Q, Q', Q'', Q''')$, the torsion
@@ -76,9 +114,10 @@ pub use admissibility::{Admissibility, AdmissibilityCondition};
 pub use alphas::{ACCURATE_BELOW, Alphas, DETERMINANT_TOLERANCE, ExistenceDeterminant};
 pub use keys::{KeyError, REST_ANGLE, RotationKey, RotationKeys, SAME_ROTATION, Velocity};
 pub use segment::{NORM_TOLERANCE, SegmentError, SphericalSegment, check_norm};
-pub use spacing::{ANGLE_FLOOR, Spacing};
+pub use spacing::{ANGLE_FLOOR, RELATIVE_FLOOR, Spacing};
 pub use spline::{
-    Mode, SphericalError, SphericalSpline, TRUST_ESTIMATES_ABOVE, TRUST_SHAPE_ABOVE, VelocitySource,
+    Construction, Mode, SphericalError, SphericalSpline, TRUST_ESTIMATES_ABOVE, TRUST_SHAPE_ABOVE,
+    VelocitySource,
 };
 
 #[doc = include_str!("../maths.md")]

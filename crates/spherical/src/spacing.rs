@@ -9,10 +9,14 @@ use rational_motion_quat::rotation_angle;
 /// a parametrisation ([maths §4b](crate::maths#spherical-energy)).
 pub const ANGLE_FLOOR: f64 = 1e-3;
 
+/// The smallest interval size relative to the mean size ([`Spacing`]).
+pub const RELATIVE_FLOOR: f64 = 1e-3;
+
 /// One positive size per interval between consecutive positions (2N of them):
 /// $\ell_i = \sqrt{\theta_i^2 + (\theta_f\,c_i)^2}$ with the rotation angle $\theta_i$, the
 /// floor $\theta_f$ = [`ANGLE_FLOOR`] and the centre step $c_i$ relative to the mean
-/// (1 when the centres are not known or do not move). A minimal-energy segment over
+/// (1 when the centres are not known or do not move), and at least [`RELATIVE_FLOOR`] times
+/// the mean size. A minimal-energy segment over
 /// intervals $a, b$ puts its middle position at $t_2 = \ell_a/(\ell_a + \ell_b)$ and has size
 /// $L = \ell_a + \ell_b$.
 #[derive(Debug, Clone, PartialEq)]
@@ -54,6 +58,14 @@ impl Spacing {
                 let floor = floor.max(ANGLE_FLOOR * 1e-6);
                 theta.hypot(floor)
             })
+            .collect::<Vec<f64>>();
+        // and no interval is smaller than RELATIVE_FLOOR of the mean: the energy weighs a
+        // segment by L⁻³, and a rest's size of ~10⁻⁹ beside moving ones of ~1 would scale
+        // its weight by 10²⁷
+        let mean_size = sizes.iter().sum::<f64>() / sizes.len().max(1) as f64;
+        let sizes = sizes
+            .into_iter()
+            .map(|l| l.max(RELATIVE_FLOOR * mean_size))
             .collect();
         Self { sizes }
     }

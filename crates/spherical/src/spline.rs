@@ -23,6 +23,22 @@ pub enum Mode {
     Lenient,
 }
 
+/// Where the closed form may be used.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Construction {
+    /// The closed form where the given velocities determine the cubic, or where estimated
+    /// ones are trustworthy ([`TRUST_ESTIMATES_ABOVE`]); the minimal-energy construction
+    /// elsewhere. The most accurate: the closed form converges at order ≈ 5 with estimated
+    /// velocities ([maths §4b](crate::maths#spherical-energy)).
+    #[default]
+    Hybrid,
+    /// The closed form only where all three velocities are given; every other segment by
+    /// the minimal-energy construction, without velocity estimates. It depends continuously
+    /// on the data everywhere (noisy data never switch between constructions), at
+    /// approximation order ≈ 3.
+    MinimalEnergy,
+}
+
 /// Where a position's velocity quaternion comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VelocitySource {
@@ -160,10 +176,29 @@ impl SphericalSpline {
         spacing: &Spacing,
         mode: Mode,
     ) -> Result<Self, SphericalError> {
+        Self::fit_with_construction(keys, spacing, mode, Construction::Hybrid)
+    }
+
+    /// [`SphericalSpline::fit_with`] with the choice of where the closed form may be used
+    /// ([`Construction`]).
+    ///
+    /// # Errors
+    /// As [`SphericalSpline::fit_with`].
+    pub fn fit_with_construction(
+        keys: &RotationKeys,
+        spacing: &Spacing,
+        mode: Mode,
+        construction: Construction,
+    ) -> Result<Self, SphericalError> {
         let n = keys.segment_count();
         let rotations = keys.rotations();
         let known: Vec<Known> = (0..rotations.len())
-            .map(|p| Known::of(keys, p, p % 2 == 0))
+            .map(|p| match Known::of(keys, p, p % 2 == 0) {
+                Known::Estimated(_) if construction == Construction::MinimalEnergy => {
+                    Known::Unknown
+                }
+                k => k,
+            })
             .collect();
         // 1. the closed form where the velocities allow it
         let closed = map_pieces(n, |k| {
@@ -217,9 +252,14 @@ impl SphericalSpline {
                     k += 1;
                     continue;
                 }
+                // a run ends at a knot whose direction is not chosen (given, or a rest): the
+                // segments on its two sides share no unknown there and are solved apart
                 let first = k;
                 while k < n && closed[k].is_none() {
                     k += 1;
+                    if matches!(known[2 * k], Known::Given(_) | Known::Rest) {
+                        break;
+                    }
                 }
                 let last = k - 1;
                 match solve_run(keys, spacing, &known, &closed, first, last) {
@@ -238,7 +278,7 @@ impl SphericalSpline {
             for &j in &demoted {
                 closed[j] = None;
             }
-            // the runs that now take in a demoted segment are solved again
+            // the runs next to a demoted segment are solved again
             for &j in &demoted {
                 let mut lo = j;
                 while lo > 0 && closed[lo - 1].is_none() {
@@ -504,6 +544,16 @@ fn solve_run(
                 first + segment,
                 SegmentError::GivenVelocityBackwards { node: 1, phi },
             ));
+        }
+        // a segment held by a shared estimate may have too few unknowns for its conditions:
+        // the estimate's neighbour joins the run, and the direction becomes the run's
+        Err(
+            Infeasible::Inconsistent { segment, .. } | Infeasible::NegativeLambda { segment, .. },
+        ) if [segment, segment + 1]
+            .into_iter()
+            .any(|knot| shared(knot) && neighbour(knot).is_some()) =>
+        {
+            vec![segment, segment + 1]
         }
         Err(Infeasible::Inconsistent { segment, residual }) => {
             return Err(fail(

@@ -6,8 +6,8 @@ mod common;
 use common::fit;
 use nalgebra::Quaternion;
 use rational_motion_quat::rotation_angle;
-use rational_motion_spherical::Mode;
-use rational_motion_testkit::spec;
+use rational_motion_spherical::{Construction, Mode, Spacing, SphericalSpline};
+use rational_motion_testkit::{TumblingBody, spec};
 
 /// The angle between rotation `q` and the nearest rotation of q̃ on [lo, hi], by golden
 /// section search on sin²(angle/2) (smooth at the minimum), then the accurate
@@ -93,4 +93,71 @@ fn the_distance_measure_resolves_tiny_angles() {
         ((d - expected) / expected).abs() < 1e-3,
         "{d:e} vs {expected:e}"
     );
+}
+
+/// The largest geometric rotation error of a pose-only spline of `keys` rotations of the
+/// tumbling body over its whole range, and the number of closed-form segments.
+fn tumbling_error(keys: usize, construction: Construction) -> (f64, usize) {
+    let body = TumblingBody::new(6.0);
+    let d = body.sample_uniform(keys);
+    let k = common::keys(&d.rotations, &[]).unwrap();
+    let spline = SphericalSpline::fit_with_construction(
+        &k,
+        &Spacing::of_rotations(k.rotations()),
+        Mode::Strict,
+        construction,
+    )
+    .unwrap();
+    let mut worst = 0.0f64;
+    for seg in 0..spline.segment_count() {
+        let (s0, s1) = (d.s[2 * seg], d.s[2 * seg + 2]);
+        let pad = 0.5 * (s1 - s0);
+        for j in 0..=20 {
+            let q = spline.q(seg as f64 + j as f64 / 20.0).unwrap();
+            let (e, _) = rational_motion_testkit::distance_to_curve(
+                &q,
+                |s| body.rotation(s).0,
+                (s0 - pad).max(0.0),
+                (s1 + pad).min(body.duration()),
+            );
+            worst = worst.max(e);
+        }
+    }
+    let closed = spline
+        .segments()
+        .iter()
+        .filter(|s| s.is_closed_form())
+        .count();
+    (worst, closed)
+}
+
+#[test]
+fn pose_only_orders_of_the_two_constructions() {
+    // maths §4b: the closed form with five-point estimates converges at order ≈ 5 and takes
+    // every segment of this smooth motion; the minimal-energy construction everywhere at
+    // order ≈ 3. Each halving of the spacing divides the error by 2^order.
+    let keys = [17, 33, 65];
+    let hybrid: Vec<(f64, usize)> = keys
+        .iter()
+        .map(|&n| tumbling_error(n, Construction::Hybrid))
+        .collect();
+    let energy: Vec<(f64, usize)> = keys
+        .iter()
+        .map(|&n| tumbling_error(n, Construction::MinimalEnergy))
+        .collect();
+    println!("hybrid {hybrid:?}\nminimal energy {energy:?}");
+    for (i, &n) in keys.iter().enumerate() {
+        assert_eq!(hybrid[i].1, (n - 1) / 2, "every segment by the closed form");
+        assert_eq!(energy[i].1, 0);
+        // the hybrid is the more accurate at every density
+        assert!(hybrid[i].0 < energy[i].0, "{n} keys");
+    }
+    for w in hybrid.windows(2) {
+        let order = (w[0].0 / w[1].0).log2();
+        assert!(order > 4.5 && order < 5.5, "hybrid order {order}");
+    }
+    for w in energy.windows(2) {
+        let order = (w[0].0 / w[1].0).log2();
+        assert!(order > 2.7 && order < 3.5, "minimal-energy order {order}");
+    }
 }

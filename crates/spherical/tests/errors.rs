@@ -7,7 +7,7 @@ use nalgebra::Quaternion;
 use rational_motion_quat::{QuatPoly, det4};
 use rational_motion_spherical::{
     AdmissibilityCondition, ExistenceDeterminant, KeyError, Mode, RotationKey, RotationKeys,
-    SegmentError, SphericalError, SphericalSegment, SphericalSpline, Velocity, VelocitySource,
+    SegmentError, SphericalError, SphericalSegment, SphericalSpline, VelocitySource,
 };
 use rational_motion_testkit::spec;
 
@@ -135,15 +135,23 @@ fn repeated_rotations_with_given_velocities_name_what_to_drop() {
             && e_string(&e).contains("drop the velocity of its middle position"),
         "{e:?}"
     );
-    // without the repeated position's velocity data it fits: the body rests at 0 and 1
-    let v = [d.velocities[0], d.velocities[1], d.velocities[2]];
+    // as poses only it fits: the body rests at 0 and 1, then turns
     let keys = RotationKeys::new(&[0, 1, 2].map(|i| RotationKey {
         rotation: r[i],
-        velocity: (i == 2).then(|| Velocity::Quaternion(v[i])),
+        velocity: None,
     }))
     .unwrap();
     let spline = SphericalSpline::fit(&keys, Mode::Strict).unwrap();
-    assert!(!spline.segments()[0].is_closed_form());
+    // (the middle is no knot: its velocity is chosen, and nearly zero)
+    assert_eq!(
+        spline.sources(),
+        [
+            VelocitySource::Rest,
+            VelocitySource::Chosen,
+            VelocitySource::Chosen
+        ]
+    );
+    assert!(spline.velocities()[1].norm() < 1e-6 * spline.velocities()[2].norm());
 }
 
 fn e_string(e: &Failure) -> String {
@@ -160,12 +168,19 @@ fn antipodal_rotations_are_the_same_rotation() {
     let d = spec::three_positions();
     let mut r = d.rotations.clone();
     r[2] = -r[0];
-    match segment_err(&r, &d.velocities) {
-        SegmentError::GivenVelocityBackwards { node: 1, phi } => {
-            assert!(phi <= 0.0 && phi > -1e-9, "{phi:e}");
-        }
-        other => panic!("unexpected {other:?}"),
-    }
+    // (which of its conditions fails first depends on rounding: the data sit exactly on
+    // the boundary, with a speed factor of 0)
+    let e = segment_err(&r, &d.velocities);
+    assert!(
+        matches!(
+            e,
+            SegmentError::GivenVelocityBackwards { .. }
+                | SegmentError::VanishingNorm { .. }
+                | SegmentError::Contradictory { .. }
+        ),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("drop"), "{e}");
 }
 
 #[test]
