@@ -1,5 +1,6 @@
-//! Full fits of 2001 positions (1000 segments) of the seeded helical motion, one pose
-//! evaluation, and batch sampling of 100 000 poses into a buffer.
+//! Full fits of 2001 positions (1000 segments) of the seeded helical motion (with its
+//! derivative data, and pose-only) and of a random walk of rotations, one pose evaluation,
+//! and batch sampling of 100 000 poses into a buffer.
 //!
 //! `motion/fit_*` run single-threaded (inside a one-thread rayon pool when the `parallel`
 //! feature is on); `motion/fit_*_parallel/1000` use every core.
@@ -8,8 +9,8 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use nalgebra::Isometry3;
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
-use rational_motion::{Coupling, FitOptions, Method, fit};
-use rational_motion_benches::{data, single_threaded};
+use rational_motion::{Coupling, FitOptions, HermiteData, Method, fit};
+use rational_motion_benches::{data, pose_only_data, random_walk, single_threaded};
 use std::hint::black_box;
 
 fn fits(c: &mut Criterion) {
@@ -32,6 +33,15 @@ fn fits(c: &mut Criterion) {
             &options,
             |b, o| b.iter(|| fit(black_box(&d), o).unwrap()),
         );
+    }
+    // pose-only: estimated velocities and the closed form where they are trustworthy (the
+    // helical motion: every segment), and the SciPy users' random walk (mostly chosen)
+    let pose_only = pose_only_data(2001);
+    let walk = HermiteData::new(&random_walk(2001, 0)).unwrap();
+    for (name, data) in [("fit_pose_only", &pose_only), ("fit_pose_only_walk", &walk)] {
+        g.bench_with_input(BenchmarkId::new(name, 1000), data, |b, d| {
+            single_threaded(|| b.iter(|| fit(black_box(d), &FitOptions::DEFAULT).unwrap()))
+        });
     }
     g.finish();
 }

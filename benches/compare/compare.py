@@ -1,8 +1,13 @@
 #!/usr/bin/env python3
 """Side-by-side: rational-motion against SciPy's RotationSpline and Slerp.
 
-Same keys (the 2001 rotations of the benchmark motion), same number of samples
-(100 001), per-key build time and per-sample evaluation time, median of repeated runs.
+Speed: same keys (the 2001 rotations of the benchmark motion), same number of samples
+(100 001), per-key build time and per-sample evaluation time, median of repeated runs; and
+the random walk SciPy users benchmark with, Rotation.from_rotvec(cumsum(normal(0.05))).
+
+Accuracy: a tumbling rigid body at 9, 17, 33 and 65 pose-only keys, the largest geometric
+rotation error of both interpolants against the exact motion, over the whole range and
+over its central half (RotationSpline's end conditions cost it order at the ends).
 
 Our build does much more than theirs: the spherical solve (rotation) *and* the
 translational part with its energy minimisation (degree 5, local), giving an exact
@@ -38,18 +43,35 @@ def median_time(f, repeat):
     return times[len(times) // 2]
 
 
+def to_rotation(q):
+    q = np.array(q)
+    return Rotation.from_quat(np.column_stack([q[:, 1], q[:, 2], q[:, 3], q[:, 0]]))  # scalar last
+
+
+def run(root, *args):
+    return subprocess.run(
+        ["cargo", "run", "--quiet", "--release", "-p", "rational-motion-benches",
+         "--example", "compare_data", "--", *args],
+        cwd=root, check=True, stdout=subprocess.PIPE, text=True).stdout
+
+
 def main():
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     with tempfile.TemporaryDirectory() as d:
-        subprocess.run(
-            ["cargo", "run", "--quiet", "--release", "-p", "rational-motion-benches",
-             "--example", "compare_data", "--", d],
-            cwd=root, check=True, stdout=subprocess.DEVNULL)
+        run(root, d)
         keys = json.load(open(os.path.join(d, "keys.json")))
         ours = json.load(open(os.path.join(d, "ours.json")))
+        walk = json.load(open(os.path.join(d, "walk.json")))
+        # SciPy on the tumbling body's keys, sampled where we compare
+        for n in (9, 17, 33, 65):
+            t = json.load(open(os.path.join(d, f"tumbling_{n}.json")))
+            spline = RotationSpline(np.array(t["s"]), to_rotation(t["rotations"]))
+            q = spline(np.array(t["samples"])).as_quat()  # scalar last
+            json.dump([[x[3], x[0], x[1], x[2]] for x in q.tolist()],
+                      open(os.path.join(d, f"scipy_tumbling_{n}.json"), "w"))
+        accuracy = json.loads(run(root, "--errors", d))
     n = len(keys)
-    q = np.array(keys)
-    rot = Rotation.from_quat(np.column_stack([q[:, 1], q[:, 2], q[:, 3], q[:, 0]]))  # scalar last
+    rot = to_rotation(keys)
     times = np.arange(n, dtype=float)
     samples = ours["samples"]
     ts = np.linspace(0.0, n - 1, samples)
@@ -74,6 +96,24 @@ def main():
     print(f"|{'-' * 58}|{'-' * 14}|{'-' * 16}|{'-' * 13}|{'-' * 12}|")
     for name, b, e in rows:
         print(f"| {name:<56} | {b:12.1f} | {e:14.1f} | {b / ob:11.2f} | {e / oe:10.2f} |")
+
+    walk_rot = to_rotation(walk["rotations"])
+    walk_times = np.arange(len(walk["rotations"]), dtype=float)
+    walk_build = median_time(lambda: RotationSpline(walk_times, walk_rot), 15)
+    print()
+    print(f"random walk of {len(walk['rotations'])} rotations (from_rotvec(cumsum(normal(0.05)))), pose-only:")
+    print(f"  rational-motion fits it in {walk['fit_seconds'] * 1e3:.1f} ms "
+          f"({walk['chosen_segments']} of {walk['segments']} segments chosen by minimal energy), "
+          f"RotationSpline builds in {walk_build * 1e3:.1f} ms (rotation only)")
+
+    print()
+    print("tumbling rigid body, pose-only keys: largest geometric rotation error (rad)")
+    print("| keys | ours, whole range | SciPy, whole range | ratio | ours, central half | SciPy, central half | ratio | closed-form segments |")
+    print("|---|---|---|---|---|---|---|---|")
+    for r in accuracy:
+        print(f"| {r['keys']} | {r['ours_full']:.2e} | {r['scipy_full']:.2e} | {r['scipy_full'] / r['ours_full']:.0f}× "
+              f"| {r['ours_central']:.2e} | {r['scipy_central']:.2e} | {r['scipy_central'] / r['ours_central']:.1f}× "
+              f"| {r['closed_form']} of {r['segments']} |")
 
 
 if __name__ == "__main__":

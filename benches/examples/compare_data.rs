@@ -1,47 +1,89 @@
-//! Data and our own timings for the SciPy comparison (`benches/compare/compare.py`).
+//! Data and our own numbers for the SciPy comparison (`benches/compare/compare.py`).
 //!
 //! `cargo run --release -p rational-motion-benches --example compare_data -- DIR` writes
-//! `DIR/keys.json` (the 2001 rotations of the benchmark motion, scalar first, at key times
-//! 0, 1, …, 2000) and `DIR/ours.json` (median wall-clock times of our degree-5 fit of the
-//! same positions and of 100 000 pose evaluations into a buffer, single-threaded).
+//! into `DIR`:
+//!
+//! - `keys.json` (the 2001 rotations of the benchmark motion, scalar first, at key times
+//!   0, 1, …, 2000) and `ours.json` (median wall-clock times of our degree-5 fit of the
+//!   same positions and of 100 000 pose evaluations into a buffer, single-threaded);
+//! - `walk.json`: the 2001 rotations of the random walk SciPy users benchmark with
+//!   ([`random_walk`]) and the median time of our pose-only fit of them;
+//! - `tumbling_N.json` for N = 9, 17, 33, 65: N pose-only keys of the tumbling rigid body
+//!   ([`TumblingBody`]) at parameters `s`, and the sample parameters at which both fits
+//!   are compared.
+//!
+//! `... --example compare_data -- --errors DIR` then reads `DIR/scipy_tumbling_N.json`
+//! (SciPy's `RotationSpline` at the sample parameters) and prints, as JSON, the largest
+//! geometric rotation error of both fits against the exact motion over the whole range and
+//! over its central half.
 
-use nalgebra::Isometry3;
-use rational_motion::{FitOptions, fit};
-use rational_motion_benches::{data, single_threaded};
+use nalgebra::{Isometry3, Quaternion};
+use rational_motion::{FitOptions, HermiteData, Position, fit};
+use rational_motion_benches::{data, random_walk, single_threaded};
+use rational_motion_testkit::{TumblingBody, distance_to_curve};
+use serde_json::json;
+use std::path::Path;
 use std::time::Instant;
 
 const KEYS: usize = 2001;
 const SAMPLES_PER_SEGMENT: usize = 100; // 1000 segments · 100 + 1 = 100 001 poses
+/// The key counts of the accuracy comparison.
+const TUMBLING_KEYS: [usize; 4] = [9, 17, 33, 65];
+/// Samples per key interval at which both fits are compared.
+const PER_INTERVAL: usize = 20;
+/// The tumbling body's parameter range.
+const DURATION: f64 = 6.0;
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
 }
 
-fn main() {
-    let dir = std::path::PathBuf::from(std::env::args().nth(1).unwrap_or_else(|| ".".into()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let d = data(KEYS);
-    let keys: Vec<[f64; 4]> = d
-        .rotations()
-        .rotations()
-        .iter()
-        .map(|q| [q.w, q.i, q.j, q.k])
-        .collect();
-    std::fs::write(dir.join("keys.json"), serde_json::to_string(&keys).unwrap()).unwrap();
+fn quat_json(q: &Quaternion<f64>) -> [f64; 4] {
+    [q.w, q.i, q.j, q.k]
+}
 
-    let options = FitOptions::DEFAULT;
-    // single-threaded, as SciPy is
-    let (fit_times, motion) = single_threaded(|| {
+fn write(dir: &Path, name: &str, value: &serde_json::Value) {
+    std::fs::write(dir.join(name), value.to_string()).unwrap();
+}
+
+/// Median single-threaded time of 15 fits of `d`, and the last fit.
+fn timed_fit(d: &HermiteData) -> (f64, rational_motion::RationalMotion) {
+    single_threaded(|| {
         let mut times = Vec::new();
         let mut motion = None;
         for _ in 0..15 {
             let t = Instant::now();
-            motion = Some(fit(&d, &options).unwrap());
+            motion = Some(fit(d, &FitOptions::DEFAULT).unwrap());
             times.push(t.elapsed().as_secs_f64());
         }
-        (times, motion.unwrap())
-    });
+        (median(times), motion.unwrap())
+    })
+}
+
+/// The tumbling body's keys (poses only) and the sample parameters of the comparison.
+fn tumbling(keys: usize) -> (Vec<f64>, Vec<Position>, Vec<f64>) {
+    let body = TumblingBody::new(DURATION);
+    let d = body.sample_uniform(keys);
+    let poses = d
+        .rotations
+        .iter()
+        .zip(&d.centers)
+        .map(|(q, c)| Position::from_quaternion(*c, *q))
+        .collect();
+    let n = (keys - 1) * PER_INTERVAL;
+    let samples = (0..=n)
+        .map(|j| body.duration() * j as f64 / n as f64)
+        .collect();
+    (d.s, poses, samples)
+}
+
+fn generate(dir: &Path) {
+    std::fs::create_dir_all(dir).unwrap();
+    let d = data(KEYS);
+    let keys: Vec<[f64; 4]> = d.rotations().rotations().iter().map(quat_json).collect();
+    write(dir, "keys.json", &json!(keys));
+    let (fit_seconds, motion) = timed_fit(&d);
     let mut out = vec![Isometry3::identity(); motion.segment_count() * SAMPLES_PER_SEGMENT + 1];
     let mut sample_times = Vec::new();
     for _ in 0..15 {
@@ -52,12 +94,120 @@ fn main() {
         sample_times.push(t.elapsed().as_secs_f64());
     }
     std::hint::black_box(&out);
-    let ours = serde_json::json!({
+    let ours = json!({
         "keys": KEYS,
         "samples": out.len(),
-        "fit_seconds": median(fit_times),
+        "fit_seconds": fit_seconds,
         "sample_seconds": median(sample_times),
     });
-    std::fs::write(dir.join("ours.json"), ours.to_string()).unwrap();
+    write(dir, "ours.json", &ours);
+
+    let walk = random_walk(KEYS, 0);
+    let walk_data = HermiteData::new(&walk).unwrap();
+    let (walk_seconds, walk_motion) = timed_fit(&walk_data);
+    let chosen = walk_motion
+        .diagnostics()
+        .iter()
+        .filter(|d| !d.closed_form)
+        .count();
+    write(
+        dir,
+        "walk.json",
+        &json!({
+            "rotations": walk.iter().map(|p| quat_json(&p.rotation)).collect::<Vec<_>>(),
+            "fit_seconds": walk_seconds,
+            "chosen_segments": chosen,
+            "segments": walk_motion.segment_count(),
+        }),
+    );
+
+    for keys in TUMBLING_KEYS {
+        let (s, poses, samples) = tumbling(keys);
+        write(
+            dir,
+            &format!("tumbling_{keys}.json"),
+            &json!({
+                "s": s,
+                "rotations": poses.iter().map(|p| quat_json(&p.rotation)).collect::<Vec<_>>(),
+                "samples": samples,
+            }),
+        );
+    }
     println!("{ours}");
+}
+
+/// The largest geometric error over the whole range and over its central half of the
+/// rotations `qs` sampled at `samples`, against the tumbling body.
+fn errors(body: &TumblingBody, samples: &[f64], qs: &[Quaternion<f64>], window: f64) -> (f64, f64) {
+    let t = body.duration();
+    let (mut full, mut central) = (0.0f64, 0.0f64);
+    for (s, q) in samples.iter().zip(qs) {
+        let (e, at) = distance_to_curve(
+            q,
+            |x| body.rotation(x).0,
+            (s - window).max(0.0),
+            (s + window).min(t),
+        );
+        full = full.max(e);
+        if (0.25 * t..=0.75 * t).contains(&at) {
+            central = central.max(e);
+        }
+    }
+    (full, central)
+}
+
+fn compare_errors(dir: &Path) {
+    let body = TumblingBody::new(DURATION);
+    let mut rows = Vec::new();
+    for keys in TUMBLING_KEYS {
+        let (s, poses, samples) = tumbling(keys);
+        let window = 2.0 * (s[1] - s[0]);
+        let motion = fit(&HermiteData::new(&poses).unwrap(), &FitOptions::DEFAULT).unwrap();
+        // our motion at the same parameters: s maps to u through the key parameters
+        // (position 2k at u = k, the odd keys at u = k + t₂), piecewise linearly between
+        // them, which is enough for a geometric error
+        let ours: Vec<Quaternion<f64>> = (0..motion.segment_count())
+            .flat_map(|k| (0..2 * PER_INTERVAL).map(move |j| (k, j)))
+            .map(|(k, j)| {
+                motion
+                    .quaternion(k as f64 + j as f64 / (2 * PER_INTERVAL) as f64)
+                    .unwrap()
+            })
+            .chain(std::iter::once(
+                motion.quaternion(motion.segment_count() as f64).unwrap(),
+            ))
+            .collect();
+        let ours_at: Vec<f64> = (0..ours.len())
+            .map(|i| body.duration() * i as f64 / (ours.len() - 1) as f64)
+            .collect();
+        let theirs: Vec<[f64; 4]> = serde_json::from_str(
+            &std::fs::read_to_string(dir.join(format!("scipy_tumbling_{keys}.json"))).unwrap(),
+        )
+        .unwrap();
+        let theirs: Vec<Quaternion<f64>> = theirs
+            .iter()
+            .map(|q| Quaternion::new(q[0], q[1], q[2], q[3]))
+            .collect();
+        let (of, oc) = errors(&body, &ours_at, &ours, window);
+        let (tf, tc) = errors(&body, &samples, &theirs, window);
+        let closed = motion
+            .diagnostics()
+            .iter()
+            .filter(|d| d.closed_form)
+            .count();
+        rows.push(json!({
+            "keys": keys, "ours_full": of, "ours_central": oc, "scipy_full": tf, "scipy_central": tc,
+            "closed_form": closed, "segments": motion.segment_count(),
+        }));
+    }
+    println!("{}", json!(rows));
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.as_slice() {
+        [flag, dir] if flag == "--errors" => compare_errors(Path::new(dir)),
+        [dir] => generate(Path::new(dir)),
+        _ => generate(Path::new(".")),
+    }
 }

@@ -27,6 +27,46 @@ pub fn data(count: usize) -> HermiteData {
     HermiteData::new(&positions(count)).expect("the helical benchmark motion is valid data")
 }
 
+/// The poses only (no derivative data) of [`positions`]: the pose-only benchmark, where the
+/// velocities are estimated and the tangents too.
+///
+/// # Panics
+/// As [`data`].
+pub fn pose_only_data(count: usize) -> HermiteData {
+    let poses: Vec<Position> = positions(count)
+        .into_iter()
+        .map(|p| Position::from_quaternion(p.center, p.rotation))
+        .collect();
+    HermiteData::new(&poses).expect("the helical benchmark motion is valid data")
+}
+
+/// `count` poses of a random walk of rotations, the motion SciPy users benchmark
+/// `RotationSpline` with: `Rotation.from_rotvec(cumsum(normal(0, 0.05, (count, 3))))`
+/// (seeded; normal deviates by Box–Muller), the centre moving along x.
+pub fn random_walk(count: usize, seed: u64) -> Vec<Position> {
+    use nalgebra::{UnitQuaternion, Vector3};
+    use rand::rngs::StdRng;
+    use rand::{RngExt, SeedableRng};
+    let mut rng = StdRng::seed_from_u64(seed);
+    let mut normal = || {
+        let (a, b): (f64, f64) = (
+            rng.random_range(f64::MIN_POSITIVE..1.0),
+            rng.random_range(0.0..1.0),
+        );
+        0.05 * (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
+    };
+    let mut v = Vector3::zeros();
+    (0..count)
+        .map(|i| {
+            v += Vector3::new(normal(), normal(), normal());
+            Position::new(
+                [0.1 * i as f64, 0.0, 0.0],
+                UnitQuaternion::from_scaled_axis(v),
+            )
+        })
+        .collect()
+}
+
 /// Runs `f` single-threaded: with the `parallel` feature inside a one-thread rayon pool,
 /// so that the fits' per-segment maps run one after the other; directly without it.
 ///

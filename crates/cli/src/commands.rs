@@ -1,6 +1,6 @@
 //! The subcommands.
 
-use crate::check::check_report;
+use crate::check::{CLOSED_FORM, check_report};
 use crate::demo::{DemoMethod, demo, positions};
 use crate::error::{CliError, in_file};
 use crate::output::{emit, read, write_atomic};
@@ -204,7 +204,16 @@ fn run_fit(
         output.display()
     );
     if info.estimated_velocities || info.estimated_tangents {
-        summary += "\nnote: derivative data estimated from the poses";
+        let chosen = motion
+            .diagnostics()
+            .iter()
+            .filter(|d| !d.closed_form)
+            .count();
+        let _ = write!(
+            summary,
+            "\nnote: derivative data not given everywhere: estimated, or chosen by minimal energy on {chosen} of {} segments (see `ratmotion check`)",
+            motion.segment_count()
+        );
     }
     if !info.flipped.is_empty() {
         let _ = write!(
@@ -297,6 +306,12 @@ fn run_check(path: &Path, json: bool, b: &[f64; 6]) -> Result<(), CliError> {
         } else {
             let _ = write!(out, "NOT admissible ({})", s.failed_conditions.join(", "));
         }
+        if s.construction != CLOSED_FORM {
+            let _ = write!(out, ", rotation by {}", s.construction);
+        }
+        if let Some(sources) = &s.velocity_sources {
+            let _ = write!(out, ", velocities {}", sources.join(" | "));
+        }
         if !s.nonpositive_beta.is_empty() {
             let _ = write!(
                 out,
@@ -309,10 +324,11 @@ fn run_check(path: &Path, json: bool, b: &[f64; 6]) -> Result<(), CliError> {
     for j in &report.junctions {
         let _ = writeln!(
             out,
-            "junction at position {} (u = {}): rotation G¹ residual {:.1e}, centre angle {:.2e} rad, worst box-corner angle {:.3e} rad ({:.4}°) at {:?}, β = {:.6} | {:.6}",
+            "junction at position {} (u = {}): rotation G¹ residual {:.1e}{}, centre angle {:.2e} rad, worst box-corner angle {:.3e} rad ({:.4}°) at {:?}, β = {:.6} | {:.6}",
             j.position,
             j.u,
             j.rotation_g1_residual,
+            if j.speed_ratio.is_none() { " (at rest)" } else { "" },
             j.center_angle,
             j.worst_corner_angle,
             j.worst_corner_angle.to_degrees(),

@@ -339,3 +339,51 @@ fn every_subcommand_has_help() {
     let o = ratmotion(&["--help"]);
     assert!(stdout(&o).contains("fit") && stdout(&o).contains("export"));
 }
+
+#[test]
+fn pose_only_turntable_fits_and_check_reports_the_construction() {
+    // a box sliding while it turns a quarter turn about z: poses only; the rotation's
+    // determinants vanish (one axis), so every segment is chosen by minimal energy
+    let d = scratch("turntable");
+    let input = d.join("turntable.json");
+    let positions: Vec<String> = (0..5)
+        .map(|i| {
+            let a = 0.25 * std::f64::consts::FRAC_PI_2 * i as f64;
+            format!(
+                r#"{{"center": [{}, {}, {}], "rotation": [{}, 0, 0, {}]}}"#,
+                i as f64,
+                0.2 * (i * i) as f64,
+                0.05 * (i * i * i) as f64,
+                (a / 2.0).cos(),
+                (a / 2.0).sin()
+            )
+        })
+        .collect();
+    std::fs::write(&input, format!(r#"{{"positions": [{}]}}"#, positions.join(","))).unwrap();
+    let out = d.join("motion.json");
+    let o = ratmotion(&["fit", p(&input), "--coupled", "-o", p(&out)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // (the fit's summary goes to standard error)
+    assert!(
+        stderr(&o).contains("chosen by minimal energy on 2 of 2 segments"),
+        "{}",
+        stderr(&o)
+    );
+    let o = ratmotion(&["check", p(&out)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(
+        text.contains("rotation by minimal energy, velocities chosen | chosen | chosen")
+            && text.contains("ok: admissible"),
+        "{text}"
+    );
+    let o = ratmotion(&["check", p(&out), "--json"]);
+    let report: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(report["segments"][0]["construction"], "minimal energy");
+    assert_eq!(report["segments"][1]["velocity_sources"][2], "chosen");
+    assert_eq!(report["ok"], true);
+    // the motion file records it, and reads back
+    let file: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(file["segments"][0]["diagnostics"]["closed_form"], false);
+    assert!(file["segments"][0]["diagnostics"]["admissibility_margins"].is_null());
+}

@@ -15,8 +15,9 @@
 //!
 //! Quaternions are scalar first `[w, x, y, z]` and need not be unit. Per position, give
 //! at most one of `velocity_quaternion`, `angular_velocity` (fixed frame) and
-//! `angular_velocity_body`; the velocity data and the tangent may each be omitted at every
-//! position (they are then estimated), but not at some only. Unknown fields are refused.
+//! `angular_velocity_body`; the velocity data and the tangent may each be given at all,
+//! some or none of the positions (the missing ones are estimated or chosen, and a zero
+//! angular velocity or tangent is a rest). Unknown fields are refused.
 //!
 //! # Motion file
 //!

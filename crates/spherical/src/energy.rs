@@ -3,11 +3,25 @@
 //! of [(1)](crate::maths#eq-1) is linear in the unknowns, and the fairest member of the family
 //! minimises $\sum_k w_k\int_0^1 |q_k''|^2\,dt$. Solved directly: each segment's conditions
 //! are made independent (degenerate data make some of them vanish or repeat), and the
-//! optimality system goes to faer's sparse LU.
+//! optimality system, banded along the run, to a banded LU with partial pivoting.
 
-use faer::sparse::{SparseColMat, Triplet};
+use crate::band::Band;
 use nalgebra::{Quaternion, Vector3};
 use rational_motion_quat::QuatPoly;
+
+/// One entry of a sparse matrix (duplicates are summed).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Entry {
+    row: usize,
+    col: usize,
+    val: f64,
+}
+
+impl Entry {
+    fn new(row: usize, col: usize, val: f64) -> Self {
+        Self { row, col, val }
+    }
+}
 
 /// What is known of the derivative at a knot (an even position).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -156,6 +170,8 @@ struct Layout {
     middle: Vec<[Option<usize>; 2]>,
     /// Per segment: λ₂ where it is an unknown (else λ₂ = 1).
     lambda: Vec<Option<usize>>,
+    /// Per knot: its first unknown (the knot's, then the next segment's own).
+    starts: Vec<usize>,
     count: usize,
 }
 
@@ -171,7 +187,9 @@ impl Layout {
         let (mut mu, mut phi, mut omega) = (Vec::new(), Vec::new(), Vec::new());
         let mut middle = Vec::new();
         let mut lambda = Vec::new();
+        let mut starts = Vec::with_capacity(n + 1);
         for j in 0..=n {
+            starts.push(count.get());
             let sides = [j > 0, j < n];
             let m = sides.map(|s| s.then(&mut next));
             mu.push(m);
@@ -215,6 +233,7 @@ impl Layout {
             omega,
             middle,
             lambda,
+            starts,
             count: count.get(),
         }
     }
@@ -253,7 +272,7 @@ impl Layout {
 struct Problem {
     layout: Layout,
     /// Hessian of $E = \tfrac12 x^\top H x + g^\top x$ (lower triangle, duplicates summed).
-    hessian: Vec<Triplet<usize, usize, f64>>,
+    hessian: Vec<Entry>,
     gradient: Vec<f64>,
     /// Condition rows: sparse entries and right-hand side.
     rows: Vec<(Vec<(usize, f64)>, f64)>,
@@ -291,7 +310,7 @@ impl Problem {
                         for (j, cj) in mb.terms() {
                             if i >= j {
                                 let v = 2.0 * w * GRAM[a][b] * ci.dot(cj);
-                                hessian.push(Triplet::new(*i, *j, v));
+                                hessian.push(Entry::new(*i, *j, v));
                             }
                         }
                     }
@@ -434,33 +453,41 @@ fn independent(rows: &[(Vec<(usize, f64)>, f64)]) -> Independent {
     Independent { columns, rows: out }
 }
 
-/// Solves the system of `triplets` (duplicates summed) for `rhs` by faer's sparse LU with
-/// partial pivoting, then iterative refinement until the residual stops falling.
-fn solve_lu(
-    triplets: &[Triplet<usize, usize, f64>],
-    rhs: &faer::Mat<f64>,
-) -> Result<faer::Mat<f64>, Infeasible> {
-    use faer::linalg::solvers::Solve;
-    let n = rhs.nrows();
-    let matrix = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, triplets)
-        .map_err(|_| Infeasible::Singular)?;
-    let lu = matrix.sp_lu().map_err(|_| Infeasible::Singular)?;
-    let mut solution = rhs.clone();
-    lu.solve_in_place(solution.as_mut());
+/// Solves the system of `entries` (row, column, value; duplicates summed) for `rhs` by a
+/// banded LU with partial pivoting ([`Band`]), then iterative refinement until the residual
+/// stops falling.
+fn solve_banded(
+    n: usize,
+    entries: &[(usize, usize, f64)],
+    rhs: &[f64],
+) -> Result<Vec<f64>, Infeasible> {
+    let (mut kl, mut ku) = (0usize, 0usize);
+    for (r, c, _) in entries {
+        kl = kl.max(r.saturating_sub(*c));
+        ku = ku.max(c.saturating_sub(*r));
+    }
+    let mut band = Band::zeros(n, kl, ku);
+    for (r, c, v) in entries {
+        band.add(*r, *c, *v);
+    }
+    band.factor().map_err(|_| Infeasible::Singular)?;
+    let mut solution = rhs.to_vec();
+    band.solve(&mut solution);
     let mut last = f64::INFINITY;
+    let mut residual = vec![0.0; n];
     for _ in 0..REFINEMENTS {
-        let mut residual = rhs.clone();
-        for t in triplets {
-            residual[(t.row, 0)] -= t.val * solution[(t.col, 0)];
+        residual.copy_from_slice(rhs);
+        for (r, c, v) in entries {
+            residual[*r] -= v * solution[*c];
         }
-        let size = (0..n).fold(0.0f64, |m, i| m.max(residual[(i, 0)].abs()));
+        let size = residual.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         if !(size < 0.5 * last) {
             break;
         }
         last = size;
-        lu.solve_in_place(residual.as_mut());
-        for i in 0..n {
-            solution[(i, 0)] += residual[(i, 0)];
+        band.solve(&mut residual);
+        for (x, d) in solution.iter_mut().zip(&residual) {
+            *x += d;
         }
     }
     Ok(solution)
@@ -470,7 +497,7 @@ fn solve_lu(
 ///
 /// The conditions of each segment are made independent ([`independent`]) and the
 /// optimality conditions $\begin{pmatrix} H & A^\top \cr A & 0\end{pmatrix}
-/// \binom{x}{y} = \binom{-g}{b}$ are solved directly by faer's sparse LU: $H$ is positive
+/// \binom{x}{y} = \binom{-g}{b}$ are solved directly by a banded LU ([`Band`]): $H$ is positive
 /// definite on the null space of $A$, and $A$ has independent rows, so the matrix is
 /// invertible ([maths §4b](crate::maths#spherical-energy)).
 pub(crate) fn solve(run: &Run) -> Result<Vec<Solved>, Infeasible> {
@@ -495,32 +522,54 @@ pub(crate) fn solve(run: &Run) -> Result<Vec<Solved>, Infeasible> {
     let scale = (diag_h / diagonal_entries.max(1) as f64).sqrt().max(1e-150);
     let n_y: usize = blocks.iter().map(|b| b.rows.len()).sum();
     let n = n_x + n_y;
-    let mut triplets = Vec::with_capacity(2 * p.hessian.len() + 2 * n_y * 16);
-    for t in &p.hessian {
-        triplets.push(Triplet::new(t.row, t.col, t.val));
-        if t.row != t.col {
-            triplets.push(Triplet::new(t.col, t.row, t.val));
+    // a banded order: each knot's unknowns (with the next segment's own), then the
+    // conditions of the segment before it
+    let mut position = vec![0usize; n];
+    let mut next = 0;
+    let mut multiplier = n_x;
+    for j in 0..p.layout.starts.len() {
+        let end = p.layout.starts.get(j + 1).copied().unwrap_or(n_x);
+        for i in p.layout.starts[j]..end {
+            position[i] = next;
+            next += 1;
+        }
+        if let Some(block) = j.checked_sub(1).and_then(|s| blocks.get(s)) {
+            for _ in &block.rows {
+                position[multiplier] = next;
+                multiplier += 1;
+                next += 1;
+            }
         }
     }
-    let mut rhs = faer::Mat::<f64>::zeros(n, 1);
+    let mut entries: Vec<(usize, usize, f64)> =
+        Vec::with_capacity(2 * p.hessian.len() + 2 * n_y * 16);
+    for t in &p.hessian {
+        let (r, c) = (position[t.row], position[t.col]);
+        entries.push((r, c, t.val));
+        if r != c {
+            entries.push((c, r, t.val));
+        }
+    }
+    let mut rhs = vec![0.0; n];
     for i in 0..n_x {
-        rhs[(i, 0)] = -p.gradient[i];
+        rhs[position[i]] = -p.gradient[i];
     }
     let mut row = n_x;
     for block in &blocks {
         for (coefficients, b) in &block.rows {
+            let r = position[row];
             for (c, a) in block.columns.iter().zip(coefficients) {
                 if *a != 0.0 {
-                    triplets.push(Triplet::new(row, *c, scale * a));
-                    triplets.push(Triplet::new(*c, row, scale * a));
+                    entries.push((r, position[*c], scale * a));
+                    entries.push((position[*c], r, scale * a));
                 }
             }
-            rhs[(row, 0)] = scale * b;
+            rhs[r] = scale * b;
             row += 1;
         }
     }
-    let solution = solve_lu(&triplets, &rhs)?;
-    let x: Vec<f64> = (0..n_x).map(|i| solution[(i, 0)]).collect();
+    let solution = solve_banded(n, &entries, &rhs)?;
+    let x: Vec<f64> = (0..n_x).map(|i| solution[position[i]]).collect();
     if !x.iter().all(|v| v.is_finite()) {
         return Err(Infeasible::Singular);
     }

@@ -94,11 +94,6 @@ pub enum KeyError {
 /// moves through fewer.
 const VELOCITY_STENCIL: usize = 5;
 
-/// Rotations closer than this (radians) count as the same: unit quaternions of one
-/// rotation normalised from different lengths differ by a few ulps, about $10^{-16}$ rad,
-/// and a velocity estimate across such a gap would divide by rounding noise.
-pub const SAME_ROTATION: f64 = 64.0 * f64::EPSILON;
-
 /// Two consecutive rotations closer than this (radians) mean the body rests between them:
 /// a knot next to such a gap is a rest when its velocity is not given
 /// ([maths §4b](crate::maths#spherical-energy)). Far above the rounding of float32 data

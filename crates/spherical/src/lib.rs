@@ -104,6 +104,7 @@
 
 mod admissibility;
 mod alphas;
+mod band;
 mod energy;
 mod keys;
 mod segment;
@@ -112,7 +113,7 @@ mod spline;
 
 pub use admissibility::{Admissibility, AdmissibilityCondition};
 pub use alphas::{ACCURATE_BELOW, Alphas, DETERMINANT_TOLERANCE, ExistenceDeterminant};
-pub use keys::{KeyError, REST_ANGLE, RotationKey, RotationKeys, SAME_ROTATION, Velocity};
+pub use keys::{KeyError, REST_ANGLE, RotationKey, RotationKeys, Velocity};
 pub use segment::{NORM_TOLERANCE, SegmentError, SphericalSegment, check_norm};
 pub use spacing::{ANGLE_FLOOR, RELATIVE_FLOOR, Spacing};
 pub use spline::{

@@ -203,11 +203,11 @@ impl SphericalSpline {
         // 1. the closed form where the velocities allow it
         let closed = map_pieces(n, |k| {
             let p = 2 * k;
-            let velocities: Option<Vec<(Quaternion<f64>, bool)>> =
-                (p..p + 3).map(|i| known[i].for_closed_form()).collect();
-            let Some(velocities) = velocities else {
+            let [Some(a), Some(b), Some(c)] = [p, p + 1, p + 2].map(|i| known[i].for_closed_form())
+            else {
                 return Ok(None);
             };
+            let velocities = [a, b, c];
             let all_given = velocities.iter().all(|(_, given)| *given);
             let u = [velocities[0].0, velocities[1].0, velocities[2].0];
             let q = [rotations[p], rotations[p + 1], rotations[p + 2]];
