@@ -328,7 +328,11 @@ fn run_check(path: &Path, json: bool, b: &[f64; 6]) -> Result<(), CliError> {
             j.position,
             j.u,
             j.rotation_g1_residual,
-            if j.speed_ratio.is_none() { " (at rest)" } else { "" },
+            if j.speed_ratio.is_none() {
+                " (at rest)"
+            } else {
+                ""
+            },
             j.center_angle,
             j.worst_corner_angle,
             j.worst_corner_angle.to_degrees(),

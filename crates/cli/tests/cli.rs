@@ -359,7 +359,11 @@ fn pose_only_turntable_fits_and_check_reports_the_construction() {
             )
         })
         .collect();
-    std::fs::write(&input, format!(r#"{{"positions": [{}]}}"#, positions.join(","))).unwrap();
+    std::fs::write(
+        &input,
+        format!(r#"{{"positions": [{}]}}"#, positions.join(",")),
+    )
+    .unwrap();
     let out = d.join("motion.json");
     let o = ratmotion(&["fit", p(&input), "--coupled", "-o", p(&out)]);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -383,7 +387,8 @@ fn pose_only_turntable_fits_and_check_reports_the_construction() {
     assert_eq!(report["segments"][1]["velocity_sources"][2], "chosen");
     assert_eq!(report["ok"], true);
     // the motion file records it, and reads back
-    let file: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let file: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     assert_eq!(file["segments"][0]["diagnostics"]["closed_form"], false);
     assert!(file["segments"][0]["diagnostics"]["admissibility_margins"].is_null());
 }
