@@ -18,6 +18,7 @@ fn fits(c: &mut Criterion) {
     let mut g = c.benchmark_group("motion");
     g.sample_size(30);
     let cases = [
+        ("fit_natural", Method::Natural),
         ("fit_deg5_local", Method::Degree5(Coupling::Local)),
         ("fit_deg5_coupled", Method::Degree5(Coupling::Coupled)),
         ("fit_deg6_local", Method::Degree6(Coupling::Local)),

@@ -10,8 +10,8 @@ rotation error of both interpolants against the exact motion, over the whole ran
 over its central half (RotationSpline's end conditions cost it order at the ends).
 
 Our build does much more than theirs: the spherical solve (rotation) *and* the
-translational part with its energy minimisation (degree 5, local), giving an exact
-rational motion of degree six; RotationSpline and Slerp interpolate rotations only.
+translational part (the default fit: natural tangent lengths in local frames), giving an
+exact rational motion of degree six; RotationSpline and Slerp interpolate rotations only.
 Our evaluation returns a full pose (rotation and translation) per sample.
 
 Run from the repository root:  python3 benches/compare/compare.py
@@ -87,7 +87,7 @@ def main():
     per_sample = lambda s: s / samples * 1e9
     ob, oe = per_key(ours["fit_seconds"]), per_sample(ours["sample_seconds"])
     rows = [
-        ("rational-motion (rotation + translation + energy, deg5)", ob, oe),
+        ("rational-motion (rotation + translation, default natural β)", ob, oe),
         ("SciPy RotationSpline (rotation only)", per_key(spline_build), per_sample(spline_eval)),
         ("SciPy Slerp (rotation only)", per_key(slerp_build), per_sample(slerp_eval)),
     ]

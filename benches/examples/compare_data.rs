@@ -4,7 +4,7 @@
 //! into `DIR`:
 //!
 //! - `keys.json` (the 2001 rotations of the benchmark motion, scalar first, at key times
-//!   0, 1, …, 2000) and `ours.json` (median wall-clock times of our degree-5 fit of the
+//!   0, 1, …, 2000) and `ours.json` (median wall-clock times of our default fit of the
 //!   same positions and of 100 000 pose evaluations into a buffer, single-threaded);
 //! - `walk.json`: the 2001 rotations of the random walk SciPy users benchmark with
 //!   ([`random_walk`]) and the median time of our pose-only fit of them;

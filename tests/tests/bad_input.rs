@@ -243,9 +243,11 @@ fn inadmissible_data_in_strict_mode() {
 
 #[test]
 fn degree4_nonpositive_beta_in_strict_mode() {
+    // (in the source's frame, where the worked example's β are defined)
     let strict = FitOptions::DEFAULT
         .with_method(Method::Degree4)
-        .with_mode(Mode::Strict);
+        .with_mode(Mode::Strict)
+        .with_frame(rational_motion::Frame::Given);
     let e = fit_with(&three(), strict);
     match &e {
         Error::TranslationalPart(TranslationError::NonPositiveBeta { position: 0, beta }) => {

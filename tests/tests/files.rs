@@ -116,7 +116,7 @@ fn motion_file_errors() {
         RationalMotion::from_json(&v.to_string()).unwrap_err(),
         Error::InvalidMotion {
             segment: 0,
-            reason: "unknown method or coupling (methods: fixed, deg4, deg5, deg6; couplings: local, coupled)"
+            reason: "unknown method or coupling (methods: natural, fixed, deg4, deg5, deg6; couplings: local, coupled)"
         }
     );
     let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();

@@ -1,7 +1,7 @@
 //! G¹ diagnostics at junctions, and the check report built on them.
 
 use nalgebra::Point3;
-use rational_motion::{Coupling, FitOptions, HermiteData, Method, box_corners, fit};
+use rational_motion::{Coupling, FitOptions, Frame, HermiteData, Method, box_corners, fit};
 use rational_motion_cli::check::check_report;
 use rational_motion_tests::{five_positions, spec_positions};
 
@@ -13,7 +13,11 @@ fn unit_cube() -> [Point3<f64>; 8] {
 fn local_fits_kink_and_coupled_fits_do_not() {
     let data = five_positions();
     let (lo, hi) = (Point3::origin(), Point3::new(1.0, 1.0, 1.0));
-    let local = fit(&data, &FitOptions::DEFAULT).unwrap();
+    // the source's local degree 5, in its frame
+    let given = FitOptions::DEFAULT
+        .with_method(Method::Degree5(Coupling::Local))
+        .with_frame(Frame::Given);
+    let local = fit(&data, &given).unwrap();
     let j = local.junctions(&unit_cube());
     assert_eq!(j.len(), 1);
     assert_eq!(j[0].position, 2);
@@ -60,7 +64,13 @@ fn local_fits_kink_and_coupled_fits_do_not() {
 #[test]
 fn degree4_flags_reach_the_check_report() {
     let data = HermiteData::new(&spec_positions(&[0.0, 1.0, 2.0])).unwrap();
-    let m = fit(&data, &FitOptions::DEFAULT.with_method(Method::Degree4)).unwrap();
+    let m = fit(
+        &data,
+        &FitOptions::DEFAULT
+            .with_method(Method::Degree4)
+            .with_frame(Frame::Given),
+    )
+    .unwrap();
     assert_eq!(m.diagnostics()[0].nonpositive_beta, [true, false, false]);
     let r = check_report(&m, Point3::origin(), Point3::new(1.0, 1.0, 1.0));
     assert_eq!(r.segments[0].nonpositive_beta, vec![0]);

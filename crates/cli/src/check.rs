@@ -54,8 +54,12 @@ pub struct CheckReport {
     pub box_lo: [f64; 3],
     /// The body box's upper corner.
     pub box_hi: [f64; 3],
-    /// Whether every segment is admissible, every β positive, and every junction G¹ for
-    /// every corner to [`G1_TOLERANCE`] radians.
+    /// Implausible segments ([`rational_motion::Warning`]), as messages naming the
+    /// positions; the JSON report omits it when empty.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
+    /// Whether every segment is admissible, every β positive, every junction G¹ for
+    /// every corner to [`G1_TOLERANCE`] radians, and nothing is implausible.
     pub ok: bool,
 }
 
@@ -102,9 +106,11 @@ pub fn check_report(motion: &RationalMotion, lo: Point3<f64>, hi: Point3<f64>) -
         })
         .collect();
     let junctions = motion.junctions(&box_corners(&lo, &hi));
-    let ok = segments
-        .iter()
-        .all(|s| s.admissible && s.nonpositive_beta.is_empty())
+    let warnings: Vec<String> = motion.warnings().iter().map(ToString::to_string).collect();
+    let ok = warnings.is_empty()
+        && segments
+            .iter()
+            .all(|s| s.admissible && s.nonpositive_beta.is_empty())
         && junctions
             .iter()
             .all(|j| j.worst_corner_angle < G1_TOLERANCE && j.center_angle < G1_TOLERANCE);
@@ -113,6 +119,7 @@ pub fn check_report(motion: &RationalMotion, lo: Point3<f64>, hi: Point3<f64>) -
         junctions,
         box_lo: [lo.x, lo.y, lo.z],
         box_hi: [hi.x, hi.y, hi.z],
+        warnings,
         ok,
     }
 }

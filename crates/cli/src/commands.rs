@@ -4,10 +4,12 @@ use crate::check::{CLOSED_FORM, check_report};
 use crate::demo::{DemoMethod, demo, positions};
 use crate::error::{CliError, in_file};
 use crate::output::{emit, read, write_atomic};
-use crate::{Command, MethodArg};
+use crate::{Command, FrameArg, MethodArg};
 use rational_motion::format::positions_from_json;
 use rational_motion::nalgebra::Point3;
-use rational_motion::{Coupling, FitOptions, HermiteData, Method, Mode, RationalMotion, fit};
+use rational_motion::{
+    Coupling, FitOptions, Frame, HermiteData, Method, Mode, RationalMotion, fit,
+};
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -22,8 +24,9 @@ pub(crate) fn run(command: Command) -> Result<(), CliError> {
             delta,
             coupled,
             strict,
+            frame,
             output,
-        } => run_fit(&input, method, beta, delta, coupled, strict, &output),
+        } => run_fit(&input, method, beta, delta, coupled, strict, frame, &output),
         Command::Sample {
             motion,
             per_segment,
@@ -72,6 +75,10 @@ fn method(m: MethodArg, beta: Option<Vec<f64>>, coupled: bool) -> Result<Method,
         Coupling::Local
     };
     match (m, beta, coupled) {
+        (MethodArg::Natural, None, false) => Ok(Method::Natural),
+        (MethodArg::Natural, None, true) => Err(CliError::Usage(
+            "--coupled does not apply to --method natural: its β are per position, so every body point moves G¹ already".into(),
+        )),
         (MethodArg::Fixed, beta, false) => Ok(Method::FixedBeta(beta)),
         (MethodArg::Fixed, _, true) => Err(CliError::Usage(
             "--coupled does not apply to --method fixed: fixed β are per position, so every body point moves G¹ already".into(),
@@ -174,6 +181,10 @@ fn run_demo(delta: f64, json: bool, svg: Option<&Path>) -> Result<(), CliError> 
     Ok(())
 }
 
+#[expect(
+    clippy::too_many_arguments,
+    reason = "one per command-line option of `fit`"
+)]
 fn run_fit(
     input: &Path,
     m: MethodArg,
@@ -181,6 +192,7 @@ fn run_fit(
     delta: f64,
     coupled: bool,
     strict: bool,
+    frame: FrameArg,
     output: &Path,
 ) -> Result<(), CliError> {
     let method = method(m, beta, coupled)?;
@@ -189,18 +201,23 @@ fn run_fit(
     let options = FitOptions::DEFAULT
         .with_method(method)
         .with_delta(delta)
-        .with_mode(if strict { Mode::Strict } else { Mode::Lenient });
+        .with_mode(if strict { Mode::Strict } else { Mode::Lenient })
+        .with_frame(match frame {
+            FrameArg::Local => Frame::Local,
+            FrameArg::Given => Frame::Given,
+        });
     let motion = fit(&data, &options).map_err(in_file(input))?;
     let text = motion.to_json().map_err(in_file(input))?;
     write_atomic(output, (text + "\n").as_bytes())?;
     let total: f64 = motion.diagnostics().iter().map(|d| d.energy.total).sum();
     let info = motion.info();
     let mut summary = format!(
-        "fitted {} segments through {} positions ({}, {}, δ = {delta}); total energy {total:.6}; wrote {}",
+        "fitted {} segments through {} positions ({}, {}, δ = {delta}, {} frames); total energy {total:.6}; wrote {}",
         motion.segment_count(),
         data.position_count(),
         info.method.name(),
         info.method.coupling(),
+        info.frame,
         output.display()
     );
     if info.estimated_velocities || info.estimated_tangents {
@@ -221,6 +238,9 @@ fn run_fit(
             "\nnote: quaternion signs flipped at positions {:?}",
             info.flipped
         );
+    }
+    for w in motion.warnings() {
+        let _ = write!(summary, "\nwarning: {w}");
     }
     for (k, d) in motion.diagnostics().iter().enumerate() {
         if !d.admissible {
@@ -340,6 +360,9 @@ fn run_check(path: &Path, json: bool, b: &[f64; 6]) -> Result<(), CliError> {
             j.beta[0],
             j.beta[1]
         );
+    }
+    for w in &report.warnings {
+        let _ = writeln!(out, "warning: {w}");
     }
     let _ = writeln!(
         out,

@@ -1,7 +1,7 @@
 //! `ratmotion demo`: the source's worked example, every method at one energy weight.
 
 use rational_motion::{
-    Coupling, Error, FitOptions, HermiteData, Method, Position, SegmentDiagnostics, fit,
+    Coupling, Error, FitOptions, Frame, HermiteData, Method, Position, SegmentDiagnostics, fit,
 };
 use rational_motion_testkit::spec;
 use serde::Serialize;
@@ -81,7 +81,11 @@ pub fn demo(delta: f64) -> Result<DemoReport, Error> {
     let run = |method| -> Result<SegmentDiagnostics, Error> {
         let m = fit(
             &data,
-            &FitOptions::DEFAULT.with_method(method).with_delta(delta),
+            // the source's values are defined in its frame
+            &FitOptions::DEFAULT
+                .with_method(method)
+                .with_delta(delta)
+                .with_frame(Frame::Given),
         )?;
         // one segment: the three positions
         Ok(m.diagnostics()[0])

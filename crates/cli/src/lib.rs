@@ -41,6 +41,8 @@ struct Cli {
 /// The translational method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum MethodArg {
+    /// β from the centre's speed along the motion's parametrisation, w of degree 5 (the default: every body point G¹, the most accurate)
+    Natural,
     /// (a) given β (default 1), w of degree 5
     Fixed,
     /// (b) w of degree 4, β forced by the 18 interpolation conditions
@@ -49,6 +51,15 @@ enum MethodArg {
     Deg5,
     /// (d) w of degree 6, β and w″(t₂) minimising the energy
     Deg6,
+}
+
+/// `--frame`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum FrameArg {
+    /// Each segment in its own frame (origin at its middle centre)
+    Local,
+    /// The coordinates as given
+    Given,
 }
 
 #[derive(Debug, Subcommand)]
@@ -70,7 +81,7 @@ enum Command {
         /// Input positions as JSON: `{"positions": [{"center": [x,y,z], "rotation": [w,x,y,z], ...}]}`
         input: PathBuf,
         /// Translational method
-        #[arg(long, value_enum, default_value_t = MethodArg::Deg5)]
+        #[arg(long, value_enum, default_value_t = MethodArg::Natural)]
         method: MethodArg,
         /// With --method fixed: one β > 0 per position, comma separated
         #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
@@ -84,6 +95,9 @@ enum Command {
         /// Refuse rotations that turn backwards somewhere (inadmissible data) and any reversed tangent (β ≤ 0) instead of reporting them
         #[arg(long)]
         strict: bool,
+        /// The frame each segment is fitted in: `local` (origin at its middle centre: the fit does not depend on the world's origin or axes) or `given` (the coordinates as they are: the source's formulation)
+        #[arg(long, value_enum, default_value_t = FrameArg::Local)]
+        frame: FrameArg,
         /// Where to write the motion file (written atomically)
         #[arg(short, long, value_name = "MOTION.json")]
         output: PathBuf,

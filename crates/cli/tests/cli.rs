@@ -272,7 +272,7 @@ fn sample_csv() {
 #[test]
 fn check_reports_kinks_of_local_fits_and_none_for_coupled() {
     let d = scratch("check");
-    let local = fitted(&d, &[]);
+    let local = fitted(&d, &["--method", "deg5"]);
     let o = ratmotion(&["check", p(&local)]);
     assert!(o.status.success());
     let t = stdout(&o);
@@ -288,14 +288,35 @@ fn check_reports_kinks_of_local_fits_and_none_for_coupled() {
     let coupled = d.join("coupled.json");
     let input = five_positions_file(&d);
     assert!(
-        ratmotion(&["fit", p(&input), "--coupled", "-o", p(&coupled)])
-            .status
-            .success()
+        ratmotion(&[
+            "fit",
+            p(&input),
+            "--method",
+            "deg5",
+            "--coupled",
+            "-o",
+            p(&coupled)
+        ])
+        .status
+        .success()
     );
     let o = ratmotion(&["check", p(&coupled), "--json", "--box", "-1,-1,-1,1,1,1"]);
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(v["ok"], true, "{v}");
     assert!(v["junctions"][0]["worst_corner_angle"].as_f64().unwrap() < 1e-8);
+    // the default (natural β, one per position) is G¹ for every point too
+    let default = fitted(&d, &[]);
+    let o = ratmotion(&["check", p(&default), "--json", "--box", "-1,-1,-1,1,1,1"]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["ok"], true, "{v}");
+    // and --coupled is refused with it, saying why
+    let o = ratmotion(&["fit", p(&input), "--coupled", "-o", p(&coupled)]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("does not apply to --method natural"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]
@@ -365,7 +386,7 @@ fn pose_only_turntable_fits_and_check_reports_the_construction() {
     )
     .unwrap();
     let out = d.join("motion.json");
-    let o = ratmotion(&["fit", p(&input), "--coupled", "-o", p(&out)]);
+    let o = ratmotion(&["fit", p(&input), "-o", p(&out)]);
     assert!(o.status.success(), "{}", stderr(&o));
     // (the fit's summary goes to standard error)
     assert!(

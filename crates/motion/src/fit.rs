@@ -2,7 +2,7 @@
 
 use crate::{Error, FitOptions, HermiteData, MotionSegment, RationalMotion, SegmentDiagnostics};
 use rational_motion_spherical::{Spacing, SphericalSpline, VelocitySource};
-use rational_motion_translation::Method;
+use rational_motion_translation::{Frame, Method};
 
 /// How a motion was made: everything needed to reproduce it from its data.
 #[derive(Debug, Clone, PartialEq)]
@@ -12,6 +12,8 @@ pub struct FitInfo {
     pub method: Method,
     /// The energy weight δ.
     pub delta: f64,
+    /// The frame the segments were fitted in.
+    pub frame: Frame,
     /// Positions whose quaternion sign was flipped by alignment.
     pub flipped: Vec<usize>,
     /// Whether some velocities were not given (estimated or chosen; see each segment's
@@ -62,6 +64,7 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         FitInfo {
             method,
             delta: translation.delta,
+            frame: options.frame,
             flipped: data.rotations().flipped().to_vec(),
             estimated_velocities: sources.iter().any(|s| *s != VelocitySource::Given),
             estimated_tangents: data.centres().estimated(),
@@ -72,14 +75,5 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
 /// The interval sizes of the spherical part's minimal-energy segments: rotation angles, with
 /// the centre's steps where the rotation barely moves ([`Spacing`]).
 fn spacing(data: &HermiteData) -> Spacing {
-    let rotations = data.rotations().rotations();
-    let steps: Vec<f64> = data
-        .centres()
-        .centres()
-        .windows(2)
-        .map(|w| (w[1] - w[0]).norm())
-        .collect();
-    // the centres are finite (checked by their keys), so the steps are finite or, for
-    // coordinates near f64's limits, infinite: then the rotations alone decide
-    Spacing::new(rotations, &steps).unwrap_or_else(|| Spacing::of_rotations(rotations))
+    Spacing::of_motion(data.rotations().rotations(), data.centres().centres())
 }

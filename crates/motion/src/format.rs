@@ -22,8 +22,8 @@
 //! # Motion file
 //!
 //! ```json
-//! {"format": "rational-motion", "version": 1, "method": "deg5", "coupling": "local",
-//!  "delta": 0.5, "flipped": [], "estimated_velocities": false, "estimated_tangents": false,
+//! {"format": "rational-motion", "version": 1, "method": "natural", "coupling": "local",
+//!  "delta": 0.5, "frame": "local", "flipped": [], "estimated_velocities": false, "estimated_tangents": false,
 //!  "segments": [{"q": [[w,x,y,z] × 4], "w": [[x,y,z] × 7], "r": [7 numbers], "diagnostics": {...}}]}
 //! ```
 //!
@@ -39,7 +39,7 @@ use nalgebra::{Quaternion, Vector3};
 use rational_motion_poly::{Coefficient, Poly, Poly3};
 use rational_motion_quat::QuatPoly;
 use rational_motion_spherical::{VelocitySource, check_norm};
-use rational_motion_translation::{Coupling, Energy, Method};
+use rational_motion_translation::{Coupling, Energy, Frame, Method};
 use serde::{Deserialize, Serialize};
 
 /// The `format` tag of motion files.
@@ -195,6 +195,9 @@ struct MotionFile {
     /// `local` or `coupled`.
     coupling: String,
     delta: f64,
+    /// `local` or `given`; files without it were fitted in the given frame.
+    #[serde(default = "given_frame")]
+    frame: String,
     flipped: Vec<usize>,
     estimated_velocities: bool,
     estimated_tangents: bool,
@@ -240,6 +243,10 @@ struct DiagnosticsFile {
     quadrature_error: f64,
     rcond: f64,
     accurate_determinants: bool,
+}
+
+fn given_frame() -> String {
+    "given".to_string()
 }
 
 fn yes() -> bool {
@@ -396,6 +403,7 @@ fn method_from_file(
         "deg4" => Method::Degree4,
         "deg5" => Method::Degree5(coupling),
         "deg6" => Method::Degree6(coupling),
+        "natural" => Method::Natural,
         _ => return None,
     })
 }
@@ -414,6 +422,7 @@ impl RationalMotion {
             method: info.method.name().to_string(),
             coupling: info.method.coupling().to_string(),
             delta: info.delta,
+            frame: info.frame.to_string(),
             flipped: info.flipped.clone(),
             estimated_velocities: info.estimated_velocities,
             estimated_tangents: info.estimated_tangents,
@@ -508,10 +517,20 @@ impl RationalMotion {
             diagnostics.push(s.diagnostics.into_diagnostics(segment.q()));
             segments.push(segment);
         }
+        let frame = match file.frame.as_str() {
+            "local" => Frame::Local,
+            "given" => Frame::Given,
+            _ => {
+                return Err(Error::InvalidMotion {
+                    segment: 0,
+                    reason: "unknown frame (frames: local, given)",
+                });
+            }
+        };
         let method = method_from_file(&file.method, &file.coupling, &diagnostics).ok_or(
             Error::InvalidMotion {
                 segment: 0,
-                reason: "unknown method or coupling (methods: fixed, deg4, deg5, deg6; couplings: local, coupled)",
+                reason: "unknown method or coupling (methods: natural, fixed, deg4, deg5, deg6; couplings: local, coupled)",
             },
         )?;
         Ok(RationalMotion::from_parts(
@@ -520,6 +539,7 @@ impl RationalMotion {
             FitInfo {
                 method,
                 delta: file.delta,
+                frame,
                 flipped: file.flipped,
                 estimated_velocities: file.estimated_velocities,
                 estimated_tangents: file.estimated_tangents,

@@ -72,7 +72,7 @@ pub use rational_motion_spherical as spherical;
 pub use rational_motion_translation as translation;
 
 pub use rational_motion_spherical::{Mode, Velocity};
-pub use rational_motion_translation::{Coupling, Energy, FitOptions, Method};
+pub use rational_motion_translation::{Coupling, Energy, FitOptions, Frame, Method};
 
 mod bezier;
 mod diagnostics;
@@ -82,6 +82,7 @@ mod fit;
 pub mod format;
 mod input;
 mod motion;
+mod plausibility;
 
 pub use bezier::RationalBezier;
 pub use diagnostics::{JunctionDiagnostics, SegmentDiagnostics};
@@ -89,6 +90,7 @@ pub use error::Error;
 pub use fit::{FitInfo, fit};
 pub use input::{HermiteData, Position};
 pub use motion::{MotionSegment, RationalMotion, State, box_corners};
+pub use plausibility::{ENERGY_LIMIT, EXCURSION_LIMIT, Warning};
 
 #[doc = include_str!("../maths.md")]
 pub mod maths {}

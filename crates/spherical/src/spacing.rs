@@ -30,6 +30,17 @@ impl Spacing {
         Self::build(rotations, &[])
     }
 
+    /// The sizes for unit rotations `rotations` and the centres of the same positions (the
+    /// centre's steps, where finite; the rotations alone where a step overflows, for
+    /// coordinates near f64's limits).
+    pub fn of_motion(
+        rotations: &[nalgebra::Quaternion<f64>],
+        centres: &[nalgebra::Vector3<f64>],
+    ) -> Self {
+        let steps: Vec<f64> = centres.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
+        Self::new(rotations, &steps).unwrap_or_else(|| Self::of_rotations(rotations))
+    }
+
     /// The sizes for unit rotations `rotations` and the lengths `steps` of the centre's
     /// steps, one per interval.
     ///

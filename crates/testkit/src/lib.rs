@@ -31,7 +31,7 @@ use rand::{RngExt, SeedableRng};
 pub mod spec;
 mod tumbling;
 
-pub use tumbling::{TumblingBody, distance_to_curve};
+pub use tumbling::{TumblingBody, distance_to_curve, distance_to_path};
 
 /// The relative error with which a quadrature rule on $[0, 1]$ (nodes, weights)
 /// integrates the monomial $t^k$, whose integral is $1/(k+1)$.

@@ -94,11 +94,20 @@ impl TumblingBody {
         crate::spec::normalize_with_derivative(v, d)
     }
 
-    /// The centre $c(s) = (s, 0.4 s, 2 s - 0.5 s^2)$ and $c'(s)$.
+    /// The centre $c(s) = (s + 0.2\sin 1.3s,\ 0.4s + 0.3\sin s,\ 2s - 0.5s^2 + 0.05s^3)$
+    /// (a thrown body, bent out of its plane) and $c'(s)$.
     pub fn center(&self, s: f64) -> (Vector3<f64>, Vector3<f64>) {
         (
-            Vector3::new(s, 0.4 * s, 2.0 * s - 0.5 * s * s),
-            Vector3::new(1.0, 0.4, 2.0 - s),
+            Vector3::new(
+                s + 0.2 * (1.3 * s).sin(),
+                0.4 * s + 0.3 * s.sin(),
+                2.0 * s - 0.5 * s * s + 0.05 * s * s * s,
+            ),
+            Vector3::new(
+                1.0 + 0.26 * (1.3 * s).cos(),
+                0.4 + 0.3 * s.cos(),
+                2.0 - s + 0.15 * s * s,
+            ),
         )
     }
 
@@ -110,6 +119,41 @@ impl TumblingBody {
             .collect();
         sample_with(&s, |s| self.rotation(s), |s| self.center(s))
     }
+}
+
+/// The distance from the point `p` to the nearest point of the curve `curve` on
+/// $[lo, hi]$ (coarse scan, then golden-section refinement), and the parameter there.
+pub fn distance_to_path(
+    p: &Vector3<f64>,
+    curve: impl Fn(f64) -> Vector3<f64>,
+    lo: f64,
+    hi: f64,
+) -> (f64, f64) {
+    let f = |s: f64| (curve(s) - p).norm_squared();
+    let n = 32;
+    let (mut best, mut best_f) = (lo, f64::INFINITY);
+    for i in 0..=n {
+        let s = lo + (hi - lo) * i as f64 / n as f64;
+        let v = f(s);
+        if v < best_f {
+            best = s;
+            best_f = v;
+        }
+    }
+    let h = (hi - lo) / n as f64;
+    let (mut a, mut b) = ((best - h).max(lo), (best + h).min(hi));
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..80 {
+        let x1 = b - g * (b - a);
+        let x2 = a + g * (b - a);
+        if f(x1) < f(x2) {
+            b = x2;
+        } else {
+            a = x1;
+        }
+    }
+    let s = 0.5 * (a + b);
+    ((curve(s) - p).norm(), s)
 }
 
 /// The angle between the rotation of `q` (any length) and the nearest rotation of the

@@ -1,5 +1,6 @@
 //! The translational part over all segments of a spherical spline.
 
+use crate::Frame;
 use crate::coupled::solve_coupled;
 use crate::family::{Family, QUINTIC, SEXTIC};
 use crate::solve::build_member;
@@ -7,6 +8,8 @@ use crate::{
     CentreKeys, Coupling, Energy, FitOptions, Method, SegmentError, SegmentInput, SegmentMethod,
     Settings, TranslationError, TranslationalSegment, solve_segment,
 };
+use nalgebra::Vector3;
+use rational_motion_poly::lagrange_slopes;
 use rational_motion_poly::map_pieces;
 use rational_motion_spherical::{Mode, SphericalSpline};
 
@@ -80,6 +83,60 @@ fn fixed_beta(given: Option<&Vec<f64>>, positions: usize) -> Result<Vec<f64>, Tr
     Ok(beta.clone())
 }
 
+/// The points of the speed estimates of [`Method::Natural`] (error $O(h^4)$).
+const SPEED_STENCIL: usize = 5;
+
+/// The tangent lengths of [`Method::Natural`] ([maths §5](crate::maths#natural-beta)):
+/// $\beta_\ell = \lvert dc/d\sigma\rvert_\ell$ for the parameter σ whose rate on each segment
+/// is the speed factor: $d\sigma/dt = \varphi(t)$, the quadratic through
+/// $(0, \varphi_1), (t_2, \varphi_2), (1, \varphi_3)$. Then
+/// $c'(t_\ell) = \varphi_\ell\beta_\ell d_\ell = (dc/d\sigma)(d\sigma/dt)$: the speed of a smooth
+/// path through the centres in the parameter the rotation moves in (with velocity data of
+/// their true size, φ is $ds/dt$ and σ the data's own parameter). The slope is a five-point
+/// stencil on the cumulative σ.
+fn natural_beta(spline: &SphericalSpline, centres: &CentreKeys) -> Vec<f64> {
+    let c = centres.centres();
+    // the σ of each interval: ∫ φ over [0, t₂] and [t₂, 1], exact for the quadratic φ by
+    // two-point Gauss–Legendre
+    let mut steps = Vec::with_capacity(c.len().saturating_sub(1));
+    for seg in spline.segments() {
+        let (t2, [p1, p2, p3]) = (seg.t2(), seg.phi());
+        let phi = |t: f64| {
+            p1 * (t - t2) * (t - 1.0) / t2
+                + p2 * t * (t - 1.0) / (t2 * (t2 - 1.0))
+                + p3 * t * (t - t2) / (1.0 - t2)
+        };
+        let integral = |a: f64, b: f64| {
+            let (m, h) = (0.5 * (a + b), 0.5 * (b - a));
+            let x = h / 3f64.sqrt();
+            h * (phi(m - x) + phi(m + x))
+        };
+        // where the speed factor varies so much over the segment that the quadratic is
+        // far from its trapezoid (it can even dip below zero: a segment whose shared
+        // direction is held at a closed-form neighbour's speed), the trapezoid is used
+        for (a, b, fa, fb) in [(0.0, t2, p1, p2), (t2, 1.0, p2, p3)] {
+            let (quadratic, trapezoid) = (integral(a, b), 0.5 * (b - a) * (fa + fb));
+            let close = (0.5 * trapezoid..=2.0 * trapezoid).contains(&quadratic);
+            steps.push(if close { quadratic } else { trapezoid });
+        }
+    }
+    // a speed factor that is not positive (inadmissible data, lenient mode) leaves no σ:
+    // the interval is given a small positive one
+    let mean = steps.iter().map(|h| h.abs()).sum::<f64>() / steps.len().max(1) as f64;
+    for h in &mut steps {
+        if !(*h > 1e-6 * mean) {
+            *h = 1e-6 * mean.max(f64::MIN_POSITIVE);
+        }
+    }
+    lagrange_slopes(c, &steps, SPEED_STENCIL)
+        .into_iter()
+        .map(|v| {
+            let b = v.norm();
+            if b.is_finite() { b } else { 0.0 }
+        })
+        .collect()
+}
+
 /// The translational part for a spherical spline and centre keys (one per position), by
 /// the method, δ, mode and tolerance of `options`.
 ///
@@ -102,13 +159,25 @@ pub fn fit(
         });
     }
     let (c, d) = (centres.centres(), centres.tangents());
+    // each segment's frame: the origin at its middle centre (maths §5, local frames)
+    let origins: Vec<Vector3<f64>> = (0..spline.segment_count())
+        .map(|k| match options.frame {
+            Frame::Local => c[2 * k + 1],
+            Frame::Given => Vector3::zeros(),
+        })
+        .collect();
     let inputs: Vec<SegmentInput> = spline
         .segments()
         .iter()
         .enumerate()
         .map(|(k, s)| {
             let p = 2 * k;
-            SegmentInput::new(s, [c[p], c[p + 1], c[p + 2]], [d[p], d[p + 1], d[p + 2]])
+            let o = origins[k];
+            SegmentInput::new(
+                s,
+                [c[p] - o, c[p + 1] - o, c[p + 2] - o],
+                [d[p], d[p + 1], d[p + 2]],
+            )
         })
         .collect();
     let in_segment = |segment| move |error| TranslationError::Segment { segment, error };
@@ -118,11 +187,12 @@ pub fn fit(
         method => {
             let beta = match method {
                 Method::FixedBeta(given) => fixed_beta(given.as_ref(), positions)?,
+                Method::Natural => natural_beta(spline, centres),
                 _ => Vec::new(),
             };
             map_pieces(inputs.len(), |k| {
                 let m = match method {
-                    Method::FixedBeta(_) => {
+                    Method::FixedBeta(_) | Method::Natural => {
                         SegmentMethod::FixedBeta([beta[2 * k], beta[2 * k + 1], beta[2 * k + 2]])
                     }
                     Method::Degree4 => SegmentMethod::Degree4,
@@ -133,6 +203,26 @@ pub fn fit(
             })?
         }
     };
+    // back to the world: c ↦ c + T is w ↦ w + T r (degree ≤ 6), and e = w''(t₂) with it;
+    // the energy and β do not depend on the frame
+    let segments: Vec<TranslationalSegment> = segments
+        .into_iter()
+        .zip(spline.segments())
+        .zip(&origins)
+        .map(|((mut seg, sph), o)| {
+            if *o != Vector3::zeros() {
+                let r = sph.r();
+                for (wi, ri) in seg.w.coeffs.iter_mut().zip(r.coeffs) {
+                    *wi += o * ri;
+                }
+                if let Some(e) = &mut seg.e {
+                    let [_, _, r2] = r.eval_with_derivatives(sph.t2());
+                    *e += o * r2;
+                }
+            }
+            seg
+        })
+        .collect();
     let mut nonpositive_beta = Vec::new();
     // Only fixed β are known positive (checked above); every other method may give β ≤ 0.
     if !matches!(options.method, Method::FixedBeta(_)) {

@@ -42,10 +42,17 @@
 //!
 //! | method | $w$ | β | when to use |
 //! |---|---|---|---|
+//! | [`Method::Natural`] ([natural β](crate::maths#natural-beta)) | degree 5 | the centre's speed in the rotation's parameter, one per position | the default: every body point G¹, the most accurate (order ≈ 6 with exact data) |
 //! | [`Method::FixedBeta`] [(a)](crate::maths#method-a) | degree 5 | given (default 1) | you know good tangent lengths, or want the cheapest fit |
 //! | [`Method::Degree4`] [(b)](crate::maths#eq-9) | degree 4 | forced by (9) | lowest degree; β may come out ≤ 0 (reported per position; refused in strict mode) |
-//! | [`Method::Degree5`] [(c)](crate::maths#eq-10) | degree 5 | minimise $E$: $D\beta = g$ (10) | the default: smooth, cheap, robust |
-//! | [`Method::Degree6`] [(d)](crate::maths#eq-11) | degree 6 | minimise $E$ over β and $e = w''(t_2)$: (11) | lowest energy; invariant under translating the data |
+//! | [`Method::Degree5`] [(c)](crate::maths#eq-10) | degree 5 | minimise $E$: $D\beta = g$ (10) | the source's choice: the fairest degree-5 path |
+//! | [`Method::Degree6`] [(d)](crate::maths#eq-11) | degree 6 | minimise $E$ over β and $e = w''(t_2)$: (11) | lowest energy |
+//!
+//! Each segment is fitted in its own frame ([`Frame::Local`], the origin at its middle
+//! centre) and mapped back exactly, so every method is invariant under rigid motions of the
+//! world ([maths §5](crate::maths#local-frames)); the degrees above are those of $w$ in
+//! that frame (degree ≤ 6 in the world's). [`Frame::Given`] fits in the coordinates as
+//! given, as the source does.
 //!
 //! The energy's weight δ trades stretch against bend: δ near 1 favours short, taut
 //! curves (and small β), δ near 0 gently bending ones. [`Coupling::Local`] lets each
@@ -100,7 +107,9 @@ pub use fit::{NonPositiveBeta, TranslationalPart, fit};
 pub use gram::ACCEPTABLE_RELATIVE_ERROR;
 pub use input::SegmentInput;
 pub use keys::{CentreKeys, REST_STEP, Tangent, TangentSource};
-pub use options::{Coupling, FitOptions, Method, QUADRATURE_TOLERANCE, SegmentMethod, Settings};
+pub use options::{
+    Coupling, FitOptions, Frame, Method, QUADRATURE_TOLERANCE, SegmentMethod, Settings,
+};
 pub use solve::{TranslationalSegment, solve_segment};
 
 #[doc = include_str!("../maths.md")]

@@ -49,6 +49,13 @@ pub enum Method {
     /// energy, system (11), locally or coupled. Its family contains degree 5, so its
     /// energy is never higher.
     Degree6(Coupling),
+    /// β from the centre's speed along the motion's own parametrisation
+    /// ([maths §5](crate::maths#natural-beta)), $w$ of degree 5 as in (a): the tangent
+    /// lengths a smooth path through the data would have, estimated from the centres and
+    /// the rotation's speed. One β per position, so every body point moves G¹; no energy is
+    /// minimised. The most accurate method (order ≈ 5–6 where the energy minimisers reach
+    /// ≈ 4).
+    Natural,
 }
 
 impl Method {
@@ -59,6 +66,7 @@ impl Method {
             Method::Degree4 => "deg4",
             Method::Degree5(_) => "deg5",
             Method::Degree6(_) => "deg6",
+            Method::Natural => "natural",
         }
     }
 
@@ -66,7 +74,7 @@ impl Method {
     pub fn coupling(&self) -> Coupling {
         match self {
             Method::Degree5(c) | Method::Degree6(c) => *c,
-            Method::FixedBeta(_) | Method::Degree4 => Coupling::Local,
+            Method::FixedBeta(_) | Method::Degree4 | Method::Natural => Coupling::Local,
         }
     }
 }
@@ -79,6 +87,31 @@ impl std::fmt::Display for Method {
             f.write_str(" --coupled")?;
         }
         Ok(())
+    }
+}
+
+/// The coordinate frame each segment's translational part is fitted in
+/// ([maths §5](crate::maths#local-frames)).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Frame {
+    /// Each segment in its own frame, with the origin at its middle centre, mapped back
+    /// exactly ($w \mapsto w + T r$, degree ≤ 6): the fit does not depend on where the
+    /// world's origin is or how its axes point, and coordinates far from the origin lose
+    /// no precision.
+    #[default]
+    Local,
+    /// In the coordinates as given (the source's formulation, which its worked example's
+    /// values are defined in). Methods (a)–(c) then depend on the origin: the degree-5
+    /// family $w/r$ is not closed under translation.
+    Given,
+}
+
+impl std::fmt::Display for Frame {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Frame::Local => "local",
+            Frame::Given => "given",
+        })
     }
 }
 
@@ -101,7 +134,8 @@ pub const QUADRATURE_TOLERANCE: f64 = 1e-12;
 pub struct FitOptions {
     /// How the tangent lengths are chosen.
     ///
-    /// Default value: `Method::Degree5(Coupling::Local)`.
+    /// Default value: [`Method::Natural`] (every body point G¹, the most accurate; chosen by
+    /// measurement, see the README's order table).
     pub method: Method,
     /// The weight δ ∈ [0, 1] of the stretch energy in $E = \delta E_1 + (1-\delta)E_2$
     /// ([(8)](crate::maths#eq-8)): δ near 1 favours short, taut paths, near 0 gently
@@ -118,20 +152,31 @@ pub struct FitOptions {
     ///
     /// Default value: [`QUADRATURE_TOLERANCE`] = 1e-12.
     pub tolerance: f64,
+    /// The frame each segment is fitted in.
+    ///
+    /// Default value: [`Frame::Local`].
+    pub frame: Frame,
 }
 
 impl FitOptions {
     /// The defaults (see each field).
     pub const DEFAULT: Self = Self {
-        method: Method::Degree5(Coupling::Local),
+        method: Method::Natural,
         delta: 0.5,
         mode: Mode::Lenient,
         tolerance: QUADRATURE_TOLERANCE,
+        frame: Frame::Local,
     };
 
     /// With another method.
     pub fn with_method(mut self, method: Method) -> Self {
         self.method = method;
+        self
+    }
+
+    /// With another frame.
+    pub fn with_frame(mut self, frame: Frame) -> Self {
+        self.frame = frame;
         self
     }
 

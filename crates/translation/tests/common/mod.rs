@@ -6,7 +6,7 @@ use rational_motion_quat::chi_derivative;
 use rational_motion_spherical::{Mode, RotationKeys, SphericalSpline};
 use rational_motion_testkit::{Samples, SmoothMotion};
 use rational_motion_translation::{
-    CentreKeys, FitOptions, Method, SegmentInput, Settings, TranslationalPart, fit,
+    CentreKeys, FitOptions, Frame, Method, SegmentInput, Settings, TranslationalPart, fit,
 };
 
 /// The rotation keys of sampled data (with their velocity quaternions).
@@ -24,8 +24,13 @@ pub(crate) fn spline(d: &Samples) -> SphericalSpline {
     SphericalSpline::fit(&rotation_keys(d), Mode::Strict).unwrap()
 }
 
+/// The options of the source's formulation (the given frame), which the reference values
+/// and the structural tests (degrees, minimality in the family) are stated in.
 pub(crate) fn options(method: Method, delta: f64) -> FitOptions {
-    FitOptions::DEFAULT.with_method(method).with_delta(delta)
+    FitOptions::DEFAULT
+        .with_method(method)
+        .with_delta(delta)
+        .with_frame(Frame::Given)
 }
 
 pub(crate) fn settings(delta: f64) -> Settings {
