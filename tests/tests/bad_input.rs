@@ -114,13 +114,28 @@ fn velocity_data_of_the_wrong_shape() {
             line: 3,
             message,
             ..
-        } => assert!(
-            message.contains("expected an array of length 4")
-                || message.contains("invalid length 3"),
-            "{message}"
-        ),
+        } => assert_eq!(message, "expected 4 numbers, got 3"),
         other => panic!("{other:?}"),
     }
+    // too many numbers say so too (serde alone says "trailing characters")
+    let long = "{\"positions\": [{\"center\": [0, 0, 0, 9], \"rotation\": [1, 0, 0, 0]}]}";
+    match positions_from_json(long).unwrap_err() {
+        Error::Json { message, .. } => assert_eq!(message, "expected 3 numbers, got 4"),
+        other => panic!("{other:?}"),
+    }
+    // a byte-order mark is accepted, and a huge bad value is quoted shortened
+    let bom = "\u{feff}{\"positions\": [{\"center\": [0, 0, 0], \"rotation\": [1, 0, 0, 0]}]}";
+    assert_eq!(positions_from_json(bom).unwrap().len(), 1);
+    let huge = format!(
+        "{{\"positions\": [{{\"center\": [0, 0, 0], \"rotation\": [1, 0, 0, 0], \"{}\": 1}}]}}",
+        "x".repeat(5_000_000)
+    );
+    let message = positions_from_json(&huge).unwrap_err().to_string();
+    assert!(
+        message.len() < 400 && message.contains("… (5000003 bytes)"),
+        "{}",
+        &message[..message.len().min(400)]
+    );
     assert!(
         e.to_string().starts_with("input: ") && e.to_string().contains("line 3, column"),
         "{e}"

@@ -83,6 +83,16 @@ pub enum Error {
         /// The version supported.
         supported: u32,
     },
+    /// Writing a file failed.
+    #[error("cannot write the {what}: {message}")]
+    Io {
+        /// Which document.
+        what: &'static str,
+        /// The kind of failure (a closed pipe is [`std::io::ErrorKind::BrokenPipe`]).
+        kind: std::io::ErrorKind,
+        /// The system's message.
+        message: String,
+    },
     /// A motion file whose content is not a valid motion.
     #[error("motion file, segment {segment}: {reason}")]
     InvalidMotion {

@@ -62,9 +62,56 @@ fn json_error(what: &'static str, e: &serde_json::Error) -> Error {
     };
     Error::Json {
         what,
-        message,
+        message: shorten_words(&message),
         line: e.line(),
         column: e.column(),
+    }
+}
+
+/// A message with every overlong word (a bad value quoted from the input, which may be
+/// megabytes long) cut to its start, an ellipsis and its length.
+fn shorten_words(message: &str) -> String {
+    const KEEP: usize = 40;
+    message
+        .split(' ')
+        .map(|w| {
+            if w.chars().count() > 2 * KEEP {
+                let start: String = w.chars().take(KEEP).collect();
+                format!("{start}… ({} bytes)", w.len())
+            } else {
+                w.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// Fixed-length number arrays that say "expected 3 numbers, got 4" instead of serde's
+/// "trailing characters".
+mod exact {
+    use serde::{Deserialize, Deserializer, de::Error as _};
+
+    pub(super) fn array<'de, D: Deserializer<'de>, const N: usize>(
+        d: D,
+    ) -> Result<[f64; N], D::Error> {
+        let v = Vec::<f64>::deserialize(d)?;
+        let len = v.len();
+        <[f64; N]>::try_from(v)
+            .map_err(|_| D::Error::custom(format!("expected {N} numbers, got {len}")))
+    }
+
+    pub(super) fn option<'de, D: Deserializer<'de>, const N: usize>(
+        d: D,
+    ) -> Result<Option<[f64; N]>, D::Error> {
+        match Option::<Vec<f64>>::deserialize(d)? {
+            None => Ok(None),
+            Some(v) => {
+                let len = v.len();
+                <[f64; N]>::try_from(v)
+                    .map(Some)
+                    .map_err(|_| D::Error::custom(format!("expected {N} numbers, got {len}")))
+            }
+        }
     }
 }
 
@@ -77,15 +124,33 @@ struct InputFile {
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct InputPosition {
+    #[serde(deserialize_with = "exact::array")]
     center: [f64; 3],
+    #[serde(deserialize_with = "exact::array")]
     rotation: [f64; 4],
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "exact::option"
+    )]
     tangent: Option<[f64; 3]>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "exact::option"
+    )]
     velocity_quaternion: Option<[f64; 4]>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "exact::option"
+    )]
     angular_velocity: Option<[f64; 3]>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "exact::option"
+    )]
     angular_velocity_body: Option<[f64; 3]>,
 }
 
@@ -103,6 +168,8 @@ fn quat_array(q: &Quaternion<f64>) -> [f64; 4] {
 /// [`Error::Json`] (with line and column) for malformed JSON, wrong shapes and unknown
 /// fields; [`Error::ConflictingVelocity`] for several velocity fields on one position.
 pub fn positions_from_json(text: &str) -> Result<Vec<Position>, Error> {
+    // a UTF-8 byte-order mark, as some editors write, is not part of the JSON
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let file: InputFile = serde_json::from_str(text).map_err(|e| json_error("input", &e))?;
     file.positions
         .into_iter()
@@ -409,40 +476,115 @@ fn method_from_file(
 }
 
 impl RationalMotion {
-    /// The motion as a motion file (pretty-printed JSON, see the module docs).
+    /// The motion as a motion file (JSON, see the module docs): [`RationalMotion::write_json`]
+    /// into a string.
     ///
     /// # Errors
-    /// [`Error::Json`] if a number is not finite (a motion from [`fit`](crate::fit) or
-    /// [`RationalMotion::from_json`] has none).
+    /// As [`RationalMotion::write_json`].
     pub fn to_json(&self) -> Result<String, Error> {
-        let info = self.info();
-        let file = MotionFile {
-            format: MOTION_FORMAT.to_string(),
-            version: MOTION_VERSION,
-            method: info.method.name().to_string(),
-            coupling: info.method.coupling().to_string(),
-            delta: info.delta,
-            frame: info.frame.to_string(),
-            flipped: info.flipped.clone(),
-            estimated_velocities: info.estimated_velocities,
-            estimated_tangents: info.estimated_tangents,
-            segments: self
-                .segments()
+        let mut out = Vec::new();
+        self.write_json(&mut out)?;
+        String::from_utf8(out).map_err(|_| Error::Json {
+            what: "motion file",
+            message: "not UTF-8".into(),
+            line: 0,
+            column: 0,
+        })
+    }
+
+    /// Writes the motion file to `out`: the header's fields one per line, then one segment
+    /// per line (compact), so that memory does not grow with the motion and the file stays
+    /// about the size of its numbers. What is written is what [`RationalMotion::from_json`]
+    /// reads: the same range checks run first.
+    ///
+    /// # Errors
+    /// [`Error::InvalidMotion`] for coefficients no motion file may hold (non-finite, q
+    /// outside 1e-100 … 1e100, w above 1e100: data scaled beyond that range), and
+    /// [`Error::Io`] when `out` fails.
+    pub fn write_json(&self, mut out: impl std::io::Write) -> Result<(), Error> {
+        for (k, s) in self.segments().iter().enumerate() {
+            let finite = s.q().coeffs.iter().all(Coefficient::is_finite)
+                && s.w().coeffs.iter().all(Coefficient::is_finite);
+            let q_size = s
+                .q()
+                .coeffs
                 .iter()
-                .zip(self.diagnostics())
-                .map(|(s, d)| SegmentFile {
-                    q: s.q().coeffs.map(|q| quat_array(&q)),
-                    w: s.w().coeffs.map(|w| [w.x, w.y, w.z]),
-                    r: s.r().coeffs,
-                    diagnostics: d.into(),
-                })
-                .collect(),
+                .flat_map(|q| q.coords.iter())
+                .fold(0.0f64, |m, x| m.max(x.abs()));
+            let w_size = s
+                .w()
+                .coeffs
+                .iter()
+                .flat_map(|w| w.iter())
+                .fold(0.0f64, |m, x| m.max(x.abs()));
+            if !(finite && (MIN_SIZE..=MAX_SIZE).contains(&q_size) && w_size <= MAX_SIZE) {
+                return Err(Error::InvalidMotion {
+                    segment: k,
+                    reason: "its coefficients are beyond what a motion file holds (q within 1e-100 … 1e100, w at most 1e100); scale the data into that range",
+                });
+            }
+        }
+        let info = self.info();
+        let json = |e: serde_json::Error| json_error("motion file", &e);
+        let io = |e: std::io::Error| Error::Io {
+            what: "motion file",
+            kind: e.kind(),
+            message: e.to_string(),
         };
-        let finite = self.segments().iter().all(|s| {
-            s.q().coeffs.iter().all(Coefficient::is_finite)
-                && s.w().coeffs.iter().all(Coefficient::is_finite)
-        });
-        to_json("motion file", &file, finite)
+        let header = [
+            (
+                "format",
+                serde_json::to_string(MOTION_FORMAT).map_err(json)?,
+            ),
+            ("version", MOTION_VERSION.to_string()),
+            (
+                "method",
+                serde_json::to_string(info.method.name()).map_err(json)?,
+            ),
+            (
+                "coupling",
+                serde_json::to_string(&info.method.coupling().to_string()).map_err(json)?,
+            ),
+            ("delta", serde_json::to_string(&info.delta).map_err(json)?),
+            (
+                "frame",
+                serde_json::to_string(&info.frame.to_string()).map_err(json)?,
+            ),
+            (
+                "flipped",
+                serde_json::to_string(&info.flipped).map_err(json)?,
+            ),
+            (
+                "estimated_velocities",
+                info.estimated_velocities.to_string(),
+            ),
+            ("estimated_tangents", info.estimated_tangents.to_string()),
+        ];
+        let mut text = String::from("{\n");
+        for (key, value) in header {
+            text.push_str(&format!("  \"{key}\": {value},\n"));
+        }
+        text.push_str("  \"segments\": [\n");
+        out.write_all(text.as_bytes()).map_err(io)?;
+        let mut line = Vec::with_capacity(4096);
+        for (k, (s, d)) in self.segments().iter().zip(self.diagnostics()).enumerate() {
+            let seg = SegmentFile {
+                q: s.q().coeffs.map(|q| quat_array(&q)),
+                w: s.w().coeffs.map(|w| [w.x, w.y, w.z]),
+                r: s.r().coeffs,
+                diagnostics: d.into(),
+            };
+            line.clear();
+            line.extend_from_slice(b"    ");
+            serde_json::to_writer(&mut line, &seg).map_err(json)?;
+            if k + 1 < self.segments().len() {
+                line.push(b',');
+            }
+            line.push(b'\n');
+            out.write_all(&line).map_err(io)?;
+        }
+        out.write_all(b"  ]\n}\n").map_err(io)?;
+        out.flush().map_err(io)
     }
 
     /// Reads a motion file.
@@ -454,22 +596,33 @@ impl RationalMotion {
     /// w at most 1e100), no segments, a cubic whose $|q|^2$ nearly vanishes on its segment
     /// (as the solver refuses), or an `r` that is not $|q|^2$.
     pub fn from_json(text: &str) -> Result<Self, Error> {
-        let header: Header =
-            serde_json::from_str(text).map_err(|e| json_error("motion file", &e))?;
-        let (found, version) = (
-            header.format.unwrap_or_default(),
-            header.version.unwrap_or(0),
-        );
-        if found != MOTION_FORMAT || version != MOTION_VERSION {
-            return Err(Error::Format {
-                found,
-                version,
-                expected: MOTION_FORMAT,
-                supported: MOTION_VERSION,
-            });
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        // one parse when the file is what it should be; a second, of the header alone,
+        // only to say why it is not
+        let wrong_format = |found: String, version: u32| Error::Format {
+            found,
+            version,
+            expected: MOTION_FORMAT,
+            supported: MOTION_VERSION,
+        };
+        let file: MotionFile = match serde_json::from_str(text) {
+            Ok(file) => file,
+            Err(e) => {
+                let header: Header =
+                    serde_json::from_str(text).map_err(|_| json_error("motion file", &e))?;
+                let (found, version) = (
+                    header.format.unwrap_or_default(),
+                    header.version.unwrap_or(0),
+                );
+                if found != MOTION_FORMAT || version != MOTION_VERSION {
+                    return Err(wrong_format(found, version));
+                }
+                return Err(json_error("motion file", &e));
+            }
+        };
+        if file.format != MOTION_FORMAT || file.version != MOTION_VERSION {
+            return Err(wrong_format(file.format, file.version));
         }
-        let file: MotionFile =
-            serde_json::from_str(text).map_err(|e| json_error("motion file", &e))?;
         if file.segments.is_empty() {
             return Err(Error::InvalidMotion {
                 segment: 0,

@@ -383,7 +383,14 @@ pub fn box_corners(lo: &Point3<f64>, hi: &Point3<f64>) -> [Point3<f64>; 8] {
     })
 }
 
-/// The angle between two vectors, accurate for small angles (0 if either vanishes).
+/// The angle between two vectors, accurate for small angles (0 if either vanishes), for
+/// vectors of any finite size: each is scaled to its largest component first, so products
+/// of huge (or tiny) components neither overflow nor underflow.
 fn angle(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
-    a.cross(b).norm().atan2(a.dot(b))
+    let scale = |v: &Vector3<f64>| {
+        let m = v.amax();
+        if m > 0.0 && m.is_finite() { v / m } else { *v }
+    };
+    let (a, b) = (scale(a), scale(b));
+    a.cross(&b).norm().atan2(a.dot(&b))
 }
