@@ -1,4 +1,5 @@
-//! JSON input → fit → sample → check → export → motion file round trip; and motion files
+//! JSON input → fit → evaluate → every writer (streamed motion file, sample CSV, export) →
+//! motion file round trip; and motion files
 //! read directly. Any panic, and any non-finite number in the output, is a crash. The
 //! path itself is `rational_motion_tests::fuzz::replay`, which the regression tests
 //! replay recorded crash inputs through.

@@ -1,4 +1,4 @@
-//! The fuzzing path, shared by the cargo-fuzz target (`fuzz/fuzz_targets/fit_json.rs`)
+//! The fuzzing path (reading, fitting, evaluating and every writer), shared by the cargo-fuzz target (`fuzz/fuzz_targets/fit_json.rs`)
 //! and the replay of recorded crash inputs (`tests/tests/fuzz_regressions.rs`).
 
 use nalgebra::Point3;
@@ -6,6 +6,7 @@ use rational_motion::format::positions_from_json;
 use rational_motion::{
     Coupling, FitOptions, HermiteData, Method, Mode, RationalMotion, box_corners, fit,
 };
+use rational_motion_cli::writers::{write_export, write_samples};
 
 /// Evaluates a motion everywhere a user might, and checks that every number is finite.
 ///
@@ -45,6 +46,60 @@ pub fn exercise(m: &RationalMotion) {
     }
 }
 
+/// Runs every writer on a motion (the streamed motion file, the sample CSV with a body
+/// point, the Bézier export) and checks what it wrote: the motion file reads back equal,
+/// every CSV field is a finite number and the row count is N·K + 1, the export is JSON
+/// without a `null`. A writer may refuse (a point too far out), never write a non-number.
+///
+/// # Panics
+/// On output that does not read back, or a non-finite number in it.
+pub fn writers(m: &RationalMotion) {
+    let mut file = Vec::new();
+    match m.write_json(&mut file) {
+        Ok(()) => {
+            let text = std::str::from_utf8(&file).expect("motion files are UTF-8");
+            let back = RationalMotion::from_json(text).expect("streamed motion files read back");
+            assert!(back == *m, "streamed motion file round trip");
+        }
+        Err(e) => assert!(
+            matches!(e, rational_motion::Error::InvalidMotion { .. }),
+            "the motion writer failed with {e}"
+        ),
+    }
+    let point = Point3::new(0.5, -0.5, 0.25);
+    let mut csv = Vec::new();
+    if write_samples(m, 3, Some(&point), &mut csv).is_ok() {
+        let text = std::str::from_utf8(&csv).expect("CSV is UTF-8");
+        let mut lines = text.lines();
+        assert_eq!(lines.next(), Some("u,cx,cy,cz,qw,qx,qy,qz,px,py,pz"));
+        let mut rows = 0;
+        for line in lines {
+            rows += 1;
+            let fields: Vec<f64> = line
+                .split(',')
+                .map(|f| f.parse().expect("every CSV field is a number"))
+                .collect();
+            assert_eq!(fields.len(), 11, "CSV row {line}");
+            assert!(fields.iter().all(|x| x.is_finite()), "CSV row {line}");
+        }
+        assert_eq!(rows, 3 * m.segment_count() + 1, "CSV row count");
+    }
+    let mut export = Vec::new();
+    if write_export(m, &point, &mut export).is_ok() {
+        let value: serde_json::Value = serde_json::from_slice(&export).expect("the export is JSON");
+        assert!(!has_null(&value), "null in the export");
+    }
+}
+
+fn has_null(v: &serde_json::Value) -> bool {
+    match v {
+        serde_json::Value::Null => true,
+        serde_json::Value::Array(a) => a.iter().any(has_null),
+        serde_json::Value::Object(o) => o.values().any(has_null),
+        _ => false,
+    }
+}
+
 /// One fuzz input: the first byte picks method, coupling, strictness and δ; the rest is
 /// read as input positions (fit, exercise, motion-file round trip) and as a motion file
 /// (exercise).
@@ -79,6 +134,7 @@ pub fn replay(data: &[u8]) {
         if let Ok(d) = HermiteData::new(&positions) {
             if let Ok(m) = fit(&d, &options) {
                 exercise(&m);
+                writers(&m);
                 let file = m.to_json().expect("a fitted motion has finite numbers");
                 let back = RationalMotion::from_json(&file).expect("own motion files read back");
                 assert!(back == m, "motion file round trip");
@@ -87,5 +143,6 @@ pub fn replay(data: &[u8]) {
     }
     if let Ok(m) = RationalMotion::from_json(&text) {
         exercise(&m);
+        writers(&m);
     }
 }

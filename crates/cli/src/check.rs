@@ -8,6 +8,11 @@ use serde::Serialize;
 /// Angle (radians) below which a junction counts as G¹ in [`CheckReport::ok`].
 pub const G1_TOLERANCE: f64 = 1e-8;
 
+/// A junction whose two sides differ by more than this (rotation angle in radians, centre
+/// distance relative to the motion's extent) is a jump: the file is not one continuous
+/// motion (a hand-edited or spliced file).
+pub const GAP_TOLERANCE: f64 = 1e-9;
+
 /// The construction name of the closed form.
 pub const CLOSED_FORM: &str = "closed form";
 
@@ -58,8 +63,15 @@ pub struct CheckReport {
     /// positions; the JSON report omits it when empty.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub warnings: Vec<String>,
-    /// Whether every segment is admissible, every β positive, every junction G¹ for
-    /// every corner to [`G1_TOLERANCE`] radians, and nothing is implausible.
+    /// Everything that fails, one message each with what to do; the JSON report omits it
+    /// when empty.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub problems: Vec<String>,
+    /// Whether the motion passes: continuous at every junction ([`GAP_TOLERANCE`]), G¹ for
+    /// the centre and for every box corner ([`G1_TOLERANCE`] radians), every segment
+    /// admissible with every β > 0, and nothing implausible. Continuity and G¹ are
+    /// recomputed from the motion's curves; admissibility and β are the fit's record (they
+    /// compare the curves with data the file does not hold).
     pub ok: bool,
 }
 
@@ -107,19 +119,81 @@ pub fn check_report(motion: &RationalMotion, lo: Point3<f64>, hi: Point3<f64>) -
         .collect();
     let junctions = motion.junctions(&box_corners(&lo, &hi));
     let warnings: Vec<String> = motion.warnings().iter().map(ToString::to_string).collect();
-    let ok = warnings.is_empty()
-        && segments
-            .iter()
-            .all(|s| s.admissible && s.nonpositive_beta.is_empty())
-        && junctions
-            .iter()
-            .all(|j| j.worst_corner_angle < G1_TOLERANCE && j.center_angle < G1_TOLERANCE);
+    let extent = motion_extent(motion);
+    let coupled = motion.info().method.coupling() == rational_motion::Coupling::Coupled;
+    let mut problems = Vec::new();
+    for s in &segments {
+        if !s.admissible {
+            problems.push(format!(
+                "segment {} (positions {}–{}) is not admissible ({}): the rotation turns backwards through a position; drop or correct the velocity data there and refit",
+                s.segment,
+                2 * s.segment,
+                2 * s.segment + 2,
+                s.failed_conditions.join(", ")
+            ));
+        }
+        for p in &s.nonpositive_beta {
+            problems.push(format!(
+                "position {p}: the centre's tangent is reversed there (β ≤ 0); refit with --method natural or --method deg6"
+            ));
+        }
+    }
+    for j in &junctions {
+        if j.center_gap > GAP_TOLERANCE * extent || j.rotation_gap > GAP_TOLERANCE {
+            problems.push(format!(
+                "junction at position {}: the motion jumps (centre {:.3e} apart, rotation {:.3e} rad): the segments do not meet, so this is not one motion; refit it from its positions",
+                j.position, j.center_gap, j.rotation_gap
+            ));
+        } else if j.center_angle >= G1_TOLERANCE {
+            problems.push(format!(
+                "junction at position {}: the centre path kinks by {:.3e} rad; refit it (a fit is G¹ for the centre at every junction)",
+                j.position, j.center_angle
+            ));
+        } else if j.worst_corner_angle >= G1_TOLERANCE {
+            let fix = if coupled {
+                "refit it"
+            } else {
+                "fit with --method natural (the default) or with --coupled, which keep every body point G¹"
+            };
+            problems.push(format!(
+                "junction at position {}: the body point {:?} kinks by {:.3e} rad ({:.4}°); {fix}",
+                j.position,
+                [j.worst_corner.x, j.worst_corner.y, j.worst_corner.z],
+                j.worst_corner_angle,
+                j.worst_corner_angle.to_degrees()
+            ));
+        }
+    }
+    problems.extend(warnings.iter().cloned());
     CheckReport {
         segments,
         junctions,
         box_lo: [lo.x, lo.y, lo.z],
         box_hi: [hi.x, hi.y, hi.z],
         warnings,
-        ok,
+        ok: problems.is_empty(),
+        problems,
+    }
+}
+
+/// The size of the region the motion's centre covers, and at least 1e-4 of its distance
+/// from the origin (the coordinates' own rounding, a few hundred ulps of them, must not
+/// look like a gap): what centre gaps are measured against.
+fn motion_extent(motion: &RationalMotion) -> f64 {
+    let mut lo = rational_motion::nalgebra::Vector3::repeat(f64::INFINITY);
+    let mut hi = rational_motion::nalgebra::Vector3::repeat(f64::NEG_INFINITY);
+    for seg in motion.segments() {
+        for t in [0.0, 0.5, 1.0] {
+            let c = seg.center(t).0;
+            lo = lo.inf(&c);
+            hi = hi.sup(&c);
+        }
+    }
+    let far = lo.amax().max(hi.amax());
+    let size = (hi - lo).amax().max(1e-4 * far);
+    if size.is_finite() && size > 0.0 {
+        size
+    } else {
+        f64::MIN_POSITIVE
     }
 }

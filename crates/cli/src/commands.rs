@@ -2,9 +2,11 @@
 
 use crate::check::{CLOSED_FORM, check_report};
 use crate::demo::{DemoMethod, demo, positions};
-use crate::error::{CliError, in_file};
-use crate::output::{emit, read, write_atomic};
-use crate::{Command, FrameArg, MethodArg};
+use crate::error::{CliError, count, in_file};
+use crate::output::{Output, display, read, write_error, write_to};
+use crate::progress::Progress;
+use crate::writers::{WriteError, write_export, write_samples};
+use crate::{Command, FrameArg, MethodArg, Outcome};
 use rational_motion::format::positions_from_json;
 use rational_motion::nalgebra::Point3;
 use rational_motion::{
@@ -12,9 +14,10 @@ use rational_motion::{
 };
 use serde::Serialize;
 use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::Path;
 
-pub(crate) fn run(command: Command) -> Result<(), CliError> {
+pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
     match command {
         Command::Demo { delta, json, svg } => run_demo(delta, json, svg.as_deref()),
         Command::Fit {
@@ -36,8 +39,9 @@ pub(crate) fn run(command: Command) -> Result<(), CliError> {
         Command::Check {
             motion,
             json,
+            quiet,
             body_box,
-        } => run_check(&motion, json, &body_box),
+        } => run_check(&motion, json, quiet, &body_box),
         Command::Export {
             motion,
             point,
@@ -49,20 +53,16 @@ pub(crate) fn run(command: Command) -> Result<(), CliError> {
             boxes_per_segment,
         } => {
             let m = load(&motion)?;
-            let name = motion.file_name().map_or_else(
-                || motion.display().to_string(),
-                |n| n.to_string_lossy().into_owned(),
-            );
-            let info = m.info();
             let title = format!(
-                "{name}: {} segments, {}, {}, δ = {}",
-                m.segment_count(),
-                info.method.name(),
-                info.method.coupling(),
-                info.delta
+                "{}: {}, {}",
+                display(&motion),
+                m.info().method,
+                count(m.segment_count(), "segment")
             );
-            let svg = crate::plot::render(&m, boxes_per_segment, &title)?;
-            write_atomic(&output, svg.as_bytes())
+            let svg = crate::plot::render(&m, usize::from(boxes_per_segment), &title)?;
+            write_to(Some(&output), &[&motion], svg.as_bytes())?;
+            let _ = writeln!(std::io::stderr(), "wrote {}", display(&output));
+            Ok(Outcome::Done)
         }
     }
 }
@@ -102,7 +102,7 @@ pub(crate) fn to_json<T: Serialize>(value: &T) -> Result<String, CliError> {
         .map_err(|e| CliError::Usage(format!("cannot format the result as JSON: {e}")))
 }
 
-/// Reads a motion file.
+/// Reads a motion file (or standard input for `-`).
 fn load(path: &Path) -> Result<RationalMotion, CliError> {
     RationalMotion::from_json(&read(path)?).map_err(in_file(path))
 }
@@ -111,9 +111,25 @@ fn fmt3(v: &[f64; 3]) -> String {
     format!("({:.6}, {:.6}, {:.6})", v[0], v[1], v[2])
 }
 
-fn run_demo(delta: f64, json: bool, svg: Option<&Path>) -> Result<(), CliError> {
+/// A number for a message: six decimals where that reads well, else six significant
+/// digits in exponent form (never hundreds of digits).
+fn num(x: f64) -> String {
+    if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
+        format!("{x:.6}")
+    } else {
+        format!("{x:.6e}")
+    }
+}
+
+fn run_demo(delta: Option<f64>, json: bool, svg: Option<&Path>) -> Result<Outcome, CliError> {
+    if delta.is_some() && !json && svg.is_none() {
+        return Err(CliError::Usage(
+            "--delta applies to --json and --svg; the table shows δ = 1/3, 1/2 and 2/3".into(),
+        ));
+    }
+    let delta = delta.unwrap_or(0.5);
     if json {
-        emit(None, &to_json(&demo(delta)?)?)?;
+        write_to(None, &[], to_json(&demo(delta)?)?.as_bytes())?;
     } else {
         let mut out = String::new();
         let reports = [
@@ -170,15 +186,20 @@ fn run_demo(delta: f64, json: bool, svg: Option<&Path>) -> Result<(), CliError> 
             out,
             "At δ = 1/2 the source prints 433.09 for (d); its own β and e give 422.8688, as here."
         );
-        emit(None, &out)?;
+        write_to(None, &[], out.as_bytes())?;
     }
     if let Some(path) = svg {
         let data = HermiteData::new(&positions(&[0.0, 1.0, 2.0]))?;
-        let m = fit(&data, &FitOptions::DEFAULT.with_delta(delta))?;
+        let options = FitOptions::DEFAULT
+            .with_method(Method::Degree5(Coupling::Local))
+            .with_delta(delta)
+            .with_frame(Frame::Given);
+        let m = fit(&data, &options)?;
         let svg = crate::plot::render(&m, 6, "the source's worked example, degree 5")?;
-        write_atomic(path, svg.as_bytes())?;
+        write_to(Some(path), &[], svg.as_bytes())?;
+        let _ = writeln!(std::io::stderr(), "wrote {}", display(path));
     }
-    Ok(())
+    Ok(Outcome::Done)
 }
 
 #[expect(
@@ -194,10 +215,13 @@ fn run_fit(
     strict: bool,
     frame: FrameArg,
     output: &Path,
-) -> Result<(), CliError> {
+) -> Result<Outcome, CliError> {
     let method = method(m, beta, coupled)?;
+    let progress = Progress::start("reading the positions");
     let positions = positions_from_json(&read(input)?).map_err(in_file(input))?;
     let data = HermiteData::new(&positions).map_err(in_file(input))?;
+    // the validated copy is all the fit needs: at a million positions this is 100+ MB
+    drop(positions);
     let options = FitOptions::DEFAULT
         .with_method(method)
         .with_delta(delta)
@@ -206,19 +230,31 @@ fn run_fit(
             FrameArg::Local => Frame::Local,
             FrameArg::Given => Frame::Given,
         });
+    progress.stage(&format!(
+        "fitting {}",
+        count(data.position_count(), "position")
+    ));
     let motion = fit(&data, &options).map_err(in_file(input))?;
-    let text = motion.to_json().map_err(in_file(input))?;
-    write_atomic(output, (text + "\n").as_bytes())?;
+    progress.stage("writing the motion file");
+    let mut out = Output::open(Some(output), &[input])?;
+    let name = out.name();
+    motion.write_json(&mut out).map_err(|e| match e {
+        rational_motion::Error::Io { kind, message, .. } => {
+            write_error(output, std::io::Error::new(kind, message))
+        }
+        other => in_file(input)(other),
+    })?;
+    out.finish()?;
+    progress.done();
     let total: f64 = motion.diagnostics().iter().map(|d| d.energy.total).sum();
     let info = motion.info();
     let mut summary = format!(
-        "fitted {} segments through {} positions ({}, {}, δ = {delta}, {} frames); total energy {total:.6}; wrote {}",
-        motion.segment_count(),
-        data.position_count(),
-        info.method.name(),
-        info.method.coupling(),
+        "fitted {} through {} ({}, δ = {delta}, {} frames); total energy {}; wrote {name}",
+        count(motion.segment_count(), "segment"),
+        count(data.position_count(), "position"),
+        info.method,
         info.frame,
-        output.display()
+        num(total),
     );
     if info.estimated_velocities || info.estimated_tangents {
         let chosen = motion
@@ -228,14 +264,14 @@ fn run_fit(
             .count();
         let _ = write!(
             summary,
-            "\nnote: derivative data not given everywhere: estimated, or chosen by minimal energy on {chosen} of {} segments (see `ratmotion check`)",
-            motion.segment_count()
+            "\nnote: derivative data not given everywhere: estimated, or chosen by minimal energy on {chosen} of {} (see `ratmotion check`)",
+            count(motion.segment_count(), "segment")
         );
     }
     if !info.flipped.is_empty() {
         let _ = write!(
             summary,
-            "\nnote: quaternion signs flipped at positions {:?}",
+            "\nnote: quaternion signs flipped at positions {:?} (q and −q are the same rotation)",
             info.flipped
         );
     }
@@ -253,15 +289,15 @@ fn run_fit(
             if *flag {
                 let _ = write!(
                     summary,
-                    "\nwarning: position {}: β = {:.6} ≤ 0, the tangent is reversed (not G¹)",
+                    "\nwarning: position {}: β = {} ≤ 0, the centre's tangent is reversed there (not G¹); refit with --method natural or deg6",
                     2 * k + i,
-                    d.beta[i]
+                    num(d.beta[i])
                 );
             }
         }
     }
-    eprintln!("{summary}");
-    Ok(())
+    let _ = writeln!(std::io::stderr(), "{summary}");
+    Ok(Outcome::Done)
 }
 
 fn run_sample(
@@ -269,57 +305,71 @@ fn run_sample(
     k: usize,
     point: Option<[f64; 3]>,
     output: Option<&Path>,
-) -> Result<(), CliError> {
+) -> Result<Outcome, CliError> {
     let m = load(path)?;
-    let mut csv = String::from("u,cx,cy,cz,qw,qx,qy,qz");
-    if point.is_some() {
-        csv += ",px,py,pz";
-    }
-    csv.push('\n');
+    let mut out = Output::open(output, &[path])?;
+    let shown = output.map_or_else(|| Path::new("-").to_path_buf(), Path::to_path_buf);
     let p = point.map(Point3::from);
-    for u in m.uniform_parameters(k) {
-        let pose = m.pose(u)?;
-        let q = m.quaternion(u)?.normalize();
-        let c = pose.translation.vector;
-        let _ = write!(
-            csv,
-            "{u},{},{},{},{},{},{},{}",
-            c.x, c.y, c.z, q.w, q.i, q.j, q.k
-        );
-        if let Some(p) = p {
-            let x = m.point(u, p)?;
-            let _ = write!(csv, ",{},{},{}", x.x, x.y, x.z);
-        }
-        csv.push('\n');
-    }
-    emit(output, &csv)
+    write_samples(&m, k, p.as_ref(), &mut out).map_err(|e| writer_error(e, &shown, path))?;
+    out.finish()?;
+    Ok(Outcome::Done)
 }
 
-fn run_check(path: &Path, json: bool, b: &[f64; 6]) -> Result<(), CliError> {
+fn run_check(path: &Path, json: bool, quiet: bool, b: &[f64; 6]) -> Result<Outcome, CliError> {
     let m = load(path)?;
     let report = check_report(
         &m,
         Point3::new(b[0], b[1], b[2]),
         Point3::new(b[3], b[4], b[5]),
     );
+    let outcome = if report.ok {
+        Outcome::Done
+    } else {
+        Outcome::CheckFailed
+    };
     if json {
-        return emit(None, &to_json(&report)?);
+        write_to(None, &[], to_json(&report)?.as_bytes())?;
+        return Ok(outcome);
     }
     let mut out = String::new();
+    let verdict = |out: &mut String| {
+        if report.ok {
+            let _ = writeln!(
+                out,
+                "ok: continuous, admissible, all β > 0, the centre and every box corner move G¹ at every junction"
+            );
+        } else {
+            let _ = writeln!(
+                out,
+                "FAILS: {} (see above; exit status 1)",
+                count(report.problems.len(), "problem")
+            );
+        }
+    };
+    if quiet {
+        for p in &report.problems {
+            let _ = writeln!(out, "{p}");
+        }
+        verdict(&mut out);
+        write_to(None, &[], out.as_bytes())?;
+        return Ok(outcome);
+    }
     let _ = writeln!(
         out,
-        "{}: {} segments, {}, {}, δ = {}",
-        path.display(),
-        m.segment_count(),
-        m.info().method.name(),
-        m.info().method.coupling(),
-        m.info().delta
+        "{}: {}, {}, δ = {}, {} frames",
+        display(path),
+        count(m.segment_count(), "segment"),
+        m.info().method,
+        m.info().delta,
+        m.info().frame
     );
     for s in &report.segments {
         let _ = write!(
             out,
-            "segment {}: t₂ = {:.6}, E = {:.6}, ",
-            s.segment, s.t2, s.energy
+            "segment {}: t₂ = {:.6}, E = {}, ",
+            s.segment,
+            s.t2,
+            num(s.energy)
         );
         if s.admissible {
             out += "admissible";
@@ -344,9 +394,11 @@ fn run_check(path: &Path, json: bool, b: &[f64; 6]) -> Result<(), CliError> {
     for j in &report.junctions {
         let _ = writeln!(
             out,
-            "junction at position {} (u = {}): rotation G¹ residual {:.1e}{}, centre angle {:.2e} rad, worst box-corner angle {:.3e} rad ({:.4}°) at {:?}, β = {:.6} | {:.6}",
+            "junction at position {} (u = {}): gap {} (centre) and {} rad (rotation), rotation G¹ residual {:.1e}{}, centre angle {:.2e} rad, worst box-corner angle {:.3e} rad ({:.4}°) at {:?}, β = {} | {}",
             j.position,
             j.u,
+            num(j.center_gap),
+            num(j.rotation_gap),
             j.rotation_g1_residual,
             if j.speed_ratio.is_none() {
                 " (at rest)"
@@ -356,67 +408,34 @@ fn run_check(path: &Path, json: bool, b: &[f64; 6]) -> Result<(), CliError> {
             j.center_angle,
             j.worst_corner_angle,
             j.worst_corner_angle.to_degrees(),
-            j.worst_corner,
-            j.beta[0],
-            j.beta[1]
+            [j.worst_corner.x, j.worst_corner.y, j.worst_corner.z],
+            num(j.beta[0]),
+            num(j.beta[1])
         );
     }
-    for w in &report.warnings {
-        let _ = writeln!(out, "warning: {w}");
+    for p in &report.problems {
+        let _ = writeln!(out, "problem: {p}");
     }
-    let _ = writeln!(
-        out,
-        "{}",
-        if report.ok {
-            "ok: admissible, all β > 0, every box corner moves G¹ at every junction"
-        } else {
-            "not G¹ for every point, or inadmissible: see above (fit with --coupled for G¹ of every point)"
-        }
-    );
-    emit(None, &out)
+    verdict(&mut out);
+    write_to(None, &[], out.as_bytes())?;
+    Ok(outcome)
 }
 
-#[derive(Serialize)]
-struct ExportSegment {
-    segment: usize,
-    u: [f64; 2],
-    control_points: Vec<[f64; 3]>,
-    weights: [f64; 7],
-    control_quaternions: Vec<[f64; 4]>,
-}
-
-#[derive(Serialize)]
-struct Export {
-    point: [f64; 3],
-    degree: usize,
-    knots: [f64; 14],
-    note: &'static str,
-    segments: Vec<ExportSegment>,
-}
-
-fn run_export(path: &Path, point: &[f64; 3], output: Option<&Path>) -> Result<(), CliError> {
+fn run_export(path: &Path, point: &[f64; 3], output: Option<&Path>) -> Result<Outcome, CliError> {
     let m = load(path)?;
     let p = Point3::from(*point);
-    let mut segments = Vec::with_capacity(m.segment_count());
-    for k in 0..m.segment_count() {
-        let b = m.bezier(k, p).map_err(in_file(path))?;
-        let cq = m.control_quaternions(k)?;
-        segments.push(ExportSegment {
-            segment: k,
-            u: [k as f64, (k + 1) as f64],
-            control_points: b.control_points.iter().map(|c| [c.x, c.y, c.z]).collect(),
-            weights: b.weights,
-            control_quaternions: cq.iter().map(|q| [q.w, q.i, q.j, q.k]).collect(),
-        });
+    let mut out = Output::open(output, &[path])?;
+    let shown = output.map_or_else(|| Path::new("-").to_path_buf(), Path::to_path_buf);
+    write_export(&m, &p, &mut out).map_err(|e| writer_error(e, &shown, path))?;
+    out.finish()?;
+    Ok(Outcome::Done)
+}
+
+/// A writer's error in the command's terms: the output named, the motion file named.
+fn writer_error(e: WriteError, output: &Path, motion: &Path) -> CliError {
+    match e {
+        WriteError::Io(e) => write_error(output, e),
+        WriteError::Motion(e) => in_file(motion)(e),
+        other => CliError::Usage(other.to_string()),
     }
-    let export = Export {
-        point: *point,
-        degree: 6,
-        knots: [
-            0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
-        ],
-        note: "each segment is a rational Bézier curve of degree 6 on its local t ∈ [0, 1] (a one-span NURBS with these knots); weights are the Bernstein coefficients of |q|²; control_quaternions are the cubic's Bézier points (scalar first)",
-        segments,
-    };
-    emit(output, &to_json(&export)?)
 }

@@ -1,7 +1,18 @@
 //! The CLI's errors: one line each, naming the file and, through the library's errors,
-//! the position or segment.
+//! the position or segment; and the exit statuses.
 
 use std::path::PathBuf;
+
+/// Exit status of a command that failed: bad input, unreadable or unwritable files, options
+/// that do not fit together (clap's usage errors use it too).
+pub const EXIT_ERROR: u8 = 2;
+
+/// Exit status of `ratmotion check` when the motion does not pass.
+pub const EXIT_CHECK_FAILED: u8 = 1;
+
+/// Exit status when standard output was closed early (a pipe into `head`): 128 + SIGPIPE,
+/// as a shell reports a command that a closed pipe stopped.
+pub const EXIT_BROKEN_PIPE: u8 = 141;
 
 #[derive(Debug)]
 pub(crate) enum CliError {
@@ -16,8 +27,10 @@ pub(crate) enum CliError {
         path: Option<PathBuf>,
         source: rational_motion::Error,
     },
-    /// The arguments do not fit together.
+    /// The arguments do not fit together, or an output would not be finite.
     Usage(String),
+    /// Standard output was closed by its reader: the command stops quietly.
+    BrokenPipe,
 }
 
 impl std::fmt::Display for CliError {
@@ -27,13 +40,14 @@ impl std::fmt::Display for CliError {
                 path,
                 action,
                 source,
-            } => write!(f, "{action} {}: {source}", path.display()),
+            } => write!(f, "{action} {}: {source}", crate::output::display(path)),
             CliError::Motion {
                 path: Some(p),
                 source,
-            } => write!(f, "{}: {source}", p.display()),
+            } => write!(f, "{}: {source}", crate::output::display(p)),
             CliError::Motion { path: None, source } => write!(f, "{source}"),
             CliError::Usage(m) => f.write_str(m),
+            CliError::BrokenPipe => f.write_str("standard output was closed"),
         }
     }
 }
@@ -49,5 +63,25 @@ pub(crate) fn in_file(path: &std::path::Path) -> impl Fn(rational_motion::Error)
     move |source| CliError::Motion {
         path: Some(path.to_path_buf()),
         source,
+    }
+}
+
+/// A value as a message quotes it: whole when short, else its start, an ellipsis and its
+/// length (a 200 MB bad string is not echoed whole).
+pub(crate) fn shorten(s: &str) -> String {
+    const KEEP: usize = 40;
+    if s.chars().count() <= 2 * KEEP {
+        return s.to_string();
+    }
+    let start: String = s.chars().take(KEEP).collect();
+    format!("{start}… ({} bytes)", s.len())
+}
+
+/// "1 position", "2 positions".
+pub(crate) fn count(n: usize, what: &str) -> String {
+    if n == 1 {
+        format!("1 {what}")
+    } else {
+        format!("{n} {what}s")
     }
 }

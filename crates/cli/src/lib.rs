@@ -23,10 +23,16 @@ pub mod demo;
 mod error;
 mod output;
 mod plot;
+mod progress;
+pub mod writers;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+use error::CliError;
+pub use error::{EXIT_BROKEN_PIPE, EXIT_CHECK_FAILED, EXIT_ERROR};
+pub use output::MAX_INPUT_BYTES;
 
 /// Exact rational rigid-body motions through given positions (G¹ Hermite interpolation
 /// by rational spline motions of degree six).
@@ -66,9 +72,9 @@ enum FrameArg {
 enum Command {
     /// Run the source's worked example: β and energy of every method for δ = 1/3, 1/2, 2/3
     Demo {
-        /// Energy weight δ ∈ [0, 1] for --json (the table shows 1/3, 1/2, 2/3)
-        #[arg(long, default_value_t = 0.5)]
-        delta: f64,
+        /// Energy weight δ ∈ [0, 1] for --json and --svg (default 0.5; the table shows 1/3, 1/2, 2/3)
+        #[arg(long)]
+        delta: Option<f64>,
         /// Print one JSON object for --delta instead of the table
         #[arg(long)]
         json: bool,
@@ -78,7 +84,7 @@ enum Command {
     },
     /// Fit a motion to the positions of INPUT.json and write the motion file
     Fit {
-        /// Input positions as JSON: `{"positions": [{"center": [x,y,z], "rotation": [w,x,y,z], ...}]}`
+        /// Input positions as JSON: `{"positions": [{"center": [x,y,z], "rotation": [w,x,y,z], ...}]}` (`-` reads standard input)
         input: PathBuf,
         /// Translational method
         #[arg(long, value_enum, default_value_t = MethodArg::Natural)]
@@ -98,13 +104,13 @@ enum Command {
         /// The frame each segment is fitted in: `local` (origin at its middle centre: the fit does not depend on the world's origin or axes) or `given` (the coordinates as they are: the source's formulation)
         #[arg(long, value_enum, default_value_t = FrameArg::Local)]
         frame: FrameArg,
-        /// Where to write the motion file (written atomically)
+        /// Where to write the motion file (`-` for standard output; a file is replaced atomically)
         #[arg(short, long, value_name = "MOTION.json")]
         output: PathBuf,
     },
     /// Sample a motion into CSV: u,cx,cy,cz,qw,qx,qy,qz (and px,py,pz with --point)
     Sample {
-        /// A motion file written by `ratmotion fit`
+        /// A motion file written by `ratmotion fit` (`-` reads standard input)
         motion: PathBuf,
         /// Rows per segment K: u = j/K for j = 0 … N·K
         #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..))]
@@ -112,53 +118,82 @@ enum Command {
         /// Also output the path of this body point
         #[arg(long, value_name = "x,y,z", value_parser = output::parse_point, allow_hyphen_values = true)]
         point: Option<[f64; 3]>,
-        /// Write the CSV here (atomically) instead of standard output
+        /// Write the CSV here (`-` for standard output, the default; a file is replaced atomically)
         #[arg(short, long, value_name = "OUT.csv")]
         output: Option<PathBuf>,
     },
-    /// Check a motion: admissibility, β flags and G¹ diagnostics per junction
+    /// Check a motion: continuity, G¹ of the centre and of the box corners at every junction, admissibility, β; exit status 0 when it passes, 1 when it does not
     Check {
-        /// A motion file written by `ratmotion fit`
+        /// A motion file written by `ratmotion fit` (`-` reads standard input)
         motion: PathBuf,
         /// Print the report as JSON
         #[arg(long)]
         json: bool,
+        /// Print only the problems and the verdict
+        #[arg(long, short)]
+        quiet: bool,
         /// Body box whose corners are tested for G¹ paths
         #[arg(long = "box", value_name = "x0,y0,z0,x1,y1,z1", value_parser = output::parse_box, allow_hyphen_values = true, default_value = "0,0,0,1,1,1")]
         body_box: [f64; 6],
     },
     /// Export the path of a body point as rational Bézier segments of degree six (JSON)
     Export {
-        /// A motion file written by `ratmotion fit`
+        /// A motion file written by `ratmotion fit` (`-` reads standard input)
         motion: PathBuf,
         /// The body point, in body coordinates
         #[arg(long, value_name = "x,y,z", value_parser = output::parse_point, allow_hyphen_values = true)]
         point: [f64; 3],
-        /// Write the JSON here (atomically) instead of standard output
+        /// Write the JSON here (`-` for standard output, the default; a file is replaced atomically)
         #[arg(short, long, value_name = "OUT.json")]
         output: Option<PathBuf>,
     },
     /// Draw a motion as an SVG figure: boxes at the data and between, and the centre path
     Plot {
-        /// A motion file written by `ratmotion fit`
+        /// A motion file written by `ratmotion fit` (`-` reads standard input)
         motion: PathBuf,
-        /// Where to write the SVG (atomically)
+        /// Where to write the SVG (`-` for standard output; a file is replaced atomically)
         #[arg(short, long, value_name = "FIG.svg")]
         output: PathBuf,
-        /// Intermediate boxes per segment
-        #[arg(long, default_value_t = 3)]
-        boxes_per_segment: usize,
+        /// Intermediate boxes per segment (at most 100)
+        #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u16).range(0..=100))]
+        boxes_per_segment: u16,
     },
 }
 
-/// Runs `ratmotion` with the process's arguments: what the binary's `main` does.
+/// Runs `ratmotion` with the process's arguments: what the binary's `main` does. Never
+/// panics on a closed or full standard stream: a closed standard output ends the command
+/// with [`EXIT_BROKEN_PIPE`], a standard error that cannot be written loses its message but
+/// not the exit status.
 pub fn main() -> ExitCode {
-    let cli = Cli::parse();
-    match commands::run(cli.command) {
-        Ok(()) => ExitCode::SUCCESS,
+    use std::io::Write as _;
+    output::install_signal_handlers();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
         Err(e) => {
-            eprintln!("error: {e}");
-            ExitCode::FAILURE
+            // --help and --version go to standard output, usage errors to standard error
+            let _ = e.print();
+            return ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(EXIT_ERROR));
+        }
+    };
+    match commands::run(cli.command) {
+        Ok(Outcome::Done) => ExitCode::SUCCESS,
+        Ok(Outcome::CheckFailed) => ExitCode::from(EXIT_CHECK_FAILED),
+        Err(CliError::BrokenPipe) => {
+            output::cleanup();
+            ExitCode::from(EXIT_BROKEN_PIPE)
+        }
+        Err(e) => {
+            output::cleanup();
+            let _ = writeln!(std::io::stderr(), "error: {e}");
+            ExitCode::from(EXIT_ERROR)
         }
     }
+}
+
+/// How a command ended without an error.
+pub(crate) enum Outcome {
+    /// It did its job.
+    Done,
+    /// `check` ran, and the motion does not pass.
+    CheckFailed,
 }

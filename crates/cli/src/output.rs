@@ -1,67 +1,386 @@
-//! Reading inputs, writing outputs atomically, and parsing comma lists.
+//! Inputs and outputs as a good Unix citizen handles them: `-` for the standard streams,
+//! outputs that never destroy what they point at, bounded input sizes, streamed writing,
+//! and temporary files that an interrupted run removes.
+//!
+//! An output path is resolved before anything is written:
+//!
+//! - `-` (or no path where the command allows it) is standard output;
+//! - a symlink is followed: its target is written and the link stays;
+//! - a regular file (or a new one) is replaced atomically, through a temporary file in its
+//!   directory and a rename, keeping the existing file's permissions; a regular file with
+//!   other hard links is rewritten in place instead, so that the links stay;
+//! - anything else — a FIFO, a character device such as `/dev/null` — is written in place;
+//! - an output that is one of the command's own inputs is refused.
 
 use crate::error::CliError;
-use std::io::Write;
+use std::fs::{File, OpenOptions};
+use std::io::{BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
-/// Reads a whole text file.
-pub(crate) fn read(path: &Path) -> Result<String, CliError> {
-    std::fs::read_to_string(path).map_err(|source| CliError::Io {
-        path: path.to_path_buf(),
-        action: "cannot read",
-        source,
-    })
+/// Inputs larger than this are refused (about 6 million input positions, or motion files
+/// of about 2 million segments). The environment variable `RATMOTION_MAX_INPUT` (bytes)
+/// lowers it, for a service that must bound its memory.
+pub const MAX_INPUT_BYTES: u64 = 1 << 30;
+
+/// The input limit in force: [`MAX_INPUT_BYTES`], or less by `RATMOTION_MAX_INPUT`.
+fn input_limit() -> u64 {
+    std::env::var("RATMOTION_MAX_INPUT")
+        .ok()
+        .and_then(|v| v.trim().parse::<u64>().ok())
+        .map_or(MAX_INPUT_BYTES, |v| v.min(MAX_INPUT_BYTES))
 }
 
-/// Writes `contents` to `path` through a temporary file in the same directory and a
-/// rename, so that a reader never sees a partial file and a failed run leaves any
-/// existing file untouched.
-pub(crate) fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), CliError> {
-    let io = |action, source| CliError::Io {
+/// The path spelling standard input or output.
+pub(crate) const STDIO: &str = "-";
+
+/// The temporary files of outputs being written, removed by [`cleanup`] when the process
+/// is interrupted.
+static TEMPORARY: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// Removes every temporary file still registered (the signal handler's job).
+pub(crate) fn cleanup() {
+    if let Ok(mut list) = TEMPORARY.lock() {
+        for p in list.drain(..) {
+            let _ = std::fs::remove_file(p);
+        }
+    }
+}
+
+fn register(p: &Path) {
+    if let Ok(mut list) = TEMPORARY.lock() {
+        list.push(p.to_path_buf());
+    }
+}
+
+fn unregister(p: &Path) {
+    if let Ok(mut list) = TEMPORARY.lock() {
+        list.retain(|x| x != p);
+    }
+}
+
+/// Removes the temporary files and exits with 128 + the signal's number when SIGINT or
+/// SIGTERM arrives (SIGKILL cannot be caught; its temporary file keeps the name
+/// `.NAME.tmp-PID` next to the output).
+pub(crate) fn install_signal_handlers() {
+    use signal_hook::consts::{SIGINT, SIGTERM};
+    if let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM]) {
+        std::thread::spawn(move || {
+            if let Some(sig) = signals.forever().next() {
+                cleanup();
+                std::process::exit(128 + sig);
+            }
+        });
+    }
+}
+
+fn io_error<'a>(
+    path: &'a Path,
+    action: &'static str,
+) -> impl FnOnce(std::io::Error) -> CliError + 'a {
+    move |source| CliError::Io {
         path: path.to_path_buf(),
         action,
         source,
-    };
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let name = path
-        .file_name()
-        .ok_or_else(|| CliError::Usage(format!("{} is not a file name", path.display())))?;
-    let tmp = dir.join(format!(
-        ".{}.tmp-{}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(contents)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(io("cannot write", e));
     }
-    Ok(())
 }
 
-/// Writes to the file (atomically) or to standard output.
-pub(crate) fn emit(path: Option<&Path>, contents: &str) -> Result<(), CliError> {
-    match path {
-        Some(p) => write_atomic(p, contents.as_bytes()),
-        None => {
-            let mut out = std::io::stdout().lock();
-            out.write_all(contents.as_bytes())
-                .and_then(|()| out.flush())
-                .map_err(|source| CliError::Io {
-                    path: PathBuf::from("<stdout>"),
-                    action: "cannot write",
-                    source,
-                })
+/// The identity of an existing file, to compare outputs with inputs.
+#[cfg(unix)]
+fn identity(path: &Path) -> Option<(u64, u64)> {
+    use std::os::unix::fs::MetadataExt;
+    std::fs::metadata(path).ok().map(|m| (m.dev(), m.ino()))
+}
+
+#[cfg(not(unix))]
+fn identity(path: &Path) -> Option<PathBuf> {
+    std::fs::canonicalize(path).ok()
+}
+
+/// Reads a whole input as text: a file, or standard input for `-`; at most
+/// [`MAX_INPUT_BYTES`]; a UTF-8 byte-order mark is dropped.
+pub(crate) fn read(path: &Path) -> Result<String, CliError> {
+    let mut bytes = Vec::new();
+    let max = input_limit();
+    let limit = max + 1;
+    let result = if path.as_os_str() == STDIO {
+        std::io::stdin().lock().take(limit).read_to_end(&mut bytes)
+    } else {
+        File::open(path).and_then(|f| f.take(limit).read_to_end(&mut bytes))
+    };
+    result.map_err(io_error(path, "cannot read"))?;
+    if bytes.len() as u64 > max {
+        return Err(CliError::Usage(format!(
+            "{}: the input is larger than {} bytes, the most this tool reads (RATMOTION_MAX_INPUT lowers the limit of {} MiB)",
+            display(path),
+            max,
+            MAX_INPUT_BYTES >> 20
+        )));
+    }
+    let mut text = String::from_utf8(bytes).map_err(|e| {
+        CliError::Usage(format!(
+            "{}: the input is not UTF-8 text (invalid byte at offset {})",
+            display(path),
+            e.utf8_error().valid_up_to()
+        ))
+    })?;
+    if text.starts_with('\u{feff}') {
+        text.drain(..'\u{feff}'.len_utf8());
+    }
+    Ok(text)
+}
+
+/// A path as messages show it (`-` as "standard input/output").
+pub(crate) fn display(path: &Path) -> String {
+    if path.as_os_str() == STDIO {
+        "<standard stream>".to_string()
+    } else {
+        path.display().to_string()
+    }
+}
+
+/// How an output is finished.
+enum Finish {
+    /// Flushed.
+    Stdout,
+    /// Synced, then renamed over `dest` (with `permissions` restored).
+    Rename {
+        tmp: PathBuf,
+        dest: PathBuf,
+        permissions: Option<std::fs::Permissions>,
+    },
+    /// Written in place: flushed.
+    InPlace,
+}
+
+/// Where an output's bytes go.
+enum Sink {
+    Stdout(std::io::Stdout),
+    File(File),
+}
+
+impl Write for Sink {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        match self {
+            Sink::Stdout(s) => s.write(buf),
+            Sink::File(f) => f.write(buf),
         }
     }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        match self {
+            Sink::Stdout(s) => s.flush(),
+            Sink::File(f) => f.flush(),
+        }
+    }
+}
+
+/// An open output (see the module docs): write to it, then [`Output::finish`]. Dropped
+/// unfinished, it removes its temporary file.
+pub(crate) struct Output {
+    writer: Option<BufWriter<Sink>>,
+    finish: Finish,
+    /// The path as the user gave it, for messages.
+    shown: PathBuf,
+}
+
+/// The buffer of outputs: large enough that a pipe gets full blocks, small enough that
+/// memory does not depend on the output's size.
+const BUFFER: usize = 1 << 16;
+
+impl Output {
+    /// Opens `path` (or standard output for `None` and `-`) for writing, after refusing it
+    /// when it is one of `inputs`.
+    pub(crate) fn open(path: Option<&Path>, inputs: &[&Path]) -> Result<Self, CliError> {
+        let Some(path) = path.filter(|p| p.as_os_str() != STDIO) else {
+            return Ok(Self {
+                writer: Some(BufWriter::with_capacity(
+                    BUFFER,
+                    Sink::Stdout(std::io::stdout()),
+                )),
+                finish: Finish::Stdout,
+                shown: PathBuf::from(STDIO),
+            });
+        };
+        if let Some(me) = identity(path) {
+            for input in inputs.iter().filter(|i| i.as_os_str() != STDIO) {
+                if identity(input).as_ref() == Some(&me) {
+                    return Err(CliError::Usage(format!(
+                        "{} is also an input of this command: write the output elsewhere",
+                        path.display()
+                    )));
+                }
+            }
+        }
+        // a symlink is written through: resolve it (a dangling one names where to create)
+        let dest = match std::fs::canonicalize(path) {
+            Ok(p) => p,
+            Err(_) => match std::fs::read_link(path) {
+                Ok(target) if target.is_absolute() => target,
+                Ok(target) => path.parent().unwrap_or(Path::new(".")).join(target),
+                Err(_) => path.to_path_buf(),
+            },
+        };
+        let meta = std::fs::metadata(&dest).ok();
+        let regular = meta.as_ref().is_none_or(std::fs::Metadata::is_file);
+        if !regular || meta.as_ref().is_some_and(links_elsewhere) {
+            // a FIFO, a device, or a file with other hard links: in place
+            let f = OpenOptions::new()
+                .write(true)
+                .truncate(meta.as_ref().is_some_and(std::fs::Metadata::is_file))
+                .open(&dest)
+                .map_err(io_error(path, "cannot write"))?;
+            return Ok(Self {
+                writer: Some(BufWriter::with_capacity(BUFFER, Sink::File(f))),
+                finish: Finish::InPlace,
+                shown: path.to_path_buf(),
+            });
+        }
+        let dir = match dest.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        let name = dest
+            .file_name()
+            .ok_or_else(|| CliError::Usage(format!("{} is not a file name", path.display())))?;
+        let tmp = dir.join(format!(
+            ".{}.tmp-{}",
+            name.to_string_lossy(),
+            std::process::id()
+        ));
+        register(&tmp);
+        let f = match File::create(&tmp) {
+            Ok(f) => f,
+            Err(e) => {
+                unregister(&tmp);
+                return Err(io_error(path, "cannot write")(e));
+            }
+        };
+        Ok(Self {
+            writer: Some(BufWriter::with_capacity(BUFFER, Sink::File(f))),
+            finish: Finish::Rename {
+                tmp,
+                dest,
+                permissions: meta.map(|m| m.permissions()),
+            },
+            shown: path.to_path_buf(),
+        })
+    }
+
+    /// Finishes the output: flushes it, and for a replaced file syncs and renames it into
+    /// place (restoring the permissions the file had).
+    pub(crate) fn finish(mut self) -> Result<(), CliError> {
+        let shown = self.shown.clone();
+        let writer = self.writer.take();
+        let result = (|| -> std::io::Result<()> {
+            let sink = match writer {
+                Some(w) => Some(
+                    w.into_inner()
+                        .map_err(std::io::IntoInnerError::into_error)?,
+                ),
+                None => None,
+            };
+            match &self.finish {
+                Finish::Stdout | Finish::InPlace => Ok(()),
+                Finish::Rename {
+                    tmp,
+                    dest,
+                    permissions,
+                } => {
+                    if let Some(Sink::File(f)) = &sink {
+                        f.sync_all()?;
+                    }
+                    drop(sink);
+                    if let Some(p) = permissions {
+                        std::fs::set_permissions(tmp, p.clone())?;
+                    }
+                    std::fs::rename(tmp, dest)?;
+                    unregister(tmp);
+                    Ok(())
+                }
+            }
+        })();
+        if result.is_err() {
+            if let Finish::Rename { tmp, .. } = &self.finish {
+                let _ = std::fs::remove_file(tmp);
+                unregister(tmp);
+            }
+        }
+        result.map_err(|source| write_error(&shown, source))
+    }
+
+    /// What messages call this output.
+    pub(crate) fn name(&self) -> String {
+        display(&self.shown)
+    }
+}
+
+/// The error of a failed write: a closed pipe on standard output is its own kind (the
+/// command ends quietly).
+pub(crate) fn write_error(shown: &Path, source: std::io::Error) -> CliError {
+    if source.kind() == std::io::ErrorKind::BrokenPipe {
+        CliError::BrokenPipe
+    } else {
+        CliError::Io {
+            path: shown.to_path_buf(),
+            action: "cannot write",
+            source,
+        }
+    }
+}
+
+#[cfg(unix)]
+fn links_elsewhere(m: &std::fs::Metadata) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    m.is_file() && m.nlink() > 1
+}
+
+#[cfg(not(unix))]
+fn links_elsewhere(_: &std::fs::Metadata) -> bool {
+    false
+}
+
+impl Write for Output {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        match &mut self.writer {
+            Some(w) => w.write(buf),
+            None => Ok(0),
+        }
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        match &mut self.writer {
+            Some(w) => w.flush(),
+            None => Ok(()),
+        }
+    }
+}
+
+impl Drop for Output {
+    fn drop(&mut self) {
+        if let Finish::Rename { tmp, .. } = &self.finish {
+            if self.writer.is_some() {
+                // unfinished: an error or a panic elsewhere; the destination stays as it was
+                self.writer = None;
+                let _ = std::fs::remove_file(tmp);
+                unregister(tmp);
+            }
+        }
+    }
+}
+
+/// Writes `contents` to `path` (see the module docs for what that means for each kind of
+/// target), refusing `inputs` as targets.
+pub(crate) fn write_to(
+    path: Option<&Path>,
+    inputs: &[&Path],
+    contents: &[u8],
+) -> Result<(), CliError> {
+    let mut out = Output::open(path, inputs)?;
+    let shown = out.shown.clone();
+    out.write_all(contents)
+        .map_err(|e| write_error(&shown, e))?;
+    out.finish()
 }
 
 fn parse_list<const N: usize>(s: &str, what: &str) -> Result<[f64; N], String> {
@@ -74,9 +393,12 @@ fn parse_list<const N: usize>(s: &str, what: &str) -> Result<[f64; N], String> {
     }
     let mut out = [0.0; N];
     for (o, p) in out.iter_mut().zip(&parts) {
-        let v: f64 = p.parse().map_err(|_| format!("`{p}` is not a number"))?;
+        let shown = crate::error::shorten(p);
+        let v: f64 = p
+            .parse()
+            .map_err(|_| format!("`{shown}` is not a number"))?;
         if !v.is_finite() {
-            return Err(format!("`{p}` is not a finite number"));
+            return Err(format!("`{shown}` is not a finite number"));
         }
         *o = v;
     }

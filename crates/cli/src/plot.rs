@@ -27,6 +27,14 @@ const EDGES: [(usize, usize); 12] = [
 ];
 
 /// Renders `motion` to an SVG string.
+/// The most boxes of each kind (at the data, in between) a figure draws: 12 lines each,
+/// so an SVG of a motion with 100 000 positions stays far below the million elements that
+/// renderers refuse. Beyond it every k-th box is drawn.
+const MAX_BOXES: usize = 2000;
+
+/// The most points of the centre path a figure draws.
+const MAX_PATH: usize = 20_000;
+
 pub(crate) fn render(
     motion: &RationalMotion,
     boxes_per_segment: usize,
@@ -34,8 +42,12 @@ pub(crate) fn render(
 ) -> Result<String, CliError> {
     // the centre path, densely
     let n = motion.segment_count();
+    // (densely, but at most about MAX_PATH points for long motions)
+    let per_segment = (MAX_PATH / n.max(1)).clamp(1, 200);
+    let step = (n * per_segment).div_ceil(MAX_PATH).max(1);
     let path: Vec<Vector3<f64>> = motion
-        .uniform_parameters(200)
+        .uniform_parameters(per_segment)
+        .step_by(step)
         .map(|u| motion.pose(u).map(|p| p.translation.vector))
         .collect::<Result<_, _>>()?;
     let (mut lo, mut hi) = (path[0], path[0]);
@@ -67,6 +79,15 @@ pub(crate) fn render(
             between_u.push(k as f64 + j as f64 / (boxes_per_segment + 1) as f64);
         }
     }
+    // a figure stays loadable: at most MAX_BOXES boxes of each kind, evenly thinned
+    let thin = |us: Vec<f64>| -> Vec<f64> {
+        if us.len() <= MAX_BOXES {
+            return us;
+        }
+        let step = us.len().div_ceil(MAX_BOXES);
+        us.into_iter().step_by(step).collect()
+    };
+    let (data_u, between_u) = (thin(data_u), thin(between_u));
     let boxes = |us: &[f64]| -> Result<Vec<[Vector3<f64>; 8]>, CliError> {
         us.iter()
             .map(|u| {

@@ -274,13 +274,23 @@ fn check_reports_kinks_of_local_fits_and_none_for_coupled() {
     let d = scratch("check");
     let local = fitted(&d, &["--method", "deg5"]);
     let o = ratmotion(&["check", p(&local)]);
-    assert!(o.status.success());
+    // the kinks fail the check: exit status 1 (errors are 2)
+    assert_eq!(o.status.code(), Some(1));
     let t = stdout(&o);
     assert!(
         t.contains("segment 0: t₂ =") && t.contains("junction at position 2"),
         "{t}"
     );
-    assert!(t.contains("not G¹ for every point"), "{t}");
+    assert!(
+        t.contains("problem: junction at position 2: the body point")
+            && t.contains("fit with --method natural (the default) or with --coupled")
+            && t.contains("FAILS: 1 problem"),
+        "{t}"
+    );
+    // --quiet: the problems and the verdict only
+    let o = ratmotion(&["check", p(&local), "--quiet"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(stdout(&o).lines().count(), 2, "{}", stdout(&o));
     let o = ratmotion(&["check", p(&local), "--json"]);
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(v["ok"], false);
@@ -399,7 +409,7 @@ fn pose_only_turntable_fits_and_check_reports_the_construction() {
     let text = stdout(&o);
     assert!(
         text.contains("rotation by minimal energy, velocities chosen | chosen | chosen")
-            && text.contains("ok: admissible"),
+            && text.contains("ok: continuous, admissible"),
         "{text}"
     );
     let o = ratmotion(&["check", p(&out), "--json"]);

@@ -1,0 +1,72 @@
+//! The binary end to end: `ratmotion sample` of the 2001-key benchmark motion at 100 001
+//! rows (loading the motion file, evaluating, formatting the CSV, writing it to a pipe
+//! that discards it), and `ratmotion fit` of its 2001 positions.
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use rational_motion::{FitOptions, HermiteData, fit};
+use rational_motion_testkit::HelicalMotion;
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_ratmotion"))
+}
+
+/// The benchmark motion's positions as an input file and its default fit as a motion
+/// file, in a scratch directory.
+fn files() -> (PathBuf, PathBuf) {
+    let dir = std::env::temp_dir().join(format!("ratmotion-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let d = HelicalMotion::new(1).sample_uniform(0.4, 2001);
+    let positions: Vec<rational_motion::Position> = d
+        .rotations
+        .iter()
+        .zip(&d.centers)
+        .zip(d.velocities.iter().zip(&d.tangents))
+        .map(|((q, c), (u, t))| {
+            rational_motion::Position::from_quaternion(*c, *q)
+                .with_velocity_quaternion(*u)
+                .with_tangent(*t)
+        })
+        .collect();
+    let input = dir.join("input.json");
+    std::fs::write(
+        &input,
+        rational_motion::format::positions_to_json(&positions).unwrap(),
+    )
+    .unwrap();
+    let motion = fit(&HermiteData::new(&positions).unwrap(), &FitOptions::DEFAULT).unwrap();
+    let file = dir.join("motion.json");
+    std::fs::write(&file, motion.to_json().unwrap()).unwrap();
+    (input, file)
+}
+
+fn end_to_end(c: &mut Criterion) {
+    let (input, motion) = files();
+    let mut g = c.benchmark_group("cli");
+    g.sample_size(20);
+    g.bench_function(BenchmarkId::new("sample", 100_001), |b| {
+        b.iter(|| {
+            let s = bin()
+                .args(["sample", motion.to_str().unwrap(), "--per-segment", "100"])
+                .stdout(Stdio::null())
+                .status()
+                .unwrap();
+            assert!(s.success());
+        })
+    });
+    g.bench_function(BenchmarkId::new("fit", 2001), |b| {
+        b.iter(|| {
+            let s = bin()
+                .args(["fit", input.to_str().unwrap(), "-o", "/dev/null"])
+                .stderr(Stdio::null())
+                .status()
+                .unwrap();
+            assert!(s.success());
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, end_to_end);
+criterion_main!(benches);
