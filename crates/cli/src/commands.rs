@@ -363,6 +363,8 @@ fn run_check(path: &Path, json: bool, quiet: bool, b: &[f64; 6]) -> Result<Outco
         m.info().delta,
         m.info().frame
     );
+    // what is recomputed and what is the fit's record, so that a reader knows which to trust
+    out += "(gaps, G¹ of the centre and the box corners and r = |q|² are recomputed from the segments; admissibility and β relate the fit to its input data, which a motion file does not hold, and are as the fit recorded them)\n";
     for s in &report.segments {
         let _ = write!(
             out,

@@ -423,3 +423,58 @@ fn pose_only_turntable_fits_and_check_reports_the_construction() {
     assert_eq!(file["segments"][0]["diagnostics"]["closed_form"], false);
     assert!(file["segments"][0]["diagnostics"]["admissibility_margins"].is_null());
 }
+
+#[test]
+fn check_is_right_for_huge_boxes_and_huge_motions() {
+    // the review found false kinks (1.57 rad) for box corners ≥ 1e100 and motions scaled
+    // 1e85–1e99, and a false "ok" for corners ≥ 1e160: the angles are now computed scaled.
+    // A local fit kinks body points near the centre (not the centre itself: its speed
+    // ratio differs, its direction does not); at a corner 1e100 away the path's direction
+    // is that of ω × x and its kink is about 1e-100 rad. So with one corner near and seven
+    // far, the local fit fails at the near corner, and no far corner adds a false kink.
+    let d = scratch("check-huge");
+    let default = fitted(&d, &[]);
+    let kept = d.join("default.json");
+    std::fs::rename(&default, &kept).unwrap();
+    let local = fitted(&d, &["--method", "deg5"]);
+    for corner in ["1e100", "1e160", "1e300"] {
+        let b = format!("-1,-1,-1,{corner},{corner},{corner}");
+        let o = ratmotion(&["check", p(&kept), "--json", "--box", &b]);
+        let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+        assert_eq!(o.status.code(), Some(0), "natural fit, box {b}: {v}");
+        assert!(v["junctions"][0]["worst_corner_angle"].as_f64().unwrap() < 1e-8);
+        let o = ratmotion(&["check", p(&local), "--json", "--box", &b]);
+        let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+        assert_eq!(o.status.code(), Some(1), "deg5 local fit, box {b}: {v}");
+        let worst = &v["junctions"][0];
+        assert!(worst["worst_corner_angle"].as_f64().unwrap() > 0.01, "{v}");
+        assert_eq!(
+            worst["worst_corner"],
+            serde_json::json!([-1.0, -1.0, -1.0]),
+            "{v}"
+        );
+    }
+    // the whole motion scaled by 1e90 (centres and tangents): still G¹, still passes
+    let input = d.join("huge.json");
+    let scaled: Vec<_> = five()
+        .into_iter()
+        .map(|mut x| {
+            x.center *= 1e90;
+            x.tangent = x.tangent.map(|t| t * 1e90);
+            x
+        })
+        .collect();
+    std::fs::write(
+        &input,
+        rational_motion::format::positions_to_json(&scaled).unwrap(),
+    )
+    .unwrap();
+    let out = d.join("huge-motion.json");
+    let o = ratmotion(&["fit", p(&input), "-o", p(&out)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let b = "0,0,0,1e90,1e90,1e90";
+    let o = ratmotion(&["check", p(&out), "--json", "--box", b]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(o.status.code(), Some(0), "{v}");
+    assert!(v["junctions"][0]["worst_corner_angle"].as_f64().unwrap() < 1e-8);
+}
