@@ -11,6 +11,12 @@ pub enum PolyError {
         /// The offending node.
         tau: f64,
     },
+    /// A rational B-spline's knots, poles or weights do not form a valid curve.
+    #[error("not a valid rational B-spline: {reason}")]
+    InvalidSpline {
+        /// Which condition fails.
+        reason: String,
+    },
     /// A quadrature rule with this number of points is not offered.
     #[error("a rule with {points} points is not offered (allowed: 1 ..= {max})")]
     RuleSize {

@@ -49,6 +49,9 @@
 //! - [`DoubleDouble`]: double-double arithmetic (sums, products, quotients, $2\times2$
 //!   determinants) for the computations that need more than f64.
 //! - [`lagrange_slopes`]: derivative estimates from samples.
+//! - [`nurbs`]: clamped rational B-spline curves (evaluation, knot insertion) and the
+//!   joining of rational Bézier pieces into one curve with the continuity they allow.
+//! - [`angle_between`]: the angle between two vectors, robust for any size.
 //! - [`locate`] and [`map_pieces`]: the unit-knot convention of piecewise curves, and
 //!   per-piece work (in parallel with the `parallel` feature).
 //!
@@ -60,6 +63,7 @@
 )]
 
 mod adaptive;
+mod angle;
 mod bernstein;
 mod coefficient;
 mod double_double;
@@ -68,6 +72,7 @@ mod gauss;
 mod hermite;
 mod kronrod;
 mod kronrod_tables;
+pub mod nurbs;
 mod piecewise;
 mod polynomial;
 mod rational;
@@ -77,6 +82,7 @@ pub use adaptive::{
     MAX_SUBINTERVALS, MIN_RELATIVE_TOLERANCE, Quadrature, QuadratureError, Tolerance,
     integrate_adaptive, integrate_adaptive_with,
 };
+pub use angle::angle_between;
 pub use bernstein::{elevate_bernstein, from_bernstein, to_bernstein};
 pub use coefficient::{Coefficient, InnerProduct, all_finite};
 pub use double_double::{DoubleDouble, PreSplit};
