@@ -2,7 +2,8 @@
 //! control quaternions of the cubic ([maths §8](crate::maths#bezier)).
 
 use crate::{Error, MotionSegment, RationalMotion};
-use nalgebra::{Point3, Quaternion, Vector3};
+use nalgebra::{Point3, Quaternion, Vector3, Vector4};
+use rational_motion_poly::nurbs::split_bezier;
 use rational_motion_poly::to_bernstein;
 use rational_motion_quat::chi_bilinear;
 
@@ -48,38 +49,110 @@ impl RationalMotion {
     /// # Errors
     /// [`Error::SegmentOutOfRange`], and [`Error::NonPositiveWeight`] if a Bernstein
     /// coefficient of $r$ is not positive: $r > 0$ on the segment does not force positive
-    /// coefficients, and fits with rotations of one to three radians per key do show them.
+    /// coefficients, and fits with rotations of one to three radians per key do show them
+    /// ([`RationalMotion::bezier_pieces`] splits such segments).
     pub fn bezier(
         &self,
         segment: usize,
         p: impl Into<Point3<f64>>,
     ) -> Result<RationalBezier, Error> {
+        let h = self.homogeneous_bezier(segment, &p.into())?;
+        if let Some(index) = h.iter().position(|x| !(x.w > 0.0)) {
+            return Err(Error::NonPositiveWeight {
+                segment,
+                index,
+                weight: h[index].w,
+            });
+        }
+        let piece = BezierPiece {
+            segment,
+            t: [0.0, 1.0],
+            homogeneous: h.to_vec(),
+        };
+        Ok(piece.curve())
+    }
+
+    /// The homogeneous Bernstein control points $(\omega_j P_j, \omega_j)$ of the path of
+    /// `p` on `segment` (no positivity required).
+    pub(crate) fn homogeneous_bezier(
+        &self,
+        segment: usize,
+        p: &Point3<f64>,
+    ) -> Result<[Vector4<f64>; 7], Error> {
         let seg = self.segment(segment)?;
-        let p = p.into().coords;
-        let a = &seg.q().coeffs;
-        let mut numerator = *seg.w();
-        for j in 0..4 {
-            for k in 0..4 {
-                numerator.coeffs[j + k] += chi_bilinear(&a[j], &a[k]) * p;
+        // the rotational part M(q) p̂ and r = |q|² as products in the Bernstein basis of the
+        // control quaternions b_j (well conditioned where q is small against its
+        // coefficients); w converted to the Bernstein basis (maths §8)
+        let b = to_bernstein(seg.q());
+        let mut rotational = [Vector3::zeros(); 7];
+        let mut weights = [0.0; 7];
+        for (j, bj) in b.iter().enumerate() {
+            for (k, bk) in b.iter().enumerate() {
+                let f = BINOMIAL3[j] * BINOMIAL3[k] / BINOMIAL6[j + k];
+                rotational[j + k] += chi_bilinear(bj, bk) * p.coords * f;
+                weights[j + k] += bj.coords.dot(&bk.coords) * f;
             }
         }
-        let weights = to_bernstein(seg.r());
-        let homogeneous = to_bernstein(&numerator);
-        let mut control_points = [Point3::origin(); 7];
-        for j in 0..7 {
-            if !(weights[j] > 0.0) {
+        let w = to_bernstein(seg.w());
+        let homogeneous: [Vector3<f64>; 7] = std::array::from_fn(|i| w[i] + rotational[i]);
+        Ok(std::array::from_fn(|j| {
+            Vector4::new(
+                homogeneous[j].x,
+                homogeneous[j].y,
+                homogeneous[j].z,
+                weights[j],
+            )
+        }))
+    }
+
+    /// The path of the body point `p` on `segment` as rational Bézier pieces of degree six
+    /// with positive weights: the segment itself when the Bernstein coefficients of
+    /// $r = |q|^2$ are positive, otherwise halves, quarters, … (de Casteljau on the
+    /// homogeneous points) until every piece's are ([maths §8b](crate::maths#nurbs-export):
+    /// a polynomial positive on $\[0, 1\]$ has positive coefficients after enough
+    /// subdivision).
+    ///
+    /// # Errors
+    /// [`Error::SegmentOutOfRange`], and [`Error::NonPositiveWeight`] if
+    /// [`MAX_SPLIT_DEPTH`] halvings do not make the weights positive ($r$ nearly vanishes:
+    /// not a motion this crate writes).
+    pub fn bezier_pieces(
+        &self,
+        segment: usize,
+        p: impl Into<Point3<f64>>,
+    ) -> Result<Vec<BezierPiece>, Error> {
+        let p = p.into();
+        let h = self.homogeneous_bezier(segment, &p)?;
+        let mut out = Vec::new();
+        let mut stack = vec![(h.to_vec(), 0.0, 1.0, 0usize)];
+        while let Some((piece, t0, t1, depth)) = stack.pop() {
+            let worst = piece
+                .iter()
+                .enumerate()
+                .min_by(|a, b| a.1.w.total_cmp(&b.1.w))
+                .map_or((0, 0.0), |(i, x)| (i, x.w));
+            if worst.1 > 0.0 {
+                out.push(BezierPiece {
+                    segment,
+                    t: [t0, t1],
+                    homogeneous: piece,
+                });
+                continue;
+            }
+            if depth >= MAX_SPLIT_DEPTH {
                 return Err(Error::NonPositiveWeight {
                     segment,
-                    index: j,
-                    weight: weights[j],
+                    index: worst.0,
+                    weight: worst.1,
                 });
             }
-            control_points[j] = Point3::from(homogeneous[j] / weights[j]);
+            let (left, right) = split_bezier(&piece, 0.5);
+            let mid = 0.5 * (t0 + t1);
+            // right first: the stack pops the left half next, so pieces come out in order
+            stack.push((right, mid, t1, depth + 1));
+            stack.push((left, t0, mid, depth + 1));
         }
-        Ok(RationalBezier {
-            control_points,
-            weights,
-        })
+        Ok(out)
     }
 
     /// The Bézier control quaternions of the cubic on `segment` (its Bernstein
@@ -101,3 +174,38 @@ impl RationalMotion {
             })
     }
 }
+
+/// How often [`RationalMotion::bezier_pieces`] may halve a segment: $2^{20}$ pieces is far
+/// beyond any fit (large-rotation fits of three radians per key need one or two halvings).
+pub const MAX_SPLIT_DEPTH: usize = 20;
+
+/// A piece of a segment's body-point path: a rational Bézier curve of degree six with
+/// positive weights, on the segment's parameter interval `t`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BezierPiece {
+    /// The segment it belongs to.
+    pub segment: usize,
+    /// Its interval $[t_0, t_1] \subseteq [0, 1]$ of the segment's parameter (the piece's
+    /// own parameter $s \in [0, 1]$ is $t = t_0 + s\,(t_1 - t_0)$).
+    pub t: [f64; 2],
+    /// The homogeneous control points $(\omega_j P_j, \omega_j)$, $\omega_j > 0$.
+    pub homogeneous: Vec<Vector4<f64>>,
+}
+
+impl BezierPiece {
+    /// The piece as a rational Bézier curve (control points and weights).
+    pub fn curve(&self) -> RationalBezier {
+        let h = &self.homogeneous;
+        RationalBezier {
+            control_points: std::array::from_fn(|j| {
+                Point3::new(h[j].x / h[j].w, h[j].y / h[j].w, h[j].z / h[j].w)
+            }),
+            weights: std::array::from_fn(|j| h[j].w),
+        }
+    }
+}
+
+/// $\binom{3}{j}$ and $\binom{6}{i}$: the product of Bernstein bases
+/// $B^3_j B^3_k = \binom{3}{j}\binom{3}{k}/\binom{6}{j+k}\, B^6_{j+k}$.
+const BINOMIAL3: [f64; 4] = [1.0, 3.0, 3.0, 1.0];
+const BINOMIAL6: [f64; 7] = [1.0, 6.0, 15.0, 20.0, 15.0, 6.0, 1.0];

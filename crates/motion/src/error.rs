@@ -101,4 +101,17 @@ pub enum Error {
         /// What is wrong.
         reason: &'static str,
     },
+    /// A body point's path that cannot be written as a NURBS.
+    #[error(
+        "the path of the body point [{}, {}, {}] cannot be written as a NURBS: {reason}",
+        point[0],
+        point[1],
+        point[2]
+    )]
+    NotExportable {
+        /// The body point.
+        point: [f64; 3],
+        /// Why (a non-finite control point: a point too far from the body's origin).
+        reason: String,
+    },
 }

@@ -75,6 +75,8 @@ pub use rational_motion_spherical::{Mode, Velocity};
 pub use rational_motion_translation::{Coupling, Energy, FitOptions, Frame, Method};
 
 mod bezier;
+#[cfg(feature = "cad")]
+pub mod cad;
 mod diagnostics;
 mod error;
 mod fit;
@@ -82,14 +84,16 @@ mod fit;
 pub mod format;
 mod input;
 mod motion;
+mod nurbs;
 mod plausibility;
 
-pub use bezier::RationalBezier;
+pub use bezier::{BezierPiece, MAX_SPLIT_DEPTH, RationalBezier};
 pub use diagnostics::{JunctionDiagnostics, SegmentDiagnostics};
 pub use error::Error;
 pub use fit::{FitInfo, fit};
 pub use input::{HermiteData, Position};
 pub use motion::{MotionSegment, RationalMotion, State, box_corners};
+pub use nurbs::{NurbsKnot, NurbsPiece, PathNurbs};
 pub use plausibility::{ENERGY_LIMIT, EXCURSION_LIMIT, Warning};
 
 #[doc = include_str!("../maths.md")]

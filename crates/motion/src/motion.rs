@@ -2,7 +2,7 @@
 
 use crate::{Error, FitInfo, JunctionDiagnostics, SegmentDiagnostics};
 use nalgebra::{Isometry3, Matrix3, Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
-use rational_motion_poly::{OutOfRange, Poly, Poly3, Quotient, locate};
+use rational_motion_poly::{OutOfRange, Poly, Poly3, Quotient, angle_between, locate};
 use rational_motion_quat::{
     QuatPoly, angular_velocity_body, angular_velocity_fixed, chi_derivative, rotation_angle,
     split_tangent,
@@ -348,7 +348,7 @@ impl RationalMotion {
                 let (mut worst, mut corner) =
                     (0.0f64, points.first().copied().unwrap_or(Point3::origin()));
                 for p in points {
-                    let ang = angle(&a.point_velocity(1.0, p), &b.point_velocity(0.0, p));
+                    let ang = angle_between(&a.point_velocity(1.0, p), &b.point_velocity(0.0, p));
                     if ang > worst {
                         worst = ang;
                         corner = *p;
@@ -361,7 +361,7 @@ impl RationalMotion {
                     rotation_g1_residual: split.residual,
                     speed_ratio: split.ratio,
                     center_gap: (ca - cb).norm(),
-                    center_angle: angle(&va, &vb),
+                    center_angle: angle_between(&va, &vb),
                     worst_corner_angle: worst,
                     worst_corner: corner,
                     beta: [self.diagnostics[k].beta[2], self.diagnostics[k + 1].beta[0]],
@@ -381,16 +381,4 @@ pub fn box_corners(lo: &Point3<f64>, hi: &Point3<f64>) -> [Point3<f64>; 8] {
             if i & 4 == 0 { lo.z } else { hi.z },
         )
     })
-}
-
-/// The angle between two vectors, accurate for small angles (0 if either vanishes), for
-/// vectors of any finite size: each is scaled to its largest component first, so products
-/// of huge (or tiny) components neither overflow nor underflow.
-fn angle(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
-    let scale = |v: &Vector3<f64>| {
-        let m = v.amax();
-        if m > 0.0 && m.is_finite() { v / m } else { *v }
-    };
-    let (a, b) = (scale(a), scale(b));
-    a.cross(&b).norm().atan2(a.dot(&b))
 }
