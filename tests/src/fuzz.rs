@@ -6,7 +6,7 @@ use rational_motion::format::positions_from_json;
 use rational_motion::{
     Coupling, FitOptions, HermiteData, Method, Mode, RationalMotion, box_corners, fit,
 };
-use rational_motion_cli::writers::{write_export, write_samples};
+use rational_motion_cli::writers::{ExportFormat, write_export, write_samples};
 
 /// Evaluates a motion everywhere a user might, and checks that every number is finite.
 ///
@@ -85,9 +85,23 @@ pub fn writers(m: &RationalMotion) {
         assert_eq!(rows, 3 * m.segment_count() + 1, "CSV row count");
     }
     let mut export = Vec::new();
-    if write_export(m, &point, &mut export).is_ok() {
-        let value: serde_json::Value = serde_json::from_slice(&export).expect("the export is JSON");
-        assert!(!has_null(&value), "null in the export");
+    for format in [ExportFormat::Json, ExportFormat::Nurbs] {
+        export.clear();
+        if write_export(m, &[point], format, "mm", &mut export).is_ok() {
+            let value: serde_json::Value =
+                serde_json::from_slice(&export).expect("the export is JSON");
+            assert!(!has_null(&value), "null in the export");
+        }
+    }
+    for format in [ExportFormat::Step, ExportFormat::Iges] {
+        export.clear();
+        if write_export(m, &[point], format, "mm", &mut export).is_ok() {
+            let text = std::str::from_utf8(&export).expect("CAD files are text");
+            assert!(
+                !text.contains("inf") && !text.contains("NaN"),
+                "a non-finite number in the {format:?} file"
+            );
+        }
     }
 }
 

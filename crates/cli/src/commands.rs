@@ -5,10 +5,11 @@ use crate::demo::{DemoMethod, demo, positions};
 use crate::error::{CliError, count, in_file};
 use crate::output::{Output, display, read, write_error, write_to};
 use crate::progress::Progress;
-use crate::writers::{WriteError, write_export, write_samples};
-use crate::{Command, FrameArg, MethodArg, Outcome};
+use crate::writers::{ExportFormat, WriteError, write_export, write_samples};
+use crate::{Command, ExportFormatArg, FrameArg, MethodArg, Outcome, UnitArg};
 use rational_motion::format::positions_from_json;
 use rational_motion::nalgebra::Point3;
+use rational_motion::poly::nurbs::KnotContinuity;
 use rational_motion::{
     Coupling, FitOptions, Frame, HermiteData, Method, Mode, RationalMotion, fit,
 };
@@ -45,8 +46,10 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
         Command::Export {
             motion,
             point,
+            format,
+            units,
             output,
-        } => run_export(&motion, &point, output.as_deref()),
+        } => run_export(&motion, &point, format, units, output.as_deref()),
         Command::Plot {
             motion,
             output,
@@ -423,13 +426,73 @@ fn run_check(path: &Path, json: bool, quiet: bool, b: &[f64; 6]) -> Result<Outco
     Ok(outcome)
 }
 
-fn run_export(path: &Path, point: &[f64; 3], output: Option<&Path>) -> Result<Outcome, CliError> {
+fn run_export(
+    path: &Path,
+    points: &[[f64; 3]],
+    format: ExportFormatArg,
+    units: UnitArg,
+    output: Option<&Path>,
+) -> Result<Outcome, CliError> {
     let m = load(path)?;
-    let p = Point3::from(*point);
+    let points: Vec<Point3<f64>> = points.iter().map(|p| Point3::from(*p)).collect();
     let mut out = Output::open(output, &[path])?;
     let shown = output.map_or_else(|| Path::new("-").to_path_buf(), Path::to_path_buf);
-    write_export(&m, &p, &mut out).map_err(|e| writer_error(e, &shown, path))?;
+    let format = match format {
+        ExportFormatArg::Json => ExportFormat::Json,
+        ExportFormatArg::Nurbs => ExportFormat::Nurbs,
+        ExportFormatArg::Step => ExportFormat::Step,
+        ExportFormatArg::Iges => ExportFormat::Iges,
+    };
+    let units = match units {
+        UnitArg::Mm => "mm",
+        UnitArg::M => "m",
+    };
+    write_export(&m, &points, format, units, &mut out)
+        .map_err(|e| writer_error(e, &shown, path))?;
     out.finish()?;
+    // what a CAD user must know: splits and kinks, on standard error
+    if output.is_some() {
+        let mut summary = format!("wrote {}", display(&shown));
+        for p in &points {
+            if let Ok(path) = m.nurbs(*p) {
+                let (split, _) = path.splits();
+                let kinks = path
+                    .knots()
+                    .iter()
+                    .filter(|k| k.continuity == KnotContinuity::C0)
+                    .count();
+                let c1 = path
+                    .knots()
+                    .iter()
+                    .filter(|k| k.continuity == KnotContinuity::C1)
+                    .count();
+                let _ = write!(
+                    summary,
+                    "\npoint {}: {} of {} junction knots C1{}{}",
+                    fmt3(&[p.x, p.y, p.z]),
+                    c1,
+                    path.knots().len(),
+                    if kinks > 0 {
+                        format!(
+                            ", {} (fit with --method natural or --coupled for G¹)",
+                            count(kinks, "kink")
+                        )
+                    } else {
+                        String::new()
+                    },
+                    if split > 0 {
+                        format!(
+                            ", {} split to keep the weights positive",
+                            count(split, "segment")
+                        )
+                    } else {
+                        String::new()
+                    }
+                );
+            }
+        }
+        let _ = writeln!(std::io::stderr(), "{summary}");
+    }
     Ok(Outcome::Done)
 }
 

@@ -59,6 +59,28 @@ enum MethodArg {
     Deg6,
 }
 
+/// `--format` of `export`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub(crate) enum ExportFormatArg {
+    /// Rational Bézier pieces per segment (JSON)
+    Json,
+    /// One rational B-spline per point (JSON)
+    Nurbs,
+    /// STEP, ISO 10303-21 (AP214)
+    Step,
+    /// IGES 5.3, entity 126
+    Iges,
+}
+
+/// `--units` of `export`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub(crate) enum UnitArg {
+    /// Millimetres
+    Mm,
+    /// Metres
+    M,
+}
+
 /// `--frame`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum FrameArg {
@@ -136,15 +158,21 @@ enum Command {
         #[arg(long = "box", value_name = "x0,y0,z0,x1,y1,z1", value_parser = output::parse_box, allow_hyphen_values = true, default_value = "0,0,0,1,1,1")]
         body_box: [f64; 6],
     },
-    /// Export the path of a body point as rational Bézier segments of degree six (JSON)
+    /// Export the paths of body points: rational Bézier pieces (json), one NURBS per point (nurbs), STEP or IGES
     Export {
         /// A motion file written by `ratmotion fit` (`-` reads standard input)
         motion: PathBuf,
-        /// The body point, in body coordinates
-        #[arg(long, value_name = "x,y,z", value_parser = output::parse_point, allow_hyphen_values = true)]
-        point: [f64; 3],
-        /// Write the JSON here (`-` for standard output, the default; a file is replaced atomically)
-        #[arg(short, long, value_name = "OUT.json")]
+        /// A body point, in body coordinates (repeat for several points)
+        #[arg(long, value_name = "x,y,z", value_parser = output::parse_point, allow_hyphen_values = true, required = true)]
+        point: Vec<[f64; 3]>,
+        /// What to write: json (Bézier pieces per segment), nurbs (one rational B-spline per point, with the continuity at each knot, and the motion itself), step (ISO 10303-21 AP214), iges (entity 126)
+        #[arg(long, value_enum, default_value_t = ExportFormatArg::Json)]
+        format: ExportFormatArg,
+        /// The length unit of the coordinates, written into STEP and IGES files (and recorded in JSON)
+        #[arg(long, value_enum, default_value_t = UnitArg::Mm)]
+        units: UnitArg,
+        /// Write here (`-` for standard output, the default; a file is replaced atomically)
+        #[arg(short, long, value_name = "FILE")]
         output: Option<PathBuf>,
     },
     /// Draw a motion as an SVG figure: boxes at the data and between, and the centre path

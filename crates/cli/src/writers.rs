@@ -206,78 +206,336 @@ fn format_rows(
     Ok(())
 }
 
-#[derive(Serialize)]
-struct ExportSegment {
-    segment: usize,
-    u: [f64; 2],
-    control_points: Vec<[f64; 3]>,
-    weights: [f64; 7],
-    control_quaternions: Vec<[f64; 4]>,
+/// What `ratmotion export` writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ExportFormat {
+    /// Versioned JSON: per point, its path as rational Bézier pieces of degree six (one
+    /// per segment, or several where a segment was split to keep the weights positive).
+    Json,
+    /// Versioned JSON: per point, one rational B-spline (degree, knots, poles, weights,
+    /// the continuity at each knot); and the motion itself (control quaternions, the
+    /// centre's numerator and denominator, the orientations at the positions).
+    Nurbs,
+    /// STEP (ISO 10303-21, AP214): one rational B-spline curve per point.
+    Step,
+    /// IGES 5.3: one entity 126 per point.
+    Iges,
 }
 
+/// The export's identification: a file of this format and version.
+pub const EXPORT_FORMAT: &str = "rational-motion-export";
+/// The export's version (1 was the single-point per-segment form without metadata).
+pub const EXPORT_VERSION: u32 = 2;
+
 #[derive(Serialize)]
-struct ExportHeader {
-    point: [f64; 3],
+struct ExportHeader<'a> {
+    format: &'static str,
+    version: u32,
+    kind: &'static str,
+    units: &'a str,
+    fit: FitRecord,
     degree: usize,
-    knots: [f64; 14],
     note: &'static str,
 }
 
-/// Writes the path of `point` as rational Bézier segments of degree six (JSON: the point,
-/// the degree, the one-span knot vector, then one segment per line with its control
-/// points, weights and control quaternions).
+#[derive(Serialize)]
+struct FitRecord {
+    method: String,
+    delta: f64,
+    frame: String,
+    segments: usize,
+}
+
+#[derive(Serialize)]
+struct BezierPieceOut {
+    segment: usize,
+    u: [f64; 2],
+    t: [f64; 2],
+    control_points: Vec<[f64; 3]>,
+    weights: Vec<f64>,
+}
+
+#[derive(Serialize)]
+struct KnotOut {
+    knot: f64,
+    u: f64,
+    junction: bool,
+    continuity: &'static str,
+    tangent_angle: f64,
+}
+
+#[derive(Serialize)]
+struct NurbsOut {
+    point: [f64; 3],
+    degree: usize,
+    knots: Vec<f64>,
+    poles: Vec<[f64; 3]>,
+    weights: Vec<f64>,
+    knot_continuity: Vec<KnotOut>,
+    split_segments: usize,
+}
+
+#[derive(Serialize)]
+struct MotionSegmentOut {
+    u: [f64; 2],
+    control_quaternions: Vec<[f64; 4]>,
+    centre_numerator: Vec<[f64; 3]>,
+    centre_denominator: Vec<f64>,
+}
+
+#[derive(Serialize)]
+struct OrientationOut {
+    position: usize,
+    u: f64,
+    quaternion: [f64; 4],
+}
+
+/// The name of a knot's continuity in the export.
+fn continuity_name(c: rational_motion::poly::nurbs::KnotContinuity) -> &'static str {
+    use rational_motion::poly::nurbs::KnotContinuity;
+    match c {
+        KnotContinuity::C1 => "C1",
+        KnotContinuity::G1 => "G1",
+        _ => "C0",
+    }
+}
+
+fn json_line<T: Serialize>(value: &T, text: &mut Vec<u8>) -> Result<(), WriteError> {
+    serde_json::to_writer(&mut *text, value).map_err(std::io::Error::other)?;
+    Ok(())
+}
+
+fn finite_or_far(point: &Point3<f64>, at: String, values: &[f64]) -> Result<(), WriteError> {
+    if values.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(WriteError::PointTooFar {
+            point: [point.x, point.y, point.z],
+            at,
+        })
+    }
+}
+
+/// Writes the paths of `points` in `format` (`units` names the coordinates' length unit:
+/// `"mm"` or `"m"` for STEP and IGES, any label for JSON).
+///
+/// JSON and NURBS JSON are streamed: the header, then one piece or one path per line.
 ///
 /// # Errors
 /// [`WriteError::PointTooFar`] when a control point overflows, [`WriteError::Motion`] for
-/// a segment the motion cannot convert, [`WriteError::Io`] from `out`.
+/// a segment whose weights cannot be made positive, [`WriteError::Io`] from `out`.
 pub fn write_export(
     m: &RationalMotion,
-    point: &Point3<f64>,
+    points: &[Point3<f64>],
+    format: ExportFormat,
+    units: &str,
     out: &mut impl Write,
 ) -> Result<(), WriteError> {
-    let header = ExportHeader {
-        point: [point.x, point.y, point.z],
-        degree: 6,
-        knots: [
-            0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
-        ],
-        note: "each segment is a rational Bézier curve of degree 6 on its local t ∈ [0, 1] (a one-span NURBS with these knots); weights are the Bernstein coefficients of |q|²; control_quaternions are the cubic's Bézier points (scalar first)",
+    let info = m.info();
+    let fit = FitRecord {
+        method: info.method.to_string(),
+        delta: info.delta,
+        frame: info.frame.to_string(),
+        segments: m.segment_count(),
     };
-    // the header's fields, then one segment per line: memory does not grow with the motion
-    let head = serde_json::to_string(&header).map_err(std::io::Error::other)?;
-    let head = head.trim_end_matches('}');
-    let mut text = Vec::with_capacity(4096);
-    text.extend_from_slice(head.as_bytes());
-    text.extend_from_slice(b",\"segments\":[\n");
-    out.write_all(&text)?;
-    for k in 0..m.segment_count() {
-        let b = m.bezier(k, *point)?;
-        let cq = m.control_quaternions(k)?;
-        let finite = b
-            .control_points
-            .iter()
-            .all(|c| c.coords.iter().all(|x| x.is_finite()))
-            && b.weights.iter().all(|w| w.is_finite());
-        if !finite {
-            return Err(WriteError::PointTooFar {
-                point: [point.x, point.y, point.z],
-                at: format!("segment {k}"),
-            });
+    match format {
+        ExportFormat::Step | ExportFormat::Iges => {
+            let mut paths = Vec::with_capacity(points.len());
+            for p in points {
+                paths.push(nurbs_of(m, p)?);
+            }
+            let unit = if units == "m" {
+                rational_motion::cad::LengthUnit::Metre
+            } else {
+                rational_motion::cad::LengthUnit::Millimetre
+            };
+            let options = rational_motion::cad::CadOptions::DEFAULT.with_unit(unit);
+            let text = if format == ExportFormat::Step {
+                rational_motion::cad::step(&paths, &options)
+            } else {
+                rational_motion::cad::iges(&paths, &options)
+            };
+            out.write_all(text.as_bytes())?;
+            Ok(())
         }
-        let seg = ExportSegment {
-            segment: k,
+        ExportFormat::Json => {
+            let header = ExportHeader {
+                format: EXPORT_FORMAT,
+                version: EXPORT_VERSION,
+                kind: "bezier",
+                units,
+                fit,
+                degree: 6,
+                note: "per point, its path as rational Bézier pieces of degree 6: piece k covers the motion's u in [u0, u1] (segment t in [t0, t1]); weights are the Bernstein coefficients of |q|^2 (all positive: segments whose coefficients are not are split)",
+            };
+            let mut text = header_open(&header)?;
+            text.extend_from_slice(b",\"paths\":[\n");
+            out.write_all(&text)?;
+            for (i, p) in points.iter().enumerate() {
+                text.clear();
+                if i > 0 {
+                    text.extend_from_slice(b",\n");
+                }
+                text.extend_from_slice(b"{\"point\":");
+                json_line(&[p.x, p.y, p.z], &mut text)?;
+                text.extend_from_slice(b",\"pieces\":[\n");
+                out.write_all(&text)?;
+                let mut first = true;
+                for k in 0..m.segment_count() {
+                    for piece in m.bezier_pieces(k, *p)? {
+                        let b = piece.curve();
+                        let flat: Vec<f64> = b
+                            .control_points
+                            .iter()
+                            .flat_map(|c| [c.x, c.y, c.z])
+                            .chain(b.weights)
+                            .collect();
+                        finite_or_far(p, format!("segment {k}"), &flat)?;
+                        let u0 = k as f64;
+                        let item = BezierPieceOut {
+                            segment: k,
+                            u: [u0 + piece.t[0], u0 + piece.t[1]],
+                            t: piece.t,
+                            control_points: b
+                                .control_points
+                                .iter()
+                                .map(|c| [c.x, c.y, c.z])
+                                .collect(),
+                            weights: b.weights.to_vec(),
+                        };
+                        text.clear();
+                        if !first {
+                            text.extend_from_slice(b",\n");
+                        }
+                        first = false;
+                        json_line(&item, &mut text)?;
+                        out.write_all(&text)?;
+                    }
+                }
+                out.write_all(b"\n]}")?;
+            }
+            out.write_all(b"\n],\"motion\":")?;
+            write_motion(m, out)?;
+            out.write_all(b"}\n")?;
+            Ok(())
+        }
+        ExportFormat::Nurbs => {
+            let header = ExportHeader {
+                format: EXPORT_FORMAT,
+                version: EXPORT_VERSION,
+                kind: "nurbs",
+                units,
+                fit,
+                degree: 6,
+                note: "per point, one clamped rational B-spline of degree 6 (full knot vector, poles, positive weights) and the continuity at each interior knot: C1 (homogeneous form C1, knot multiplicity 5), G1 (tangent continuous, multiplicity 6) or C0 (a kink); u is the motion's parameter at the knot",
+            };
+            let mut text = header_open(&header)?;
+            text.extend_from_slice(b",\"paths\":[\n");
+            out.write_all(&text)?;
+            for (i, p) in points.iter().enumerate() {
+                let path = nurbs_of(m, p)?;
+                let c = path.curve();
+                let item = NurbsOut {
+                    point: [p.x, p.y, p.z],
+                    degree: c.degree(),
+                    knots: c.knots().to_vec(),
+                    poles: c.poles().iter().map(|x| [x.x, x.y, x.z]).collect(),
+                    weights: c.weights(),
+                    knot_continuity: path
+                        .knots()
+                        .iter()
+                        .map(|k| KnotOut {
+                            knot: k.knot,
+                            u: k.motion_u,
+                            junction: k.junction,
+                            continuity: continuity_name(k.continuity),
+                            tangent_angle: k.tangent_angle,
+                        })
+                        .collect(),
+                    split_segments: path.splits().0,
+                };
+                text.clear();
+                if i > 0 {
+                    text.extend_from_slice(b",\n");
+                }
+                json_line(&item, &mut text)?;
+                out.write_all(&text)?;
+            }
+            out.write_all(b"\n],\"motion\":")?;
+            write_motion(m, out)?;
+            out.write_all(b"}\n")?;
+            Ok(())
+        }
+    }
+}
+
+/// The header object without its closing brace, so that arrays can follow.
+fn header_open(header: &ExportHeader<'_>) -> Result<Vec<u8>, WriteError> {
+    let head = serde_json::to_string(header).map_err(std::io::Error::other)?;
+    let mut text = Vec::with_capacity(4096);
+    text.extend_from_slice(head.trim_end_matches('}').as_bytes());
+    Ok(text)
+}
+
+/// The path of `p` as one NURBS, with a point too far out named.
+fn nurbs_of(m: &RationalMotion, p: &Point3<f64>) -> Result<rational_motion::PathNurbs, WriteError> {
+    m.nurbs(*p).map_err(|e| match e {
+        rational_motion::Error::NotExportable { .. } => WriteError::PointTooFar {
+            point: [p.x, p.y, p.z],
+            at: "its control points".into(),
+        },
+        other => WriteError::Motion(other),
+    })
+}
+
+/// The motion itself for robotics users: per segment the Bézier control quaternions of
+/// q and the Bernstein coefficients of the centre's numerator w and denominator r
+/// (c = w/r, R = M(q)/|q|² exactly), and the unit orientation at every position.
+fn write_motion(m: &RationalMotion, out: &mut impl Write) -> Result<(), WriteError> {
+    use rational_motion::poly::to_bernstein;
+    out.write_all(b"{\"note\":\"the rational motion per segment on the motion's u: rotation M(q)/|q|^2 with q the cubic of these Bezier control quaternions (scalar first), centre w/r with these Bernstein coefficients of degree 6; orientations are unit quaternions at the positions\",\"segments\":[\n")?;
+    let mut text = Vec::with_capacity(4096);
+    for (k, seg) in m.segments().iter().enumerate() {
+        let q = m.control_quaternions(k)?;
+        let w = to_bernstein(seg.w());
+        let r = to_bernstein(seg.r());
+        let item = MotionSegmentOut {
             u: [k as f64, (k + 1) as f64],
-            control_points: b.control_points.iter().map(|c| [c.x, c.y, c.z]).collect(),
-            weights: b.weights,
-            control_quaternions: cq.iter().map(|q| [q.w, q.i, q.j, q.k]).collect(),
+            control_quaternions: q.iter().map(|x| [x.w, x.i, x.j, x.k]).collect(),
+            centre_numerator: w.iter().map(|x| [x.x, x.y, x.z]).collect(),
+            centre_denominator: r.to_vec(),
         };
         text.clear();
         if k > 0 {
             text.extend_from_slice(b",\n");
         }
-        serde_json::to_writer(&mut text, &seg).map_err(std::io::Error::other)?;
+        json_line(&item, &mut text)?;
         out.write_all(&text)?;
     }
-    out.write_all(b"\n]}\n")?;
+    out.write_all(b"\n],\"orientations\":[\n")?;
+    let diagnostics = m.diagnostics();
+    let mut keys = Vec::with_capacity(2 * m.segment_count() + 1);
+    for (k, d) in diagnostics.iter().enumerate() {
+        keys.push((2 * k, k as f64));
+        keys.push((2 * k + 1, k as f64 + d.t2));
+    }
+    keys.push((2 * m.segment_count(), m.segment_count() as f64));
+    for (i, (position, u)) in keys.iter().enumerate() {
+        let pose = m.pose(*u)?;
+        let q = pose.rotation;
+        let item = OrientationOut {
+            position: *position,
+            u: *u,
+            quaternion: [q.w, q.i, q.j, q.k],
+        };
+        text.clear();
+        if i > 0 {
+            text.extend_from_slice(b",\n");
+        }
+        json_line(&item, &mut text)?;
+        out.write_all(&text)?;
+    }
+    out.write_all(b"\n]}")?;
     Ok(())
 }

@@ -336,11 +336,84 @@ fn export_and_plot() {
     let o = ratmotion(&["export", p(&m), "--point", "1,0.5,-0.7"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["format"], "rational-motion-export");
+    assert_eq!(v["version"], 2);
+    assert_eq!(v["kind"], "bezier");
+    assert_eq!(v["units"], "mm");
+    assert_eq!(v["fit"]["method"], "deg6");
     assert_eq!(v["degree"], 6);
-    let segs = v["segments"].as_array().unwrap();
-    assert_eq!(segs.len(), 2);
-    assert_eq!(segs[0]["control_points"].as_array().unwrap().len(), 7);
-    assert_eq!(segs[0]["control_quaternions"].as_array().unwrap().len(), 4);
+    let pieces = v["paths"][0]["pieces"].as_array().unwrap();
+    assert_eq!(pieces.len(), 2);
+    assert_eq!(pieces[1]["u"], serde_json::json!([1.0, 2.0]));
+    assert_eq!(pieces[0]["control_points"].as_array().unwrap().len(), 7);
+    let motion = &v["motion"];
+    assert_eq!(
+        motion["segments"][0]["control_quaternions"]
+            .as_array()
+            .unwrap()
+            .len(),
+        4
+    );
+    // the orientations at the five positions are unit quaternions at the data
+    let orientations = motion["orientations"].as_array().unwrap();
+    assert_eq!(orientations.len(), 5);
+    let data = five();
+    for (o, position) in orientations.iter().zip(&data) {
+        let q: Vec<f64> = o["quaternion"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        let given = position.rotation.normalize();
+        let dot = (q[0] * given.w + q[1] * given.i + q[2] * given.j + q[3] * given.k).abs();
+        assert!((dot - 1.0).abs() < 1e-12, "{o} against {given:?}");
+    }
+    // several points, one NURBS each, with the continuity per knot: deg6 local kinks
+    let o = ratmotion(&[
+        "export",
+        p(&m),
+        "--point",
+        "1,0.5,-0.7",
+        "--point",
+        "0,0,0",
+        "--format",
+        "nurbs",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["kind"], "nurbs");
+    let paths = v["paths"].as_array().unwrap();
+    assert_eq!(paths.len(), 2);
+    assert_eq!(paths[0]["knot_continuity"][0]["continuity"], "C0");
+    assert_eq!(paths[1]["knot_continuity"][0]["continuity"], "C1");
+    let knots = paths[0]["knots"].as_array().unwrap().len();
+    let poles = paths[0]["poles"].as_array().unwrap().len();
+    assert_eq!(knots, poles + 7);
+    // STEP and IGES to files, with the summary on standard error
+    for (format, head) in [("step", "ISO-10303-21;"), ("iges", "body-point paths")] {
+        let out = d.join(format!("paths.{format}"));
+        let o = ratmotion(&[
+            "export",
+            p(&m),
+            "--point",
+            "1,0.5,-0.7",
+            "--format",
+            format,
+            "--units",
+            "m",
+            "-o",
+            p(&out),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(
+            stderr(&o).contains("0 of 1 junction knots C1, 1 kink"),
+            "{}",
+            stderr(&o)
+        );
+        let text = std::fs::read_to_string(&out).unwrap();
+        assert!(text.starts_with(head), "{format}");
+    }
     let svg = d.join("fig.svg");
     let o = ratmotion(&["plot", p(&m), "-o", p(&svg)]);
     assert!(o.status.success(), "{}", stderr(&o));

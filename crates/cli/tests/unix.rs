@@ -283,9 +283,21 @@ fn values_that_would_overflow_are_errors_naming_the_option() {
         stderr(&o)
     );
     assert!(!String::from_utf8_lossy(&o.stdout).contains("inf"));
-    let o = run(&["export", p(&m), "--point", "1e308,-1e308,1e308"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("--point"), "{}", stderr(&o));
+    // the export forms the path in the Bernstein basis, where 1e308 still fits; at 1.7e308
+    // per coordinate it cannot, in every format
+    for format in ["json", "nurbs", "step", "iges"] {
+        let o = run(&[
+            "export",
+            p(&m),
+            "--point",
+            "1.7e308,1.7e308,1.7e308",
+            "--format",
+            format,
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{format}");
+        assert!(stderr(&o).contains("--point"), "{}", stderr(&o));
+        assert!(o.stdout.is_empty() || !String::from_utf8_lossy(&o.stdout).contains("inf"));
+    }
     // a fit whose coefficients no motion file may hold is refused at fit time
     let input = d.join("huge.json");
     let positions: Vec<rational_motion::Position> =
