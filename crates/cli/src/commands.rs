@@ -180,10 +180,27 @@ fn run_demo(delta: Option<f64>, json: bool, svg: Option<&Path>) -> Result<Outcom
             if let Some(e) = r.methods.deg6.e {
                 let _ = writeln!(out, "  {:<28} e = w''(t₂) = {}", "", fmt3(&e));
             }
+            let _ = writeln!(
+                out,
+                "  {:<28} {:>11} {:>11} {:>11} {:>15.6}",
+                "original curve", "", "", "", r.original.energy
+            );
         }
+        let o = reports[0].1.original;
         let _ = writeln!(
             out,
-            "\nβ₁ < 0 for (b): the degree-4 tangent is reversed there (not a G¹ interpolant)."
+            "\noriginal curve: the energy of c(σ(t)) with σ(t) = {:.6} t {} {:.6} t², the quadratic through σ(0) = 0, σ(t₂) = 1, σ(1) = 2 (the fitted motion passes the middle position at t₂).",
+            o.parametrisation[0],
+            if o.parametrisation[1] < 0.0 {
+                "−"
+            } else {
+                "+"
+            },
+            o.parametrisation[1].abs()
+        );
+        let _ = writeln!(
+            out,
+            "β₁ < 0 for (b): the degree-4 tangent is reversed there (not a G¹ interpolant)."
         );
         let _ = writeln!(
             out,

@@ -47,6 +47,53 @@ pub struct DemoMethod {
     pub energy: f64,
 }
 
+/// The source's "original curve" row: the energy (8) of the example's centre curve
+/// $\tilde c$ on the segment, parametrised so that it passes the three positions at the
+/// fitted motion's parameters $0, t_2, 1$: $s = \sigma(t) = a t + b t^2$ with
+/// $\sigma(0) = 0$, $\sigma(t_2) = 1$, $\sigma(1) = 2$
+/// ([maths §10](crate::maths#original-curve)).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DemoOriginal {
+    /// $a$ and $b$ of $\sigma(t) = a t + b t^2$.
+    pub parametrisation: [f64; 2],
+    /// $E_1 = \int_0^1 \lvert c'\rvert^2$.
+    pub e1: f64,
+    /// $E_2 = \int_0^1 \lvert c''\rvert^2$.
+    pub e2: f64,
+    /// $E = \delta E_1 + (1 - \delta) E_2$ at the demo's δ.
+    pub energy: f64,
+}
+
+/// The energy of the original curve at weight `delta` for the middle parameter `t2`
+/// (adaptive Gauss–Kronrod to 1e-13 relative).
+pub fn original_curve(delta: f64, t2: f64) -> DemoOriginal {
+    use rational_motion::poly::{Tolerance, integrate_adaptive};
+    // σ(t2) = 1, σ(1) = 2: a t2 + b t2² = 1, a + b = 2
+    let b = (1.0 - 2.0 * t2) / (t2 * t2 - t2);
+    let a = 2.0 - b;
+    let integrals = integrate_adaptive(
+        0.0,
+        1.0,
+        &Tolerance::relative(1e-13),
+        |t, out: &mut [f64; 2]| {
+            let s = a * t + b * t * t;
+            let (ds, dds) = (a + 2.0 * b * t, 2.0 * b);
+            let (_, d1) = spec::center(s);
+            let d2 = spec::center_second(s);
+            out[0] = (d1 * ds).norm_squared();
+            out[1] = (d2 * ds * ds + d1 * dds).norm_squared();
+        },
+    );
+    // the integrands are smooth on [0, 1]: the rule converges; NaN would show a bug
+    let [e1, e2] = integrals.map_or([f64::NAN; 2], |r| r.value);
+    DemoOriginal {
+        parametrisation: [a, b],
+        e1,
+        e2,
+        energy: delta * e1 + (1.0 - delta) * e2,
+    }
+}
+
 /// The four methods of the demo.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct DemoMethods {
@@ -69,6 +116,8 @@ pub struct DemoReport {
     pub spherical: DemoSpherical,
     /// The methods.
     pub methods: DemoMethods,
+    /// The source's yardstick: the energy of the original centre curve.
+    pub original: DemoOriginal,
 }
 
 /// Fits the single-segment worked example ($s = 0, 1, 2$) with every method at weight
@@ -114,5 +163,6 @@ pub fn demo(delta: f64) -> Result<DemoReport, Error> {
             deg5: result(deg5),
             deg6: result(deg6),
         },
+        original: original_curve(delta, deg5.t2),
     })
 }

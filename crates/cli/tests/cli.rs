@@ -69,6 +69,19 @@ fn demo_table_and_json() {
     ] {
         assert!(t.contains(needle), "missing {needle} in\n{t}");
     }
+    // the source's "original curve" row, to its two printed decimals
+    let original: Vec<f64> = t
+        .lines()
+        .filter(|l| l.trim_start().starts_with("original curve "))
+        .map(|l| l.split_whitespace().last().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(original.len(), 3, "{t}");
+    for (value, printed) in original
+        .iter()
+        .zip(rational_motion_testkit::spec::ORIGINAL_CURVE_ENERGY)
+    {
+        assert!((value - printed).abs() < 0.005, "{value} against {printed}");
+    }
     let o = ratmotion(&["demo", "--json", "--delta", "0.5"]);
     assert!(o.status.success());
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();

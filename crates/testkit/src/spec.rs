@@ -56,6 +56,20 @@ pub fn center(s: f64) -> (Vector3<f64>, Vector3<f64>) {
     )
 }
 
+/// $\tilde c''(s)$: the centre's second derivative (for the energy of the original curve).
+pub fn center_second(s: f64) -> Vector3<f64> {
+    let b = PI * s / 3.0;
+    let w = PI / 3.0;
+    let l = (s + 1.0).ln();
+    let (l1, l2) = (1.0 / (s + 1.0), -1.0 / ((s + 1.0) * (s + 1.0)));
+    let root = (s * s + 1.0).sqrt();
+    Vector3::new(
+        l2 * b.sin() + 2.0 * l1 * w * b.cos() - l * w * w * b.sin(),
+        l2 * b.cos() - 2.0 * l1 * w * b.sin() - l * w * w * b.cos(),
+        1.0 / (root * root * root),
+    ) * 3.0
+}
+
 /// Hermite data of the example at `s_values`.
 pub fn sample(s_values: &[f64]) -> Samples {
     sample_with(s_values, rotation, center)
@@ -186,3 +200,20 @@ pub const FIVE_LOCAL_DEG5_JUNCTION_BETA: [f64; 2] = [2.9403, 3.7358];
 pub const FIVE_TOTAL_ENERGY: [f64; 4] = [49.0698, 49.8331, 48.8375, 49.6490];
 /// Five-position example, coupled degree 5: the shared junction β as printed.
 pub const FIVE_COUPLED_DEG5_JUNCTION_BETA: f64 = 3.0644;
+
+/// The source's "original curve" energies (8) for δ = 1/3, 1/2, 2/3, as printed.
+pub const ORIGINAL_CURVE_ENERGY: [f64; 3] = [595.57, 462.34, 329.10];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_second_derivative_is_the_derivative_of_the_first() {
+        for s in [0.0, 0.3, 1.0, 1.7, 2.0] {
+            let h = 1e-5;
+            let fd = (center(s + h).1 - center(s - h).1) / (2.0 * h);
+            assert!((fd - center_second(s)).norm() < 1e-8, "s = {s}");
+        }
+    }
+}
