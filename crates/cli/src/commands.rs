@@ -50,6 +50,25 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
             units,
             output,
         } => run_export(&motion, &point, format, units, output.as_deref()),
+        Command::View {
+            motion,
+            output,
+            body_box,
+            point,
+        } => {
+            let m = load(&motion)?;
+            if let Some(b) = body_box {
+                if b.iter().any(|x| !(*x > 0.0) || !x.is_finite()) {
+                    return Err(CliError::Usage(format!(
+                        "--box {b:?}: the box's sizes must be positive; give three positive lengths"
+                    )));
+                }
+            }
+            let html = crate::view::render(&m, body_box, &point, &display(&motion))?;
+            write_to(Some(&output), &[&motion], html.as_bytes())?;
+            let _ = writeln!(std::io::stderr(), "wrote {}", display(&output));
+            Ok(Outcome::Done)
+        }
         Command::Plot {
             motion,
             output,

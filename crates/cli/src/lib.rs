@@ -24,6 +24,7 @@ mod error;
 mod output;
 mod plot;
 mod progress;
+mod view;
 pub mod writers;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -185,6 +186,20 @@ enum Command {
         /// Intermediate boxes per segment (at most 100)
         #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u16).range(0..=100))]
         boxes_per_segment: u16,
+    },
+    /// Write an interactive 3-D viewer of a motion: one self-contained HTML file (orbit, zoom, a slider and play for u)
+    View {
+        /// A motion file written by `ratmotion fit` (`-` reads standard input)
+        motion: PathBuf,
+        /// Where to write the HTML (`-` for standard output; a file is replaced atomically)
+        #[arg(short, long, value_name = "VIEW.html")]
+        output: PathBuf,
+        /// The body box's size along its x, y, z axes (default: 12 % of the centre path's extent)
+        #[arg(long = "box", value_name = "x,y,z", value_parser = output::parse_point)]
+        body_box: Option<[f64; 3]>,
+        /// A body point whose path is drawn (repeat for several)
+        #[arg(long, value_name = "x,y,z", value_parser = output::parse_point, allow_hyphen_values = true)]
+        point: Vec<[f64; 3]>,
     },
 }
 

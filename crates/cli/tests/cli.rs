@@ -448,7 +448,7 @@ fn export_and_plot() {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["demo", "fit", "sample", "check", "export", "plot"] {
+    for sub in ["demo", "fit", "sample", "check", "export", "plot", "view"] {
         let o = ratmotion(&[sub, "--help"]);
         assert!(o.status.success(), "{sub}");
         assert!(stdout(&o).contains("Usage: ratmotion"), "{sub}");
@@ -563,4 +563,41 @@ fn check_is_right_for_huge_boxes_and_huge_motions() {
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(o.status.code(), Some(0), "{v}");
     assert!(v["junctions"][0]["worst_corner_angle"].as_f64().unwrap() < 1e-8);
+}
+
+#[test]
+fn view_writes_one_self_contained_page_with_the_kinks_marked() {
+    let d = scratch("view");
+    let local = fitted(&d, &["--method", "deg5"]);
+    let page = d.join("view.html");
+    let o = ratmotion(&["view", p(&local), "-o", p(&page), "--point", "1,0.5,-0.5"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let html = std::fs::read_to_string(&page).unwrap();
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    // nothing from outside: no script sources, no links, no addresses
+    assert!(!html.contains("src=") && !html.contains("http://") && !html.contains("https://"));
+    // the data: two segments with their exact coefficients, the point, the kink at u = 1
+    let data = html
+        .split("const DATA = ")
+        .nth(1)
+        .and_then(|rest| rest.split(";\n").next())
+        .unwrap();
+    let v: serde_json::Value = serde_json::from_str(data).unwrap();
+    assert_eq!(v["segments"].as_array().unwrap().len(), 2);
+    assert_eq!(v["segments"][0]["w"].as_array().unwrap().len(), 7);
+    assert_eq!(v["keys"].as_array().unwrap().len(), 5);
+    assert_eq!(v["kinks"], serde_json::json!([1.0]));
+    // the default (G¹) fit has none
+    let default = fitted(&d, &[]);
+    let o = ratmotion(&["view", p(&default), "-o", p(&page), "--box", "1,0.6,0.35"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let html = std::fs::read_to_string(&page).unwrap();
+    assert!(
+        html.contains("\"kinks\":[]"),
+        "kinks were marked on a G¹ fit"
+    );
+    assert!(html.contains("\"box\":[0.5,0.3,0.175]"));
+    let o = ratmotion(&["view", p(&default), "-o", p(&page), "--box", "1,0,1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("must be positive"), "{}", stderr(&o));
 }

@@ -1,0 +1,107 @@
+//! `ratmotion view`: one self-contained HTML file that shows a motion in 3-D (orbit, zoom,
+//! a slider and a play button for u), drawn by the JavaScript in `view.html` from the
+//! motion's exact coefficients. No network, no CDN.
+
+use crate::check::G1_TOLERANCE;
+use crate::error::CliError;
+use rational_motion::nalgebra::Point3;
+use rational_motion::{RationalMotion, box_corners};
+use serde::Serialize;
+
+/// The page, with `__TITLE__` and `__DATA__` to fill in.
+const PAGE: &str = include_str!("view.html");
+
+#[derive(Serialize)]
+struct Segment {
+    q: Vec<[f64; 4]>,
+    w: Vec<[f64; 3]>,
+    r: Vec<f64>,
+}
+
+#[derive(Serialize)]
+struct Data {
+    segments: Vec<Segment>,
+    points: Vec<[f64; 3]>,
+    /// Half sizes of the body box.
+    #[serde(rename = "box")]
+    half: [f64; 3],
+    /// u of every position.
+    keys: Vec<f64>,
+    /// u of every junction where the centre, a box corner or a body point is not G¹.
+    kinks: Vec<f64>,
+}
+
+/// Escapes text for HTML.
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// The HTML page of `motion`: a box of full size `size` (default: 12 % of the centre
+/// path's extent, proportions 1 : 0.6 : 0.35), the paths of `points`, titled `title`.
+pub(crate) fn render(
+    motion: &RationalMotion,
+    size: Option<[f64; 3]>,
+    points: &[[f64; 3]],
+    title: &str,
+) -> Result<String, CliError> {
+    let n = motion.segment_count();
+    let segments = motion
+        .segments()
+        .iter()
+        .map(|s| Segment {
+            q: s.q().coeffs.iter().map(|q| [q.w, q.i, q.j, q.k]).collect(),
+            w: s.w().coeffs.iter().map(|w| [w.x, w.y, w.z]).collect(),
+            r: s.r().coeffs.to_vec(),
+        })
+        .collect();
+    let mut keys = Vec::with_capacity(2 * n + 1);
+    for (k, d) in motion.diagnostics().iter().enumerate() {
+        keys.push(k as f64);
+        keys.push(k as f64 + d.t2);
+    }
+    keys.push(n as f64);
+    let half = match size {
+        Some(s) => [s[0] / 2.0, s[1] / 2.0, s[2] / 2.0],
+        None => {
+            let (mut lo, mut hi) = (
+                Point3::new(f64::MAX, f64::MAX, f64::MAX),
+                Point3::new(f64::MIN, f64::MIN, f64::MIN),
+            );
+            for u in motion.uniform_parameters(8) {
+                let c = Point3::from(motion.pose(u)?.translation.vector);
+                lo = lo.inf(&c);
+                hi = hi.sup(&c);
+            }
+            let d = (hi - lo).norm().max(1e-9) * 0.06;
+            [d, 0.6 * d, 0.35 * d]
+        }
+    };
+    let mut tested: Vec<Point3<f64>> = box_corners(
+        &Point3::new(-half[0], -half[1], -half[2]),
+        &Point3::new(half[0], half[1], half[2]),
+    )
+    .to_vec();
+    tested.extend(points.iter().map(|p| Point3::from(*p)));
+    let kinks = motion
+        .junctions(&tested)
+        .iter()
+        .filter(|j| j.center_angle > G1_TOLERANCE || j.worst_corner_angle > G1_TOLERANCE)
+        .map(|j| j.u)
+        .collect();
+    let data = Data {
+        segments,
+        points: points.to_vec(),
+        half,
+        keys,
+        kinks,
+    };
+    let json = serde_json::to_string(&data)
+        .map_err(|e| CliError::Usage(format!("cannot write the viewer's data: {e}")))?;
+    // numbers and field names only: nothing in the JSON can close the script element
+    Ok(PAGE
+        .replace("__TITLE__", &escape(title))
+        .replace("__DATA__", &json))
+}
