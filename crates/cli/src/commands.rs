@@ -1,7 +1,7 @@
 //! The subcommands.
 
 use crate::check::{CLOSED_FORM, check_report};
-use crate::demo::{DemoMethod, demo, positions};
+use crate::demo::{DemoMethod, demo};
 use crate::error::{CliError, count, in_file};
 use crate::output::{Output, display, read, write_error, write_to};
 use crate::progress::Progress;
@@ -73,15 +73,37 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
             motion,
             output,
             boxes_per_segment,
+            view,
+            body_box,
+            point,
         } => {
             let m = load(&motion)?;
+            if let Some(b) = body_box {
+                if b.iter().any(|x| !(*x > 0.0) || !x.is_finite()) {
+                    return Err(CliError::Usage(format!(
+                        "--box {b:?}: the box's sizes must be positive; give three positive lengths"
+                    )));
+                }
+            }
+            // the file's name, not its path: a figure does not depend on where it was drawn
+            let name = motion
+                .file_name()
+                .map_or_else(|| display(&motion), |n| n.to_string_lossy().into_owned());
             let title = format!(
-                "{}: {}, {}",
-                display(&motion),
+                "{name}: {}, {}",
                 m.info().method,
                 count(m.segment_count(), "segment")
             );
-            let svg = crate::plot::render(&m, usize::from(boxes_per_segment), &title)?;
+            let options = crate::plot::PlotOptions {
+                view: crate::svg::View {
+                    azimuth: view[0].to_radians(),
+                    elevation: view[1].to_radians(),
+                },
+                box_size: body_box,
+                points: &point,
+                boxes_per_segment: usize::from(boxes_per_segment),
+            };
+            let svg = crate::plot::render(&m, &title, &options)?;
             write_to(Some(&output), &[&motion], svg.as_bytes())?;
             let _ = writeln!(std::io::stderr(), "wrote {}", display(&output));
             Ok(Outcome::Done)
@@ -228,13 +250,7 @@ fn run_demo(delta: Option<f64>, json: bool, svg: Option<&Path>) -> Result<Outcom
         write_to(None, &[], out.as_bytes())?;
     }
     if let Some(path) = svg {
-        let data = HermiteData::new(&positions(&[0.0, 1.0, 2.0]))?;
-        let options = FitOptions::DEFAULT
-            .with_method(Method::Degree5(Coupling::Local))
-            .with_delta(delta)
-            .with_frame(Frame::Given);
-        let m = fit(&data, &options)?;
-        let svg = crate::plot::render(&m, 6, "the source's worked example, degree 5")?;
+        let svg = crate::demo::figure(delta)?;
         write_to(Some(path), &[], svg.as_bytes())?;
         let _ = writeln!(std::io::stderr(), "wrote {}", display(path));
     }

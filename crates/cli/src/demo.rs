@@ -166,3 +166,129 @@ pub fn demo(delta: f64) -> Result<DemoReport, Error> {
         original: original_curve(delta, deg5.t2),
     })
 }
+
+/// `ratmotion demo --svg`: the source's figures, one pair of panels per method (a)–(d) at
+/// weight `delta`: the cuboid at the three positions and between them (left), and the
+/// original centre curve (bold) with the fitted motion's centre path (thin) (right).
+pub(crate) fn figure(delta: f64) -> Result<String, crate::error::CliError> {
+    use crate::plot::{box_lines, data_parameters, path_of};
+    use crate::svg::{Dot, Entry, Line, Panel, Svg, View};
+    use rational_motion::nalgebra::{Point3, Vector3};
+    let data = HermiteData::new(&positions(&[0.0, 1.0, 2.0]))?;
+    let original: Vec<Vector3<f64>> = (0..=200)
+        .map(|i| spec::center(2.0 * f64::from(i) / 200.0).0)
+        .collect();
+    let methods = [
+        ("(a) degree 5, β = (1, 1, 1)", Method::FixedBeta(None)),
+        ("(b) degree 4, β from (9)", Method::Degree4),
+        (
+            "(c) degree 5, minimal energy (10)",
+            Method::Degree5(Coupling::Local),
+        ),
+        (
+            "(d) degree 6, minimal energy (11)",
+            Method::Degree6(Coupling::Local),
+        ),
+    ];
+    let (w, h) = (1000.0, 420.0);
+    let mut svg = Svg::new(w, 4.0 * h + 70.0);
+    svg.text(
+        w / 2.0,
+        24.0,
+        17.0,
+        "middle",
+        &format!("The source's worked example (s = 0, 1, 2), δ = {delta}: the four methods"),
+    );
+    let view = View::DEFAULT;
+    let size = [0.9, 0.54, 0.32];
+    for (row, (name, method)) in methods.into_iter().enumerate() {
+        let m = fit(
+            &data,
+            &FitOptions::DEFAULT
+                .with_method(method)
+                .with_delta(delta)
+                .with_frame(Frame::Given),
+        )?;
+        let fitted = path_of(&m, &Point3::origin())?;
+        let data_u = data_parameters(&m);
+        let between: Vec<f64> = (1..=5).map(|j| f64::from(j) / 6.0).collect();
+        let mut lines = box_lines(&m, &between, size, "#969696", 0.8, 0.8)?;
+        lines.extend(box_lines(&m, &data_u, size, "#143caa", 1.6, 1.0)?);
+        lines.push(Line {
+            points: fitted.clone(),
+            colour: "#c81e1e",
+            width: 1.2,
+            opacity: 1.0,
+        });
+        let dots: Vec<Dot> = data_u
+            .iter()
+            .map(|u| {
+                Ok(Dot {
+                    at: m.pose(*u)?.translation.vector,
+                    colour: "#143caa",
+                    radius: 3.0,
+                })
+            })
+            .collect::<Result<_, crate::error::CliError>>()?;
+        let top = 40.0 + row as f64 * h;
+        svg.panel(
+            [0.0, top, w / 2.0, h],
+            &Panel {
+                title: format!("{name}: the cuboid"),
+                lines,
+                dots,
+            },
+            &view,
+        );
+        let energy = m.diagnostics()[0].energy.total;
+        svg.panel(
+            [w / 2.0, top, w / 2.0, h],
+            &Panel {
+                title: format!("{name}: centre paths, E = {energy:.2}"),
+                lines: vec![
+                    Line {
+                        points: original.clone(),
+                        colour: "#222222",
+                        width: 3.2,
+                        opacity: 1.0,
+                    },
+                    Line {
+                        points: fitted,
+                        colour: "#c81e1e",
+                        width: 1.2,
+                        opacity: 1.0,
+                    },
+                ],
+                dots: vec![],
+            },
+            &view,
+        );
+    }
+    svg.legend(
+        20.0,
+        4.0 * h + 58.0,
+        &[
+            Entry {
+                colour: "#222222",
+                width: 3.2,
+                text: "original centre curve (bold)".into(),
+            },
+            Entry {
+                colour: "#c81e1e",
+                width: 1.2,
+                text: "centre of the G¹ Hermite motion (thin)".into(),
+            },
+            Entry {
+                colour: "#143caa",
+                width: 1.6,
+                text: "cuboid at the data".into(),
+            },
+            Entry {
+                colour: "#969696",
+                width: 0.8,
+                text: "cuboid in between".into(),
+            },
+        ],
+    );
+    Ok(svg.finish())
+}

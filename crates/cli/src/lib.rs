@@ -24,6 +24,7 @@ mod error;
 mod output;
 mod plot;
 mod progress;
+mod svg;
 mod view;
 pub mod writers;
 
@@ -186,6 +187,15 @@ enum Command {
         /// Intermediate boxes per segment (at most 100)
         #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u16).range(0..=100))]
         boxes_per_segment: u16,
+        /// The view: azimuth about the vertical z axis and elevation above the x–y plane, in degrees
+        #[arg(long, value_name = "azimuth,elevation", value_parser = output::parse_view, allow_hyphen_values = true, default_value = "35,25")]
+        view: [f64; 2],
+        /// The box's size along its x, y, z axes (default: 12 % of the centre path's extent)
+        #[arg(long = "box", value_name = "x,y,z", value_parser = output::parse_point)]
+        body_box: Option<[f64; 3]>,
+        /// A body point whose path is drawn (repeat for several)
+        #[arg(long, value_name = "x,y,z", value_parser = output::parse_point, allow_hyphen_values = true)]
+        point: Vec<[f64; 3]>,
     },
     /// Write an interactive 3-D viewer of a motion: one self-contained HTML file (orbit, zoom, a slider and play for u)
     View {

@@ -406,6 +406,18 @@ fn parse_list<const N: usize>(s: &str, what: &str) -> Result<[f64; N], String> {
 }
 
 /// `x,y,z`.
+/// `--view azimuth,elevation` in degrees (elevation within ±90).
+pub(crate) fn parse_view(s: &str) -> Result<[f64; 2], String> {
+    let v = parse_list::<2>(s, "azimuth,elevation (degrees)")?;
+    if !(-90.0..=90.0).contains(&v[1]) {
+        return Err(format!(
+            "the elevation {} is not within -90 … 90 degrees",
+            v[1]
+        ));
+    }
+    Ok(v)
+}
+
 pub(crate) fn parse_point(s: &str) -> Result<[f64; 3], String> {
     parse_list(s, "a point (x,y,z)")
 }

@@ -110,7 +110,81 @@ fn demo_svg() {
     let o = ratmotion(&["demo", "--svg", p(&f)]);
     assert!(o.status.success(), "{}", stderr(&o));
     let svg = std::fs::read_to_string(&f).unwrap();
-    assert!(svg.starts_with("<svg") && svg.contains("centre path") && svg.contains("polyline"));
+    assert!(svg.starts_with("<svg"));
+    // one panel pair per method, and the legend naming both centre curves
+    for name in [
+        "(a) degree 5",
+        "(b) degree 4",
+        "(c) degree 5",
+        "(d) degree 6",
+    ] {
+        assert_eq!(svg.matches(name).count(), 2, "{name}");
+    }
+    assert!(svg.contains("original centre curve (bold)"));
+    assert!(svg.contains("centre of the G¹ Hermite motion (thin)"));
+    assert!(
+        svg.contains("E = 443.83"),
+        "the panels show each method's energy"
+    );
+    svg_is_sub_pixel_and_labels_are_inside(&svg);
+}
+
+/// The attribute `name` of an SVG element's text.
+fn attribute(element: &str, name: &str) -> Option<f64> {
+    let start = element.find(&format!(" {name}=\""))? + name.len() + 3;
+    element[start..].split('"').next()?.parse().ok()
+}
+
+/// Curves are drawn with sub-pixel coordinates (not snapped to whole pixels), and every
+/// text element lies inside the canvas (its estimated extent at 0.55 em per glyph).
+fn svg_is_sub_pixel_and_labels_are_inside(svg: &str) {
+    let head = svg.split('>').next().unwrap();
+    let (w, h) = (
+        attribute(head, "width").unwrap(),
+        attribute(head, "height").unwrap(),
+    );
+    let coordinates: Vec<f64> = svg
+        .split("points=\"")
+        .skip(1)
+        .flat_map(|rest| rest.split('"').next().unwrap().split([' ', ',']))
+        .map(|x| x.parse::<f64>().unwrap())
+        .collect();
+    assert!(coordinates.len() > 1000);
+    let fractional = coordinates.iter().filter(|x| x.fract() != 0.0).count();
+    assert!(
+        fractional * 10 > coordinates.len() * 8,
+        "{fractional} of {}",
+        coordinates.len()
+    );
+    let mut texts = 0;
+    for element in svg.split("<text").skip(1) {
+        texts += 1;
+        let (x, y) = (
+            attribute(element, "x").unwrap(),
+            attribute(element, "y").unwrap(),
+        );
+        let size = attribute(element, "font-size").unwrap();
+        let content = element
+            .split('>')
+            .nth(1)
+            .unwrap()
+            .split('<')
+            .next()
+            .unwrap();
+        let width = content.chars().count() as f64 * size * 0.55;
+        let left = if element.contains("text-anchor=\"middle\"") {
+            x - width / 2.0
+        } else if element.contains("text-anchor=\"end\"") {
+            x - width
+        } else {
+            x
+        };
+        assert!(
+            left >= 0.0 && left + width <= w && y - size >= 0.0 && y <= h,
+            "text {content:?} at ({x}, {y}) sticks out of {w} x {h}"
+        );
+    }
+    assert!(texts > 10);
 }
 
 #[test]
@@ -430,7 +504,33 @@ fn export_and_plot() {
     let svg = d.join("fig.svg");
     let o = ratmotion(&["plot", p(&m), "-o", p(&svg)]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
+    let first = std::fs::read_to_string(&svg).unwrap();
+    svg_is_sub_pixel_and_labels_are_inside(&first);
+    assert!(
+        first.contains(">x<") && first.contains(">y<") && first.contains(">z<"),
+        "axis titles"
+    );
+    // another view, a box size and a body point's path: a different figure
+    let o = ratmotion(&[
+        "plot",
+        p(&m),
+        "-o",
+        p(&svg),
+        "--view",
+        "-60,40",
+        "--box",
+        "1,0.5,0.25",
+        "--point",
+        "1,0.5,-0.7",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let second = std::fs::read_to_string(&svg).unwrap();
+    svg_is_sub_pixel_and_labels_are_inside(&second);
+    assert!(second.contains("point (1, 0.5, -0.7)"));
+    assert_ne!(first, second);
+    let o = ratmotion(&["plot", p(&m), "-o", p(&svg), "--view", "0,95"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("elevation"), "{}", stderr(&o));
     // a motion file of another version
     let text = std::fs::read_to_string(&m)
         .unwrap()
