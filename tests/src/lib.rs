@@ -90,4 +90,5 @@ pub fn rounded(v: serde_json::Value) -> serde_json::Value {
     }
 }
 
+pub mod convergence;
 pub mod fuzz;

@@ -131,3 +131,19 @@ fn the_default_fit_is_g1_for_every_body_point() {
         assert!(j.worst_corner_angle < 1e-8, "{j:?}");
     }
 }
+
+#[test]
+#[ignore = "the convergence study of docs/figures/convergence.svg; run by cargo xtask figures"]
+fn convergence_study_prints_its_orders() {
+    for s in rational_motion_tests::convergence::study() {
+        println!(
+            "{} ({}): rotation {:?} order {:.1}, centre {:?} order {:.1}",
+            s.name,
+            if s.exact { "exact" } else { "estimated" },
+            s.rotation,
+            rational_motion_tests::convergence::Series::order(&s.rotation),
+            s.centre,
+            rational_motion_tests::convergence::Series::order(&s.centre)
+        );
+    }
+}

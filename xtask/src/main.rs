@@ -5,7 +5,8 @@
 //!   tables of the poly crate). With `--check`, fail if they are stale.
 //! - `snapshots [--check]`: regenerate the insta snapshots of `tests/` (accepting new
 //!   values). With `--check`, fail if they are stale, naming the command to run.
-//! - `figures`: redraw the SVG figures in `docs/figures` that the README shows.
+//! - `figures [--check]`: redraw the figures in `docs/figures` that the README shows (the
+//!   convergence study among them); `--check` fails, naming the command, if any is stale.
 //! - `doc`: build the documentation as docs.rs does, with the KaTeX header that renders
 //!   the maths, warnings as errors.
 
@@ -25,7 +26,7 @@ tasks:
                        --check fails if they are out of date
   snapshots [--check]  regenerate the insta snapshots of tests/ (accepting new
                        values); --check fails if they are stale
-  figures              redraw the SVG figures in docs/figures
+  figures [--check]    redraw the figures in docs/figures (--check: fail if they are stale)
   doc                  build the documentation with the maths rendered (KaTeX),
                        warnings as errors";
 
