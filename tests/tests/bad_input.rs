@@ -394,16 +394,16 @@ fn motion_file_of_another_format_version() {
     let text = m
         .to_json()
         .unwrap()
-        .replacen("\"version\": 1", "\"version\": 2", 1);
+        .replacen("\"version\": 1", "\"version\": 3", 1);
     check(
         RationalMotion::from_json(&text).unwrap_err(),
         Error::Format {
             found: "rational-motion".into(),
-            version: 2,
+            version: 3,
             expected: "rational-motion",
-            supported: 1,
+            supported: 2,
         },
-        "motion file: format \"rational-motion\" version 2 is not supported (this build reads \"rational-motion\" version 1)",
+        "motion file: format \"rational-motion\" version 3 is not supported (this build reads \"rational-motion\" versions 1 to 2)",
     );
     let e = RationalMotion::from_json(r#"{"positions": []}"#).unwrap_err();
     assert!(matches!(e, Error::Format { version: 0, .. }), "{e:?}");

@@ -5,7 +5,9 @@ use crate::demo::{DemoMethod, demo};
 use crate::error::{CliError, count, in_file};
 use crate::output::{Output, display, read, write_error, write_to};
 use crate::progress::Progress;
-use crate::writers::{ExportFormat, WriteError, write_export, write_samples};
+use crate::writers::{
+    ExportFormat, SampleRows, WriteError, write_export, write_samples, write_samples_with,
+};
 use crate::{Command, ExportFormatArg, FrameArg, MethodArg, Outcome, UnitArg};
 use rational_motion::format::positions_from_json;
 use rational_motion::nalgebra::Point3;
@@ -34,9 +36,18 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
         Command::Sample {
             motion,
             per_segment,
+            dt,
             point,
+            velocities,
             output,
-        } => run_sample(&motion, per_segment as usize, point, output.as_deref()),
+        } => run_sample(
+            &motion,
+            per_segment,
+            dt,
+            point,
+            velocities,
+            output.as_deref(),
+        ),
         Command::Check {
             motion,
             json,
@@ -357,15 +368,41 @@ fn run_fit(
 
 fn run_sample(
     path: &Path,
-    k: usize,
+    per_segment: Option<u32>,
+    dt: Option<f64>,
     point: Option<[f64; 3]>,
+    velocities: bool,
     output: Option<&Path>,
 ) -> Result<Outcome, CliError> {
     let m = load(path)?;
+    let rows = match (per_segment, dt) {
+        (_, Some(dt)) => {
+            let Some((a, b)) = m.time_range() else {
+                return Err(CliError::Usage(format!(
+                    "--dt: {} has no times (its positions had no \"time\"); fit positions with times, or sample with --per-segment",
+                    display(path)
+                )));
+            };
+            if !(dt > 0.0 && dt.is_finite()) || (b - a) / dt > 1e9 {
+                return Err(CliError::Usage(format!(
+                    "--dt {dt}: give a positive step of at least 1e-9 of the time range {a} … {b}"
+                )));
+            }
+            SampleRows::Time { dt }
+        }
+        (Some(k), None) => SampleRows::PerSegment(k as usize),
+        (None, None) => {
+            return Err(CliError::Usage("give --per-segment K or --dt DT".into()));
+        }
+    };
     let mut out = Output::open(output, &[path])?;
     let shown = output.map_or_else(|| Path::new("-").to_path_buf(), Path::to_path_buf);
     let p = point.map(Point3::from);
-    write_samples(&m, k, p.as_ref(), &mut out).map_err(|e| writer_error(e, &shown, path))?;
+    match rows {
+        SampleRows::PerSegment(k) if !velocities => write_samples(&m, k, p.as_ref(), &mut out),
+        rows => write_samples_with(&m, rows, p.as_ref(), velocities, &mut out),
+    }
+    .map_err(|e| writer_error(e, &shown, path))?;
     out.finish()?;
     Ok(Outcome::Done)
 }

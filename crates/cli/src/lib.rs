@@ -137,11 +137,17 @@ enum Command {
         /// A motion file written by `ratmotion fit` (`-` reads standard input)
         motion: PathBuf,
         /// Rows per segment K: u = j/K for j = 0 … N·K
-        #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..))]
-        per_segment: u32,
+        #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..), required_unless_present = "dt", conflicts_with = "dt")]
+        per_segment: Option<u32>,
+        /// Sample every DT time units from the first to the last key time (a motion fitted to positions with times); adds a first column `time`
+        #[arg(long, value_name = "DT")]
+        dt: Option<f64>,
         /// Also output the path of this body point
         #[arg(long, value_name = "x,y,z", value_parser = output::parse_point, allow_hyphen_values = true)]
         point: Option<[f64; 3]>,
+        /// Add vx,vy,vz (the point's, or the centre's, linear velocity) and wx,wy,wz (the angular velocity in the fixed frame): per time unit with --dt, else per unit of u
+        #[arg(long)]
+        velocities: bool,
         /// Write the CSV here (`-` for standard output, the default; a file is replaced atomically)
         #[arg(short, long, value_name = "OUT.csv")]
         output: Option<PathBuf>,

@@ -206,6 +206,123 @@ fn format_rows(
     Ok(())
 }
 
+/// Which rows [`write_samples_with`] writes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum SampleRows {
+    /// u = j/K, j = 0 … N·K.
+    PerSegment(usize),
+    /// τ = τ₀ + j·dt up to the last key time (a motion with times), and the last time.
+    Time {
+        /// The time step.
+        dt: f64,
+    },
+}
+
+/// Writes samples with optional velocity columns and sampling by time: the CSV
+/// `[time,]u,cx,cy,cz,qw,qx,qy,qz[,px,py,pz][,vx,vy,vz,wx,wy,wz]`. The velocities are the
+/// point's (or the centre's) linear velocity and the fixed-frame angular velocity, per time
+/// unit when sampling by time, else per unit of u.
+///
+/// # Errors
+/// [`WriteError::PointTooFar`] for a non-finite value, [`WriteError::Motion`] for a motion
+/// without times sampled by time, [`WriteError::Io`] from `out`.
+pub fn write_samples_with(
+    m: &RationalMotion,
+    rows: SampleRows,
+    point: Option<&Point3<f64>>,
+    velocities: bool,
+    out: &mut impl Write,
+) -> Result<(), WriteError> {
+    let timed = matches!(rows, SampleRows::Time { .. });
+    let mut header = String::new();
+    if timed {
+        header += "time,";
+    }
+    header += "u,cx,cy,cz,qw,qx,qy,qz";
+    if point.is_some() {
+        header += ",px,py,pz";
+    }
+    if velocities {
+        header += ",vx,vy,vz,wx,wy,wz";
+    }
+    header.push('\n');
+    out.write_all(header.as_bytes())?;
+    // rows are produced lazily (memory does not grow with the count): (time, u) pairs,
+    // the time only when sampling by time
+    let params: Box<dyn Iterator<Item = (Option<f64>, f64)>> = match rows {
+        SampleRows::PerSegment(k) => Box::new(m.uniform_parameters(k.max(1)).map(|u| (None, u))),
+        SampleRows::Time { dt } => {
+            let (a, b) = m.time_range().ok_or_else(|| {
+                WriteError::Motion(rational_motion::Error::NoTime(
+                    "the motion has no times".into(),
+                ))
+            })?;
+            let count = ((b - a) / dt).floor() as usize;
+            let last = (a + count as f64 * dt < b).then_some(b);
+            Box::new(
+                (0..=count)
+                    .map(move |j| (a + j as f64 * dt).min(b))
+                    .chain(last)
+                    .map(|t| (Some(t), t)),
+            )
+        }
+    };
+    let mut numbers = zmij::Buffer::new();
+    let mut text = Vec::with_capacity(CHUNK_ROWS * 200);
+    for (time, x) in params {
+        let (u, du) = match time {
+            Some(t) => m.parameter_at_time(t)?,
+            None => (x, 1.0),
+        };
+        let s = m.state(u)?;
+        let q = {
+            let (seg, t) = m.locate(u).map_err(|_| {
+                WriteError::Motion(rational_motion::Error::NoTime(format!(
+                    "u = {u} is outside the motion"
+                )))
+            })?;
+            let q = m.segments()[seg].q().eval(t);
+            q / q.norm()
+        };
+        let c = s.pose.translation.vector;
+        let mut values: Vec<f64> = Vec::with_capacity(20);
+        if let Some(t) = time {
+            values.push(t);
+        }
+        values.extend([u, c.x, c.y, c.z, q.w, q.i, q.j, q.k]);
+        let p = point.copied().unwrap_or_else(Point3::origin);
+        if point.is_some() {
+            let x = s.pose.transform_point(&p);
+            values.extend([x.x, x.y, x.z]);
+        }
+        if velocities {
+            let v = m.point_velocity(u, p)? * du;
+            let w = s.angular_velocity * du;
+            values.extend([v.x, v.y, v.z, w.x, w.y, w.z]);
+        }
+        if values.iter().any(|x| !x.is_finite()) {
+            return Err(WriteError::PointTooFar {
+                point: [p.x, p.y, p.z],
+                at: format!("u = {u}"),
+            });
+        }
+        for (i, v) in values.iter().enumerate() {
+            if i > 0 {
+                text.push(b',');
+            }
+            text.extend_from_slice(numbers.format_finite(*v).as_bytes());
+        }
+        text.push(b'\n');
+        if text.len() > CHUNK_ROWS * 120 {
+            out.write_all(&text)?;
+            text.clear();
+        }
+    }
+    out.write_all(&text)?;
+    Ok(())
+}
+
 /// What `ratmotion export` writes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[non_exhaustive]

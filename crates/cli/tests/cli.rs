@@ -701,3 +701,78 @@ fn view_writes_one_self_contained_page_with_the_kinks_marked() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("must be positive"), "{}", stderr(&o));
 }
+
+#[test]
+fn sample_by_time_with_velocities() {
+    let d = scratch("timed");
+    let times = [0.0, 1.0, 2.5, 3.0, 4.0];
+    let keys: Vec<rational_motion::Position> = five()
+        .into_iter()
+        .zip(times)
+        // the example's velocities are per unit of its own parameter, not of these times:
+        // poses and tangents only
+        .map(|(p, t)| {
+            rational_motion::Position {
+                velocity: None,
+                ..p
+            }
+            .at_time(t)
+        })
+        .collect();
+    let input = d.join("timed.json");
+    std::fs::write(
+        &input,
+        rational_motion::format::positions_to_json(&keys).unwrap(),
+    )
+    .unwrap();
+    assert!(
+        std::fs::read_to_string(&input)
+            .unwrap()
+            .contains("\"time\": 2.5")
+    );
+    let motion = d.join("timed.motion.json");
+    let o = ratmotion(&["fit", p(&input), "-o", p(&motion)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = ratmotion(&[
+        "sample",
+        p(&motion),
+        "--dt",
+        "0.5",
+        "--velocities",
+        "--point",
+        "1,0,0",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = stdout(&o);
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(
+        lines[0],
+        "time,u,cx,cy,cz,qw,qx,qy,qz,px,py,pz,vx,vy,vz,wx,wy,wz"
+    );
+    assert_eq!(lines.len(), 1 + 9);
+    let rows: Vec<Vec<f64>> = lines[1..]
+        .iter()
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows[0][0], 0.0);
+    assert_eq!(rows[8][0], 4.0);
+    // the key at τ = 2.5 is position 2, the junction u = 1
+    assert_eq!(rows[5][0], 2.5);
+    assert_eq!(rows[5][1], 1.0);
+    let c = keys[2].center;
+    assert!(
+        (rational_motion::nalgebra::Vector3::new(rows[5][2], rows[5][3], rows[5][4]) - c).norm()
+            < 1e-12
+    );
+    // the velocity columns are finite and not all zero
+    assert!(rows.iter().all(|r| r[12..].iter().any(|v| *v != 0.0)));
+    // --dt on a motion without times is a clear error
+    let untimed = fitted(&d, &[]);
+    let o = ratmotion(&["sample", p(&untimed), "--dt", "0.5"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("has no times"), "{}", stderr(&o));
+    // --velocities without times: per unit of u
+    let o = ratmotion(&["sample", p(&untimed), "--per-segment", "2", "--velocities"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).starts_with("u,cx,cy,cz,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz\n"));
+}

@@ -71,7 +71,7 @@ pub enum Error {
     },
     /// A motion file of another format or version.
     #[error(
-        "motion file: format {found:?} version {version} is not supported (this build reads {expected:?} version {supported})"
+        "motion file: format {found:?} version {version} is not supported (this build reads {expected:?} versions 1 to {supported})"
     )]
     Format {
         /// The format tag found.
@@ -114,4 +114,15 @@ pub enum Error {
         /// Why (a non-finite control point: a point too far from the body's origin).
         reason: String,
     },
+    /// A position's time is missing, not finite or not after the previous one.
+    #[error("position {position}: {reason}")]
+    Time {
+        /// The position.
+        position: usize,
+        /// What is wrong and what to do.
+        reason: String,
+    },
+    /// A time outside the motion's time range, or a motion without times.
+    #[error("{0}")]
+    NoTime(String),
 }

@@ -1,6 +1,8 @@
 //! Fitting a rational motion to validated data.
 
+use crate::input::KeyTimes;
 use crate::{Error, FitOptions, HermiteData, MotionSegment, RationalMotion, SegmentDiagnostics};
+use rational_motion_poly::{MONOTONE_LIMIT, TimeMap};
 use rational_motion_spherical::{Spacing, SphericalSpline, VelocitySource};
 use rational_motion_translation::{Frame, Method};
 
@@ -58,7 +60,7 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         )),
         other => other,
     };
-    Ok(RationalMotion::from_parts(
+    let motion = RationalMotion::from_parts(
         segments,
         diagnostics,
         FitInfo {
@@ -69,7 +71,103 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
             estimated_velocities: sources.iter().any(|s| *s != VelocitySource::Given),
             estimated_tangents: data.centres().estimated(),
         },
-    ))
+    );
+    match data.times() {
+        None => Ok(motion),
+        Some(times) => {
+            let map = time_map(&motion, times)?;
+            Ok(motion.with_time_map(map))
+        }
+    }
+}
+
+/// Angular speeds below this (per unit of u, relative to the motion's largest) count as a
+/// rotational rest: the speed ratio at a junction then comes from the centre.
+const REST_SPEED: f64 = 1e-9;
+
+/// The time map of a fitted motion through its key times ([maths §11](crate::maths#time-map)):
+/// at each position the parameter $u_\ell$ ($k$, $k + t_2$), one-sided slopes whose ratio
+/// at a junction is the junction's speed ratio (so velocities are continuous in time),
+/// and, where an angular velocity was given, the slope that reproduces its magnitude.
+fn time_map(motion: &RationalMotion, times: &KeyTimes) -> Result<TimeMap, Error> {
+    let n = motion.segment_count();
+    let mut values = Vec::with_capacity(2 * n + 1);
+    for (k, d) in motion.diagnostics().iter().enumerate() {
+        values.push(k as f64);
+        values.push(k as f64 + d.t2);
+    }
+    values.push(n as f64);
+    let segs = motion.segments();
+    // per position: the motion's angular and centre speeds per unit of u, from the left
+    // and from the right
+    let speeds = |l: usize| -> [(f64, f64); 2] {
+        let (k, t) = (
+            l / 2,
+            if l % 2 == 0 {
+                0.0
+            } else {
+                values[l] - (l / 2) as f64
+            },
+        );
+        let at = |seg: usize, t: f64| {
+            let s = segs[seg].state(t);
+            (s.angular_velocity.norm(), s.linear_velocity.norm())
+        };
+        if l % 2 == 1 {
+            let v = at(k, t);
+            [v, v]
+        } else {
+            let left = if k > 0 { at(k - 1, 1.0) } else { at(0, 0.0) };
+            let right = if k < n { at(k, 0.0) } else { at(n - 1, 1.0) };
+            [left, right]
+        }
+    };
+    let all: Vec<[(f64, f64); 2]> = (0..=2 * n).map(speeds).collect();
+    let largest = all
+        .iter()
+        .flat_map(|s| [s[0].0, s[1].0])
+        .fold(0.0f64, f64::max);
+    let mut ratios = vec![1.0; 2 * n + 1];
+    let mut given = vec![None; 2 * n + 1];
+    for (l, [left, right]) in all.iter().enumerate() {
+        // m⁻/m⁺ = |v(u⁺)|/|v(u⁻)|: the rotation's where it turns, else the centre's
+        let rotating = left.0 > REST_SPEED * largest && right.0 > REST_SPEED * largest;
+        let rho = if rotating {
+            right.0 / left.0
+        } else if left.1 > 0.0 && right.1 > 0.0 {
+            right.1 / left.1
+        } else {
+            1.0
+        };
+        ratios[l] = rho;
+        if let Some(speed) = times.angular_speeds[l] {
+            if speed > 0.0 && left.0 > REST_SPEED * largest {
+                given[l] = Some(speed / left.0);
+            }
+        }
+    }
+    // a given speed must leave room for a strictly increasing map on both sides
+    for (l, m) in given.iter().enumerate() {
+        if let Some(m) = m {
+            let secant =
+                |a: usize| (values[a + 1] - values[a]) / (times.times[a + 1] - times.times[a]);
+            let too_fast = (l > 0 && *m > MONOTONE_LIMIT * secant(l - 1))
+                || (l < 2 * n && m / ratios[l] > MONOTONE_LIMIT * secant(l));
+            if too_fast {
+                return Err(Error::Time {
+                    position: l,
+                    reason: format!(
+                        "its angular speed {} per time unit is too fast for the times of its neighbours (the motion would have to turn back); give a smaller speed or times further apart",
+                        times.angular_speeds[l].unwrap_or_default()
+                    ),
+                });
+            }
+        }
+    }
+    TimeMap::monotone(times.times.clone(), values, &ratios, &given).map_err(|e| Error::Time {
+        position: 0,
+        reason: format!("no strictly increasing time map through the key times: {e}"),
+    })
 }
 
 /// The interval sizes of the spherical part's minimal-energy segments: rotation angles, with

@@ -30,13 +30,17 @@
 //! `q`, `w` and `r` are monomial coefficients in the local parameter $t \in \[0,1\]$ of the
 //! cubic $q(t)$, the centre's numerator $w(t)$ and the denominator $r = |q|^2$. Numbers are
 //! written in the shortest form that reads back to the same f64, so a motion survives a
-//! write and a read exactly. A file of another `format` or `version` is refused.
+//! write and a read exactly. A motion fitted to positions with times is version 2 and has
+//! one more field, before the segments, the time map ([maths §11](crate::maths#time-map)):
+//! `"time_map": {"times": [τ per position], "u": [u per position], "slopes": [[du/dτ from
+//! the left, from the right] per position]}`. Version 1 files (no time map) read as
+//! before; a file of another `format` or `version` is refused.
 
 use crate::{
     Error, FitInfo, MotionSegment, Position, RationalMotion, SegmentDiagnostics, Velocity,
 };
 use nalgebra::{Quaternion, Vector3};
-use rational_motion_poly::{Coefficient, Poly, Poly3};
+use rational_motion_poly::{Coefficient, Poly, Poly3, TimeMap};
 use rational_motion_quat::QuatPoly;
 use rational_motion_spherical::{VelocitySource, check_norm};
 use rational_motion_translation::{Coupling, Energy, Frame, Method};
@@ -44,8 +48,10 @@ use serde::{Deserialize, Serialize};
 
 /// The `format` tag of motion files.
 pub const MOTION_FORMAT: &str = "rational-motion";
-/// The motion file version this build writes and reads.
-pub const MOTION_VERSION: u32 = 1;
+/// The motion file version this build writes for a motion with a time map (and reads,
+/// with version 1, which has none). A motion without times is written as version 1,
+/// byte for byte as before.
+pub const MOTION_VERSION: u32 = 2;
 
 /// Bounds on the coefficients a motion file may hold, so that evaluating the motion (up
 /// to second powers of $q$ and quotients by $|q|^2$) cannot overflow: $10^{100}$ squared is
@@ -134,6 +140,9 @@ struct InputPosition {
         deserialize_with = "exact::option"
     )]
     tangent: Option<[f64; 3]>,
+    /// The position's time (on all positions or none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    time: Option<f64>,
     #[serde(
         default,
         skip_serializing_if = "Option::is_none",
@@ -191,6 +200,7 @@ pub fn positions_from_json(text: &str) -> Result<Vec<Position>, Error> {
                 rotation: quat(p.rotation),
                 velocity,
                 tangent: p.tangent.map(Vector3::from),
+                time: p.time,
             })
         })
         .collect()
@@ -216,6 +226,7 @@ pub fn positions_to_json(positions: &[Position]) -> Result<String, Error> {
                     center: [p.center.x, p.center.y, p.center.z],
                     rotation: quat_array(&p.rotation),
                     tangent: p.tangent.map(|t| [t.x, t.y, t.z]),
+                    time: p.time,
                     velocity_quaternion: vq,
                     angular_velocity: w,
                     angular_velocity_body: wb,
@@ -268,7 +279,19 @@ struct MotionFile {
     flipped: Vec<usize>,
     estimated_velocities: bool,
     estimated_tangents: bool,
+    /// Version 2: the time map τ ↦ u (maths §11), when the positions had times.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    time_map: Option<TimeMapFile>,
     segments: Vec<SegmentFile>,
+}
+
+/// The time map: the key times, their parameters u and the one-sided slopes du/dτ.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TimeMapFile {
+    times: Vec<f64>,
+    u: Vec<f64>,
+    slopes: Vec<[f64; 2]>,
 }
 
 #[derive(Debug, Serialize, Deserialize)]
@@ -536,7 +559,15 @@ impl RationalMotion {
                 "format",
                 serde_json::to_string(MOTION_FORMAT).map_err(json)?,
             ),
-            ("version", MOTION_VERSION.to_string()),
+            (
+                "version",
+                if self.time_map().is_some() {
+                    MOTION_VERSION
+                } else {
+                    1
+                }
+                .to_string(),
+            ),
             (
                 "method",
                 serde_json::to_string(info.method.name()).map_err(json)?,
@@ -563,6 +594,17 @@ impl RationalMotion {
         let mut text = String::from("{\n");
         for (key, value) in header {
             text.push_str(&format!("  \"{key}\": {value},\n"));
+        }
+        if let Some(map) = self.time_map() {
+            let file = TimeMapFile {
+                times: map.times().to_vec(),
+                u: map.values().to_vec(),
+                slopes: map.slopes().to_vec(),
+            };
+            text.push_str(&format!(
+                "  \"time_map\": {},\n",
+                serde_json::to_string(&file).map_err(json)?
+            ));
         }
         text.push_str("  \"segments\": [\n");
         out.write_all(text.as_bytes()).map_err(io)?;
@@ -614,14 +656,20 @@ impl RationalMotion {
                     header.format.unwrap_or_default(),
                     header.version.unwrap_or(0),
                 );
-                if found != MOTION_FORMAT || version != MOTION_VERSION {
+                if found != MOTION_FORMAT || !(1..=MOTION_VERSION).contains(&version) {
                     return Err(wrong_format(found, version));
                 }
                 return Err(json_error("motion file", &e));
             }
         };
-        if file.format != MOTION_FORMAT || file.version != MOTION_VERSION {
+        if file.format != MOTION_FORMAT || !(1..=MOTION_VERSION).contains(&file.version) {
             return Err(wrong_format(file.format, file.version));
+        }
+        if file.version == 1 && file.time_map.is_some() {
+            return Err(Error::InvalidMotion {
+                segment: 0,
+                reason: "a version 1 file has no time map; a file with one is version 2",
+            });
         }
         if file.segments.is_empty() {
             return Err(Error::InvalidMotion {
@@ -686,7 +734,8 @@ impl RationalMotion {
                 reason: "unknown method or coupling (methods: natural, fixed, deg4, deg5, deg6; couplings: local, coupled)",
             },
         )?;
-        Ok(RationalMotion::from_parts(
+        let n = segments.len();
+        let motion = RationalMotion::from_parts(
             segments,
             diagnostics,
             FitInfo {
@@ -697,6 +746,23 @@ impl RationalMotion {
                 estimated_velocities: file.estimated_velocities,
                 estimated_tangents: file.estimated_tangents,
             },
-        ))
+        );
+        match file.time_map {
+            None => Ok(motion),
+            Some(t) => {
+                let bad = Error::InvalidMotion {
+                    segment: 0,
+                    reason: "the time map is not strictly increasing, does not have one time per position, or does not span the motion",
+                };
+                if t.times.len() != 2 * n + 1
+                    || t.u.first() != Some(&0.0)
+                    || t.u.last() != Some(&(n as f64))
+                {
+                    return Err(bad);
+                }
+                let map = TimeMap::new(t.times, t.u, t.slopes).map_err(|_| bad)?;
+                Ok(motion.with_time_map(map))
+            }
+        }
     }
 }

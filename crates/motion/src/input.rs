@@ -22,6 +22,11 @@ pub struct Position {
     pub velocity: Option<Velocity>,
     /// The direction of motion of the centre, if known (any positive length).
     pub tangent: Option<Vector3<f64>>,
+    /// The time of the position, if known (on all positions or on none; strictly
+    /// increasing). With times, a given angular velocity or velocity quaternion is read
+    /// per time unit, magnitude included, and the motion gets a time map
+    /// ([maths §11](crate::maths#time-map)).
+    pub time: Option<f64>,
 }
 
 impl Position {
@@ -37,7 +42,14 @@ impl Position {
             rotation,
             velocity: None,
             tangent: None,
+            time: None,
         }
+    }
+
+    /// At this time.
+    pub fn at_time(mut self, time: f64) -> Self {
+        self.time = Some(time);
+        self
     }
 
     /// With a velocity quaternion.
@@ -83,6 +95,18 @@ impl From<Isometry3<f64>> for Position {
 pub struct HermiteData {
     rotations: RotationKeys,
     centres: CentreKeys,
+    /// Key times and the given angular speeds per time unit, when the positions have times.
+    times: Option<KeyTimes>,
+}
+
+/// The key times of timed data, and the angular speed $\lvert\omega\rvert$ per time unit
+/// where a velocity was given.
+#[derive(Debug, Clone, PartialEq)]
+pub struct KeyTimes {
+    /// $\tau_\ell$, strictly increasing.
+    pub times: Vec<f64>,
+    /// $\lvert\omega_\ell\rvert$ per time unit where the position gave a velocity.
+    pub angular_speeds: Vec<Option<f64>>,
 }
 
 impl HermiteData {
@@ -106,7 +130,17 @@ impl HermiteData {
         let centres: Vec<Vector3<f64>> = positions.iter().map(|p| p.center).collect();
         let tangents: Vec<Option<Vector3<f64>>> = positions.iter().map(|p| p.tangent).collect();
         let centres = CentreKeys::new(&centres, &tangents)?;
-        Ok(Self { rotations, centres })
+        let times = key_times(positions)?;
+        Ok(Self {
+            rotations,
+            centres,
+            times,
+        })
+    }
+
+    /// The key times, when the positions have them.
+    pub fn times(&self) -> Option<&KeyTimes> {
+        self.times.as_ref()
     }
 
     /// Number of positions, 2N + 1 (at least 3).
@@ -123,4 +157,60 @@ impl HermiteData {
     pub fn centres(&self) -> &CentreKeys {
         &self.centres
     }
+}
+
+/// Checks the positions' times: on all or none, finite, strictly increasing; and the given
+/// angular speeds.
+fn key_times(positions: &[Position]) -> Result<Option<KeyTimes>, Error> {
+    let timed = positions.iter().filter(|p| p.time.is_some()).count();
+    if timed == 0 {
+        return Ok(None);
+    }
+    if let Some(position) = positions.iter().position(|p| p.time.is_none()) {
+        return Err(Error::Time {
+            position,
+            reason: format!(
+                "it has no time while {timed} other positions have one; give a time on every position or on none"
+            ),
+        });
+    }
+    let times: Vec<f64> = positions
+        .iter()
+        .map(|p| p.time.unwrap_or(f64::NAN))
+        .collect();
+    for (position, t) in times.iter().enumerate() {
+        if !t.is_finite() {
+            return Err(Error::Time {
+                position,
+                reason: format!("its time {t} is not a finite number"),
+            });
+        }
+        if position > 0 && !(*t > times[position - 1]) {
+            return Err(Error::Time {
+                position,
+                reason: format!(
+                    "its time {t} is not after the time {} of position {}; times must strictly increase",
+                    times[position - 1],
+                    position - 1
+                ),
+            });
+        }
+    }
+    let angular_speeds = positions
+        .iter()
+        .map(|p| {
+            p.velocity.map(|v| match v {
+                // the derivative of the unit quaternion: ω = 2 U Q̄ (its part along Q,
+                // which the construction ignores, is the scalar part and drops out)
+                Velocity::Quaternion(u) => {
+                    2.0 * (u * p.rotation.conjugate()).imag().norm() / p.rotation.norm_squared()
+                }
+                Velocity::Fixed(w) | Velocity::Body(w) => w.norm(),
+            })
+        })
+        .collect();
+    Ok(Some(KeyTimes {
+        times,
+        angular_speeds,
+    }))
 }

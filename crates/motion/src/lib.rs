@@ -91,7 +91,7 @@ pub use bezier::{BezierPiece, MAX_SPLIT_DEPTH, RationalBezier};
 pub use diagnostics::{JunctionDiagnostics, SegmentDiagnostics};
 pub use error::Error;
 pub use fit::{FitInfo, fit};
-pub use input::{HermiteData, Position};
+pub use input::{HermiteData, KeyTimes, Position};
 pub use motion::{MotionSegment, RationalMotion, State, box_corners};
 pub use nurbs::{NurbsKnot, NurbsPiece, PathNurbs};
 pub use plausibility::{ENERGY_LIMIT, EXCURSION_LIMIT, Warning};

@@ -2,7 +2,7 @@
 
 use crate::{Error, FitInfo, JunctionDiagnostics, SegmentDiagnostics};
 use nalgebra::{Isometry3, Matrix3, Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
-use rational_motion_poly::{OutOfRange, Poly, Poly3, Quotient, angle_between, locate};
+use rational_motion_poly::{OutOfRange, Poly, Poly3, Quotient, TimeMap, angle_between, locate};
 use rational_motion_quat::{
     QuatPoly, angular_velocity_body, angular_velocity_fixed, chi_derivative, rotation_angle,
     split_tangent,
@@ -133,6 +133,8 @@ pub struct RationalMotion {
     segments: Vec<MotionSegment>,
     diagnostics: Vec<SegmentDiagnostics>,
     info: FitInfo,
+    /// τ ↦ u, when the positions had times.
+    time_map: Option<TimeMap>,
 }
 
 impl RationalMotion {
@@ -147,7 +149,68 @@ impl RationalMotion {
             segments,
             diagnostics,
             info,
+            time_map: None,
         }
+    }
+
+    /// With a time map (a fit of timed positions, or a version 2 file).
+    pub(crate) fn with_time_map(mut self, map: TimeMap) -> Self {
+        self.time_map = Some(map);
+        self
+    }
+
+    /// The time map τ ↦ u, when the motion was fitted to positions with times
+    /// ([maths §11](crate::maths#time-map)).
+    pub fn time_map(&self) -> Option<&TimeMap> {
+        self.time_map.as_ref()
+    }
+
+    /// The first and last key time, when the motion has times.
+    pub fn time_range(&self) -> Option<(f64, f64)> {
+        self.time_map.as_ref().map(TimeMap::range)
+    }
+
+    /// The motion's parameter $u(\tau)$ and $du/d\tau$ at the time `tau`.
+    ///
+    /// # Errors
+    /// [`Error::NoTime`] for a motion without times or a time outside its range.
+    pub fn parameter_at_time(&self, tau: f64) -> Result<(f64, f64), Error> {
+        let map = self.time_map.as_ref().ok_or_else(|| {
+            Error::NoTime(
+                "the motion has no times: fit positions that each have a \"time\" to sample it by time".into(),
+            )
+        })?;
+        let (a, b) = map.range();
+        if !(tau >= a && tau <= b) {
+            return Err(Error::NoTime(format!(
+                "the time {tau} is outside the motion's times {a} … {b}"
+            )));
+        }
+        Ok(map.eval(tau))
+    }
+
+    /// The pose at the time `tau`.
+    ///
+    /// # Errors
+    /// As [`RationalMotion::parameter_at_time`].
+    pub fn at_time(&self, tau: f64) -> Result<Isometry3<f64>, Error> {
+        let (u, _) = self.parameter_at_time(tau)?;
+        self.pose(u)
+    }
+
+    /// The pose, the centre's linear velocity and the fixed-frame angular velocity at the
+    /// time `tau`, velocities per time unit ($d/d\tau = u'(\tau)\,d/du$).
+    ///
+    /// # Errors
+    /// As [`RationalMotion::parameter_at_time`].
+    pub fn state_at_time(&self, tau: f64) -> Result<State, Error> {
+        let (u, du) = self.parameter_at_time(tau)?;
+        let s = self.state(u)?;
+        Ok(State {
+            pose: s.pose,
+            linear_velocity: s.linear_velocity * du,
+            angular_velocity: s.angular_velocity * du,
+        })
     }
 
     /// Number of segments N.

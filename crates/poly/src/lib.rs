@@ -52,6 +52,8 @@
 //! - [`nurbs`]: clamped rational B-spline curves (evaluation, knot insertion) and the
 //!   joining of rational Bézier pieces into one curve with the continuity they allow.
 //! - [`angle_between`]: the angle between two vectors, robust for any size.
+//! - [`TimeMap`]: a strictly increasing piecewise cubic map with one-sided slopes (key
+//!   times to the motion's parameter).
 //! - [`locate`] and [`map_pieces`]: the unit-knot convention of piecewise curves, and
 //!   per-piece work (in parallel with the `parallel` feature).
 //!
@@ -77,6 +79,7 @@ mod piecewise;
 mod polynomial;
 mod rational;
 mod stencil;
+mod timemap;
 
 pub use adaptive::{
     MAX_SUBINTERVALS, MIN_RELATIVE_TOLERANCE, Quadrature, QuadratureError, Tolerance,
@@ -94,6 +97,7 @@ pub use piecewise::{OutOfRange, locate, locate_checked, map_pieces};
 pub use polynomial::{Poly, Poly3, Powers};
 pub use rational::{Quotient, RationalCurve};
 pub use stencil::lagrange_slopes;
+pub use timemap::{MONOTONE_LIMIT, TimeMap};
 
 #[doc = include_str!("../maths.md")]
 pub mod maths {}
