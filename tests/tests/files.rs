@@ -73,14 +73,16 @@ fn motion_file_errors() {
         .unwrap()
         .to_json()
         .unwrap();
-    let v2 = text.replacen(
-        &format!("\"version\": {MOTION_VERSION}"),
-        "\"version\": 2",
+    // an untimed motion is written as version 1; a version after this build's is refused
+    assert!(text.contains("\"version\": 1"));
+    let newer = text.replacen(
+        "\"version\": 1",
+        &format!("\"version\": {}", MOTION_VERSION + 1),
         1,
     );
     assert!(matches!(
-        RationalMotion::from_json(&v2),
-        Err(Error::Format { version: 2, .. })
+        RationalMotion::from_json(&newer),
+        Err(Error::Format { version, .. }) if version == MOTION_VERSION + 1
     ));
     let other = text.replacen(
         "\"format\": \"rational-motion\"",
