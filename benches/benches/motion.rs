@@ -58,6 +58,24 @@ fn evaluation(c: &mut Criterion) {
             m.pose(black_box(us[i])).unwrap()
         })
     });
+    // the same motion with key times (τ = 0.01 ℓ²: unevenly spaced), one pose at a time
+    let timed: Vec<rational_motion::Position> = rational_motion_benches::positions(2001)
+        .into_iter()
+        .enumerate()
+        .map(|(l, p)| {
+            rational_motion::Position::from_quaternion(p.center, p.rotation)
+                .at_time(l as f64 + 1e-4 * (l * l) as f64)
+        })
+        .collect();
+    let mt = fit(&HermiteData::new(&timed).unwrap(), &FitOptions::DEFAULT).unwrap();
+    let (a, b) = mt.time_range().unwrap();
+    let taus: Vec<f64> = (0..1024).map(|_| rng.random_range(a..b)).collect();
+    c.bench_function("motion/pose_at_time", |bench| {
+        bench.iter(|| {
+            i = (i + 1) & 1023;
+            mt.at_time(black_box(taus[i])).unwrap()
+        })
+    });
     let mut g = c.benchmark_group("motion");
     let k = 100; // 100 poses per segment: 100 001 poses
     let mut out = vec![Isometry3::identity(); m.segment_count() * k + 1];

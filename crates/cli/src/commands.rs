@@ -37,6 +37,7 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
             motion,
             per_segment,
             dt,
+            arc_length,
             point,
             velocities,
             output,
@@ -44,6 +45,7 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
             &motion,
             per_segment,
             dt,
+            arc_length,
             point,
             velocities,
             output.as_deref(),
@@ -370,12 +372,22 @@ fn run_sample(
     path: &Path,
     per_segment: Option<u32>,
     dt: Option<f64>,
+    arc_length: Option<f64>,
     point: Option<[f64; 3]>,
     velocities: bool,
     output: Option<&Path>,
 ) -> Result<Outcome, CliError> {
     let m = load(path)?;
     let rows = match (per_segment, dt) {
+        _ if arc_length.is_some() => {
+            let step = arc_length.unwrap_or_default();
+            if !(step > 0.0 && step.is_finite()) {
+                return Err(CliError::Usage(format!(
+                    "--arc-length {step}: give a positive step"
+                )));
+            }
+            SampleRows::ArcLength { step }
+        }
         (_, Some(dt)) => {
             let Some((a, b)) = m.time_range() else {
                 return Err(CliError::Usage(format!(

@@ -137,11 +137,14 @@ enum Command {
         /// A motion file written by `ratmotion fit` (`-` reads standard input)
         motion: PathBuf,
         /// Rows per segment K: u = j/K for j = 0 … N·K
-        #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..), required_unless_present = "dt", conflicts_with = "dt")]
+        #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..), required_unless_present_any = ["dt", "arc_length"], conflicts_with_all = ["dt", "arc_length"])]
         per_segment: Option<u32>,
         /// Sample every DT time units from the first to the last key time (a motion fitted to positions with times); adds a first column `time`
-        #[arg(long, value_name = "DT")]
+        #[arg(long, value_name = "DT", conflicts_with = "arc_length")]
         dt: Option<f64>,
+        /// Sample the centre's path (or the --point's) at equal steps of arc length, and its end; adds a first column `s`, the arc length
+        #[arg(long, value_name = "STEP")]
+        arc_length: Option<f64>,
         /// Also output the path of this body point
         #[arg(long, value_name = "x,y,z", value_parser = output::parse_point, allow_hyphen_values = true)]
         point: Option<[f64; 3]>,

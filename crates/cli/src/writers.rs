@@ -38,6 +38,9 @@ pub enum WriteError {
         /// The parameter u (for samples) or segment index (for the export) where it overflowed.
         at: String,
     },
+    /// `--arc-length`: the step is not positive, gives too many rows, or the path's speed is
+    /// not finite.
+    ArcLength(String),
     /// The output could not be written.
     Io(std::io::Error),
     /// The motion refused an evaluation (a corrupt segment).
@@ -54,6 +57,10 @@ impl std::fmt::Display for WriteError {
             Self::PointTooFar { point, at } => write!(
                 f,
                 "--point {point:?} is too far out: its path is not finite at {at} (the coordinates overflow); give a point within about 1e150 of the body's origin"
+            ),
+            Self::ArcLength(reason) => write!(
+                f,
+                "--arc-length: {reason}; give a larger step (at most {MAX_ARC_LENGTH_ROWS} rows)"
             ),
             Self::Io(e) => write!(f, "{e}"),
             Self::Motion(e) => write!(f, "{e}"),
@@ -217,7 +224,15 @@ pub enum SampleRows {
         /// The time step.
         dt: f64,
     },
+    /// Equal steps of arc length along the point's (or the centre's) path, and its end.
+    ArcLength {
+        /// The arc-length step.
+        step: f64,
+    },
 }
+
+/// The most rows `--arc-length` writes (its parameters are computed first: 8 bytes each).
+pub const MAX_ARC_LENGTH_ROWS: usize = 10_000_000;
 
 /// Writes samples with optional velocity columns and sampling by time: the CSV
 /// `[time,]u,cx,cy,cz,qw,qx,qy,qz[,px,py,pz][,vx,vy,vz,wx,wy,wz]`. The velocities are the
@@ -239,6 +254,9 @@ pub fn write_samples_with(
     if timed {
         header += "time,";
     }
+    if matches!(rows, SampleRows::ArcLength { .. }) {
+        header += "s,";
+    }
     header += "u,cx,cy,cz,qw,qx,qy,qz";
     if point.is_some() {
         header += ",px,py,pz";
@@ -250,8 +268,10 @@ pub fn write_samples_with(
     out.write_all(header.as_bytes())?;
     // rows are produced lazily (memory does not grow with the count): (time, u) pairs,
     // the time only when sampling by time
-    let params: Box<dyn Iterator<Item = (Option<f64>, f64)>> = match rows {
-        SampleRows::PerSegment(k) => Box::new(m.uniform_parameters(k.max(1)).map(|u| (None, u))),
+    let params: Box<dyn Iterator<Item = (Option<f64>, Option<f64>, f64)>> = match rows {
+        SampleRows::PerSegment(k) => {
+            Box::new(m.uniform_parameters(k.max(1)).map(|u| (None, None, u)))
+        }
         SampleRows::Time { dt } => {
             let (a, b) = m.time_range().ok_or_else(|| {
                 WriteError::Motion(rational_motion::Error::NoTime(
@@ -264,13 +284,28 @@ pub fn write_samples_with(
                 (0..=count)
                     .map(move |j| (a + j as f64 * dt).min(b))
                     .chain(last)
-                    .map(|t| (Some(t), t)),
+                    .map(|t| (Some(t), None, t)),
             )
+        }
+        SampleRows::ArcLength { step } => {
+            let p = point.copied().unwrap_or_else(Point3::origin);
+            let speed = |u: f64| m.point_velocity(u, p).map_or(f64::NAN, |v| v.norm());
+            // 16 cells per segment: each a 10-point Gauss rule on a smooth speed
+            let us = rational_motion::poly::equal_arc_length(
+                speed,
+                0.0,
+                m.segment_count() as f64,
+                step,
+                16,
+                MAX_ARC_LENGTH_ROWS,
+            )
+            .map_err(|e| WriteError::ArcLength(e.to_string()))?;
+            Box::new(us.into_iter().map(|(s, u)| (None, Some(s), u)))
         }
     };
     let mut numbers = zmij::Buffer::new();
     let mut text = Vec::with_capacity(CHUNK_ROWS * 200);
-    for (time, x) in params {
+    for (time, arc, x) in params {
         let (u, du) = match time {
             Some(t) => m.parameter_at_time(t)?,
             None => (x, 1.0),
@@ -289,6 +324,9 @@ pub fn write_samples_with(
         let mut values: Vec<f64> = Vec::with_capacity(20);
         if let Some(t) = time {
             values.push(t);
+        }
+        if let Some(s) = arc {
+            values.push(s);
         }
         values.extend([u, c.x, c.y, c.z, q.w, q.i, q.j, q.k]);
         let p = point.copied().unwrap_or_else(Point3::origin);

@@ -776,3 +776,63 @@ fn sample_by_time_with_velocities() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).starts_with("u,cx,cy,cz,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz\n"));
 }
+
+#[test]
+fn sample_at_equal_arc_length() {
+    let d = scratch("arc");
+    let m = fitted(&d, &[]);
+    let o = ratmotion(&["sample", p(&m), "--arc-length", "0.4", "--point", "1,0.5,0"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = stdout(&o);
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("s,u,cx,cy,cz,qw,qx,qy,qz,px,py,pz"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows[0][0], 0.0);
+    assert_eq!(rows[0][1], 0.0);
+    assert_eq!(rows.last().unwrap()[1], 2.0);
+    let motion =
+        rational_motion::RationalMotion::from_json(&std::fs::read_to_string(&m).unwrap()).unwrap();
+    // the arc length between consecutive rows, by composite Simpson on the point's speed
+    let speed = |u: f64| motion.point_velocity(u, [1.0, 0.5, 0.0]).unwrap().norm();
+    let length = |a: f64, b: f64| {
+        let n = 400;
+        let h = (b - a) / f64::from(n);
+        (0..=n)
+            .map(|i| {
+                let w = if i == 0 || i == n {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                w * speed(a + h * f64::from(i))
+            })
+            .sum::<f64>()
+            * h
+            / 3.0
+    };
+    // split at the junction u = 1, where the speed per unit of u jumps
+    let split = |a: f64, b: f64| {
+        if a < 1.0 && b > 1.0 {
+            length(a, 1.0) + length(1.0 + 1e-13, b)
+        } else {
+            length(a, b)
+        }
+    };
+    for w in rows.windows(2).take(rows.len() - 2) {
+        let l = split(w[0][1], w[1][1]);
+        assert!(
+            (l - 0.4).abs() < 1e-6 * 0.4,
+            "{l} between u = {} and {}",
+            w[0][1],
+            w[1][1]
+        );
+        assert!((w[1][0] - w[0][0] - 0.4).abs() < 1e-12);
+    }
+    let o = ratmotion(&["sample", p(&m), "--arc-length", "1e-12"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--arc-length"), "{}", stderr(&o));
+}

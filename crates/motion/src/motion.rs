@@ -194,8 +194,10 @@ impl RationalMotion {
     /// # Errors
     /// As [`RationalMotion::parameter_at_time`].
     pub fn at_time(&self, tau: f64) -> Result<Isometry3<f64>, Error> {
-        let (u, _) = self.parameter_at_time(tau)?;
-        self.pose(u)
+        match &self.time_map {
+            Some(map) if tau >= map.range().0 && tau <= map.range().1 => self.pose(map.value(tau)),
+            _ => self.parameter_at_time(tau).and_then(|(u, _)| self.pose(u)),
+        }
     }
 
     /// The pose, the centre's linear velocity and the fixed-frame angular velocity at the

@@ -52,6 +52,7 @@
 //! - [`nurbs`]: clamped rational B-spline curves (evaluation, knot insertion) and the
 //!   joining of rational Bézier pieces into one curve with the continuity they allow.
 //! - [`angle_between`]: the angle between two vectors, robust for any size.
+//! - [`equal_arc_length`]: parameters at equal arc length along a curve.
 //! - [`TimeMap`]: a strictly increasing piecewise cubic map with one-sided slopes (key
 //!   times to the motion's parameter).
 //! - [`locate`] and [`map_pieces`]: the unit-knot convention of piecewise curves, and
@@ -66,6 +67,7 @@
 
 mod adaptive;
 mod angle;
+mod arclength;
 mod bernstein;
 mod coefficient;
 mod double_double;
@@ -86,6 +88,7 @@ pub use adaptive::{
     integrate_adaptive, integrate_adaptive_with,
 };
 pub use angle::angle_between;
+pub use arclength::equal_arc_length;
 pub use bernstein::{elevate_bernstein, from_bernstein, to_bernstein};
 pub use coefficient::{Coefficient, InnerProduct, all_finite};
 pub use double_double::{DoubleDouble, PreSplit};

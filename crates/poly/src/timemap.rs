@@ -25,6 +25,10 @@ pub struct TimeMap {
     values: Vec<f64>,
     /// $[m^-_\ell, m^+_\ell]$ per point (the first's $m^-$ and the last's $m^+$ unused).
     slopes: Vec<[f64; 2]>,
+    /// Per bucket of equal width in τ, the last piece starting at or before the bucket's
+    /// start: a lookup then takes a step or two instead of a binary search (whose
+    /// mispredicted branches cost more than the rest of a pose).
+    buckets: Vec<u32>,
 }
 
 impl TimeMap {
@@ -66,10 +70,12 @@ impl TimeMap {
                 }
             }
         }
+        let buckets = buckets(&times);
         Ok(Self {
             times,
             values,
             slopes,
+            buckets,
         })
     }
 
@@ -156,27 +162,66 @@ impl TimeMap {
     /// left, as the motion's unit-knot convention takes the left segment at an integer
     /// parameter, and from the right at the first).
     pub fn eval(&self, tau: f64) -> (f64, f64) {
-        let n = self.times.len();
-        let tau = tau.clamp(self.times[0], self.times[n - 1]);
-        let l = (self.times.partition_point(|t| *t < tau).max(1) - 1).min(n - 2);
-        let (t0, t1) = (self.times[l], self.times[l + 1]);
+        let (l, s, h) = self.piece(tau);
         let (u0, u1) = (self.values[l], self.values[l + 1]);
         let (m0, m1) = (self.slopes[l][1], self.slopes[l + 1][0]);
-        let h = t1 - t0;
-        let s = (tau - t0) / h;
         let (s2, s3) = (s * s, s * s * s);
-        let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
-        let h10 = s3 - 2.0 * s2 + s;
-        let h01 = -2.0 * s3 + 3.0 * s2;
-        let h11 = s3 - s2;
-        let u = h00 * u0 + h10 * h * m0 + h01 * u1 + h11 * h * m1;
-        let d00 = (6.0 * s2 - 6.0 * s) / h;
-        let d10 = 3.0 * s2 - 4.0 * s + 1.0;
-        let d01 = (-6.0 * s2 + 6.0 * s) / h;
-        let d11 = 3.0 * s2 - 2.0 * s;
-        let du = d00 * u0 + d10 * m0 + d01 * u1 + d11 * m1;
+        let u = (2.0 * s3 - 3.0 * s2 + 1.0) * u0
+            + (s3 - 2.0 * s2 + s) * h * m0
+            + (-2.0 * s3 + 3.0 * s2) * u1
+            + (s3 - s2) * h * m1;
+        let du = (6.0 * s2 - 6.0 * s) / h * (u0 - u1)
+            + (3.0 * s2 - 4.0 * s + 1.0) * m0
+            + (3.0 * s2 - 2.0 * s) * m1;
         (u, du)
     }
+
+    /// $u(\tau)$ alone (as [`TimeMap::eval`], without the derivative).
+    pub fn value(&self, tau: f64) -> f64 {
+        let (l, s, h) = self.piece(tau);
+        let (u0, u1) = (self.values[l], self.values[l + 1]);
+        let (a, b) = (h * self.slopes[l][1], h * self.slopes[l + 1][0]);
+        // Horner in s of u0 + a s + (3(u1 − u0) − 2a − b) s² + (2(u0 − u1) + a + b) s³
+        let d = u1 - u0;
+        u0 + s * (a + s * ((3.0 * d - 2.0 * a - b) + s * (a + b - 2.0 * d)))
+    }
+
+    /// The piece holding `tau` (clamped), its local parameter and its length.
+    fn piece(&self, tau: f64) -> (usize, f64, f64) {
+        let n = self.times.len();
+        let tau = tau.clamp(self.times[0], self.times[n - 1]);
+        // the piece [τ_l, τ_{l+1}] with τ_l < τ ≤ τ_{l+1} (the first piece at τ₀)
+        let nb = self.buckets.len();
+        let b = (((tau - self.times[0]) / (self.times[n - 1] - self.times[0]) * nb as f64)
+            as usize)
+            .min(nb - 1);
+        let mut l = (self.buckets[b] as usize).min(n - 2);
+        while l > 0 && self.times[l] >= tau {
+            l -= 1;
+        }
+        while l + 2 < n && self.times[l + 1] < tau {
+            l += 1;
+        }
+        let h = self.times[l + 1] - self.times[l];
+        (l, (tau - self.times[l]) / h, h)
+    }
+}
+
+/// The bucket table of [`TimeMap`]: as many buckets as points, bucket $b$ starting at
+/// $\tau_0 + b\,(\tau_{n-1} - \tau_0)/n$, each holding the last point at or before its start.
+fn buckets(times: &[f64]) -> Vec<u32> {
+    let n = times.len();
+    let (a, span) = (times[0], times[n - 1] - times[0]);
+    let mut out = Vec::with_capacity(n);
+    let mut l = 0;
+    for b in 0..n {
+        let start = a + span * b as f64 / n as f64;
+        while l + 1 < n && times[l + 1] <= start {
+            l += 1;
+        }
+        out.push(u32::try_from(l).unwrap_or(u32::MAX));
+    }
+    out
 }
 
 #[cfg(test)]
@@ -199,6 +244,10 @@ mod tests {
         let left = (map.eval(2.0).0 - map.eval(2.0 - eps).0) / eps;
         let right = (map.eval(2.0 + eps).0 - map.eval(2.0).0) / eps;
         assert!((left - a).abs() < 1e-5 * a && (right - b).abs() < 1e-5 * b);
+        for j in 0..=400 {
+            let t = 4.0 * f64::from(j) / 400.0;
+            assert!((map.value(t) - map.eval(t).0).abs() < 1e-14);
+        }
         // strictly increasing, with a positive derivative everywhere
         let mut last = -1.0;
         for j in 0..=4000 {

@@ -1,0 +1,121 @@
+//! Parameters at equal arc length along a curve given by its speed
+//! ([maths §11](crate::maths#arc-length)).
+
+use crate::{GaussLegendre, PolyError};
+
+/// Gauss–Legendre points per cell of the arc-length table: exact for polynomials of
+/// degree 19; on a cell of a smooth rational curve's speed, far below 1e-12 relative.
+const POINTS: usize = 10;
+
+/// The pairs $(L, u)$ of arc length and parameter, $u_0 = a < u_1 < \dots$ on $[a, b]$, at
+/// which the arc length $L(u) = \int_a^u \lvert x'\rvert$ is $0, \Delta, 2\Delta, \dots$ (and
+/// $b$ last, at the whole length), for the speed $\lvert x'(u)\rvert$ given by `speed`, `cells` cells
+/// per unit of $u$ (each integrated by a 10-point Gauss rule; Newton's method with
+/// bisection safeguards inside a cell).
+///
+/// # Errors
+/// [`PolyError::InvalidSpline`] for a step that is not positive or would give more than
+/// `max_rows` parameters, or a speed that is not finite.
+pub fn equal_arc_length(
+    speed: impl Fn(f64) -> f64,
+    a: f64,
+    b: f64,
+    step: f64,
+    cells: usize,
+    max_rows: usize,
+) -> Result<Vec<(f64, f64)>, PolyError> {
+    let bad = |reason: String| PolyError::InvalidSpline { reason };
+    let rule = GaussLegendre::new(POINTS)?;
+    let n = (((b - a) * cells as f64).ceil() as usize).max(1);
+    let h = (b - a) / n as f64;
+    let integral = |lo: f64, hi: f64| rule.integrate(|t| speed(lo + (hi - lo) * t)) * (hi - lo);
+    // cumulative length at the cell boundaries
+    let mut cumulative = Vec::with_capacity(n + 1);
+    cumulative.push(0.0);
+    for c in 0..n {
+        let lo = a + h * c as f64;
+        let next = cumulative[c] + integral(lo, lo + h);
+        if !next.is_finite() {
+            return Err(bad(format!("the speed is not finite near u = {lo}")));
+        }
+        cumulative.push(next);
+    }
+    let total = cumulative[n];
+    if !(step > 0.0) || total / step > max_rows as f64 {
+        return Err(bad(format!(
+            "the step {step} gives more than {max_rows} samples along a path of length {total}"
+        )));
+    }
+    let count = (total / step).floor() as usize;
+    let mut out = Vec::with_capacity(count + 2);
+    let mut cell = 0;
+    for j in 0..=count {
+        let target = step * j as f64;
+        while cell + 1 < n && cumulative[cell + 1] < target {
+            cell += 1;
+        }
+        let (lo, hi) = (a + h * cell as f64, a + h * (cell + 1) as f64);
+        let want = target - cumulative[cell];
+        if want <= 0.0 {
+            out.push((target, lo));
+            continue;
+        }
+        // Newton on L(u) − target within the cell, kept inside a shrinking bracket
+        let (mut left, mut right) = (lo, hi);
+        let mut u = lo
+            + (hi - lo)
+                * (want / (cumulative[cell + 1] - cumulative[cell]).max(f64::MIN_POSITIVE))
+                    .clamp(0.0, 1.0);
+        for _ in 0..50 {
+            let f = integral(lo, u) - want;
+            if f > 0.0 {
+                right = u;
+            } else {
+                left = u;
+            }
+            let v = speed(u);
+            let next = if v > 0.0 { u - f / v } else { f64::NAN };
+            let next = if next > left && next < right {
+                next
+            } else {
+                0.5 * (left + right)
+            };
+            if (next - u).abs() <= 1e-15 * (1.0 + u.abs()) {
+                u = next;
+                break;
+            }
+            u = next;
+        }
+        out.push((target, u));
+    }
+    if out.last().is_some_and(|(_, u)| *u < b) && total - step * count as f64 > 1e-12 * total {
+        out.push((total, b));
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_circle_at_constant_speed_and_a_parabola() {
+        // x(u) = (cos 2u, sin 2u): speed 2, length 2u
+        let us = equal_arc_length(|_| 2.0, 0.0, 3.0, 0.5, 8, 1000).unwrap();
+        assert_eq!(us.len(), 13);
+        for (j, (l, u)) in us.iter().enumerate() {
+            assert!((u - 0.25 * j as f64).abs() < 1e-14, "{j}: {u}");
+            assert_eq!(*l, 0.5 * j as f64);
+        }
+        // x(u) = (u, u²): speed √(1 + 4u²); equal steps of the exact length
+        let length = |u: f64| 0.5 * u * (1.0 + 4.0 * u * u).sqrt() + 0.25 * (2.0 * u).asinh();
+        let us = equal_arc_length(|u| (1.0 + 4.0 * u * u).sqrt(), 0.0, 2.0, 0.3, 16, 1000).unwrap();
+        for (j, (_, u)) in us.iter().enumerate().take(us.len() - 1) {
+            assert!((length(*u) - 0.3 * j as f64).abs() < 1e-12, "{j}");
+        }
+        let (total, end) = *us.last().unwrap();
+        assert_eq!(end, 2.0);
+        assert!((total - length(2.0)).abs() < 1e-12);
+        assert!(equal_arc_length(|_| 1.0, 0.0, 1.0, 1e-9, 4, 1000).is_err());
+    }
+}
