@@ -51,7 +51,7 @@ pub struct DemoMethod {
 /// $\tilde c$ on the segment, parametrised so that it passes the three positions at the
 /// fitted motion's parameters $0, t_2, 1$: $s = \sigma(t) = a t + b t^2$ with
 /// $\sigma(0) = 0$, $\sigma(t_2) = 1$, $\sigma(1) = 2$
-/// ([maths §10](crate::maths#original-curve)).
+/// ([maths §10](rational_motion::maths#original-curve)).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct DemoOriginal {
     /// $a$ and $b$ of $\sigma(t) = a t + b t^2$.
