@@ -43,6 +43,7 @@ fn moved(p: &[Position], g: &Isometry3<f64>) -> Vec<Position> {
                 center: g.transform_point(&Point3::from(x.center)).coords,
                 rotation: r * x.rotation,
                 time: x.time,
+                linear_velocity: x.linear_velocity.map(|v| g.rotation * v),
                 velocity: x.velocity.map(|v| match v {
                     rational_motion::Velocity::Quaternion(u) => {
                         rational_motion::Velocity::Quaternion(r * u)

@@ -153,6 +153,7 @@ fn garbage_position() -> impl Strategy<Value = Position> {
             rotation: Quaternion::new(q[0], q[1], q[2], q[3]),
             tangent: t.map(Vector3::from),
             time: None,
+            linear_velocity: None,
             velocity: v.map(|(kind, v)| match kind {
                 0 => Velocity::Quaternion(Quaternion::new(v[0], v[1], v[2], v[3])),
                 1 => Velocity::Fixed(Vector3::new(v[0], v[1], v[2])),

@@ -150,3 +150,112 @@ fn bad_times_are_refused_naming_the_position() {
         Error::Time { position: 0, .. }
     ));
 }
+
+#[test]
+fn given_linear_velocities_are_reproduced_per_time_unit() {
+    // the tumbling body with times τ = s and the exact centre velocities as linear velocities
+    let body = TumblingBody::new(6.0);
+    let d = body.sample_uniform(17);
+    let keys: Vec<Position> = (0..17)
+        .map(|l| {
+            let (_, dc) = body.center(d.s[l]);
+            Position::from_quaternion(d.centers[l], d.rotations[l])
+                .at_time(d.s[l])
+                .with_velocity_quaternion(d.velocities[l])
+                .with_linear_velocity(dc)
+        })
+        .collect();
+    let m = fitted(&keys);
+    for l in 0..17 {
+        let tau = d.s[l];
+        let (_, dc) = body.center(tau);
+        let v = m.state_at_time(tau).unwrap().linear_velocity;
+        assert!(
+            (v - dc).norm() < 1e-9 * dc.norm(),
+            "τ = {tau}: {v} against {dc}"
+        );
+    }
+    // a tangent and a linear velocity on one position, or a linear velocity without times,
+    // are refused
+    let mut both = keys.clone();
+    both[2].tangent = Some(Vector3::x());
+    assert!(matches!(
+        HermiteData::new(&both).unwrap_err(),
+        Error::Time { position: 2, .. }
+    ));
+    let untimed: Vec<Position> = keys.iter().map(|k| Position { time: None, ..*k }).collect();
+    let e = HermiteData::new(&untimed).unwrap_err();
+    assert!(e.to_string().contains("per time unit"), "{e}");
+}
+
+/// The centre error of a natural cubic spline through the centres on their times: the
+/// parametric baseline with times (what SciPy's CubicSpline or Drake's PiecewisePose do).
+fn spline_on_times(body: &TumblingBody, times: &[f64], centres: &[Vector3<f64>]) -> f64 {
+    let n = times.len();
+    // not-a-knot would need a full solve; natural end conditions are standard elsewhere.
+    // second derivatives M from the tridiagonal system on uneven intervals
+    let h: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+    let mut diag = vec![0.0; n];
+    let mut rhs = vec![Vector3::zeros(); n];
+    let mut sub = vec![0.0; n];
+    for i in 1..n - 1 {
+        sub[i] = h[i - 1];
+        diag[i] = 2.0 * (h[i - 1] + h[i]);
+        rhs[i] =
+            ((centres[i + 1] - centres[i]) / h[i] - (centres[i] - centres[i - 1]) / h[i - 1]) * 6.0;
+    }
+    let mut m = vec![Vector3::zeros(); n];
+    // forward elimination on rows 1 … n−2 (M₀ = M_{n−1} = 0)
+    let mut c = vec![0.0; n];
+    let mut r = vec![Vector3::zeros(); n];
+    for i in 1..n - 1 {
+        let denom = diag[i] - sub[i] * c[i - 1];
+        c[i] = h[i] / denom;
+        r[i] = (rhs[i] - r[i - 1] * sub[i]) / denom;
+    }
+    for i in (1..n - 1).rev() {
+        m[i] = r[i] - m[i + 1] * c[i];
+    }
+    let mut worst: f64 = 0.0;
+    for i in 0..n - 1 {
+        for j in 0..=20 {
+            let t = times[i] + h[i] * f64::from(j) / 20.0;
+            let (a, b) = (times[i + 1] - t, t - times[i]);
+            let x = (m[i] * a.powi(3) + m[i + 1] * b.powi(3)) / (6.0 * h[i])
+                + (centres[i] / h[i] - m[i] * h[i] / 6.0) * a
+                + (centres[i + 1] / h[i] - m[i + 1] * h[i] / 6.0) * b;
+            worst = worst.max((x - body.center(t).0).norm());
+        }
+    }
+    worst
+}
+
+#[test]
+fn with_times_the_centre_is_at_least_as_accurate_as_a_cubic_spline_on_the_times() {
+    // uneven key times (τ = s, the keys at s = 6 (ℓ/16)^1.3): poses and times only; the
+    // error measured in time, at the body's own time, like the spline's
+    let body = TumblingBody::new(6.0);
+    for count in [17usize, 33] {
+        let s: Vec<f64> = (0..count)
+            .map(|l| 6.0 * (l as f64 / (count - 1) as f64).powf(1.3))
+            .collect();
+        let keys: Vec<Position> = s
+            .iter()
+            .map(|&t| Position::from_quaternion(body.center(t).0, body.rotation(t).0).at_time(t))
+            .collect();
+        let m = fitted(&keys);
+        let mut ours: f64 = 0.0;
+        for j in 0..=2000 {
+            let tau = 6.0 * f64::from(j) / 2000.0;
+            let c = m.at_time(tau).unwrap().translation.vector;
+            ours = ours.max((c - body.center(tau).0).norm());
+        }
+        let centres: Vec<Vector3<f64>> = keys.iter().map(|k| k.center).collect();
+        let spline = spline_on_times(&body, &s, &centres);
+        println!("{count} keys: ours {ours:.2e}, cubic spline on the times {spline:.2e}");
+        assert!(
+            ours <= spline,
+            "{count} keys: ours {ours:e}, spline {spline:e}"
+        );
+    }
+}

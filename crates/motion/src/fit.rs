@@ -3,6 +3,7 @@
 use crate::input::KeyTimes;
 use crate::{Error, FitOptions, HermiteData, MotionSegment, RationalMotion, SegmentDiagnostics};
 use rational_motion_poly::{MONOTONE_LIMIT, TimeMap};
+use rational_motion_quat::angular_velocity_fixed;
 use rational_motion_spherical::{Spacing, SphericalSpline, VelocitySource};
 use rational_motion_translation::{Frame, Method};
 
@@ -35,7 +36,19 @@ pub struct FitInfo {
 /// systems, β ≤ 0 in strict mode), each naming the segment or position.
 pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, Error> {
     let spline = SphericalSpline::fit_with(data.rotations(), &spacing(data), options.mode)?;
-    let translation = rational_motion_translation::fit(&spline, data.centres(), options)?;
+    let translation = match data.times() {
+        Some(times)
+            if matches!(options.method, Method::Natural)
+                && times
+                    .linear_velocities
+                    .iter()
+                    .flatten()
+                    .any(|v| v.norm() > 0.0) =>
+        {
+            speeds_fit(&spline, data, times, options)?
+        }
+        _ => rational_motion_translation::fit(&spline, data.centres(), options)?,
+    };
     let mut segments = Vec::with_capacity(spline.segment_count());
     let mut diagnostics = Vec::with_capacity(spline.segment_count());
     let sources = spline.sources();
@@ -81,6 +94,54 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
     }
 }
 
+/// β from the speeds (maths §11, speeds): with times, where the centre's velocity is given
+/// or estimated in time, $\beta_\ell = \lvert v_\ell\rvert / (\varphi_\ell\, m_\ell)$ with the time
+/// map's slope $m_\ell$, so that $c'(u)\,u'(\tau) = v_\ell$; the other positions keep the
+/// natural β. The translational part is then the fixed-β fit with these β.
+fn speeds_fit(
+    spline: &SphericalSpline,
+    data: &HermiteData,
+    times: &KeyTimes,
+    options: &FitOptions,
+) -> Result<rational_motion_translation::TranslationalPart, Error> {
+    let map = time_map_from_spline(spline, times)?;
+    let natural = rational_motion_translation::fit(spline, data.centres(), options)?;
+    let n = spline.segment_count();
+    let segs = spline.segments();
+    let mut betas: Vec<f64> = natural
+        .segments
+        .iter()
+        .flat_map(|s| [s.beta[0], s.beta[1]])
+        .chain(natural.segments.last().map(|s| s.beta[2]))
+        .collect();
+    for (l, v) in times.linear_velocities.iter().enumerate() {
+        let Some(v) = v else { continue };
+        let speed = v.norm();
+        if !(speed > 0.0) {
+            continue;
+        }
+        // φ and the slope on the side the motion's unit-knot convention evaluates
+        let (phi, m) = if l == 0 {
+            (segs[0].phi()[0], map.slopes()[0][1])
+        } else if l % 2 == 1 {
+            (segs[l / 2].phi()[1], map.slopes()[l][0])
+        } else {
+            (segs[l / 2 - 1].phi()[2], map.slopes()[l][0])
+        };
+        let beta = speed / (phi * m);
+        if beta.is_finite() && beta > 0.0 {
+            betas[l] = beta;
+        }
+    }
+    debug_assert_eq!(betas.len(), 2 * n + 1);
+    let fixed = options.clone().with_method(Method::FixedBeta(Some(betas)));
+    Ok(rational_motion_translation::fit(
+        spline,
+        data.centres(),
+        &fixed,
+    )?)
+}
+
 /// Angular speeds below this (per unit of u, relative to the motion's largest) count as a
 /// rotational rest: the speed ratio at a junction then comes from the centre.
 const REST_SPEED: f64 = 1e-9;
@@ -91,13 +152,51 @@ const REST_SPEED: f64 = 1e-9;
 /// and, where an angular velocity was given, the slope that reproduces its magnitude.
 fn time_map(motion: &RationalMotion, times: &KeyTimes) -> Result<TimeMap, Error> {
     let n = motion.segment_count();
+    let t2: Vec<f64> = motion.diagnostics().iter().map(|d| d.t2).collect();
+    let segs = motion.segments();
+    let at = |seg: usize, t: f64| {
+        let s = segs[seg].state(t);
+        (s.angular_velocity.norm(), s.linear_velocity.norm())
+    };
+    time_map_from(n, &t2, at, times)
+}
+
+/// The time map before the translational part exists: angular speeds from the cubics,
+/// and for the centre's speed ratio (used where the rotation rests) the $\varphi$ of each
+/// side, which one β per position multiplies alike.
+fn time_map_from_spline(spline: &SphericalSpline, times: &KeyTimes) -> Result<TimeMap, Error> {
+    let segs = spline.segments();
+    let t2: Vec<f64> = segs.iter().map(|s| s.t2()).collect();
+    let at = |seg: usize, t: f64| {
+        let s = &segs[seg];
+        let [q, dq, _] = s.q().eval_with_derivatives(t);
+        let phi = s.phi();
+        let centre = if t == 0.0 {
+            phi[0]
+        } else if t == 1.0 {
+            phi[2]
+        } else {
+            phi[1]
+        };
+        (angular_velocity_fixed(&q, &dq).norm(), centre)
+    };
+    time_map_from(segs.len(), &t2, at, times)
+}
+
+/// The time map of a motion of `n` segments with middle parameters `t2`, whose angular
+/// and centre speeds per unit of u on segment `k` at `t` are `at(k, t)`.
+fn time_map_from(
+    n: usize,
+    t2: &[f64],
+    at: impl Fn(usize, f64) -> (f64, f64),
+    times: &KeyTimes,
+) -> Result<TimeMap, Error> {
     let mut values = Vec::with_capacity(2 * n + 1);
-    for (k, d) in motion.diagnostics().iter().enumerate() {
+    for (k, t) in t2.iter().enumerate() {
         values.push(k as f64);
-        values.push(k as f64 + d.t2);
+        values.push(k as f64 + t);
     }
     values.push(n as f64);
-    let segs = motion.segments();
     // per position: the motion's angular and centre speeds per unit of u, from the left
     // and from the right
     let speeds = |l: usize| -> [(f64, f64); 2] {
@@ -109,10 +208,6 @@ fn time_map(motion: &RationalMotion, times: &KeyTimes) -> Result<TimeMap, Error>
                 values[l] - (l / 2) as f64
             },
         );
-        let at = |seg: usize, t: f64| {
-            let s = segs[seg].state(t);
-            (s.angular_velocity.norm(), s.linear_velocity.norm())
-        };
         if l % 2 == 1 {
             let v = at(k, t);
             [v, v]

@@ -143,6 +143,13 @@ struct InputPosition {
     /// The position's time (on all positions or none).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     time: Option<f64>,
+    /// The centre's velocity per time unit (with times; instead of `tangent`).
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "exact::option"
+    )]
+    linear_velocity: Option<[f64; 3]>,
     #[serde(
         default,
         skip_serializing_if = "Option::is_none",
@@ -201,6 +208,7 @@ pub fn positions_from_json(text: &str) -> Result<Vec<Position>, Error> {
                 velocity,
                 tangent: p.tangent.map(Vector3::from),
                 time: p.time,
+                linear_velocity: p.linear_velocity.map(Vector3::from),
             })
         })
         .collect()
@@ -227,6 +235,7 @@ pub fn positions_to_json(positions: &[Position]) -> Result<String, Error> {
                     rotation: quat_array(&p.rotation),
                     tangent: p.tangent.map(|t| [t.x, t.y, t.z]),
                     time: p.time,
+                    linear_velocity: p.linear_velocity.map(|v| [v.x, v.y, v.z]),
                     velocity_quaternion: vq,
                     angular_velocity: w,
                     angular_velocity_body: wb,

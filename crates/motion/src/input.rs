@@ -27,6 +27,10 @@ pub struct Position {
     /// per time unit, magnitude included, and the motion gets a time map
     /// ([maths §11](crate::maths#time-map)).
     pub time: Option<f64>,
+    /// The centre's velocity per time unit, direction and speed (with times only; it
+    /// replaces `tangent`): the fit then moves the centre at this velocity at this time
+    /// ([maths §11](crate::maths#speeds)).
+    pub linear_velocity: Option<Vector3<f64>>,
 }
 
 impl Position {
@@ -43,7 +47,14 @@ impl Position {
             velocity: None,
             tangent: None,
             time: None,
+            linear_velocity: None,
         }
+    }
+
+    /// With a linear velocity of the centre per time unit (needs a time).
+    pub fn with_linear_velocity(mut self, v: Vector3<f64>) -> Self {
+        self.linear_velocity = Some(v);
+        self
     }
 
     /// At this time.
@@ -107,6 +118,10 @@ pub struct KeyTimes {
     pub times: Vec<f64>,
     /// $\lvert\omega_\ell\rvert$ per time unit where the position gave a velocity.
     pub angular_speeds: Vec<Option<f64>>,
+    /// The centre's velocity per time unit: given (`linear_velocity`), or estimated in time
+    /// from the centres where neither a tangent nor a linear velocity was given; `None`
+    /// where only a tangent (a direction) was given.
+    pub linear_velocities: Vec<Option<Vector3<f64>>>,
 }
 
 impl HermiteData {
@@ -127,10 +142,23 @@ impl HermiteData {
             })
             .collect();
         let rotations = RotationKeys::new(&keys)?;
-        let centres: Vec<Vector3<f64>> = positions.iter().map(|p| p.center).collect();
-        let tangents: Vec<Option<Vector3<f64>>> = positions.iter().map(|p| p.tangent).collect();
-        let centres = CentreKeys::new(&centres, &tangents)?;
         let times = key_times(positions)?;
+        let centres: Vec<Vector3<f64>> = positions.iter().map(|p| p.center).collect();
+        // with times, a position without a tangent takes the direction of its velocity
+        // (given, or estimated in time): the speed then sets β (maths §11)
+        let tangents: Vec<Option<Vector3<f64>>> = positions
+            .iter()
+            .enumerate()
+            .map(|(l, p)| {
+                p.tangent.or_else(|| {
+                    times
+                        .as_ref()
+                        .and_then(|t| t.linear_velocities[l])
+                        .map(|v| if v.norm() > 0.0 { v } else { Vector3::zeros() })
+                })
+            })
+            .collect();
+        let centres = CentreKeys::new(&centres, &tangents)?;
         Ok(Self {
             rotations,
             centres,
@@ -163,6 +191,22 @@ impl HermiteData {
 /// angular speeds.
 fn key_times(positions: &[Position]) -> Result<Option<KeyTimes>, Error> {
     let timed = positions.iter().filter(|p| p.time.is_some()).count();
+    for (position, p) in positions.iter().enumerate() {
+        if let Some(v) = p.linear_velocity {
+            let reason = if p.tangent.is_some() {
+                Some("it has both a tangent and a linear velocity; give one (the linear velocity includes the direction)".to_string())
+            } else if timed == 0 {
+                Some("a linear velocity is per time unit: give every position a \"time\", or give a tangent instead".to_string())
+            } else if !v.iter().all(|x| x.is_finite()) {
+                Some(format!("its linear velocity {v:?} is not finite"))
+            } else {
+                None
+            };
+            if let Some(reason) = reason {
+                return Err(Error::Time { position, reason });
+            }
+        }
+    }
     if timed == 0 {
         return Ok(None);
     }
@@ -209,8 +253,23 @@ fn key_times(positions: &[Position]) -> Result<Option<KeyTimes>, Error> {
             })
         })
         .collect();
+    // the centre's velocity in time where nothing is given: the slope of the polynomial
+    // through the five nearest centres, on the times (exact for quartics)
+    let centres: Vec<Vector3<f64>> = positions.iter().map(|p| p.center).collect();
+    let spacing: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+    let estimated = rational_motion_poly::lagrange_slopes(&centres, &spacing, 5);
+    let linear_velocities = positions
+        .iter()
+        .zip(estimated)
+        .map(|(p, e)| match (p.linear_velocity, p.tangent) {
+            (Some(v), _) => Some(v),
+            (None, Some(_)) => None,
+            (None, None) => Some(e),
+        })
+        .collect();
     Ok(Some(KeyTimes {
         times,
         angular_speeds,
+        linear_velocities,
     }))
 }
