@@ -17,7 +17,10 @@
 //! at most one of `velocity_quaternion`, `angular_velocity` (fixed frame) and
 //! `angular_velocity_body`; the velocity data and the tangent may each be given at all,
 //! some or none of the positions (the missing ones are estimated or chosen, and a zero
-//! angular velocity or tangent is a rest). Unknown fields are refused.
+//! angular velocity or tangent is a rest). An optional `time` on every position (or on
+//! none) makes the motion pass each position at its time ([maths §11](crate::maths#time-map));
+//! with times, velocities are per time unit and `linear_velocity` `[x, y, z]` may replace
+//! `tangent`. Unknown fields are refused.
 //!
 //! # Motion file
 //!
