@@ -108,6 +108,23 @@ def main():
             fail(f"almost nothing drawn at the {key} ({result[key]['ink']} of {area} pixels)")
     if result["start"]["hash"] == result["middle"]["hash"]:
         fail("moving the slider did not change the picture")
+    # a motion with times: the slider runs in time
+    timed_in, timed_motion, timed_page = (os.path.join(work, n) for n in ("timed.json", "timed.motion.json", "timed.html"))
+    data = json.load(open(five))
+    for p, t in zip(data["positions"], [0.0, 1.0, 2.5, 3.0, 4.0]):
+        p["time"] = t
+        p.pop("velocity_quaternion", None)
+        p.pop("angular_velocity", None)
+    json.dump(data, open(timed_in, "w"))
+    for args in (["fit", timed_in, "-o", timed_motion], ["view", timed_motion, "-o", timed_page]):
+        done = subprocess.run([binary, *args], capture_output=True, text=True)
+        if done.returncode != 0:
+            fail(f"ratmotion {' '.join(args)}: {done.stderr.strip()}")
+    found = re.search(r'<pre id="selftest">([^<]*)</pre>',
+                      chromium("--dump-dom", "file://" + os.path.abspath(timed_page) + "#selftest"))
+    timed = json.loads(found.group(1)) if found and found.group(1) else None
+    if not timed or timed["errors"] or not timed["timed"] or timed["start"]["hash"] == timed["middle"]["hash"]:
+        fail(f"the viewer of a timed motion: {timed}")
     chromium(f"--screenshot={shot}", "file://" + os.path.abspath(page))
     if not os.path.exists(shot):
         fail("no screenshot")

@@ -29,6 +29,17 @@ struct Data {
     keys: Vec<f64>,
     /// u of every junction where the centre, a box corner or a body point is not G¹.
     kinks: Vec<f64>,
+    /// The time map (times, u, one-sided slopes), when the motion has times: the slider
+    /// then runs in time.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    time: Option<TimeData>,
+}
+
+#[derive(Serialize)]
+struct TimeData {
+    times: Vec<f64>,
+    u: Vec<f64>,
+    slopes: Vec<[f64; 2]>,
 }
 
 /// Escapes text for HTML.
@@ -91,12 +102,18 @@ pub(crate) fn render(
         .filter(|j| j.center_angle > G1_TOLERANCE || j.worst_corner_angle > G1_TOLERANCE)
         .map(|j| j.u)
         .collect();
+    let time = motion.time_map().map(|m| TimeData {
+        times: m.times().to_vec(),
+        u: m.values().to_vec(),
+        slopes: m.slopes().to_vec(),
+    });
     let data = Data {
         segments,
         points: points.to_vec(),
         half,
         keys,
         kinks,
+        time,
     };
     let json = serde_json::to_string(&data)
         .map_err(|e| CliError::Usage(format!("cannot write the viewer's data: {e}")))?;
