@@ -26,6 +26,7 @@ import time
 
 try:
     import numpy as np
+    from scipy.interpolate import CubicSpline
     from scipy.spatial.transform import Rotation, RotationSpline, Slerp
     import scipy
 except ImportError as e:  # pragma: no cover
@@ -69,7 +70,16 @@ def main():
             q = spline(np.array(t["samples"])).as_quat()  # scalar last
             json.dump([[x[3], x[0], x[1], x[2]] for x in q.tolist()],
                       open(os.path.join(d, f"scipy_tumbling_{n}.json"), "w"))
-        accuracy = json.loads(run(root, "--errors", d))
+        # SciPy with times: CubicSpline (not-a-knot) on the centres, RotationSpline on the rotations
+        for n in (9, 17, 33, 65):
+            t = json.load(open(os.path.join(d, f"timed_{n}.json")))
+            times_n = np.array(t["times"])
+            centres = CubicSpline(times_n, np.array(t["centers"]))(np.array(t["samples"]))
+            q = RotationSpline(times_n, to_rotation(t["rotations"]))(np.array(t["samples"])).as_quat()
+            json.dump({"centers": centres.tolist(), "rotations": [[x[3], x[0], x[1], x[2]] for x in q.tolist()]},
+                      open(os.path.join(d, f"scipy_timed_{n}.json"), "w"))
+        errors = json.loads(run(root, "--errors", d))
+        accuracy, timed = errors["tumbling"], errors["timed"]
     n = len(keys)
     rot = to_rotation(keys)
     times = np.arange(n, dtype=float)
@@ -114,6 +124,14 @@ def main():
         print(f"| {r['keys']} | {r['ours_full']:.2e} | {r['scipy_full']:.2e} | {r['scipy_full'] / r['ours_full']:.0f}× "
               f"| {r['ours_central']:.2e} | {r['scipy_central']:.2e} | {r['scipy_central'] / r['ours_central']:.1f}× "
               f"| {r['closed_form']} of {r['segments']} |")
+
+    print()
+    print("tumbling rigid body with uneven key times (poses and times only): largest error in time")
+    print("| keys | centre, ours | centre, SciPy CubicSpline | ratio | rotation, ours | rotation, SciPy RotationSpline | ratio |")
+    print("|---|---|---|---|---|---|---|")
+    for r in timed:
+        print(f"| {r['keys']} | {r['ours_centre']:.2e} | {r['scipy_centre']:.2e} | {r['scipy_centre'] / r['ours_centre']:.1f}× "
+              f"| {r['ours_rotation']:.2e} | {r['scipy_rotation']:.2e} | {r['scipy_rotation'] / r['ours_rotation']:.1f}× |")
 
 
 if __name__ == "__main__":

@@ -78,6 +78,22 @@ fn tumbling(keys: usize) -> (Vec<f64>, Vec<Position>, Vec<f64>) {
     (d.s, poses, samples)
 }
 
+/// The tumbling body's keys with uneven times τ_ℓ = 6 (ℓ/(n − 1))^1.3 (τ = s), poses only,
+/// and the sample times of the comparison in time.
+fn timed_keys(keys: usize) -> (Vec<f64>, Vec<Position>, Vec<f64>) {
+    let body = TumblingBody::new(DURATION);
+    let times: Vec<f64> = (0..keys)
+        .map(|l| DURATION * (l as f64 / (keys - 1) as f64).powf(1.3))
+        .collect();
+    let poses = times
+        .iter()
+        .map(|&t| Position::from_quaternion(body.center(t).0, body.rotation(t).0).at_time(t))
+        .collect();
+    let n = (keys - 1) * PER_INTERVAL;
+    let samples = (0..=n).map(|j| DURATION * j as f64 / n as f64).collect();
+    (times, poses, samples)
+}
+
 fn generate(dir: &Path) {
     std::fs::create_dir_all(dir).unwrap();
     let d = data(KEYS);
@@ -133,7 +149,57 @@ fn generate(dir: &Path) {
             }),
         );
     }
+    for keys in TUMBLING_KEYS {
+        let (times, poses, samples) = timed_keys(keys);
+        write(
+            dir,
+            &format!("timed_{keys}.json"),
+            &json!({
+                "times": times,
+                "rotations": poses.iter().map(|p| quat_json(&p.rotation)).collect::<Vec<_>>(),
+                "centers": poses.iter().map(|p| [p.center.x, p.center.y, p.center.z]).collect::<Vec<_>>(),
+                "samples": samples,
+            }),
+        );
+    }
     println!("{ours}");
+}
+
+/// With times: the largest error *in time* (at each sample time against the body at that
+/// time) of the centre and of the rotation, ours and SciPy's (CubicSpline on the centres,
+/// RotationSpline on the rotations, both on the key times).
+fn compare_timed(dir: &Path) -> Vec<serde_json::Value> {
+    let body = TumblingBody::new(DURATION);
+    let mut rows = Vec::new();
+    for keys in TUMBLING_KEYS {
+        let (_, poses, samples) = timed_keys(keys);
+        let motion = fit(&HermiteData::new(&poses).unwrap(), &FitOptions::DEFAULT).unwrap();
+        let theirs: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(dir.join(format!("scipy_timed_{keys}.json"))).unwrap(),
+        )
+        .unwrap();
+        let angle = |a: &Quaternion<f64>, b: &Quaternion<f64>| {
+            let r = a.conjugate() * b;
+            2.0 * r.imag().norm().atan2(r.w.abs())
+        };
+        let (mut oc, mut or, mut tc, mut tr) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        for (j, &tau) in samples.iter().enumerate() {
+            let (c, q) = (body.center(tau).0, body.rotation(tau).0);
+            let pose = motion.at_time(tau).unwrap();
+            oc = oc.max((pose.translation.vector - c).norm());
+            or = or.max(angle(&pose.rotation.into_inner(), &q));
+            let sc = &theirs["centers"][j];
+            let sq = &theirs["rotations"][j];
+            let f = |v: &serde_json::Value, i: usize| v[i].as_f64().unwrap();
+            tc = tc.max((nalgebra::Vector3::new(f(sc, 0), f(sc, 1), f(sc, 2)) - c).norm());
+            tr = tr.max(angle(
+                &Quaternion::new(f(sq, 0), f(sq, 1), f(sq, 2), f(sq, 3)),
+                &q,
+            ));
+        }
+        rows.push(json!({"keys": keys, "ours_centre": oc, "ours_rotation": or, "scipy_centre": tc, "scipy_rotation": tr}));
+    }
+    rows
 }
 
 /// The largest geometric error over the whole range and over its central half of the
@@ -200,7 +266,7 @@ fn compare_errors(dir: &Path) {
             "closed_form": closed, "segments": motion.segment_count(),
         }));
     }
-    println!("{}", json!(rows));
+    println!("{}", json!({"tumbling": rows, "timed": compare_timed(dir)}));
 }
 
 fn main() {

@@ -241,6 +241,23 @@ fn time_map_from(
             }
         }
     }
+    let secant = |a: usize| (values[a + 1] - values[a]) / (times.times[a + 1] - times.times[a]);
+    // estimated speeds in time set the slope too (the map then follows the rotation's own
+    // timing to the stencil's order), where they leave the map strictly increasing
+    for (l, [left, _]) in all.iter().enumerate() {
+        if given[l].is_some() || left.0 <= REST_SPEED * largest {
+            continue;
+        }
+        if let Some(speed) = times.estimated_angular_speeds[l] {
+            let m = speed / left.0;
+            let fits = m > 0.0
+                && (l == 0 || m <= MONOTONE_LIMIT * secant(l - 1))
+                && (l == 2 * n || m / ratios[l] <= MONOTONE_LIMIT * secant(l));
+            if fits {
+                given[l] = Some(m);
+            }
+        }
+    }
     // a given speed must leave room for a strictly increasing map on both sides
     for (l, m) in given.iter().enumerate() {
         if let Some(m) = m {

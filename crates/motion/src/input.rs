@@ -118,6 +118,10 @@ pub struct KeyTimes {
     pub times: Vec<f64>,
     /// $\lvert\omega_\ell\rvert$ per time unit where the position gave a velocity.
     pub angular_speeds: Vec<Option<f64>>,
+    /// $\lvert\omega_\ell\rvert$ per time unit estimated in time from the rotations (the
+    /// slope of the polynomial through the five nearest unit quaternions on their times),
+    /// where no velocity was given: the time map's slope there when it fits (maths §11).
+    pub estimated_angular_speeds: Vec<Option<f64>>,
     /// The centre's velocity per time unit: given (`linear_velocity`), or estimated in time
     /// from the centres where neither a tangent nor a linear velocity was given; `None`
     /// where only a tangent (a direction) was given.
@@ -267,9 +271,30 @@ fn key_times(positions: &[Position]) -> Result<Option<KeyTimes>, Error> {
             (None, None) => Some(e),
         })
         .collect();
+    // the rotations' speeds in time where no velocity is given: unit quaternions, signs
+    // aligned, their slopes on the times, |ω| = 2 |q' q̄|
+    let mut unit: Vec<nalgebra::Quaternion<f64>> = Vec::with_capacity(positions.len());
+    for p in positions {
+        let q = p.rotation / p.rotation.norm();
+        let q = match unit.last() {
+            Some(prev) if prev.coords.dot(&q.coords) < 0.0 => -q,
+            _ => q,
+        };
+        unit.push(q);
+    }
+    let slopes = rational_motion_poly::lagrange_slopes(&unit, &spacing, 5);
+    let estimated_angular_speeds = positions
+        .iter()
+        .zip(unit.iter().zip(&slopes))
+        .map(|(p, (q, dq))| {
+            let w = 2.0 * (dq * q.conjugate()).imag().norm();
+            (p.velocity.is_none() && w.is_finite()).then_some(w)
+        })
+        .collect();
     Ok(Some(KeyTimes {
         times,
         angular_speeds,
+        estimated_angular_speeds,
         linear_velocities,
     }))
 }
