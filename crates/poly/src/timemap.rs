@@ -29,6 +29,8 @@ pub struct TimeMap {
     /// start: a lookup then takes a step or two instead of a binary search (whose
     /// mispredicted branches cost more than the rest of a pose).
     buckets: Vec<u32>,
+    /// Buckets per unit of τ.
+    bucket_scale: f64,
 }
 
 impl TimeMap {
@@ -71,11 +73,13 @@ impl TimeMap {
             }
         }
         let buckets = buckets(&times);
+        let bucket_scale = buckets.len() as f64 / (times[n - 1] - times[0]);
         Ok(Self {
             times,
             values,
             slopes,
             buckets,
+            bucket_scale,
         })
     }
 
