@@ -70,13 +70,6 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
             point,
         } => {
             let m = load(&motion)?;
-            if let Some(b) = body_box {
-                if b.iter().any(|x| !(*x > 0.0) || !x.is_finite()) {
-                    return Err(CliError::Usage(format!(
-                        "--box {b:?}: the box's sizes must be positive; give three positive lengths"
-                    )));
-                }
-            }
             let html = crate::view::render(&m, body_box, &point, &display(&motion))?;
             write_to(Some(&output), &[&motion], html.as_bytes())?;
             let _ = writeln!(std::io::stderr(), "wrote {}", display(&output));
@@ -91,13 +84,6 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
             point,
         } => {
             let m = load(&motion)?;
-            if let Some(b) = body_box {
-                if b.iter().any(|x| !(*x > 0.0) || !x.is_finite()) {
-                    return Err(CliError::Usage(format!(
-                        "--box {b:?}: the box's sizes must be positive; give three positive lengths"
-                    )));
-                }
-            }
             // the file's name, not its path: a figure does not depend on where it was drawn
             let name = motion
                 .file_name()

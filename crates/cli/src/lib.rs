@@ -200,7 +200,7 @@ enum Command {
         #[arg(long, value_name = "azimuth,elevation", value_parser = output::parse_view, allow_hyphen_values = true, default_value = "35,25")]
         view: [f64; 2],
         /// The box's size along its x, y, z axes (default: 12 % of the centre path's extent)
-        #[arg(long = "box", value_name = "x,y,z", value_parser = output::parse_point)]
+        #[arg(long = "box", value_name = "x,y,z", value_parser = output::parse_box_size)]
         body_box: Option<[f64; 3]>,
         /// A body point whose path is drawn (repeat for several)
         #[arg(long, value_name = "x,y,z", value_parser = output::parse_point, allow_hyphen_values = true)]
@@ -214,7 +214,7 @@ enum Command {
         #[arg(short, long, value_name = "VIEW.html")]
         output: PathBuf,
         /// The body box's size along its x, y, z axes (default: 12 % of the centre path's extent)
-        #[arg(long = "box", value_name = "x,y,z", value_parser = output::parse_point)]
+        #[arg(long = "box", value_name = "x,y,z", value_parser = output::parse_box_size)]
         body_box: Option<[f64; 3]>,
         /// A body point whose path is drawn (repeat for several)
         #[arg(long, value_name = "x,y,z", value_parser = output::parse_point, allow_hyphen_values = true)]

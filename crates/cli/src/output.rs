@@ -406,6 +406,17 @@ fn parse_list<const N: usize>(s: &str, what: &str) -> Result<[f64; N], String> {
 }
 
 /// `x,y,z`.
+/// `--box x,y,z` of `plot` and `view`: three positive sizes.
+pub(crate) fn parse_box_size(s: &str) -> Result<[f64; 3], String> {
+    let b = parse_list::<3>(s, "x,y,z (the box's sizes)")?;
+    if b.iter().any(|x| !(*x > 0.0)) {
+        return Err(format!(
+            "the box's sizes {b:?} must be positive; give three positive lengths"
+        ));
+    }
+    Ok(b)
+}
+
 /// `--view azimuth,elevation` in degrees (elevation within ±90).
 pub(crate) fn parse_view(s: &str) -> Result<[f64; 2], String> {
     let v = parse_list::<2>(s, "azimuth,elevation (degrees)")?;

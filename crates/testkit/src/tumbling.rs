@@ -130,29 +130,7 @@ pub fn distance_to_path(
     hi: f64,
 ) -> (f64, f64) {
     let f = |s: f64| (curve(s) - p).norm_squared();
-    let n = 32;
-    let (mut best, mut best_f) = (lo, f64::INFINITY);
-    for i in 0..=n {
-        let s = lo + (hi - lo) * i as f64 / n as f64;
-        let v = f(s);
-        if v < best_f {
-            best = s;
-            best_f = v;
-        }
-    }
-    let h = (hi - lo) / n as f64;
-    let (mut a, mut b) = ((best - h).max(lo), (best + h).min(hi));
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    for _ in 0..80 {
-        let x1 = b - g * (b - a);
-        let x2 = a + g * (b - a);
-        if f(x1) < f(x2) {
-            b = x2;
-        } else {
-            a = x1;
-        }
-    }
-    let s = 0.5 * (a + b);
+    let s = minimise(f, lo, hi);
     ((curve(s) - p).norm(), s)
 }
 
@@ -169,6 +147,14 @@ pub fn distance_to_curve(
         let r = q.conjugate() * curve(s);
         r.imag().norm_squared() / r.norm_squared()
     };
+    let s = minimise(f, lo, hi);
+    let r = q.conjugate() * curve(s);
+    (2.0 * r.imag().norm().atan2(r.w.abs()), s)
+}
+
+/// The minimiser of `f` on $[lo, hi]$: a coarse scan of 33 points, then 80 golden-section
+/// steps around the best one.
+fn minimise(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> f64 {
     let n = 32;
     let (mut best, mut best_f) = (lo, f64::INFINITY);
     for i in 0..=n {
@@ -191,7 +177,5 @@ pub fn distance_to_curve(
             a = x1;
         }
     }
-    let s = 0.5 * (a + b);
-    let r = q.conjugate() * curve(s);
-    (2.0 * r.imag().norm().atan2(r.w.abs()), s)
+    0.5 * (a + b)
 }
