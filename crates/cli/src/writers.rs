@@ -311,34 +311,35 @@ pub fn write_samples_with(
             None => (x, 1.0),
         };
         let s = m.state(u)?;
-        let q = {
-            let (seg, t) = m.locate(u).map_err(|_| {
-                WriteError::Motion(rational_motion::Error::NoTime(format!(
-                    "u = {u} is outside the motion"
-                )))
-            })?;
-            let q = m.segments()[seg].q().eval(t);
-            q / q.norm()
-        };
+        // the spline's own quaternion, normalised (as the fast path writes it)
+        let q = m.quaternion(u)?;
+        let q = q / q.norm();
         let c = s.pose.translation.vector;
-        let mut values: Vec<f64> = Vec::with_capacity(20);
+        // at most 1 + 1 + 8 + 3 + 6 numbers, on the stack (no allocation per row)
+        let mut row = [0.0f64; 20];
+        let mut len = 0;
+        let mut push = |xs: &[f64]| {
+            row[len..len + xs.len()].copy_from_slice(xs);
+            len += xs.len();
+        };
         if let Some(t) = time {
-            values.push(t);
+            push(&[t]);
         }
         if let Some(s) = arc {
-            values.push(s);
+            push(&[s]);
         }
-        values.extend([u, c.x, c.y, c.z, q.w, q.i, q.j, q.k]);
+        push(&[u, c.x, c.y, c.z, q.w, q.i, q.j, q.k]);
         let p = point.copied().unwrap_or_else(Point3::origin);
         if point.is_some() {
             let x = s.pose.transform_point(&p);
-            values.extend([x.x, x.y, x.z]);
+            push(&[x.x, x.y, x.z]);
         }
         if velocities {
             let v = m.point_velocity(u, p)? * du;
             let w = s.angular_velocity * du;
-            values.extend([v.x, v.y, v.z, w.x, w.y, w.z]);
+            push(&[v.x, v.y, v.z, w.x, w.y, w.z]);
         }
+        let values = &row[..len];
         if values.iter().any(|x| !x.is_finite()) {
             return Err(WriteError::PointTooFar {
                 point: [p.x, p.y, p.z],
