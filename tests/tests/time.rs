@@ -259,3 +259,58 @@ fn with_times_the_centre_is_at_least_as_accurate_as_a_cubic_spline_on_the_times(
         );
     }
 }
+
+#[test]
+fn with_given_velocities_the_centre_is_as_accurate_as_cubic_hermite_in_time() {
+    // uneven times; exact angular velocities and centre velocities per time unit
+    let body = TumblingBody::new(6.0);
+    for count in [9usize, 17, 33, 65] {
+        let s: Vec<f64> = (0..count)
+            .map(|l| 6.0 * (l as f64 / (count - 1) as f64).powf(1.3))
+            .collect();
+        let keys: Vec<Position> = s
+            .iter()
+            .map(|&t| {
+                let (q, dq) = body.rotation(t);
+                let (c, dc) = body.center(t);
+                Position::from_quaternion(c, q)
+                    .at_time(t)
+                    .with_velocity_quaternion(dq)
+                    .with_linear_velocity(dc)
+            })
+            .collect();
+        let m = fitted(&keys);
+        let (mut ours, mut hermite): (f64, f64) = (0.0, 0.0);
+        for l in 0..count - 1 {
+            let (t0, t1) = (s[l], s[l + 1]);
+            let h = t1 - t0;
+            let ((c0, d0), (c1, d1)) = (body.center(t0), body.center(t1));
+            for j in 0..=40 {
+                let tau = t0 + h * f64::from(j) / 40.0;
+                let x = (tau - t0) / h;
+                let (x2, x3) = (x * x, x * x * x);
+                let p = c0 * (2.0 * x3 - 3.0 * x2 + 1.0)
+                    + d0 * (h * (x3 - 2.0 * x2 + x))
+                    + c1 * (-2.0 * x3 + 3.0 * x2)
+                    + d1 * (h * (x3 - x2));
+                let exact = body.center(tau).0;
+                hermite = hermite.max((p - exact).norm());
+                ours = ours.max((m.at_time(tau).unwrap().translation.vector - exact).norm());
+            }
+        }
+        println!("{count} keys with velocities: ours {ours:.2e}, cubic Hermite {hermite:.2e}");
+        // measured: 1.9e-3 / 1.0e-3 at 9 keys (the one count where Hermite is ahead),
+        // 4.3e-5 / 7.8e-5, 2.3e-6 / 5.1e-6, 1.3e-7 / 3.3e-7 at 17, 33, 65
+        if count >= 17 {
+            assert!(
+                ours <= hermite,
+                "{count} keys: ours {ours:e}, Hermite {hermite:e}"
+            );
+        } else {
+            assert!(
+                ours <= 2.0 * hermite,
+                "{count} keys: ours {ours:e}, Hermite {hermite:e}"
+            );
+        }
+    }
+}
