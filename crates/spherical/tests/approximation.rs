@@ -5,41 +5,13 @@ mod common;
 
 use common::fit;
 use nalgebra::Quaternion;
-use rational_motion_quat::rotation_angle;
 use rational_motion_spherical::{Construction, Mode, Spacing, SphericalSpline};
 use rational_motion_testkit::{TumblingBody, spec};
 
-/// The angle between rotation `q` and the nearest rotation of q̃ on [lo, hi], by golden
-/// section search on sin²(angle/2) (smooth at the minimum), then the accurate
-/// atan2-based angle there.
+/// The angle between rotation `q` and the nearest rotation of q̃ on [lo, hi] (the
+/// testkit's scan and golden-section search).
 fn distance_to_curve(q: &Quaternion<f64>, lo: f64, hi: f64) -> f64 {
-    let f = |s: f64| {
-        let r = q.conjugate() * spec::rotation(s).0;
-        r.imag().norm_squared() / r.norm_squared()
-    };
-    // coarse scan for the bracket, then golden section
-    let n = 64;
-    let (mut best, mut best_f) = (lo, f64::INFINITY);
-    for i in 0..=n {
-        let s = lo + (hi - lo) * i as f64 / n as f64;
-        if f(s) < best_f {
-            best = s;
-            best_f = f(s);
-        }
-    }
-    let h = (hi - lo) / n as f64;
-    let (mut a, mut b) = (best - h, best + h);
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    for _ in 0..90 {
-        let x1 = b - g * (b - a);
-        let x2 = a + g * (b - a);
-        if f(x1) < f(x2) {
-            b = x2;
-        } else {
-            a = x1;
-        }
-    }
-    rotation_angle(q, &spec::rotation(0.5 * (a + b)).0)
+    rational_motion_testkit::distance_to_curve(q, |s| spec::rotation(s).0, lo, hi).0
 }
 
 fn max_rotation_error(segments: usize) -> f64 {
