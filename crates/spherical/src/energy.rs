@@ -66,6 +66,22 @@ pub(crate) struct Run<'a> {
     pub(crate) sizes: Vec<f64>,
 }
 
+impl Run<'_> {
+    /// The three rotations $Q_1, Q_2, Q_3$ of the run's segment `s` (positions
+    /// $2k, 2k + 1, 2k + 2$ of the spline, $k$ = `first + s`).
+    pub(crate) fn segment_rotations(
+        &self,
+        s: usize,
+    ) -> (Quaternion<f64>, Quaternion<f64>, Quaternion<f64>) {
+        let k = self.first + s;
+        (
+            self.rotations[2 * k],
+            self.rotations[2 * k + 1],
+            self.rotations[2 * k + 2],
+        )
+    }
+}
+
 /// One solved segment of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Solved {
@@ -292,12 +308,7 @@ impl Problem {
         let mut segment_rows = Vec::with_capacity(n);
         let mut ends = Vec::with_capacity(n);
         for s in 0..n {
-            let k = run.first + s;
-            let (q1, q2, q3) = (
-                run.rotations[2 * k],
-                run.rotations[2 * k + 1],
-                run.rotations[2 * k + 2],
-            );
+            let (q1, q2, q3) = run.segment_rotations(s);
             let size = run.sizes[s];
             let m0 = layout.derivative(run, s, 1, size);
             let m1 = layout.derivative(run, s + 1, 0, size);
@@ -610,12 +621,7 @@ fn finish(run: &Run, p: &Problem, x: &[f64]) -> Result<Vec<Solved>, Infeasible> 
     }
     let mut out = Vec::with_capacity(n);
     for s in 0..n {
-        let k = run.first + s;
-        let (q1, q2, q3) = (
-            run.rotations[2 * k],
-            run.rotations[2 * k + 1],
-            run.rotations[2 * k + 2],
-        );
+        let (q1, q2, q3) = run.segment_rotations(s);
         let [m0e, m1e] = &p.ends[s];
         let (m0, m1) = (m0e.eval(x), m1e.eval(x));
         let q = QuatPoly::cubic_hermite(q1, m0, q3, m1);
