@@ -462,13 +462,19 @@ fn json_line<T: Serialize>(value: &T, text: &mut Vec<u8>) -> Result<(), WriteErr
     Ok(())
 }
 
-fn finite_or_far(point: &Point3<f64>, at: String, values: &[f64]) -> Result<(), WriteError> {
-    if values.iter().all(|x| x.is_finite()) {
+/// `Ok` when every value is finite, else the error naming the point and where (`at`,
+/// formatted only then).
+fn finite_or_far(
+    point: &Point3<f64>,
+    at: impl FnOnce() -> String,
+    mut values: impl Iterator<Item = f64>,
+) -> Result<(), WriteError> {
+    if values.all(f64::is_finite) {
         Ok(())
     } else {
         Err(WriteError::PointTooFar {
             point: [point.x, point.y, point.z],
-            at,
+            at: at(),
         })
     }
 }
@@ -515,16 +521,19 @@ pub fn write_export(
             out.write_all(text.as_bytes())?;
             Ok(())
         }
-        ExportFormat::Json => {
+        ExportFormat::Json | ExportFormat::Nurbs => {
+            let bezier = format == ExportFormat::Json;
             let header = ExportHeader {
                 format: EXPORT_FORMAT,
                 version: EXPORT_VERSION,
-                kind: "bezier",
+                kind: if bezier { "bezier" } else { "nurbs" },
                 units,
                 fit,
                 degree: 6,
-                note: "per point, its path as rational Bézier pieces of degree 6: piece k covers the motion's u in [u0, u1] (segment t in [t0, t1]); weights are the Bernstein coefficients of |q|^2 (all positive: segments whose coefficients are not are split)",
+                note: if bezier { BEZIER_NOTE } else { NURBS_NOTE },
             };
+            // the header's fields, then one path per point (its pieces one per line), then
+            // the motion itself
             let mut text = header_open(&header)?;
             text.extend_from_slice(b",\"paths\":[\n");
             out.write_all(&text)?;
@@ -533,90 +542,13 @@ pub fn write_export(
                 if i > 0 {
                     text.extend_from_slice(b",\n");
                 }
-                text.extend_from_slice(b"{\"point\":");
-                json_line(&[p.x, p.y, p.z], &mut text)?;
-                text.extend_from_slice(b",\"pieces\":[\n");
-                out.write_all(&text)?;
-                let mut first = true;
-                for k in 0..m.segment_count() {
-                    for piece in m.bezier_pieces(k, *p)? {
-                        let b = piece.curve();
-                        let flat: Vec<f64> = b
-                            .control_points
-                            .iter()
-                            .flat_map(|c| [c.x, c.y, c.z])
-                            .chain(b.weights)
-                            .collect();
-                        finite_or_far(p, format!("segment {k}"), &flat)?;
-                        let u0 = k as f64;
-                        let item = BezierPieceOut {
-                            segment: k,
-                            u: [u0 + piece.t[0], u0 + piece.t[1]],
-                            t: piece.t,
-                            control_points: b
-                                .control_points
-                                .iter()
-                                .map(|c| [c.x, c.y, c.z])
-                                .collect(),
-                            weights: b.weights.to_vec(),
-                        };
-                        text.clear();
-                        if !first {
-                            text.extend_from_slice(b",\n");
-                        }
-                        first = false;
-                        json_line(&item, &mut text)?;
-                        out.write_all(&text)?;
-                    }
+                if bezier {
+                    out.write_all(&text)?;
+                    write_bezier_path(m, p, out)?;
+                } else {
+                    json_line(&nurbs_path(m, p)?, &mut text)?;
+                    out.write_all(&text)?;
                 }
-                out.write_all(b"\n]}")?;
-            }
-            out.write_all(b"\n],\"motion\":")?;
-            write_motion(m, out)?;
-            out.write_all(b"}\n")?;
-            Ok(())
-        }
-        ExportFormat::Nurbs => {
-            let header = ExportHeader {
-                format: EXPORT_FORMAT,
-                version: EXPORT_VERSION,
-                kind: "nurbs",
-                units,
-                fit,
-                degree: 6,
-                note: "per point, one clamped rational B-spline of degree 6 (full knot vector, poles, positive weights) and the continuity at each interior knot: C1 (homogeneous form C1, knot multiplicity 5), G1 (tangent continuous, multiplicity 6) or C0 (a kink); u is the motion's parameter at the knot",
-            };
-            let mut text = header_open(&header)?;
-            text.extend_from_slice(b",\"paths\":[\n");
-            out.write_all(&text)?;
-            for (i, p) in points.iter().enumerate() {
-                let path = nurbs_of(m, p)?;
-                let c = path.curve();
-                let item = NurbsOut {
-                    point: [p.x, p.y, p.z],
-                    degree: c.degree(),
-                    knots: c.knots().to_vec(),
-                    poles: c.poles().iter().map(|x| [x.x, x.y, x.z]).collect(),
-                    weights: c.weights(),
-                    knot_continuity: path
-                        .knots()
-                        .iter()
-                        .map(|k| KnotOut {
-                            knot: k.knot,
-                            u: k.motion_u,
-                            junction: k.junction,
-                            continuity: continuity_name(k.continuity),
-                            tangent_angle: k.tangent_angle,
-                        })
-                        .collect(),
-                    split_segments: path.splits().0,
-                };
-                text.clear();
-                if i > 0 {
-                    text.extend_from_slice(b",\n");
-                }
-                json_line(&item, &mut text)?;
-                out.write_all(&text)?;
             }
             out.write_all(b"\n],\"motion\":")?;
             write_motion(m, out)?;
@@ -624,6 +556,78 @@ pub fn write_export(
             Ok(())
         }
     }
+}
+
+const BEZIER_NOTE: &str = "per point, its path as rational Bézier pieces of degree 6: piece k covers the motion's u in [u0, u1] (segment t in [t0, t1]); weights are the Bernstein coefficients of |q|^2 (all positive: segments whose coefficients are not are split)";
+
+const NURBS_NOTE: &str = "per point, one clamped rational B-spline of degree 6 (full knot vector, poles, positive weights) and the continuity at each interior knot: C1 (homogeneous form C1, knot multiplicity 5), G1 (tangent continuous, multiplicity 6) or C0 (a kink); u is the motion's parameter at the knot";
+
+/// One point's path as rational Bézier pieces: `{"point": …, "pieces": [one per line]}`.
+fn write_bezier_path(
+    m: &RationalMotion,
+    p: &Point3<f64>,
+    out: &mut impl Write,
+) -> Result<(), WriteError> {
+    let mut text = Vec::with_capacity(4096);
+    text.extend_from_slice(b"{\"point\":");
+    json_line(&[p.x, p.y, p.z], &mut text)?;
+    text.extend_from_slice(b",\"pieces\":[\n");
+    out.write_all(&text)?;
+    let mut first = true;
+    for k in 0..m.segment_count() {
+        for piece in m.bezier_pieces(k, *p)? {
+            let b = piece.curve();
+            let numbers = b
+                .control_points
+                .iter()
+                .flat_map(|c| [c.x, c.y, c.z])
+                .chain(b.weights);
+            finite_or_far(p, || format!("segment {k}"), numbers)?;
+            let u0 = k as f64;
+            let item = BezierPieceOut {
+                segment: k,
+                u: [u0 + piece.t[0], u0 + piece.t[1]],
+                t: piece.t,
+                control_points: b.control_points.iter().map(|c| [c.x, c.y, c.z]).collect(),
+                weights: b.weights.to_vec(),
+            };
+            text.clear();
+            if !first {
+                text.extend_from_slice(b",\n");
+            }
+            first = false;
+            json_line(&item, &mut text)?;
+            out.write_all(&text)?;
+        }
+    }
+    out.write_all(b"\n]}")?;
+    Ok(())
+}
+
+/// One point's path as one NURBS, with the continuity at each knot.
+fn nurbs_path(m: &RationalMotion, p: &Point3<f64>) -> Result<NurbsOut, WriteError> {
+    let path = nurbs_of(m, p)?;
+    let c = path.curve();
+    let item = NurbsOut {
+        point: [p.x, p.y, p.z],
+        degree: c.degree(),
+        knots: c.knots().to_vec(),
+        poles: c.poles().iter().map(|x| [x.x, x.y, x.z]).collect(),
+        weights: c.weights(),
+        knot_continuity: path
+            .knots()
+            .iter()
+            .map(|k| KnotOut {
+                knot: k.knot,
+                u: k.motion_u,
+                junction: k.junction,
+                continuity: continuity_name(k.continuity),
+                tangent_angle: k.tangent_angle,
+            })
+            .collect(),
+        split_segments: path.splits().0,
+    };
+    Ok(item)
 }
 
 /// The header object without its closing brace, so that arrays can follow.
