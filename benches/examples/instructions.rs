@@ -4,7 +4,8 @@
 //! `cargo build --profile bench -p rational-motion-benches --example instructions`, then
 //! run `valgrind --tool=callgrind target/release/examples/instructions OP N` for two
 //! iteration counts N₁ < N₂: (I₂ − I₁)/(N₂ − N₁) is the cost of one operation without
-//! the set-up. OP is `spherical_segment`, `translation_deg5` or `motion_pose`.
+//! the set-up. OP is `spherical_segment`, `translation_deg5`, `motion_pose` or
+//! `motion_pose_at_time`.
 
 use rational_motion::{FitOptions, fit};
 use rational_motion_benches::{SEED, SPACING, data};
@@ -50,6 +51,33 @@ fn main() {
                 black_box(m.pose(black_box(u)).unwrap());
             }
         }
-        _ => panic!("usage: instructions spherical_segment|translation_deg5|motion_pose N"),
+        "motion_pose_at_time" => {
+            // the motion of `motion_pose` with the uneven key times of the criterion bench
+            let timed: Vec<rational_motion::Position> = rational_motion_benches::positions(2001)
+                .into_iter()
+                .enumerate()
+                .map(|(l, p)| {
+                    rational_motion::Position::from_quaternion(p.center, p.rotation)
+                        .at_time(l as f64 + 1e-4 * (l * l) as f64)
+                })
+                .collect();
+            let m = fit(
+                &rational_motion::HermiteData::new(&timed).unwrap(),
+                &FitOptions::DEFAULT,
+            )
+            .unwrap();
+            let (a, b) = m.time_range().unwrap();
+            let mut tau = a;
+            for _ in 0..n {
+                tau += 0.618_033_988_749_894_9 * 0.997 * (b - a);
+                if tau >= b {
+                    tau -= b - a;
+                }
+                black_box(m.at_time(black_box(tau)).unwrap());
+            }
+        }
+        _ => panic!(
+            "usage: instructions spherical_segment|translation_deg5|motion_pose|motion_pose_at_time N"
+        ),
     }
 }

@@ -45,6 +45,22 @@ fn key_poses_are_reached_at_their_times_and_the_map_increases() {
             let given = k.rotation.normalize();
             assert!(1.0 - q.coords.dot(&given.coords).abs() < 1e-12);
         }
+        // the pose at a time, found through the map's piece, is the pose at u(τ) (also at
+        // and next to every key time, where the piece changes)
+        let mut taus: Vec<f64> = (0..=3000).map(|j| 6.0 * f64::from(j) / 3000.0).collect();
+        for k in &keys {
+            let t = k.time.unwrap();
+            taus.extend([t, t.next_up().min(6.0), t.next_down().max(0.0)]);
+        }
+        for tau in taus {
+            let (u, _) = m.parameter_at_time(tau).unwrap();
+            let (a, b) = (m.at_time(tau).unwrap(), m.pose(u).unwrap());
+            assert!(
+                (a.translation.vector - b.translation.vector).norm() < 1e-14
+                    && a.rotation.angle_to(&b.rotation) < 1e-14,
+                "exact {exact}: τ = {tau}"
+            );
+        }
         let mut last = -1.0;
         for j in 0..=6000 {
             let (u, du) = m.parameter_at_time(6.0 * f64::from(j) / 6000.0).unwrap();
@@ -122,6 +138,12 @@ fn a_timed_motion_file_is_version_2_and_reads_back() {
     assert!(m.to_json().unwrap().contains("\"version\": 1"));
     let e = m.at_time(1.0).unwrap_err();
     assert!(e.to_string().contains("has no times"), "{e}");
+    // a time map that does not pass u = k at the start of segment k is refused
+    let mut json: serde_json::Value = serde_json::from_str(&text).unwrap();
+    json["time_map"]["u"][2] = serde_json::json!(1.0001);
+    let shifted = serde_json::to_string(&json).unwrap();
+    let e = RationalMotion::from_json(&shifted).unwrap_err();
+    assert!(e.to_string().contains("u = k"), "{e}");
     // a version 1 file that claims a time map is refused
     let forged = text.replacen("\"version\": 2", "\"version\": 1", 1);
     assert!(RationalMotion::from_json(&forged).is_err());

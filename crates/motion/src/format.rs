@@ -764,11 +764,12 @@ impl RationalMotion {
             Some(t) => {
                 let bad = Error::InvalidMotion {
                     segment: 0,
-                    reason: "the time map is not strictly increasing, does not have one time per position, or does not span the motion",
+                    reason: "the time map is not strictly increasing, does not have one time per position, or does not pass through u = k at the start of each segment k",
                 };
+                // u = k at the start of segment k: the map's pieces lie two per segment
                 if t.times.len() != 2 * n + 1
-                    || t.u.first() != Some(&0.0)
-                    || t.u.last() != Some(&(n as f64))
+                    || t.u.len() != 2 * n + 1
+                    || (0..=n).any(|k| t.u[2 * k] != k as f64)
                 {
                     return Err(bad);
                 }

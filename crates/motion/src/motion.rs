@@ -153,7 +153,9 @@ impl RationalMotion {
         }
     }
 
-    /// With a time map (a fit of timed positions, or a version 2 file).
+    /// With a time map (a fit of timed positions, or a version 2 file): one point per
+    /// position, $u_{2k} = k$ (so piece $\ell$ of the map lies on segment $\ell/2$, what
+    /// [`RationalMotion::at_time`] relies on).
     pub(crate) fn with_time_map(mut self, map: TimeMap) -> Self {
         self.time_map = Some(map);
         self
@@ -193,9 +195,22 @@ impl RationalMotion {
     ///
     /// # Errors
     /// As [`RationalMotion::parameter_at_time`].
+    #[inline]
     pub fn at_time(&self, tau: f64) -> Result<Isometry3<f64>, Error> {
         match &self.time_map {
-            Some(map) if tau >= map.range().0 && tau <= map.range().1 => self.pose(map.value(tau)),
+            Some(map) if tau >= map.range().0 && tau <= map.range().1 => {
+                // the map has two pieces per segment (points at k, k + t₂, k + 1), so the
+                // piece names the segment, whose loads then need not wait for u; u lies in
+                // [k, k + 1] up to a rounding error (which the pose extrapolates by), and
+                // u − k is exact (Sterbenz)
+                let (l, u) = map.piece_value(tau);
+                let k = (l / 2).min(self.segments.len().saturating_sub(1));
+                let t = u - k as f64;
+                match self.segments.get(k) {
+                    Some(segment) => Ok(segment.pose(t)),
+                    None => self.pose(u),
+                }
+            }
             _ => self.parameter_at_time(tau).and_then(|(u, _)| self.pose(u)),
         }
     }
