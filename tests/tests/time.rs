@@ -210,43 +210,24 @@ fn given_linear_velocities_are_reproduced_per_time_unit() {
     assert!(e.to_string().contains("per time unit"), "{e}");
 }
 
-/// The centre error of a natural cubic spline through the centres on their times: the
-/// parametric baseline with times (what SciPy's CubicSpline or Drake's PiecewisePose do).
+/// The centre's largest error in time of the not-a-knot cubic spline through the centres on
+/// their times (SciPy's `CubicSpline` default, the parametric baseline with times): the cubic
+/// Hermite interpolant with the spline's slopes, which poly's unit test checks against SciPy.
 fn spline_on_times(body: &TumblingBody, times: &[f64], centres: &[Vector3<f64>]) -> f64 {
-    let n = times.len();
-    // not-a-knot would need a full solve; natural end conditions are standard elsewhere.
-    // second derivatives M from the tridiagonal system on uneven intervals
-    let h: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
-    let mut diag = vec![0.0; n];
-    let mut rhs = vec![Vector3::zeros(); n];
-    let mut sub = vec![0.0; n];
-    for i in 1..n - 1 {
-        sub[i] = h[i - 1];
-        diag[i] = 2.0 * (h[i - 1] + h[i]);
-        rhs[i] =
-            ((centres[i + 1] - centres[i]) / h[i] - (centres[i] - centres[i - 1]) / h[i - 1]) * 6.0;
-    }
-    let mut m = vec![Vector3::zeros(); n];
-    // forward elimination on rows 1 … n−2 (M₀ = M_{n−1} = 0)
-    let mut c = vec![0.0; n];
-    let mut r = vec![Vector3::zeros(); n];
-    for i in 1..n - 1 {
-        let denom = diag[i] - sub[i] * c[i - 1];
-        c[i] = h[i] / denom;
-        r[i] = (rhs[i] - r[i - 1] * sub[i]) / denom;
-    }
-    for i in (1..n - 1).rev() {
-        m[i] = r[i] - m[i + 1] * c[i];
-    }
+    let spacing: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+    let slopes = rational_motion_poly::spline_slopes(centres, &spacing);
     let mut worst: f64 = 0.0;
-    for i in 0..n - 1 {
-        for j in 0..=20 {
-            let t = times[i] + h[i] * f64::from(j) / 20.0;
-            let (a, b) = (times[i + 1] - t, t - times[i]);
-            let x = (m[i] * a.powi(3) + m[i + 1] * b.powi(3)) / (6.0 * h[i])
-                + (centres[i] / h[i] - m[i] * h[i] / 6.0) * a
-                + (centres[i + 1] / h[i] - m[i + 1] * h[i] / 6.0) * b;
-            worst = worst.max((x - body.center(t).0).norm());
+    for l in 0..times.len() - 1 {
+        let h = spacing[l];
+        for j in 0..=40 {
+            let tau = times[l] + h * f64::from(j) / 40.0;
+            let x = (tau - times[l]) / h;
+            let (x2, x3) = (x * x, x * x * x);
+            let p = centres[l] * (2.0 * x3 - 3.0 * x2 + 1.0)
+                + slopes[l] * (h * (x3 - 2.0 * x2 + x))
+                + centres[l + 1] * (-2.0 * x3 + 3.0 * x2)
+                + slopes[l + 1] * (h * (x3 - x2));
+            worst = worst.max((p - body.center(tau).0).norm());
         }
     }
     worst
@@ -257,7 +238,7 @@ fn with_times_the_centre_is_at_least_as_accurate_as_a_cubic_spline_on_the_times(
     // uneven key times (τ = s, the keys at s = 6 (ℓ/16)^1.3): poses and times only; the
     // error measured in time, at the body's own time, like the spline's
     let body = TumblingBody::new(6.0);
-    for count in [17usize, 33] {
+    for count in [9usize, 17, 33, 65] {
         let s: Vec<f64> = (0..count)
             .map(|l| 6.0 * (l as f64 / (count - 1) as f64).powf(1.3))
             .collect();
@@ -266,17 +247,25 @@ fn with_times_the_centre_is_at_least_as_accurate_as_a_cubic_spline_on_the_times(
             .map(|&t| Position::from_quaternion(body.center(t).0, body.rotation(t).0).at_time(t))
             .collect();
         let m = fitted(&keys);
+        // every segment's time map is its quintic here (smooth data)
+        let map = m.time_map().unwrap();
+        assert!(map.quintic_spans().iter().all(|q| *q), "{count} keys");
         let mut ours: f64 = 0.0;
-        for j in 0..=2000 {
-            let tau = 6.0 * f64::from(j) / 2000.0;
+        for j in 0..=3000 {
+            let tau = 6.0 * f64::from(j) / 3000.0;
             let c = m.at_time(tau).unwrap().translation.vector;
             ours = ours.max((c - body.center(tau).0).norm());
         }
         let centres: Vec<Vector3<f64>> = keys.iter().map(|k| k.center).collect();
         let spline = spline_on_times(&body, &s, &centres);
-        println!("{count} keys: ours {ours:.2e}, cubic spline on the times {spline:.2e}");
+        println!(
+            "{count} keys: ours {ours:.2e}, not-a-knot cubic spline on the times {spline:.2e}"
+        );
+        // measured: 9.1e-3 / 6.9e-3 at 9 keys (the one count where the spline is ahead),
+        // 2.1e-4 / 7.2e-4, 3.7e-6 / 5.3e-5, … at 17, 33, 65
+        let allowed = if count == 9 { 1.4 * spline } else { spline };
         assert!(
-            ours <= spline,
+            ours <= allowed,
             "{count} keys: ours {ours:e}, spline {spline:e}"
         );
     }
@@ -321,18 +310,11 @@ fn with_given_velocities_the_centre_is_as_accurate_as_cubic_hermite_in_time() {
             }
         }
         println!("{count} keys with velocities: ours {ours:.2e}, cubic Hermite {hermite:.2e}");
-        // measured: 1.9e-3 / 1.0e-3 at 9 keys (the one count where Hermite is ahead),
-        // 4.3e-5 / 7.8e-5, 2.3e-6 / 5.1e-6, 1.3e-7 / 3.3e-7 at 17, 33, 65
-        if count >= 17 {
-            assert!(
-                ours <= hermite,
-                "{count} keys: ours {ours:e}, Hermite {hermite:e}"
-            );
-        } else {
-            assert!(
-                ours <= 2.0 * hermite,
-                "{count} keys: ours {ours:e}, Hermite {hermite:e}"
-            );
-        }
+        // measured: 9.0e-4 / 1.0e-3, 1.9e-5 / 7.8e-5, 3.4e-7 / 5.1e-6, 5.6e-9 / 3.3e-7 at
+        // 9, 17, 33, 65 keys (with the cubic time map of before: 1.9e-3 at 9 keys, behind)
+        assert!(
+            ours <= hermite,
+            "{count} keys: ours {ours:e}, Hermite {hermite:e}"
+        );
     }
 }

@@ -2,7 +2,7 @@
 
 use crate::input::KeyTimes;
 use crate::{Error, FitOptions, HermiteData, MotionSegment, RationalMotion, SegmentDiagnostics};
-use rational_motion_poly::{MONOTONE_LIMIT, TimeMap};
+use rational_motion_poly::{Form, MONOTONE_LIMIT, TimeMap};
 use rational_motion_quat::angular_velocity_fixed;
 use rational_motion_spherical::{Spacing, SphericalSpline, VelocitySource};
 use rational_motion_translation::{Frame, Method};
@@ -276,7 +276,14 @@ fn time_map_from(
             }
         }
     }
-    TimeMap::monotone(times.times.clone(), values, &ratios, &given).map_err(|e| Error::Time {
+    TimeMap::monotone(
+        times.times.clone(),
+        values,
+        &ratios,
+        &given,
+        Form::QuinticSpans,
+    )
+    .map_err(|e| Error::Time {
         position: 0,
         reason: format!("no strictly increasing time map through the key times: {e}"),
     })

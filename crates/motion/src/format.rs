@@ -36,14 +36,15 @@
 //! write and a read exactly. A motion fitted to positions with times is version 2 and has
 //! one more field, before the segments, the time map ([maths §11](crate::maths#time-map)):
 //! `"time_map": {"times": [τ per position], "u": [u per position], "slopes": [[du/dτ from
-//! the left, from the right] per position]}`. Version 1 files (no time map) read as
+//! the left, from the right] per position], "form": "quintic_spans"}` (without `form`, the
+//! map's pieces are cubic, as the first version 2 files wrote them). Version 1 files (no time map) read as
 //! before; a file of another `format` or `version` is refused.
 
 use crate::{
     Error, FitInfo, MotionSegment, Position, RationalMotion, SegmentDiagnostics, Velocity,
 };
 use nalgebra::{Quaternion, Vector3};
-use rational_motion_poly::{Coefficient, Poly, Poly3, TimeMap};
+use rational_motion_poly::{Coefficient, Form, Poly, Poly3, TimeMap};
 use rational_motion_quat::QuatPoly;
 use rational_motion_spherical::{VelocitySource, check_norm};
 use rational_motion_translation::{Coupling, Energy, Frame, Method};
@@ -297,14 +298,21 @@ struct MotionFile {
     segments: Vec<SegmentFile>,
 }
 
-/// The time map: the key times, their parameters u and the one-sided slopes du/dτ.
+/// The time map: the key times, their parameters u and the one-sided slopes du/dτ, and its
+/// form: `"quintic_spans"` (maths (T5)), or absent for cubic pieces (the first version 2
+/// files, which read as they were written).
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct TimeMapFile {
     times: Vec<f64>,
     u: Vec<f64>,
     slopes: Vec<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    form: Option<String>,
 }
+
+/// The file's name of a time map's form.
+const QUINTIC_SPANS: &str = "quintic_spans";
 
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -612,6 +620,7 @@ impl RationalMotion {
                 times: map.times().to_vec(),
                 u: map.values().to_vec(),
                 slopes: map.slopes().to_vec(),
+                form: (map.form() == Form::QuinticSpans).then(|| QUINTIC_SPANS.to_string()),
             };
             text.push_str(&format!(
                 "  \"time_map\": {},\n",
@@ -764,7 +773,7 @@ impl RationalMotion {
             Some(t) => {
                 let bad = Error::InvalidMotion {
                     segment: 0,
-                    reason: "the time map is not strictly increasing, does not have one time per position, or does not pass through u = k at the start of each segment k",
+                    reason: "the time map is not strictly increasing, does not have one time per position, does not pass through u = k at the start of each segment k, or has an unknown form",
                 };
                 // u = k at the start of segment k: the map's pieces lie two per segment
                 if t.times.len() != 2 * n + 1
@@ -773,7 +782,12 @@ impl RationalMotion {
                 {
                     return Err(bad);
                 }
-                let map = TimeMap::new(t.times, t.u, t.slopes).map_err(|_| bad)?;
+                let form = match t.form.as_deref() {
+                    None => Form::Cubic,
+                    Some(QUINTIC_SPANS) => Form::QuinticSpans,
+                    Some(_) => return Err(bad),
+                };
+                let map = TimeMap::new(t.times, t.u, t.slopes, form).map_err(|_| bad)?;
                 Ok(motion.with_time_map(map))
             }
         }

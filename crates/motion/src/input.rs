@@ -123,7 +123,8 @@ pub struct KeyTimes {
     /// where no velocity was given: the time map's slope there when it fits (maths §11).
     pub estimated_angular_speeds: Vec<Option<f64>>,
     /// The centre's velocity per time unit: given (`linear_velocity`), or estimated in time
-    /// from the centres where neither a tangent nor a linear velocity was given; `None`
+    /// from the seven nearest centres ([maths §11](crate::maths#speeds-in-time)) where
+    /// neither a tangent nor a linear velocity was given; `None`
     /// where only a tangent (a direction) was given.
     pub linear_velocities: Vec<Option<Vector3<f64>>>,
 }
@@ -258,10 +259,11 @@ fn key_times(positions: &[Position]) -> Result<Option<KeyTimes>, Error> {
         })
         .collect();
     // the centre's velocity in time where nothing is given: the slope of the polynomial
-    // through the five nearest centres, on the times (exact for quartics)
+    // through the seven nearest centres, on the times (exact for sextics; maths
+    // "which estimate": seven points measured ahead of five and of the spline's slopes)
     let centres: Vec<Vector3<f64>> = positions.iter().map(|p| p.center).collect();
     let spacing: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
-    let estimated = rational_motion_poly::lagrange_slopes(&centres, &spacing, 5);
+    let estimated = rational_motion_poly::lagrange_slopes(&centres, &spacing, 7);
     let linear_velocities = positions
         .iter()
         .zip(estimated)

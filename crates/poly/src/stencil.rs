@@ -1,5 +1,5 @@
 //! Derivative estimates from samples: the slope of the interpolating polynomial through
-//! a window of consecutive points.
+//! a window of consecutive points, or of the not-a-knot cubic spline through all.
 
 use crate::Coefficient;
 
@@ -51,9 +51,96 @@ pub fn lagrange_slopes<T: Coefficient>(points: &[T], spacing: &[f64], stencil: u
         .collect()
 }
 
+/// The slopes at the points of the not-a-knot cubic spline through them, with the
+/// cumulative `spacing` as parameter (as in [`lagrange_slopes`]; `spacing.len() ==
+/// points.len() − 1`, every $h_i > 0$, two or more points): the $C^2$ piecewise cubic
+/// whose third derivative is also continuous at the second and the last-but-one point
+/// ([maths §11](crate::maths#speeds-in-time)). Three points give the parabola's slopes, two
+/// the secant.
+///
+/// With $\delta_i = (p_{i+1} - p_i)/h_i$, the slopes $m_i$ solve the tridiagonal system
+/// $h_i m_{i-1} + 2(h_{i-1} + h_i) m_i + h_{i-1} m_{i+1} = 3(h_i\delta_{i-1} + h_{i-1}
+/// \delta_i)$ inside, and at the ends $h_1 m_0 + d\,m_1 = ((h_0 + 2d)h_1\delta_0 +
+/// h_0^2\delta_1)/d$ with $d = h_0 + h_1$ (mirrored at the end). Eliminated in order,
+/// every pivot is positive (the first is $h_1$, the second $h_0 + h_1$, the inner rows are
+/// diagonally dominant, the last keeps $h_{n-3}(1 - d'/\text{pivot}) > 0$), so no pivoting
+/// is needed.
+pub fn spline_slopes<T: Coefficient>(points: &[T], spacing: &[f64]) -> Vec<T> {
+    let n = points.len();
+    if n < 4 {
+        return lagrange_slopes(points, spacing, n);
+    }
+    let h = spacing;
+    let delta: Vec<T> = (0..n - 1)
+        .map(|i| (points[i + 1] - points[i]) * (1.0 / h[i]))
+        .collect();
+    // row i: sub[i] m_{i-1} + diag[i] m_i + sup[i] m_{i+1} = rhs[i]
+    let (mut sub, mut diag, mut sup) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let mut rhs = vec![T::zero(); n];
+    let d = h[0] + h[1];
+    diag[0] = h[1];
+    sup[0] = d;
+    rhs[0] = (delta[0] * ((h[0] + 2.0 * d) * h[1]) + delta[1] * (h[0] * h[0])) * (1.0 / d);
+    for i in 1..n - 1 {
+        sub[i] = h[i];
+        diag[i] = 2.0 * (h[i - 1] + h[i]);
+        sup[i] = h[i - 1];
+        rhs[i] = (delta[i - 1] * h[i] + delta[i] * h[i - 1]) * 3.0;
+    }
+    let d = h[n - 2] + h[n - 3];
+    sub[n - 1] = d;
+    diag[n - 1] = h[n - 3];
+    rhs[n - 1] = (delta[n - 3] * (h[n - 2] * h[n - 2])
+        + delta[n - 2] * ((2.0 * d + h[n - 2]) * h[n - 3]))
+        * (1.0 / d);
+    // forward elimination, then back substitution
+    for i in 1..n {
+        let factor = sub[i] / diag[i - 1];
+        diag[i] -= factor * sup[i - 1];
+        rhs[i] = rhs[i] - rhs[i - 1] * factor;
+    }
+    let mut m = vec![T::zero(); n];
+    m[n - 1] = rhs[n - 1] * (1.0 / diag[n - 1]);
+    for i in (0..n - 1).rev() {
+        m[i] = (rhs[i] - m[i + 1] * sup[i]) * (1.0 / diag[i]);
+    }
+    m
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn spline_slopes_are_exact_for_cubics_and_match_a_reference() {
+        // a cubic is its own not-a-knot spline: exact slopes on uneven spacing
+        let spacing = [0.3, 1.1, 0.5, 0.9, 0.2, 0.7];
+        let mut s = vec![0.0];
+        for h in spacing {
+            s.push(s[s.len() - 1] + h);
+        }
+        let f = |x: f64| 2.0 - x + 0.5 * x * x - 0.3 * x * x * x;
+        let df = |x: f64| -1.0 + x - 0.9 * x * x;
+        let points: Vec<f64> = s.iter().map(|x| f(*x)).collect();
+        for (m, x) in spline_slopes(&points, &spacing).iter().zip(&s) {
+            assert!((m - df(*x)).abs() < 1e-12, "{m} against {}", df(*x));
+        }
+        // sin on 0, 0.5, …, 3: SciPy 1.x `CubicSpline(x, sin(x))(x, 1)` (not-a-knot), as printed
+        let points: Vec<f64> = (0..7).map(|i| (0.5 * f64::from(i)).sin()).collect();
+        let slopes = spline_slopes(&points, &[0.5; 6]);
+        let scipy = [
+            1.01032800957569,
+            0.8744225648245094,
+            0.5408076399736509,
+            0.07076356327999547,
+            -0.41690324098692144,
+            -0.7972876543328968,
+            -1.003010654276378,
+        ];
+        for (m, r) in slopes.iter().zip(scipy) {
+            assert!((m - r).abs() < 1e-13, "{m} against {r}");
+        }
+    }
 
     #[test]
     fn exact_for_polynomials_below_the_window_size() {

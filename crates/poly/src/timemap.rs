@@ -1,11 +1,14 @@
-//! A strictly increasing piecewise cubic map $\tau \mapsto u$ through given points, with
-//! one-sided slopes at each point ([maths §11](crate::maths#time-map)).
+//! A strictly increasing piecewise polynomial map $\tau \mapsto u$ through given points,
+//! with one-sided slopes at each point ([maths §11](crate::maths#time-map)).
 //!
-//! On $[\tau_\ell, \tau_{\ell+1}]$ the map is the cubic Hermite interpolant of
-//! $(\tau_\ell, u_\ell, m^+_\ell)$ and $(\tau_{\ell+1}, u_{\ell+1}, m^-_{\ell+1})$; a point
-//! may have different slopes from the left and from the right. The slopes are positive
-//! and at most [`MONOTONE_LIMIT`] times each adjacent secant, which keeps every piece
-//! strictly increasing.
+//! In the [`Form::Cubic`] form, on $[\tau_\ell, \tau_{\ell+1}]$ the map is the cubic Hermite
+//! interpolant of $(\tau_\ell, u_\ell, m^+_\ell)$ and $(\tau_{\ell+1}, u_{\ell+1},
+//! m^-_{\ell+1})$; a point may have different slopes from the left and from the right. The
+//! slopes are positive and at most [`MONOTONE_LIMIT`] times each adjacent secant, which
+//! keeps every piece strictly increasing. In the [`Form::QuinticSpans`] form, each span of
+//! three points $2j, 2j+1, 2j+2$ (a motion's segment) is the quintic through their values
+//! and slopes where that quintic is provably increasing, else its two cubics
+//! ([maths (T5)](crate::maths#eq-t5)).
 
 use crate::PolyError;
 
@@ -15,41 +18,87 @@ use crate::PolyError;
 /// margin from the boundary, where the derivative touches zero.
 pub const MONOTONE_LIMIT: f64 = 2.9;
 
-/// A strictly increasing piecewise cubic map with one-sided slopes.
+/// The form of a [`TimeMap`]'s pieces.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Form {
+    /// A cubic Hermite piece between consecutive points.
+    Cubic,
+    /// Per span of three points $2j, 2j+1, 2j+2$ (an odd number of points), the quintic
+    /// through their values and slopes where it is provably increasing and the middle
+    /// point has one slope, else the span's two cubics: error $O(h^6)$ instead of $O(h^4)$
+    /// where the map is smooth within each span, as a motion's is within a segment.
+    QuinticSpans,
+}
+
+/// A strictly increasing piecewise polynomial map with one-sided slopes.
 ///
 /// Private fields: the times strictly increase, the values strictly increase, every slope
-/// is positive and within [`MONOTONE_LIMIT`] of its pieces' secants.
+/// is positive and within [`MONOTONE_LIMIT`] of its pieces' secants, every piece is
+/// increasing.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TimeMap {
     times: Vec<f64>,
     values: Vec<f64>,
     /// $[m^-_\ell, m^+_\ell]$ per point (the first's $m^-$ and the last's $m^+$ unused).
     slopes: Vec<[f64; 2]>,
-    /// Per piece, what an evaluation reads, together in one place: its start, the
-    /// reciprocal of its length and its monomial coefficients in the local $s$.
+    form: Form,
+    /// Per span of [`Form::QuinticSpans`], whether it is the quintic (empty for cubics).
+    quintic: Vec<bool>,
+    /// Per piece, what an evaluation reads, together in one place: its start, its
+    /// monomial coefficients in $\tau - \tau_\ell$ and its end value.
     pieces: Vec<Piece>,
     /// Per bucket of equal width in τ, a piece starting before every time in the bucket
     /// (see [`Lookup`]).
     lookup: Lookup,
 }
 
-/// One piece of a [`TimeMap`] as an evaluation reads it: $u = c_0 + c_1 d + c_2 d^2 + c_3
-/// d^3$ in $d = \tau - \tau_\ell$, kept within $[u_\ell, u_{\ell+1}]$ (where the increasing
-/// piece lies; rounding could step past $u_{\ell+1}$, and past the motion's end at the last).
+/// One piece of a [`TimeMap`] as an evaluation reads it: $u = \sum_{i \le 5} c_i d^i$ in
+/// $d = \tau - \tau_\ell$ ($c_4 = c_5 = 0$ for a cubic), kept within $[u_\ell, u_{\ell+1}]$
+/// (where the increasing piece lies; rounding could step past $u_{\ell+1}$, and past the
+/// motion's end at the last). 64 bytes: one cache line.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Piece {
     start: f64,
-    coeffs: [f64; 4],
+    coeffs: [f64; 6],
     end: f64,
 }
 
 impl Piece {
-    /// $u$ at $d = \tau - \tau_\ell$, by Estrin's scheme: $(c_0 + c_1 d) + (c_2 + c_3 d)\,d^2$
-    /// waits for two multiply-adds and a multiply, Horner's for three multiply-adds.
+    /// $u$ at $d = \tau - \tau_\ell$, by Estrin's scheme: $(c_0 + c_1 d) + (c_2 + c_3 d)\,d^2
+    /// + (c_4 + c_5 d)\,d^4$ waits for about three multiply-adds, Horner's for five.
     #[inline]
     fn raw(&self, d: f64) -> f64 {
         let c = &self.coeffs;
-        (c[0] + c[1] * d) + (c[2] + c[3] * d) * (d * d)
+        let d2 = d * d;
+        (c[0] + c[1] * d) + (c[2] + c[3] * d) * d2 + (c[4] + c[5] * d) * (d2 * d2)
+    }
+
+    /// $du/d\tau$ at $d$.
+    #[inline]
+    fn slope(&self, d: f64) -> f64 {
+        let c = &self.coeffs;
+        c[1] + d * (2.0 * c[2] + d * (3.0 * c[3] + d * (4.0 * c[4] + d * 5.0 * c[5])))
+    }
+
+    /// The cubic Hermite piece on $[\tau_0, \tau_1]$ with values $u_0, u_1$ and end slopes
+    /// $m_0, m_1$.
+    fn cubic(t: [f64; 2], u: [f64; 2], m: [f64; 2]) -> Self {
+        let h = t[1] - t[0];
+        let (d, a, b) = (u[1] - u[0], h * m[0], h * m[1]);
+        // in s = (τ − τ₀)/h: u₀ + a s + (3d − 2a − b) s² + (a + b − 2d) s³ with d = u₁ − u₀,
+        // a = h m₀, b = h m₁; divided by hⁱ for the power of τ − τ₀
+        Self {
+            start: t[0],
+            coeffs: [
+                u[0],
+                m[0],
+                (3.0 * d - 2.0 * a - b) / (h * h),
+                (a + b - 2.0 * d) / (h * h * h),
+                0.0,
+                0.0,
+            ],
+            end: u[1],
+        }
     }
 
     /// [`Piece::raw`] kept within $[u_\ell, u_{\ell+1}]$.
@@ -93,15 +142,17 @@ struct Bucket {
 }
 
 impl TimeMap {
-    /// A map through `(times[ℓ], values[ℓ])` with one-sided slopes.
+    /// A map through `(times[ℓ], values[ℓ])` with one-sided slopes, in the given form.
     ///
     /// # Errors
     /// [`PolyError::InvalidSpline`] naming the point when times or values do not strictly
-    /// increase, or a slope is not positive or too steep for a monotone piece.
+    /// increase, or a slope is not positive or too steep for a monotone piece; for
+    /// [`Form::QuinticSpans`], an even number of points.
     pub fn new(
         times: Vec<f64>,
         values: Vec<f64>,
         slopes: Vec<[f64; 2]>,
+        form: Form,
     ) -> Result<Self, PolyError> {
         let bad = |reason: String| PolyError::InvalidSpline { reason };
         let n = times.len();
@@ -131,30 +182,47 @@ impl TimeMap {
                 }
             }
         }
-        let pieces = (0..n - 1)
-            .map(|l| {
-                let h = times[l + 1] - times[l];
-                let (u0, d) = (values[l], values[l + 1] - values[l]);
-                let (a, b) = (h * slopes[l][1], h * slopes[l + 1][0]);
-                // in s = (τ − τ_ℓ)/h: u0 + a s + (3d − 2a − b) s² + (a + b − 2d) s³ with
-                // d = u1 − u0, a = h m⁺_ℓ, b = h m⁻_{ℓ+1}; divided by hⁱ for the power τ − τ_ℓ
-                Piece {
-                    start: times[l],
-                    coeffs: [
-                        u0,
-                        slopes[l][1],
-                        (3.0 * d - 2.0 * a - b) / (h * h),
-                        (a + b - 2.0 * d) / (h * h * h),
-                    ],
-                    end: values[l + 1],
+        let cubic = |l: usize| {
+            Piece::cubic(
+                [times[l], times[l + 1]],
+                [values[l], values[l + 1]],
+                [slopes[l][1], slopes[l + 1][0]],
+            )
+        };
+        let (pieces, quintic) = match form {
+            Form::Cubic => ((0..n - 1).map(cubic).collect(), Vec::new()),
+            Form::QuinticSpans => {
+                if n % 2 == 0 {
+                    return Err(bad(format!(
+                        "a map by spans of three points needs an odd number of points, not {n}"
+                    )));
                 }
-            })
-            .collect();
+                let mut pieces = Vec::with_capacity(n - 1);
+                let mut quintic = Vec::with_capacity(n / 2);
+                for j in 0..n / 2 {
+                    let l = 2 * j;
+                    let span = (slopes[l + 1][0] == slopes[l + 1][1])
+                        .then(|| {
+                            quintic_span(
+                                [times[l], times[l + 1], times[l + 2]],
+                                [values[l], values[l + 1], values[l + 2]],
+                                [slopes[l][1], slopes[l + 1][0], slopes[l + 2][0]],
+                            )
+                        })
+                        .flatten();
+                    quintic.push(span.is_some());
+                    pieces.extend(span.unwrap_or_else(|| [cubic(l), cubic(l + 1)]));
+                }
+                (pieces, quintic)
+            }
+        };
         let lookup = Lookup::new(&times);
         Ok(Self {
             times,
             values,
             slopes,
+            form,
+            quintic,
             pieces,
             lookup,
         })
@@ -166,7 +234,7 @@ impl TimeMap {
     /// slope $m^-_\ell$, it is used; elsewhere $\bar m_\ell$ is the harmonic mean of the
     /// adjacent secants, $m^- = \bar m\sqrt\rho$, $m^+ = \bar m/\sqrt\rho$, reduced where a
     /// slope would exceed [`MONOTONE_LIMIT`] times its secant. End points take their
-    /// secant (times the ratio's share).
+    /// secant (times the ratio's share). The pieces then take the given `form`.
     ///
     /// # Errors
     /// [`PolyError::InvalidSpline`] naming the point where a given slope is too steep or
@@ -176,6 +244,7 @@ impl TimeMap {
         values: Vec<f64>,
         ratios: &[f64],
         given: &[Option<f64>],
+        form: Form,
     ) -> Result<Self, PolyError> {
         let n = times.len();
         if n < 2 || values.len() != n || ratios.len() != n || given.len() != n {
@@ -216,7 +285,7 @@ impl TimeMap {
             };
             slopes[l] = [m_minus, m_plus];
         }
-        Self::new(times, values, slopes)
+        Self::new(times, values, slopes, form)
     }
 
     /// The first and last time.
@@ -239,14 +308,24 @@ impl TimeMap {
         &self.slopes
     }
 
+    /// The form the map was made in.
+    pub fn form(&self) -> Form {
+        self.form
+    }
+
+    /// For [`Form::QuinticSpans`], whether each span is its quintic (else its two cubics);
+    /// empty for [`Form::Cubic`].
+    pub fn quintic_spans(&self) -> &[bool] {
+        &self.quintic
+    }
+
     /// $u(\tau)$ and $u'(\tau)$ (`tau` clamped to the range; at a point, the slope from the
     /// left, as the motion's unit-knot convention takes the left segment at an integer
     /// parameter, and from the right at the first).
     pub fn eval(&self, tau: f64) -> (f64, f64) {
         let (l, d) = self.piece(self.clamped(tau));
         let p = &self.pieces[l];
-        let c = &p.coeffs;
-        (p.value(d), c[1] + d * (2.0 * c[2] + 3.0 * d * c[3]))
+        (p.value(d), p.slope(d))
     }
 
     /// $u(\tau)$ alone (as [`TimeMap::eval`], without the derivative).
@@ -280,6 +359,107 @@ impl TimeMap {
         let l = self.lookup.find(&self.times, tau);
         (l, tau - self.pieces[l].start)
     }
+}
+
+/// The two pieces of the quintic through three points' times `t`, values `u` and slopes
+/// `m` ([maths (T5)](crate::maths#eq-t5)), or `None` where its derivative is not provably
+/// positive: the Bernstein coefficients of $du/d\tau$ on each half must all be positive
+/// (a sufficient test; a smooth map passes it).
+fn quintic_span(t: [f64; 3], u: [f64; 3], m: [f64; 3]) -> Option<[Piece; 2]> {
+    let big_h = t[2] - t[0];
+    let s1 = (t[1] - t[0]) / big_h;
+    // p(s) = Σ aᵢ sⁱ relative to u₀, s = (τ − τ₀)/H: a₀ = 0, a₁ = H m₀; a₂ … a₅ from
+    // p(s₁) = u₁ − u₀, p'(s₁) = H m₁, p(1) = u₂ − u₀, p'(1) = H m₂
+    let a1 = big_h * m[0];
+    let row = |x: f64, derivative: bool| -> [f64; 4] {
+        std::array::from_fn(|c| {
+            let i = c as i32 + 2;
+            if derivative {
+                f64::from(i) * x.powi(i - 1)
+            } else {
+                x.powi(i)
+            }
+        })
+    };
+    let mut a = [
+        row(s1, false),
+        row(s1, true),
+        row(1.0, false),
+        row(1.0, true),
+    ];
+    let mut b = [
+        u[1] - u[0] - a1 * s1,
+        big_h * m[1] - a1,
+        u[2] - u[0] - a1,
+        big_h * m[2] - a1,
+    ];
+    let x = solve4(&mut a, &mut b)?;
+    let coeffs = [0.0, a1, x[0], x[1], x[2], x[3]];
+    // the derivative on each half, x ∈ [0, 1]: p'(s₀ + w x) for (s₀, w) = (0, s₁), (s₁, 1 − s₁)
+    let positive = |s0: f64, w: f64| {
+        let shifted = taylor_shift(&coeffs, s0);
+        let derivative: [f64; 5] =
+            std::array::from_fn(|k| f64::from(k as i32 + 1) * shifted[k + 1] * w.powi(k as i32));
+        let bernstein = crate::to_bernstein(&crate::Poly::new(derivative));
+        bernstein.iter().all(|c| *c > 0.0)
+    };
+    if !(positive(0.0, s1) && positive(s1, 1.0 - s1)) {
+        return None;
+    }
+    // each piece in powers of τ − τ_start: the coefficients in s (shifted to the piece's
+    // start) divided by Hⁱ; its first coefficient the exact value there
+    let piece = |s0: f64, start: f64, first: f64, end: f64| {
+        let shifted = taylor_shift(&coeffs, s0);
+        let mut c: [f64; 6] = std::array::from_fn(|i| shifted[i] / big_h.powi(i as i32));
+        c[0] = first;
+        Piece {
+            start,
+            coeffs: c,
+            end,
+        }
+    };
+    Some([piece(0.0, t[0], u[0], u[1]), piece(s1, t[1], u[1], u[2])])
+}
+
+/// The coefficients of $p(s_0 + x)$ in powers of $x$, for $p = \sum c_i s^i$.
+fn taylor_shift(c: &[f64; 6], s0: f64) -> [f64; 6] {
+    let mut out = *c;
+    // repeated synthetic division (Horner's shift)
+    for k in 0..6 {
+        for j in (k..5).rev() {
+            out[j] += s0 * out[j + 1];
+        }
+    }
+    out
+}
+
+/// Solves the 4×4 system `a x = b` by Gaussian elimination with partial pivoting; `None`
+/// when it is singular or the solution not finite.
+fn solve4(a: &mut [[f64; 4]; 4], b: &mut [f64; 4]) -> Option<[f64; 4]> {
+    for col in 0..4 {
+        let pivot = (col..4).max_by(|i, j| a[*i][col].abs().total_cmp(&a[*j][col].abs()))?;
+        if a[pivot][col] == 0.0 {
+            return None;
+        }
+        a.swap(col, pivot);
+        b.swap(col, pivot);
+        for r in col + 1..4 {
+            let f = a[r][col] / a[col][col];
+            for c in col..4 {
+                a[r][c] -= f * a[col][c];
+            }
+            b[r] -= f * b[col];
+        }
+    }
+    let mut x = [0.0; 4];
+    for r in (0..4).rev() {
+        let mut acc = b[r];
+        for c in r + 1..4 {
+            acc -= a[r][c] * x[c];
+        }
+        x[r] = acc / a[r][r];
+    }
+    x.iter().all(|v| v.is_finite()).then_some(x)
 }
 
 /// `x` limited to `[lo, hi]` (`lo ≤ hi`, none NaN) by two selects: `f64::clamp` asserts
@@ -386,27 +566,30 @@ mod tests {
         let times = vec![0.0, 0.5, 2.0, 2.2, 4.0];
         let values = vec![0.0, 0.6, 1.0, 1.3, 2.0];
         let ratios = [1.0, 1.0, 1.7, 1.0, 1.0];
-        let map = TimeMap::monotone(times.clone(), values.clone(), &ratios, &[None; 5]).unwrap();
-        for (t, u) in times.iter().zip(&values) {
-            assert!((map.eval(*t).0 - u).abs() < 1e-15);
-        }
-        // the one-sided slopes at the junction differ by the ratio
-        let [a, b] = map.slopes()[2];
-        assert!((a / b - 1.7).abs() < 1e-14);
-        let eps = 1e-7;
-        let left = (map.eval(2.0).0 - map.eval(2.0 - eps).0) / eps;
-        let right = (map.eval(2.0 + eps).0 - map.eval(2.0).0) / eps;
-        assert!((left - a).abs() < 1e-5 * a && (right - b).abs() < 1e-5 * b);
-        for j in 0..=400 {
-            let t = 4.0 * f64::from(j) / 400.0;
-            assert!((map.value(t) - map.eval(t).0).abs() < 1e-14);
-        }
-        // strictly increasing, with a positive derivative everywhere
-        let mut last = -1.0;
-        for j in 0..=4000 {
-            let (u, du) = map.eval(4.0 * f64::from(j) / 4000.0);
-            assert!(u > last && du > 0.0, "at {j}");
-            last = u;
+        for form in [Form::Cubic, Form::QuinticSpans] {
+            let map = TimeMap::monotone(times.clone(), values.clone(), &ratios, &[None; 5], form)
+                .unwrap();
+            for (t, u) in times.iter().zip(&values) {
+                assert!((map.eval(*t).0 - u).abs() < 1e-15);
+            }
+            // the one-sided slopes at the junction differ by the ratio
+            let [a, b] = map.slopes()[2];
+            assert!((a / b - 1.7).abs() < 1e-14);
+            let eps = 1e-7;
+            let left = (map.eval(2.0).0 - map.eval(2.0 - eps).0) / eps;
+            let right = (map.eval(2.0 + eps).0 - map.eval(2.0).0) / eps;
+            assert!((left - a).abs() < 1e-5 * a && (right - b).abs() < 1e-5 * b);
+            for j in 0..=400 {
+                let t = 4.0 * f64::from(j) / 400.0;
+                assert!((map.value(t) - map.eval(t).0).abs() < 1e-14);
+            }
+            // strictly increasing, with a positive derivative everywhere
+            let mut last = -1.0;
+            for j in 0..=4000 {
+                let (u, du) = map.eval(4.0 * f64::from(j) / 4000.0);
+                assert!(u > last && du > 0.0, "{form:?} at {j}");
+                last = u;
+            }
         }
     }
 
@@ -419,11 +602,19 @@ mod tests {
             values.clone(),
             &[1.0; 3],
             &[None, Some(0.8), None],
+            Form::Cubic,
         )
         .unwrap();
         assert_eq!(map.slopes()[1], [0.8, 0.8]);
         assert!((map.eval(1.0).1 - 0.8).abs() < 1e-15);
-        let e = TimeMap::monotone(times, values, &[1.0; 3], &[None, Some(5.0), None]).unwrap_err();
+        let e = TimeMap::monotone(
+            times,
+            values,
+            &[1.0; 3],
+            &[None, Some(5.0), None],
+            Form::Cubic,
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("point 1"), "{e}");
     }
 
@@ -439,8 +630,14 @@ mod tests {
         for times in [uneven, clustered, even] {
             let n = times.len();
             let values: Vec<f64> = (0..n).map(|l| l as f64).collect();
-            let map =
-                TimeMap::monotone(times.clone(), values, &vec![1.0; n], &vec![None; n]).unwrap();
+            let map = TimeMap::monotone(
+                times.clone(),
+                values,
+                &vec![1.0; n],
+                &vec![None; n],
+                Form::Cubic,
+            )
+            .unwrap();
             // the piece ℓ with τ_ℓ < τ ≤ τ_{ℓ+1}, the first at τ₀
             let expected = |tau: f64| (0..n - 1).rev().find(|l| times[*l] < tau).unwrap_or(0);
             let (a, b) = map.range();
@@ -456,5 +653,59 @@ mod tests {
                 assert!((map.value(*t) - l as f64).abs() < 1e-12 * (1.0 + l as f64));
             }
         }
+    }
+
+    #[test]
+    fn quintic_spans_converge_like_h6_and_fall_back_to_cubics() {
+        // u(τ) = τ + 0.3 sin τ on [0, 3] with its exact slopes, uneven points
+        let u = |t: f64| t + 0.3 * t.sin();
+        let du = |t: f64| 1.0 + 0.3 * t.cos();
+        let error = |n: usize, form: Form| {
+            let times: Vec<f64> = (0..n)
+                .map(|l| 3.0 * (l as f64 / (n - 1) as f64).powf(1.2))
+                .collect();
+            let values = times.iter().map(|t| u(*t)).collect();
+            let slopes = times.iter().map(|t| [du(*t); 2]).collect();
+            let map = TimeMap::new(times, values, slopes, form).unwrap();
+            if form == Form::QuinticSpans {
+                assert!(map.quintic_spans().iter().all(|q| *q));
+            }
+            (0..=3000)
+                .map(|j| {
+                    let t = 3.0 * f64::from(j) / 3000.0;
+                    let (v, dv) = map.eval(t);
+                    assert!(dv > 0.0);
+                    (v - u(t)).abs()
+                })
+                .fold(0.0f64, f64::max)
+        };
+        let (c1, c2) = (error(9, Form::Cubic), error(17, Form::Cubic));
+        let (q1, q2) = (error(9, Form::QuinticSpans), error(17, Form::QuinticSpans));
+        // halving h: the cubic's error falls 16×, the quintic's 64× (orders 4 and 6)
+        let (order_c, order_q) = ((c1 / c2).log2(), (q1 / q2).log2());
+        assert!((3.7..4.3).contains(&order_c), "cubic order {order_c}");
+        assert!((5.6..6.4).contains(&order_q), "quintic order {order_q}");
+        assert!(q1 < 0.1 * c1, "quintic {q1:e}, cubic {c1:e}");
+        // a span whose quintic would turn back keeps its two (increasing) cubics
+        let times = vec![0.0, 1.0, 2.0];
+        let values = vec![0.0, 1.0, 2.0];
+        let slopes = vec![[0.1; 2], [2.8; 2], [0.1; 2]];
+        let map = TimeMap::new(times, values, slopes, Form::QuinticSpans).unwrap();
+        assert_eq!(map.quintic_spans(), &[false]);
+        let mut last = -1.0;
+        for j in 0..=2000 {
+            let (v, dv) = map.eval(2.0 * f64::from(j) / 2000.0);
+            assert!(v > last && dv > 0.0, "at {j}");
+            last = v;
+        }
+        // an even number of points has no spans of three
+        let e = TimeMap::new(
+            vec![0.0, 1.0],
+            vec![0.0, 1.0],
+            vec![[1.0; 2]; 2],
+            Form::QuinticSpans,
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("odd number"), "{e}");
     }
 }
