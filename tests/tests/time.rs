@@ -2,7 +2,7 @@
 //! position, given angular velocities reproduced per time unit, and the version 2 file.
 
 use nalgebra::{Point3, Vector3};
-use rational_motion::{Error, FitOptions, HermiteData, Position, RationalMotion, fit};
+use rational_motion::{Error, FitOptions, HermiteData, Method, Position, RationalMotion, fit};
 use rational_motion_testkit::TumblingBody;
 
 /// Keys of a tumbling body at 17 parameters s, with times τ = s (so the body's velocity
@@ -208,6 +208,70 @@ fn given_linear_velocities_are_reproduced_per_time_unit() {
     let untimed: Vec<Position> = keys.iter().map(|k| Position { time: None, ..*k }).collect();
     let e = HermiteData::new(&untimed).unwrap_err();
     assert!(e.to_string().contains("per time unit"), "{e}");
+}
+
+#[test]
+fn beta_from_the_speeds_is_a_named_method() {
+    // the default with times and speeds is method (e), recorded with its β; asking for it
+    // gives the same motion, which a motion file reproduces
+    let (body, keys) = timed(false);
+    let m = fitted(&keys);
+    let Method::Speeds(Some(betas)) = &m.info().method else {
+        panic!("recorded {:?}", m.info().method)
+    };
+    assert_eq!(betas.len(), keys.len());
+    assert!(betas.iter().all(|b| *b > 0.0 && b.is_finite()));
+    let data = HermiteData::new(&keys).unwrap();
+    let asked = fit(
+        &data,
+        &FitOptions::DEFAULT.with_method(Method::Speeds(None)),
+    )
+    .unwrap();
+    assert_eq!(asked, m);
+    let text = m.to_json().unwrap();
+    assert!(text.contains("\"method\": \"speeds\""));
+    assert_eq!(RationalMotion::from_json(&text).unwrap(), m);
+    // (T4): the centre's velocity in time at each key is its seven-point estimate, which
+    // on this smooth body is close to the true velocity
+    let times = data.times().unwrap();
+    for (l, k) in keys.iter().enumerate() {
+        let tau = k.time.unwrap();
+        let v = m.state_at_time(tau).unwrap().linear_velocity;
+        let estimate = times.linear_velocities[l].unwrap();
+        assert!(
+            (v - estimate).norm() < 1e-9 * estimate.norm(),
+            "position {l}"
+        );
+        assert!(
+            (v - body.center(tau).1).norm() < 2e-2 * estimate.norm(),
+            "position {l}"
+        );
+    }
+    // without times there are no speeds to take β from: a typed error saying what to do
+    let untimed: Vec<Position> = keys.iter().map(|k| Position { time: None, ..*k }).collect();
+    let e = fit(
+        &HermiteData::new(&untimed).unwrap(),
+        &FitOptions::DEFAULT.with_method(Method::Speeds(None)),
+    )
+    .unwrap_err();
+    assert!(
+        matches!(e, Error::NoTime(_)) && e.to_string().contains("needs key times"),
+        "{e}"
+    );
+    // nor in the translational part alone, which has no times
+    let spline = rational_motion::spherical::SphericalSpline::fit_with(
+        data.rotations(),
+        &rational_motion::spherical::Spacing::of_rotations(data.rotations().rotations()),
+        FitOptions::DEFAULT.mode,
+    )
+    .unwrap();
+    let e = rational_motion::translation::fit(
+        &spline,
+        data.centres(),
+        &FitOptions::DEFAULT.with_method(Method::Speeds(None)),
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("needs the key times"), "{e}");
 }
 
 /// The centre's largest error in time of the not-a-knot cubic spline through the centres on

@@ -123,6 +123,10 @@ fn method(m: MethodArg, beta: Option<Vec<f64>>, coupled: bool) -> Result<Method,
             "--coupled does not apply to --method natural: its β are per position, so every body point moves G¹ already".into(),
         )),
         (MethodArg::Fixed, beta, false) => Ok(Method::FixedBeta(beta)),
+        (MethodArg::Speeds, None, false) => Ok(Method::Speeds(None)),
+        (MethodArg::Speeds, None, true) => Err(CliError::Usage(
+            "--coupled does not apply to --method speeds: its β are per position, so every body point moves G¹ already".into(),
+        )),
         (MethodArg::Fixed, _, true) => Err(CliError::Usage(
             "--coupled does not apply to --method fixed: fixed β are per position, so every body point moves G¹ already".into(),
         )),

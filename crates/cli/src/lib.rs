@@ -59,6 +59,8 @@ enum MethodArg {
     Deg5,
     /// (d) w of degree 6, β and w″(t₂) minimising the energy
     Deg6,
+    /// (e) β from the centre's speeds per time unit (given linear velocities, or estimated in time), w of degree 5; needs times (the default does this when positions have times)
+    Speeds,
 }
 
 /// `--format` of `export`.

@@ -775,6 +775,39 @@ fn sample_by_time_with_velocities() {
     let o = ratmotion(&["sample", p(&untimed), "--per-segment", "2", "--velocities"]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).starts_with("u,cx,cy,cz,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz\n"));
+    // --method speeds: recorded by name with its β; without times, refused with the reason
+    let speeds = d.join("speeds.motion.json");
+    let o = ratmotion(&["fit", p(&input), "-o", p(&speeds), "--method", "speeds"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let file: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&speeds).unwrap()).unwrap();
+    assert_eq!(file["method"], "speeds");
+    let o = ratmotion(&[
+        "fit",
+        p(&five_positions_file(&d)),
+        "-o",
+        p(&d.join("x.json")),
+        "--method",
+        "speeds",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("needs key times"), "{}", stderr(&o));
+    assert!(!d.join("x.json").exists());
+    let o = ratmotion(&[
+        "fit",
+        p(&input),
+        "-o",
+        p(&speeds),
+        "--method",
+        "speeds",
+        "--coupled",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("--coupled does not apply"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]

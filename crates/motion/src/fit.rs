@@ -36,14 +36,21 @@ pub struct FitInfo {
 /// systems, β ≤ 0 in strict mode), each naming the segment or position.
 pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, Error> {
     let spline = SphericalSpline::fit_with(data.rotations(), &spacing(data), options.mode)?;
-    let translation = match data.times() {
-        Some(times)
-            if matches!(options.method, Method::Natural)
-                && times
-                    .linear_velocities
-                    .iter()
-                    .flatten()
-                    .any(|v| v.norm() > 0.0) =>
+    // β from the speeds (method (e)): asked for, or the default's choice where the
+    // positions have times and some speed
+    let translation = match (data.times(), &options.method) {
+        (Some(times), Method::Speeds(None)) => speeds_fit(&spline, data, times, options)?,
+        (None, Method::Speeds(None)) => {
+            return Err(Error::NoTime(
+                "β from the speeds (method speeds) needs key times: give every position a \"time\", or use another method".into(),
+            ));
+        }
+        (Some(times), Method::Natural)
+            if times
+                .linear_velocities
+                .iter()
+                .flatten()
+                .any(|v| v.norm() > 0.0) =>
         {
             speeds_fit(&spline, data, times, options)?
         }
@@ -62,15 +69,18 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         let s = [sources[2 * k], sources[2 * k + 1], sources[2 * k + 2]];
         diagnostics.push(SegmentDiagnostics::new(sph, s, tr));
     }
-    // the β of the fixed method, one per position, so that the record is complete
+    // the β of the fixed and speeds methods, one per position, so that the record is
+    // complete
+    let betas = || -> Vec<f64> {
+        diagnostics
+            .iter()
+            .flat_map(|d| [d.beta[0], d.beta[1]])
+            .chain(diagnostics.last().map(|d| d.beta[2]))
+            .collect()
+    };
     let method = match translation.method {
-        Method::FixedBeta(_) => Method::FixedBeta(Some(
-            diagnostics
-                .iter()
-                .flat_map(|d| [d.beta[0], d.beta[1]])
-                .chain(diagnostics.last().map(|d| d.beta[2]))
-                .collect(),
-        )),
+        Method::FixedBeta(_) => Method::FixedBeta(Some(betas())),
+        Method::Speeds(_) => Method::Speeds(Some(betas())),
         other => other,
     };
     let motion = RationalMotion::from_parts(
@@ -94,10 +104,11 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
     }
 }
 
-/// β from the speeds (maths §11, speeds): with times, where the centre's velocity is given
-/// or estimated in time, $\beta_\ell = \lvert v_\ell\rvert / (\varphi_\ell\, m_\ell)$ with the time
-/// map's slope $m_\ell$, so that $c'(u)\,u'(\tau) = v_\ell$; the other positions keep the
-/// natural β. The translational part is then the fixed-β fit with these β.
+/// β from the speeds, method (e) ([maths (T4)](crate::maths#speeds)): with times, where the
+/// centre's velocity is given or estimated in time, $\beta_\ell = \lvert v_\ell\rvert /
+/// (\varphi_\ell\, m_\ell)$ with the time map's slope $m_\ell$, so that $c'(u)\,u'(\tau) = v_\ell$;
+/// the other positions keep the natural β. The translational part is then fitted with
+/// [`Method::Speeds`] and these β (as (a)).
 fn speeds_fit(
     spline: &SphericalSpline,
     data: &HermiteData,
@@ -105,7 +116,11 @@ fn speeds_fit(
     options: &FitOptions,
 ) -> Result<rational_motion_translation::TranslationalPart, Error> {
     let map = time_map_from_spline(spline, times)?;
-    let natural = rational_motion_translation::fit(spline, data.centres(), options)?;
+    let natural = rational_motion_translation::fit(
+        spline,
+        data.centres(),
+        &options.clone().with_method(Method::Natural),
+    )?;
     let n = spline.segment_count();
     let segs = spline.segments();
     let mut betas: Vec<f64> = natural
@@ -134,7 +149,7 @@ fn speeds_fit(
         }
     }
     debug_assert_eq!(betas.len(), 2 * n + 1);
-    let fixed = options.clone().with_method(Method::FixedBeta(Some(betas)));
+    let fixed = options.clone().with_method(Method::Speeds(Some(betas)));
     Ok(rational_motion_translation::fit(
         spline,
         data.centres(),

@@ -502,18 +502,21 @@ fn method_from_file(
         "coupled" => Coupling::Coupled,
         _ => return None,
     };
+    // one β per position, as the segments' diagnostics hold them
+    let betas = || {
+        diagnostics
+            .iter()
+            .flat_map(|d| [d.beta[0], d.beta[1]])
+            .chain(diagnostics.last().map(|d| d.beta[2]))
+            .collect()
+    };
     Some(match method {
-        "fixed" => Method::FixedBeta(Some(
-            diagnostics
-                .iter()
-                .flat_map(|d| [d.beta[0], d.beta[1]])
-                .chain(diagnostics.last().map(|d| d.beta[2]))
-                .collect(),
-        )),
+        "fixed" => Method::FixedBeta(Some(betas())),
         "deg4" => Method::Degree4,
         "deg5" => Method::Degree5(coupling),
         "deg6" => Method::Degree6(coupling),
         "natural" => Method::Natural,
+        "speeds" => Method::Speeds(Some(betas())),
         _ => return None,
     })
 }

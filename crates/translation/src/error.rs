@@ -46,6 +46,12 @@ pub enum OptionsError {
         /// The value given.
         tolerance: f64,
     },
+    /// [`Method::Speeds`](crate::Method::Speeds) without its β: the translational part
+    /// alone has no key times to take them from.
+    #[error(
+        "β from the speeds needs the key times: fit timed positions with the facade's fit, which computes the β, or give one β per position"
+    )]
+    SpeedsWithoutBeta,
 }
 
 /// The linear system a singularity was found in.

@@ -5,8 +5,8 @@ use crate::coupled::solve_coupled;
 use crate::family::{Family, QUINTIC, SEXTIC};
 use crate::solve::build_member;
 use crate::{
-    CentreKeys, Coupling, Energy, FitOptions, Method, SegmentError, SegmentInput, SegmentMethod,
-    Settings, TranslationError, TranslationalSegment, solve_segment,
+    CentreKeys, Coupling, Energy, FitOptions, Method, OptionsError, SegmentError, SegmentInput,
+    SegmentMethod, Settings, TranslationError, TranslationalSegment, solve_segment,
 };
 use nalgebra::Vector3;
 use rational_motion_poly::lagrange_slopes;
@@ -187,12 +187,14 @@ pub fn fit(
         method => {
             let beta = match method {
                 Method::FixedBeta(given) => fixed_beta(given.as_ref(), positions)?,
+                Method::Speeds(Some(given)) => fixed_beta(Some(given), positions)?,
+                Method::Speeds(None) => return Err(OptionsError::SpeedsWithoutBeta.into()),
                 Method::Natural => natural_beta(spline, centres),
                 _ => Vec::new(),
             };
             map_pieces(inputs.len(), |k| {
                 let m = match method {
-                    Method::FixedBeta(_) | Method::Natural => {
+                    Method::FixedBeta(_) | Method::Natural | Method::Speeds(_) => {
                         SegmentMethod::FixedBeta([beta[2 * k], beta[2 * k + 1], beta[2 * k + 2]])
                     }
                     Method::Degree4 => SegmentMethod::Degree4,
@@ -224,8 +226,9 @@ pub fn fit(
         })
         .collect();
     let mut nonpositive_beta = Vec::new();
-    // Only fixed β are known positive (checked above); every other method may give β ≤ 0.
-    if !matches!(options.method, Method::FixedBeta(_)) {
+    // Only given β (fixed, or from speeds) are known positive (checked above); every other
+    // method may give β ≤ 0.
+    if !matches!(options.method, Method::FixedBeta(_) | Method::Speeds(_)) {
         for (k, s) in segments.iter().enumerate() {
             for (i, (b, reversed)) in s.beta.iter().zip(s.nonpositive_beta()).enumerate() {
                 if reversed {

@@ -47,6 +47,7 @@
 //! | [`Method::Degree4`] [(b)](crate::maths#eq-9) | degree 4 | forced by (9) | lowest degree; β may come out ≤ 0 (reported per position; refused in strict mode) |
 //! | [`Method::Degree5`] [(c)](crate::maths#eq-10) | degree 5 | minimise $E$: $D\beta = g$ (10) | the source's choice: the fairest degree-5 path |
 //! | [`Method::Degree6`] [(d)](crate::maths#eq-11) | degree 6 | minimise $E$ over β and $e = w''(t_2)$: (11) | lowest energy |
+//! | [`Method::Speeds`] [(e)](crate::maths#speeds) | degree 5 | from the centre's speeds per time unit and the time map (T4) | positions with times (and linear velocities, or speeds estimated in time); the default does this by itself then |
 //!
 //! Each segment is fitted in its own frame ([`Frame::Local`], the origin at its middle
 //! centre) and mapped back exactly, so every method is invariant under rigid motions of the

@@ -56,10 +56,19 @@ pub enum Method {
     /// minimised. The most accurate method (order ≈ 5–6 where the energy minimisers reach
     /// ≈ 4).
     Natural,
+    /// (e) β from the centre's speeds per time unit ([maths (T4)](crate::maths#speeds)):
+    /// with key times, $\beta_\ell = \lvert v_\ell\rvert/(\varphi_\ell m_\ell)$ where the centre's
+    /// velocity $v_\ell$ is given or estimated in time ($m_\ell$ the time map's slope), the
+    /// natural β elsewhere; $w$ of degree 5 as in (a), one β per position (every body point
+    /// G¹). The times live in the facade's data, which computes these β: `None` asks it to
+    /// (what the default [`Method::Natural`] does by itself when positions have times and
+    /// speeds); `Some(β)`, one per position, is what a fit records, and fits as (a) with them.
+    Speeds(Option<Vec<f64>>),
 }
 
 impl Method {
-    /// The method's name as the command line spells it: `fixed`, `deg4`, `deg5`, `deg6`.
+    /// The method's name as the command line spells it: `natural`, `fixed`, `deg4`, `deg5`,
+    /// `deg6`, `speeds`.
     pub fn name(&self) -> &'static str {
         match self {
             Method::FixedBeta(_) => "fixed",
@@ -67,6 +76,7 @@ impl Method {
             Method::Degree5(_) => "deg5",
             Method::Degree6(_) => "deg6",
             Method::Natural => "natural",
+            Method::Speeds(_) => "speeds",
         }
     }
 
@@ -74,7 +84,9 @@ impl Method {
     pub fn coupling(&self) -> Coupling {
         match self {
             Method::Degree5(c) | Method::Degree6(c) => *c,
-            Method::FixedBeta(_) | Method::Degree4 | Method::Natural => Coupling::Local,
+            Method::FixedBeta(_) | Method::Degree4 | Method::Natural | Method::Speeds(_) => {
+                Coupling::Local
+            }
         }
     }
 }
