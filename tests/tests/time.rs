@@ -325,11 +325,10 @@ fn with_times_the_centre_is_at_least_as_accurate_as_a_cubic_spline_on_the_times(
         println!(
             "{count} keys: ours {ours:.2e}, not-a-knot cubic spline on the times {spline:.2e}"
         );
-        // measured: 9.1e-3 / 6.9e-3 at 9 keys (the one count where the spline is ahead),
-        // 2.1e-4 / 7.2e-4, 3.7e-6 / 5.3e-5, … at 17, 33, 65
-        let allowed = if count == 9 { 1.4 * spline } else { spline };
+        // measured: 2.3e-3 / 6.9e-3, 1.7e-4 / 7.2e-4, 1.9e-6 / 5.3e-5, 2.9e-8 / 3.5e-6 at
+        // 9, 17, 33, 65 keys (with five-point rotation estimates: 9.1e-3 at 9 keys, behind)
         assert!(
-            ours <= allowed,
+            ours <= spline,
             "{count} keys: ours {ours:e}, spline {spline:e}"
         );
     }

@@ -2,7 +2,7 @@
 
 use crate::Error;
 use nalgebra::{Isometry3, Quaternion, UnitQuaternion, Vector3};
-use rational_motion_spherical::{RotationKey, RotationKeys, Velocity};
+use rational_motion_spherical::{RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, Velocity};
 use rational_motion_translation::CentreKeys;
 
 /// One position of the body: a centre, a rotation, and optionally the derivative data (a
@@ -146,8 +146,14 @@ impl HermiteData {
                 velocity: p.velocity,
             })
             .collect();
-        let rotations = RotationKeys::new(&keys)?;
         let times = key_times(positions)?;
+        // with times, seven-point velocity estimates (maths §11, which estimate); without,
+        // the five points of every earlier fit
+        let rotations = if times.is_some() {
+            RotationKeys::with_stencil(&keys, TIMED_VELOCITY_STENCIL)?
+        } else {
+            RotationKeys::new(&keys)?
+        };
         let centres: Vec<Vector3<f64>> = positions.iter().map(|p| p.center).collect();
         // with times, a position without a tangent takes the direction of its velocity
         // (given, or estimated in time): the speed then sets β (maths §11)

@@ -92,7 +92,11 @@ pub enum KeyError {
 /// The points of a velocity estimate: five where the rotation moves through five
 /// consecutive positions (error $O(h^4)$; [maths §7](crate::maths#pose-only)), fewer where it
 /// moves through fewer.
-const VELOCITY_STENCIL: usize = 5;
+pub const VELOCITY_STENCIL: usize = 5;
+
+/// The points of a velocity estimate of timed keys ([`RotationKeys::with_stencil`]): seven,
+/// error $O(h^6)$, the motion's own order ([maths §11](crate::maths#speeds-in-time)).
+pub const TIMED_VELOCITY_STENCIL: usize = 7;
 
 /// Two consecutive rotations closer than this (radians) mean the body rests between them:
 /// a knot next to such a gap is a rest when its velocity is not given
@@ -131,6 +135,18 @@ impl RotationKeys {
     /// # Errors
     /// [`KeyError`] naming the first position at fault.
     pub fn new(keys: &[RotationKey]) -> Result<Self, KeyError> {
+        Self::with_stencil(keys, VELOCITY_STENCIL)
+    }
+
+    /// [`RotationKeys::new`] with velocity estimates through `stencil` consecutive
+    /// positions (at least 2; [`VELOCITY_STENCIL`] for [`RotationKeys::new`]). The facade
+    /// takes [`TIMED_VELOCITY_STENCIL`] for keys with times, whose estimates it measured
+    /// better that way, and keeps the five points without times, whose fits stay as they
+    /// were.
+    ///
+    /// # Errors
+    /// As [`RotationKeys::new`].
+    pub fn with_stencil(keys: &[RotationKey], stencil: usize) -> Result<Self, KeyError> {
         let count = keys.len();
         if count < 3 || count % 2 == 0 {
             return Err(KeyError::PositionCount { count });
@@ -164,7 +180,7 @@ impl RotationKeys {
                 *u = -*u;
             }
         }
-        let estimates = estimate_velocities(&rotations, &given);
+        let estimates = estimate_velocities(&rotations, &given, stencil.max(2));
         Ok(Self {
             rotations,
             given,
@@ -248,6 +264,7 @@ impl RotationKeys {
 fn estimate_velocities(
     rotations: &[Quaternion<f64>],
     given: &[Option<Quaternion<f64>>],
+    stencil: usize,
 ) -> Vec<Option<Quaternion<f64>>> {
     let n = rotations.len();
     let mut out = vec![None; n];
@@ -265,11 +282,7 @@ fn estimate_velocities(
             end += 1;
         }
         if end > start {
-            let slopes = lagrange_slopes(
-                &rotations[start..=end],
-                &spacing[start..end],
-                VELOCITY_STENCIL,
-            );
+            let slopes = lagrange_slopes(&rotations[start..=end], &spacing[start..end], stencil);
             for (i, u) in slopes.into_iter().enumerate() {
                 let p = start + i;
                 let q = &rotations[p];

@@ -113,7 +113,10 @@ mod spline;
 
 pub use admissibility::{Admissibility, AdmissibilityCondition};
 pub use alphas::{ACCURATE_BELOW, Alphas, DETERMINANT_TOLERANCE, ExistenceDeterminant};
-pub use keys::{KeyError, REST_ANGLE, RotationKey, RotationKeys, Velocity};
+pub use keys::{
+    KeyError, REST_ANGLE, RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, VELOCITY_STENCIL,
+    Velocity,
+};
 pub use segment::{NORM_TOLERANCE, SegmentError, SphericalSegment, check_norm};
 pub use spacing::{ANGLE_FLOOR, RELATIVE_FLOOR, Spacing};
 pub use spline::{
