@@ -14,8 +14,14 @@ translational part (the default fit: natural tangent lengths in local frames), g
 exact rational motion of degree six; RotationSpline and Slerp interpolate rotations only.
 Our evaluation returns a full pose (rotation and translation) per sample.
 
+With times (uneven key times on the tumbling body): the largest error in time of the centre
+and the rotation, ours against SciPy's CubicSpline and RotationSpline and, where pydrake is
+installed, Drake's PiecewisePose (cubic positions, slerp rotations), pose-only and with the
+exact velocities.
+
 Run from the repository root:  python3 benches/compare/compare.py
 Needs numpy and scipy (pip install numpy scipy); without them it says so and exits 0.
+Drake is optional (pip install drake).
 """
 import json
 import os
@@ -78,6 +84,32 @@ def main():
             q = RotationSpline(times_n, to_rotation(t["rotations"]))(np.array(t["samples"])).as_quat()
             json.dump({"centers": centres.tolist(), "rotations": [[x[3], x[0], x[1], x[2]] for x in q.tolist()]},
                       open(os.path.join(d, f"scipy_timed_{n}.json"), "w"))
+        # Drake's PiecewisePose with times, where pydrake is installed (pip install drake):
+        # not-a-knot cubic positions (CubicWithContinuousSecondDerivatives) and, with the
+        # velocities, cubic Hermite positions; rotations by PiecewiseQuaternionSlerp in both
+        try:
+            from pydrake.common.eigen_geometry import Quaternion as DrakeQuaternion
+            from pydrake.trajectories import PiecewisePolynomial, PiecewisePose, PiecewiseQuaternionSlerp
+        except ImportError as e:
+            print(f"without Drake: {e} (pip install drake)")
+        else:
+            for n in (9, 17, 33, 65):
+                t = json.load(open(os.path.join(d, f"timed_{n}.json")))
+                times_n = list(t["times"])
+                positions = np.array(t["centers"]).T
+                slerp = PiecewiseQuaternionSlerp(
+                    times_n, [DrakeQuaternion(np.array(q) / np.linalg.norm(q)) for q in t["rotations"]])
+                for name, position in (
+                    ("drake_timed", PiecewisePolynomial.CubicWithContinuousSecondDerivatives(times_n, positions, False)),
+                    ("drake_hermite", PiecewisePolynomial.CubicHermite(times_n, positions, np.array(t["velocities"]).T)),
+                ):
+                    pose = PiecewisePose(position, slerp)
+                    out = {"centers": [], "rotations": []}
+                    for s in t["samples"]:
+                        x = pose.GetPose(s)
+                        out["centers"].append(x.translation().tolist())
+                        out["rotations"].append(x.rotation().ToQuaternion().wxyz().tolist())
+                    json.dump(out, open(os.path.join(d, f"{name}_{n}.json"), "w"))
         errors = json.loads(run(root, "--errors", d))
         accuracy, timed = errors["tumbling"], errors["timed"]
     n = len(keys)
@@ -132,6 +164,20 @@ def main():
     for r in timed:
         print(f"| {r['keys']} | {r['ours_centre']:.2e} | {r['scipy_centre']:.2e} | {r['scipy_centre'] / r['ours_centre']:.1f}× "
               f"| {r['ours_rotation']:.2e} | {r['scipy_rotation']:.2e} | {r['scipy_rotation'] / r['ours_rotation']:.1f}× |")
+    if timed[0]["drake_centre"] is not None:
+        from importlib.metadata import version
+        print()
+        print(f"the same against Drake {version('drake')} PiecewisePose (cubic positions, slerp rotations): "
+              "poses and times only (not-a-knot cubic), and with the exact linear and angular velocities "
+              "(cubic Hermite positions; slerp takes no velocities)")
+        print("| keys | centre, ours | centre, Drake | ratio | rotation, ours | rotation, Drake | ratio "
+              "| with velocities: centre, ours | centre, Drake Hermite | ratio | rotation, ours | rotation, Drake | ratio |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+        for r in timed:
+            print(f"| {r['keys']} | {r['ours_centre']:.2e} | {r['drake_centre']:.2e} | {r['drake_centre'] / r['ours_centre']:.1f}× "
+                  f"| {r['ours_rotation']:.2e} | {r['drake_rotation']:.2e} | {r['drake_rotation'] / r['ours_rotation']:.0f}× "
+                  f"| {r['ours_v_centre']:.2e} | {r['drake_v_centre']:.2e} | {r['drake_v_centre'] / r['ours_v_centre']:.1f}× "
+                  f"| {r['ours_v_rotation']:.2e} | {r['drake_v_rotation']:.2e} | {r['drake_v_rotation'] / r['ours_v_rotation']:.0f}× |")
 
 
 if __name__ == "__main__":

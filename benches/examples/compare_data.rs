@@ -12,10 +12,14 @@
 //!   ([`TumblingBody`]) at parameters `s`, and the sample parameters at which both fits
 //!   are compared.
 //!
+//! - `timed_N.json`: the tumbling body's poses at uneven key times, its exact centre
+//!   velocities, and the sample times.
+//!
 //! `... --example compare_data -- --errors DIR` then reads `DIR/scipy_tumbling_N.json`
 //! (SciPy's `RotationSpline` at the sample parameters) and prints, as JSON, the largest
 //! geometric rotation error of both fits against the exact motion over the whole range and
-//! over its central half.
+//! over its central half; and, in time, from `scipy_timed_N.json` and (where Drake was
+//! there) `drake_timed_N.json` and `drake_hermite_N.json`, the largest errors in time.
 
 use nalgebra::{Isometry3, Quaternion};
 use rational_motion::{FitOptions, HermiteData, Position, fit};
@@ -81,13 +85,27 @@ fn tumbling(keys: usize) -> (Vec<f64>, Vec<Position>, Vec<f64>) {
 /// The tumbling body's keys with uneven times τ_ℓ = 6 (ℓ/(n − 1))^1.3 (τ = s), poses only,
 /// and the sample times of the comparison in time.
 fn timed_keys(keys: usize) -> (Vec<f64>, Vec<Position>, Vec<f64>) {
+    timed_keys_with(keys, false)
+}
+
+/// [`timed_keys`], with the exact linear and angular velocities (per time unit) when
+/// `velocities` holds.
+fn timed_keys_with(keys: usize, velocities: bool) -> (Vec<f64>, Vec<Position>, Vec<f64>) {
     let body = TumblingBody::new(DURATION);
     let times: Vec<f64> = (0..keys)
         .map(|l| DURATION * (l as f64 / (keys - 1) as f64).powf(1.3))
         .collect();
     let poses = times
         .iter()
-        .map(|&t| Position::from_quaternion(body.center(t).0, body.rotation(t).0).at_time(t))
+        .map(|&t| {
+            let ((c, dc), (q, dq)) = (body.center(t), body.rotation(t));
+            let p = Position::from_quaternion(c, q).at_time(t);
+            if velocities {
+                p.with_linear_velocity(dc).with_velocity_quaternion(dq)
+            } else {
+                p
+            }
+        })
         .collect();
     let n = (keys - 1) * PER_INTERVAL;
     let samples = (0..=n).map(|j| DURATION * j as f64 / n as f64).collect();
@@ -158,6 +176,7 @@ fn generate(dir: &Path) {
                 "times": times,
                 "rotations": poses.iter().map(|p| quat_json(&p.rotation)).collect::<Vec<_>>(),
                 "centers": poses.iter().map(|p| [p.center.x, p.center.y, p.center.z]).collect::<Vec<_>>(),
+                "velocities": times.iter().map(|t| { let v = TumblingBody::new(DURATION).center(*t).1; [v.x, v.y, v.z] }).collect::<Vec<_>>(),
                 "samples": samples,
             }),
         );
@@ -165,39 +184,73 @@ fn generate(dir: &Path) {
     println!("{ours}");
 }
 
+/// The largest errors in time of the centres and rotations in `file` (written by
+/// compare.py at the sample times), or `None` when the file is absent (Drake not installed).
+fn theirs_in_time(
+    dir: &Path,
+    file: &str,
+    body: &TumblingBody,
+    samples: &[f64],
+) -> Option<(f64, f64)> {
+    let text = std::fs::read_to_string(dir.join(file)).ok()?;
+    let theirs: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let f = |v: &serde_json::Value, i: usize| v[i].as_f64().unwrap();
+    let (mut centre, mut rotation) = (0.0f64, 0.0f64);
+    for (j, &tau) in samples.iter().enumerate() {
+        let (c, q) = (body.center(tau).0, body.rotation(tau).0);
+        let sc = &theirs["centers"][j];
+        let sq = &theirs["rotations"][j];
+        centre = centre.max((nalgebra::Vector3::new(f(sc, 0), f(sc, 1), f(sc, 2)) - c).norm());
+        rotation = rotation.max(angle(
+            &Quaternion::new(f(sq, 0), f(sq, 1), f(sq, 2), f(sq, 3)),
+            &q,
+        ));
+    }
+    Some((centre, rotation))
+}
+
+/// The rotation angle between two quaternions (any length and sign).
+fn angle(a: &Quaternion<f64>, b: &Quaternion<f64>) -> f64 {
+    let r = a.conjugate() * b;
+    2.0 * r.imag().norm().atan2(r.w.abs())
+}
+
+/// Our largest errors in time of the centre and the rotation, fitted to `poses`.
+fn ours_in_time(poses: &[Position], body: &TumblingBody, samples: &[f64]) -> (f64, f64) {
+    let motion = fit(&HermiteData::new(poses).unwrap(), &FitOptions::DEFAULT).unwrap();
+    let (mut centre, mut rotation) = (0.0f64, 0.0f64);
+    for &tau in samples {
+        let (c, q) = (body.center(tau).0, body.rotation(tau).0);
+        let pose = motion.at_time(tau).unwrap();
+        centre = centre.max((pose.translation.vector - c).norm());
+        rotation = rotation.max(angle(&pose.rotation.into_inner(), &q));
+    }
+    (centre, rotation)
+}
+
 /// With times: the largest error *in time* (at each sample time against the body at that
-/// time) of the centre and of the rotation, ours and SciPy's (CubicSpline on the centres,
-/// RotationSpline on the rotations, both on the key times).
+/// time) of the centre and of the rotation, ours, SciPy's (CubicSpline on the centres,
+/// RotationSpline on the rotations, both on the key times) and Drake's `PiecewisePose`
+/// (not-a-knot cubic positions, slerp rotations); and with the exact velocities given, ours
+/// against Drake's cubic Hermite positions (its slerp takes no velocities).
 fn compare_timed(dir: &Path) -> Vec<serde_json::Value> {
     let body = TumblingBody::new(DURATION);
     let mut rows = Vec::new();
     for keys in TUMBLING_KEYS {
         let (_, poses, samples) = timed_keys(keys);
-        let motion = fit(&HermiteData::new(&poses).unwrap(), &FitOptions::DEFAULT).unwrap();
-        let theirs: serde_json::Value = serde_json::from_str(
-            &std::fs::read_to_string(dir.join(format!("scipy_timed_{keys}.json"))).unwrap(),
-        )
-        .unwrap();
-        let angle = |a: &Quaternion<f64>, b: &Quaternion<f64>| {
-            let r = a.conjugate() * b;
-            2.0 * r.imag().norm().atan2(r.w.abs())
-        };
-        let (mut oc, mut or, mut tc, mut tr) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-        for (j, &tau) in samples.iter().enumerate() {
-            let (c, q) = (body.center(tau).0, body.rotation(tau).0);
-            let pose = motion.at_time(tau).unwrap();
-            oc = oc.max((pose.translation.vector - c).norm());
-            or = or.max(angle(&pose.rotation.into_inner(), &q));
-            let sc = &theirs["centers"][j];
-            let sq = &theirs["rotations"][j];
-            let f = |v: &serde_json::Value, i: usize| v[i].as_f64().unwrap();
-            tc = tc.max((nalgebra::Vector3::new(f(sc, 0), f(sc, 1), f(sc, 2)) - c).norm());
-            tr = tr.max(angle(
-                &Quaternion::new(f(sq, 0), f(sq, 1), f(sq, 2), f(sq, 3)),
-                &q,
-            ));
-        }
-        rows.push(json!({"keys": keys, "ours_centre": oc, "ours_rotation": or, "scipy_centre": tc, "scipy_rotation": tr}));
+        let (oc, or) = ours_in_time(&poses, &body, &samples);
+        let (tc, tr) = theirs_in_time(dir, &format!("scipy_timed_{keys}.json"), &body, &samples)
+            .expect("SciPy's samples");
+        let drake = theirs_in_time(dir, &format!("drake_timed_{keys}.json"), &body, &samples);
+        let (_, with, _) = timed_keys_with(keys, true);
+        let (vc, vr) = ours_in_time(&with, &body, &samples);
+        let drake_v = theirs_in_time(dir, &format!("drake_hermite_{keys}.json"), &body, &samples);
+        rows.push(json!({
+            "keys": keys, "ours_centre": oc, "ours_rotation": or, "scipy_centre": tc, "scipy_rotation": tr,
+            "drake_centre": drake.map(|d| d.0), "drake_rotation": drake.map(|d| d.1),
+            "ours_v_centre": vc, "ours_v_rotation": vr,
+            "drake_v_centre": drake_v.map(|d| d.0), "drake_v_rotation": drake_v.map(|d| d.1),
+        }));
     }
     rows
 }
