@@ -381,3 +381,127 @@ fn with_given_velocities_the_centre_is_as_accurate_as_cubic_hermite_in_time() {
         );
     }
 }
+
+#[test]
+fn timed_degenerate_motions_fit_and_keep_their_rests_in_time() {
+    // a slide at constant orientation, a turn about one axis, and a stop: 9 keys at uneven
+    // times; the stop holds keys 2…4 (a segment at rest) of both centre and rotation
+    let times: Vec<f64> = (0..9)
+        .map(|l| 0.5 * f64::from(l) + 0.05 * f64::from(l * l))
+        .collect();
+    let axis = nalgebra::Unit::new_normalize(Vector3::new(0.3, -0.2, 1.0));
+    let cases: [(&str, Box<dyn Fn(usize, f64) -> Position>); 4] = [
+        (
+            // a rest over the second half of segment 1 only (keys 3 and 4 coincide)
+            "half stop",
+            Box::new(move |l, t| {
+                let s = if l <= 2 {
+                    t
+                } else if l <= 4 {
+                    1.5
+                } else {
+                    t - 1.5
+                };
+                let q = nalgebra::UnitQuaternion::from_axis_angle(&axis, 0.5 * s);
+                Position::from_quaternion(Vector3::new(s, 0.2 * s * s, -s), q.into_inner())
+            }),
+        ),
+        (
+            "slide",
+            Box::new(|_, t| {
+                Position::from_quaternion(
+                    Vector3::new(t, 0.3 * t * t, 0.0),
+                    nalgebra::Quaternion::new(0.8, 0.0, 0.6, 0.0),
+                )
+            }),
+        ),
+        (
+            "turn",
+            Box::new(move |_, t| {
+                let q = nalgebra::UnitQuaternion::from_axis_angle(&axis, 0.7 * t);
+                Position::from_quaternion(Vector3::new(1.0, 2.0, 3.0), q.into_inner())
+            }),
+        ),
+        (
+            "stop",
+            Box::new(move |l, t| {
+                // moves, rests from key 2 to key 4, moves again
+                let rest = 0.5 * 2.0 + 0.05 * 4.0; // τ₂
+                let s = if l <= 2 {
+                    t
+                } else if l <= 4 {
+                    rest
+                } else {
+                    t - (2.8 - rest)
+                };
+                let q = nalgebra::UnitQuaternion::from_axis_angle(&axis, 0.5 * s);
+                Position::from_quaternion(Vector3::new(s, 0.2 * s * s, -s), q.into_inner())
+            }),
+        ),
+    ];
+    for (name, make) in &cases {
+        let keys: Vec<Position> = times
+            .iter()
+            .enumerate()
+            .map(|(l, t)| make(l, *t).at_time(*t))
+            .collect();
+        let m = fitted(&keys);
+        for k in &keys {
+            let pose = m.at_time(k.time.unwrap()).unwrap();
+            let e = (pose.translation.vector - k.center).norm();
+            assert!(e < 1e-12, "{name}: key at {}: {e:e}", k.time.unwrap());
+        }
+        let (a, b) = m.time_range().unwrap();
+        let mut last = -1.0;
+        for j in 0..=4000 {
+            let tau = a + (b - a) * f64::from(j) / 4000.0;
+            let (u, du) = m.parameter_at_time(tau).unwrap();
+            assert!(u > last && du > 0.0, "{name}: map at {tau}");
+            last = u;
+            let s = m.state_at_time(tau).unwrap();
+            assert!(
+                s.linear_velocity
+                    .iter()
+                    .chain(s.angular_velocity.iter())
+                    .all(|x| x.is_finite()),
+                "{name}: velocity at {tau}"
+            );
+            let pose = s.pose;
+            match *name {
+                "slide" => assert!(
+                    pose.rotation
+                        .angle_to(&nalgebra::UnitQuaternion::from_quaternion(keys[0].rotation))
+                        < 1e-12,
+                    "slide turns at {tau}"
+                ),
+                "turn" => {
+                    assert!((pose.translation.vector - keys[0].center).norm() < 1e-12);
+                    let r = pose.rotation.into_inner();
+                    assert!(
+                        r.imag().cross(&axis).norm() < 1e-12,
+                        "turn leaves the axis at {tau}"
+                    );
+                }
+                // a rest over half a segment cannot hold within it (a rational segment
+                // constant on a subinterval is constant): its keys and finiteness only
+                "half stop" => {}
+                _ => {
+                    if tau >= times[2] && tau <= times[4] {
+                        assert!(
+                            (pose.translation.vector - keys[2].center).norm() < 1e-9,
+                            "stop moves at {tau}"
+                        );
+                        assert!(
+                            pose.rotation
+                                .angle_to(&nalgebra::UnitQuaternion::from_quaternion(
+                                    keys[2].rotation
+                                ))
+                                < 1e-9,
+                            "stop turns at {tau}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

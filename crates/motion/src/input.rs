@@ -3,7 +3,7 @@
 use crate::Error;
 use nalgebra::{Isometry3, Quaternion, UnitQuaternion, Vector3};
 use rational_motion_spherical::{RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, Velocity};
-use rational_motion_translation::CentreKeys;
+use rational_motion_translation::{CentreKeys, REST_STEP};
 
 /// One position of the body: a centre, a rotation, and optionally the derivative data (a
 /// rotational velocity and a centre tangent). Lengths of the derivative data do not matter
@@ -198,6 +198,43 @@ impl HermiteData {
     }
 }
 
+/// The centre's velocities per time unit estimated from the centres: the slope of the
+/// polynomial through the seven nearest centres on their times ([maths §11](crate::maths#speeds-in-time)),
+/// within each stretch where the centre moves, as the untimed tangents are
+/// ([maths §7](crate::maths#pose-only)): a position next to a step of at most
+/// [`REST_STEP`] times the largest rests (velocity zero), and no stencil reaches across a
+/// rest, whose nearly vanishing step would bend the polynomial.
+fn centre_velocities_in_time(centres: &[Vector3<f64>], spacing: &[f64]) -> Vec<Vector3<f64>> {
+    let n = centres.len();
+    let steps: Vec<f64> = centres.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
+    let largest = steps.iter().fold(0.0f64, |m, h| m.max(*h));
+    let moves = |h: f64| h > REST_STEP * largest && h > 0.0;
+    let mut out = vec![Vector3::zeros(); n];
+    let mut start = 0;
+    while start < n {
+        let mut end = start;
+        while end + 1 < n && moves(steps[end]) {
+            end += 1;
+        }
+        if end > start {
+            let slopes = rational_motion_poly::lagrange_slopes(
+                &centres[start..=end],
+                &spacing[start..end],
+                7,
+            );
+            out[start..=end].copy_from_slice(&slopes);
+        }
+        start = end + 1;
+    }
+    for (p, v) in out.iter_mut().enumerate() {
+        let rests = (p > 0 && !moves(steps[p - 1])) || (p + 1 < n && !moves(steps[p]));
+        if rests {
+            *v = Vector3::zeros();
+        }
+    }
+    out
+}
+
 /// Checks the positions' times: on all or none, finite, strictly increasing; and the given
 /// angular speeds.
 fn key_times(positions: &[Position]) -> Result<Option<KeyTimes>, Error> {
@@ -269,7 +306,7 @@ fn key_times(positions: &[Position]) -> Result<Option<KeyTimes>, Error> {
     // "which estimate": seven points measured ahead of five and of the spline's slopes)
     let centres: Vec<Vector3<f64>> = positions.iter().map(|p| p.center).collect();
     let spacing: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
-    let estimated = rational_motion_poly::lagrange_slopes(&centres, &spacing, 7);
+    let estimated = centre_velocities_in_time(&centres, &spacing);
     let linear_velocities = positions
         .iter()
         .zip(estimated)
