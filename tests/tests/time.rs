@@ -382,6 +382,9 @@ fn with_given_velocities_the_centre_is_as_accurate_as_cubic_hermite_in_time() {
     }
 }
 
+/// A named motion: the key at position ℓ and time τ.
+type Case = (&'static str, Box<dyn Fn(usize, f64) -> Position>);
+
 #[test]
 fn timed_degenerate_motions_fit_and_keep_their_rests_in_time() {
     // a slide at constant orientation, a turn about one axis, and a stop: 9 keys at uneven
@@ -390,7 +393,7 @@ fn timed_degenerate_motions_fit_and_keep_their_rests_in_time() {
         .map(|l| 0.5 * f64::from(l) + 0.05 * f64::from(l * l))
         .collect();
     let axis = nalgebra::Unit::new_normalize(Vector3::new(0.3, -0.2, 1.0));
-    let cases: [(&str, Box<dyn Fn(usize, f64) -> Position>); 4] = [
+    let cases: [Case; 4] = [
         (
             // a rest over the second half of segment 1 only (keys 3 and 4 coincide)
             "half stop",
