@@ -512,3 +512,61 @@ fn velocity_data_at_some_positions_are_honoured_exactly() {
         }
     }
 }
+
+#[test]
+fn timed_pose_only_smooth_motions_always_fit() {
+    // the motions above at uneven random times (intervals from 0.1 to 2, neighbours up to
+    // 20 times apart): every fit succeeds, passes its keys at their times, and its map and
+    // velocities in time are increasing and finite
+    let mut quintic = (0usize, 0usize);
+    for step in [0.15, 0.5, 1.0] {
+        for seed in 0..50 {
+            let mut rng = StdRng::seed_from_u64(1000 + seed);
+            let mut tau = 0.0;
+            let p: Vec<Position> = smooth_poses(seed, step, 9)
+                .into_iter()
+                .map(|p| {
+                    let at = tau;
+                    tau += rng.random_range(0.1..2.0);
+                    p.at_time(at)
+                })
+                .collect();
+            let name = format!("seed {seed} step {step}");
+            let m = fit(&HermiteData::new(&p).unwrap(), &FitOptions::DEFAULT)
+                .unwrap_or_else(|e| panic!("{name}: {e}"));
+            let scale = p.iter().map(|k| k.center.norm()).fold(1.0f64, f64::max);
+            for k in &p {
+                let pose = m.at_time(k.time.unwrap()).unwrap();
+                let e = (pose.translation.vector - k.center).norm();
+                assert!(
+                    e < 1e-9 * scale,
+                    "{name}: key at {}: {e:e}",
+                    k.time.unwrap()
+                );
+            }
+            let (a, b) = m.time_range().unwrap();
+            let mut last = -1.0;
+            for j in 0..=2000 {
+                let t = (a + (b - a) * f64::from(j) / 2000.0).min(b);
+                let (u, du) = m.parameter_at_time(t).unwrap();
+                assert!(u > last && du > 0.0, "{name}: map at {t}");
+                last = u;
+                let s = m.state_at_time(t).unwrap();
+                assert!(
+                    s.linear_velocity
+                        .iter()
+                        .chain(s.angular_velocity.iter())
+                        .all(|x| x.is_finite()),
+                    "{name}: velocity at {t}"
+                );
+            }
+            let spans = m.time_map().unwrap().quintic_spans();
+            quintic.0 += spans.iter().filter(|q| **q).count();
+            quintic.1 += spans.len();
+        }
+    }
+    // random times make the timing itself rough: measured 264 of 600 spans quintic, the
+    // others keep their (increasing) cubics
+    println!("{} of {} segments' time maps quintic", quintic.0, quintic.1);
+    assert!(quintic.0 > 0 && quintic.0 < quintic.1, "{quintic:?}");
+}
