@@ -59,14 +59,7 @@ fn evaluation(c: &mut Criterion) {
         })
     });
     // the same motion with key times (τ = 0.01 ℓ²: unevenly spaced), one pose at a time
-    let timed: Vec<rational_motion::Position> = rational_motion_benches::positions(2001)
-        .into_iter()
-        .enumerate()
-        .map(|(l, p)| {
-            rational_motion::Position::from_quaternion(p.center, p.rotation)
-                .at_time(l as f64 + 1e-4 * (l * l) as f64)
-        })
-        .collect();
+    let timed = rational_motion_benches::timed_poses(2001);
     let mt = fit(&HermiteData::new(&timed).unwrap(), &FitOptions::DEFAULT).unwrap();
     let (a, b) = mt.time_range().unwrap();
     let taus: Vec<f64> = (0..1024).map(|_| rng.random_range(a..b)).collect();

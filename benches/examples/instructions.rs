@@ -53,14 +53,7 @@ fn main() {
         }
         "motion_pose_at_time" => {
             // the motion of `motion_pose` with the uneven key times of the criterion bench
-            let timed: Vec<rational_motion::Position> = rational_motion_benches::positions(2001)
-                .into_iter()
-                .enumerate()
-                .map(|(l, p)| {
-                    rational_motion::Position::from_quaternion(p.center, p.rotation)
-                        .at_time(l as f64 + 1e-4 * (l * l) as f64)
-                })
-                .collect();
+            let timed = rational_motion_benches::timed_poses(2001);
             let m = fit(
                 &rational_motion::HermiteData::new(&timed).unwrap(),
                 &FitOptions::DEFAULT,

@@ -19,6 +19,19 @@ pub fn positions(count: usize) -> Vec<Position> {
     rational_motion_tests::positions(&HelicalMotion::new(SEED).sample_uniform(SPACING, count))
 }
 
+/// The poses of [`positions`] at the uneven key times $\tau_\ell = \ell + 10^{-4}\ell^2$ (no
+/// derivative data): the timed benchmark (`motion/pose_at_time`).
+pub fn timed_poses(count: usize) -> Vec<Position> {
+    positions(count)
+        .into_iter()
+        .enumerate()
+        .map(|(l, p)| {
+            Position::from_quaternion(p.center, p.rotation)
+                .at_time(l as f64 + 1e-4 * (l * l) as f64)
+        })
+        .collect()
+}
+
 /// The prepared data of [`positions`].
 ///
 /// # Panics

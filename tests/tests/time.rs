@@ -297,15 +297,21 @@ fn spline_on_times(body: &TumblingBody, times: &[f64], centres: &[Vector3<f64>])
     worst
 }
 
+/// `count` uneven key times on the tumbling body's range, τ_ℓ = 6 (ℓ/(n − 1))^1.3 (dense at
+/// the start), as in the README's comparison.
+fn uneven_times(count: usize) -> Vec<f64> {
+    (0..count)
+        .map(|l| 6.0 * (l as f64 / (count - 1) as f64).powf(1.3))
+        .collect()
+}
+
 #[test]
 fn with_times_the_centre_is_at_least_as_accurate_as_a_cubic_spline_on_the_times() {
     // uneven key times (τ = s, the keys at s = 6 (ℓ/16)^1.3): poses and times only; the
     // error measured in time, at the body's own time, like the spline's
     let body = TumblingBody::new(6.0);
     for count in [9usize, 17, 33, 65] {
-        let s: Vec<f64> = (0..count)
-            .map(|l| 6.0 * (l as f64 / (count - 1) as f64).powf(1.3))
-            .collect();
+        let s = uneven_times(count);
         let keys: Vec<Position> = s
             .iter()
             .map(|&t| Position::from_quaternion(body.center(t).0, body.rotation(t).0).at_time(t))
@@ -339,9 +345,7 @@ fn with_given_velocities_the_centre_is_as_accurate_as_cubic_hermite_in_time() {
     // uneven times; exact angular velocities and centre velocities per time unit
     let body = TumblingBody::new(6.0);
     for count in [9usize, 17, 33, 65] {
-        let s: Vec<f64> = (0..count)
-            .map(|l| 6.0 * (l as f64 / (count - 1) as f64).powf(1.3))
-            .collect();
+        let s = uneven_times(count);
         let keys: Vec<Position> = s
             .iter()
             .map(|&t| {
