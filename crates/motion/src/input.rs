@@ -209,30 +209,18 @@ fn centre_velocities_in_time(centres: &[Vector3<f64>], spacing: &[f64]) -> Vec<V
     let steps: Vec<f64> = centres.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
     let largest = steps.iter().fold(0.0f64, |m, h| m.max(*h));
     let moves = |h: f64| h > REST_STEP * largest && h > 0.0;
-    let mut out = vec![Vector3::zeros(); n];
-    let mut start = 0;
-    while start < n {
-        let mut end = start;
-        while end + 1 < n && moves(steps[end]) {
-            end += 1;
-        }
-        if end > start {
-            let slopes = rational_motion_poly::lagrange_slopes(
-                &centres[start..=end],
-                &spacing[start..end],
-                7,
-            );
-            out[start..=end].copy_from_slice(&slopes);
-        }
-        start = end + 1;
-    }
-    for (p, v) in out.iter_mut().enumerate() {
-        let rests = (p > 0 && !moves(steps[p - 1])) || (p + 1 < n && !moves(steps[p]));
-        if rests {
-            *v = Vector3::zeros();
-        }
-    }
-    out
+    let moving: Vec<bool> = steps.iter().map(|h| moves(*h)).collect();
+    rational_motion_poly::stretch_slopes(centres, spacing, &moving, 7)
+        .into_iter()
+        .enumerate()
+        .map(|(p, v)| {
+            let rests = (p > 0 && !moving[p - 1]) || (p + 1 < n && !moving[p]);
+            match v {
+                Some(v) if !rests => v,
+                _ => Vector3::zeros(),
+            }
+        })
+        .collect()
 }
 
 /// Checks the positions' times: on all or none, finite, strictly increasing; and the given

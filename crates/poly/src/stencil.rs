@@ -51,6 +51,37 @@ pub fn lagrange_slopes<T: Coefficient>(points: &[T], spacing: &[f64], stencil: u
         .collect()
 }
 
+/// [`lagrange_slopes`] within each stretch of points joined by moving steps: `moving[i]`
+/// says whether the step from point $i$ to $i + 1$ moves; each maximal run of moving steps
+/// is a stretch, and its points get the slopes of their stencils inside it (`spacing` as
+/// in [`lagrange_slopes`]). A point in no stretch (between two resting steps, or alone)
+/// gets `None`. No stencil reaches across a rest, whose nearly vanishing step would bend
+/// the polynomial ([maths §7](crate::maths#pose-only)).
+pub fn stretch_slopes<T: Coefficient>(
+    points: &[T],
+    spacing: &[f64],
+    moving: &[bool],
+    stencil: usize,
+) -> Vec<Option<T>> {
+    let n = points.len();
+    let mut out = vec![None; n];
+    let mut start = 0;
+    while start < n {
+        let mut end = start;
+        while end + 1 < n && moving[end] {
+            end += 1;
+        }
+        if end > start {
+            let slopes = lagrange_slopes(&points[start..=end], &spacing[start..end], stencil);
+            for (o, d) in out[start..=end].iter_mut().zip(slopes) {
+                *o = Some(d);
+            }
+        }
+        start = end + 1;
+    }
+    out
+}
+
 /// The slopes at the points of the not-a-knot cubic spline through them, with the
 /// cumulative `spacing` as parameter (as in [`lagrange_slopes`]; `spacing.len() ==
 /// points.len() − 1`, every $h_i > 0$, two or more points): the $C^2$ piecewise cubic
@@ -110,6 +141,21 @@ pub fn spline_slopes<T: Coefficient>(points: &[T], spacing: &[f64]) -> Vec<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn stretch_slopes_stay_within_their_stretches() {
+        // points 0…3 move, 3→4 rests, 4…6 move: a line of slope 2 then one of slope −1
+        let points = [0.0, 2.0, 4.0, 6.0, 6.0, 5.0, 4.0];
+        let spacing = [1.0; 6];
+        let moving = [true, true, true, false, true, true];
+        let s = stretch_slopes(&points, &spacing, &moving, 5);
+        for (p, expected) in [2.0, 2.0, 2.0, 2.0, -1.0, -1.0, -1.0].iter().enumerate() {
+            assert!((s[p].unwrap() - expected).abs() < 1e-12, "{p}: {:?}", s[p]);
+        }
+        // a point between two resting steps is in no stretch
+        let s = stretch_slopes(&[0.0, 0.0, 1.0], &[1.0, 1.0], &[false, false], 5);
+        assert_eq!(s, vec![None, None, None]);
+    }
 
     #[test]
     fn spline_slopes_are_exact_for_cubics_and_match_a_reference() {

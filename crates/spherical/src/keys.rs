@@ -1,7 +1,7 @@
 //! Rotation keys: the spherical solver's validated input.
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
-use rational_motion_poly::{Coefficient, lagrange_slopes};
+use rational_motion_poly::{Coefficient, stretch_slopes};
 use rational_motion_quat::{align_signs, rotation_angle, velocity_from_body, velocity_from_fixed};
 use thiserror::Error;
 
@@ -275,24 +275,15 @@ fn estimate_velocities(
         .windows(2)
         .map(|w| rotation_angle(&w[0], &w[1]))
         .collect();
-    let mut start = 0;
-    while start < n {
-        let mut end = start;
-        while end + 1 < n && spacing[end] > REST_ANGLE {
-            end += 1;
+    let moving: Vec<bool> = spacing.iter().map(|h| *h > REST_ANGLE).collect();
+    let slopes = stretch_slopes(rotations, &spacing, &moving, stencil);
+    for (p, u) in slopes.into_iter().enumerate() {
+        let Some(u) = u else { continue };
+        let q = &rotations[p];
+        let u = u - q * q.dot(&u);
+        if given[p].is_none() && u.is_finite() {
+            out[p] = Some(u);
         }
-        if end > start {
-            let slopes = lagrange_slopes(&rotations[start..=end], &spacing[start..end], stencil);
-            for (i, u) in slopes.into_iter().enumerate() {
-                let p = start + i;
-                let q = &rotations[p];
-                let u = u - q * q.dot(&u);
-                if given[p].is_none() && u.is_finite() {
-                    out[p] = Some(u);
-                }
-            }
-        }
-        start = end + 1;
     }
     out
 }

@@ -2,7 +2,7 @@
 
 use crate::CentreKeyError;
 use nalgebra::{Unit, Vector3};
-use rational_motion_poly::{Coefficient, lagrange_slopes};
+use rational_motion_poly::{Coefficient, stretch_slopes};
 
 /// The points of a tangent estimate: five when the centre moves through five consecutive
 /// positions, fewer where it moves through fewer ([maths §7](crate::maths#pose-only)).
@@ -171,28 +171,18 @@ fn complete_tangents(
     let largest = steps.iter().fold(0.0f64, |m, h| m.max(*h));
     // an infinite step (coordinates near f64's limits) moves; a zero largest step rests
     let moves = |h: f64| h > REST_STEP * largest && h > 0.0;
-    let mut start = 0;
-    while start < n {
-        let mut end = start;
-        while end + 1 < n && moves(steps[end]) {
-            end += 1;
+    let moving: Vec<bool> = steps.iter().map(|h| moves(*h)).collect();
+    let slopes = stretch_slopes(centres, &steps, &moving, TANGENT_STENCIL);
+    for (p, d) in slopes.into_iter().enumerate() {
+        let Some(d) = d else { continue };
+        if given[p].is_some() {
+            continue;
         }
-        if end > start {
-            let slopes =
-                lagrange_slopes(&centres[start..=end], &steps[start..end], TANGENT_STENCIL);
-            for (i, d) in slopes.into_iter().enumerate() {
-                let p = start + i;
-                if given[p].is_some() {
-                    continue;
-                }
-                let len = d.norm();
-                if len > TURNING_POINT && len.is_finite() {
-                    tangents[p] = Tangent::Along(Unit::new_unchecked(d / len));
-                    sources[p] = TangentSource::Estimated;
-                }
-            }
+        let len = d.norm();
+        if len > TURNING_POINT && len.is_finite() {
+            tangents[p] = Tangent::Along(Unit::new_unchecked(d / len));
+            sources[p] = TangentSource::Estimated;
         }
-        start = end + 1;
     }
     // a position next to a resting step rests, whatever its stretch's slope
     for p in 0..n {
