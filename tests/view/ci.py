@@ -125,6 +125,13 @@ def main():
     timed = json.loads(found.group(1)) if found and found.group(1) else None
     if not timed or timed["errors"] or not timed["timed"] or timed["start"]["hash"] == timed["middle"]["hash"]:
         fail(f"the viewer of a timed motion: {timed}")
+    # the page's time map is the library's: u at the middle time against `sample --dt`
+    done = subprocess.run([binary, "sample", timed_motion, "--dt", "2"], capture_output=True, text=True)
+    rows = [line.split(",") for line in done.stdout.strip().splitlines()[1:]]
+    if done.returncode != 0 or len(rows) != 3 or float(rows[1][0]) != 2.0:
+        fail(f"ratmotion sample --dt 2: {done.stderr.strip()} {rows}")
+    if abs(float(rows[1][1]) - timed["u_middle"]) > 1e-12:
+        fail(f"the viewer's u at time 2 is {timed['u_middle']}, the library's {rows[1][1]}")
     chromium(f"--screenshot={shot}", "file://" + os.path.abspath(page))
     if not os.path.exists(shot):
         fail("no screenshot")
@@ -132,7 +139,7 @@ def main():
     if ink < 0.005:
         fail(f"the screenshot is blank ({ink:.2%} of the pixels drawn)")
     print(f"ok: the viewer drew {result['start']['ink']} and {result['middle']['ink']} pixels at u = 0 and N/2, "
-          f"no script errors; screenshot {shot}: {ink:.1%} of the pixels drawn")
+          f"no script errors; screenshot {shot}: {ink:.1%} of the pixels drawn; timed: u(2) = {timed['u_middle']} as the library's")
 
 
 main()

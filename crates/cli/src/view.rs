@@ -29,8 +29,8 @@ struct Data {
     keys: Vec<f64>,
     /// u of every junction where the centre, a box corner or a body point is not G¹.
     kinks: Vec<f64>,
-    /// The time map (times, u, one-sided slopes), when the motion has times: the slider
-    /// then runs in time.
+    /// The time map (times, u, and each piece's polynomial in τ − τ_ℓ), when the motion has
+    /// times: the slider then runs in time.
     #[serde(skip_serializing_if = "Option::is_none")]
     time: Option<TimeData>,
 }
@@ -39,7 +39,7 @@ struct Data {
 struct TimeData {
     times: Vec<f64>,
     u: Vec<f64>,
-    slopes: Vec<[f64; 2]>,
+    pieces: Vec<[f64; 6]>,
 }
 
 /// Escapes text for HTML.
@@ -105,7 +105,7 @@ pub(crate) fn render(
     let time = motion.time_map().map(|m| TimeData {
         times: m.times().to_vec(),
         u: m.values().to_vec(),
-        slopes: m.slopes().to_vec(),
+        pieces: m.pieces().map(|p| p.coeffs).collect(),
     });
     let data = Data {
         segments,

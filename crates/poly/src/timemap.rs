@@ -308,6 +308,13 @@ impl TimeMap {
         &self.slopes
     }
 
+    /// Piece ℓ's $u$ as a polynomial in $\tau - \tau_\ell$ (degree ≤ 5), on $[\tau_\ell,
+    /// \tau_{\ell+1}]$, one per piece in order: what a renderer of its own evaluates
+    /// (and then keeps within $[u_\ell, u_{\ell+1}]$, as [`TimeMap::eval`] does).
+    pub fn pieces(&self) -> impl ExactSizeIterator<Item = crate::Poly<6>> + '_ {
+        self.pieces.iter().map(|p| crate::Poly::new(p.coeffs))
+    }
+
     /// The form the map was made in.
     pub fn form(&self) -> Form {
         self.form
