@@ -29,6 +29,31 @@ pub fn exercise(m: &RationalMotion) {
             "non-finite velocity at u = {u}"
         );
     }
+    // in time, where it has times: a strictly increasing map and finite states
+    if let Some((a, b)) = m.time_range() {
+        let mut last = f64::NEG_INFINITY;
+        for j in 0..=64 {
+            let tau = (a + (b - a) * f64::from(j) / 64.0).min(b);
+            let (u, du) = m.parameter_at_time(tau).expect("τ in range");
+            assert!(
+                u >= last && du > 0.0 && du.is_finite(),
+                "time map at τ = {tau}"
+            );
+            last = u;
+            let s = m.state_at_time(tau).expect("τ in range");
+            assert!(
+                s.pose.translation.vector.iter().all(|x| x.is_finite())
+                    && s.linear_velocity.iter().all(|x| x.is_finite())
+                    && s.angular_velocity.iter().all(|x| x.is_finite()),
+                "non-finite state at τ = {tau}"
+            );
+            let p = m.at_time(tau).expect("τ in range");
+            assert!(
+                p.translation.vector.iter().all(|x| x.is_finite()),
+                "non-finite pose at τ = {tau}"
+            );
+        }
+    }
     let corners = box_corners(&Point3::origin(), &Point3::new(1.0, 1.0, 1.0));
     assert!(
         m.junctions(&corners)
