@@ -127,18 +127,8 @@ pub struct DemoReport {
 /// [`Error::TranslationalPart`] for δ outside [0, 1]; nothing else fails on this data.
 pub fn demo(delta: f64) -> Result<DemoReport, Error> {
     let data = HermiteData::new(&positions(&[0.0, 1.0, 2.0]))?;
-    let run = |method| -> Result<SegmentDiagnostics, Error> {
-        let m = fit(
-            &data,
-            // the source's values are defined in its frame
-            &FitOptions::DEFAULT
-                .with_method(method)
-                .with_delta(delta)
-                .with_frame(Frame::Given),
-        )?;
-        // one segment: the three positions
-        Ok(m.diagnostics()[0])
-    };
+    // one segment: the three positions
+    let run = |method| fit_as_source(&data, method, delta).map(|m| m.diagnostics()[0]);
     let fixed = run(Method::FixedBeta(None))?;
     let deg4 = run(Method::Degree4)?;
     let deg5 = run(Method::Degree5(Coupling::Local))?;
@@ -165,6 +155,22 @@ pub fn demo(delta: f64) -> Result<DemoReport, Error> {
         },
         original: original_curve(delta, deg5.t2),
     })
+}
+
+/// The worked example fitted by `method` at weight `delta` as the source does: in the frame
+/// of its data, where its values are defined.
+fn fit_as_source(
+    data: &HermiteData,
+    method: Method,
+    delta: f64,
+) -> Result<rational_motion::RationalMotion, Error> {
+    fit(
+        data,
+        &FitOptions::DEFAULT
+            .with_method(method)
+            .with_delta(delta)
+            .with_frame(Frame::Given),
+    )
 }
 
 /// `ratmotion demo --svg`: the source's figures, one pair of panels per method (a)–(d) at
@@ -202,13 +208,7 @@ pub(crate) fn figure(delta: f64) -> Result<String, crate::error::CliError> {
     let view = View::DEFAULT;
     let size = [0.9, 0.54, 0.32];
     for (row, (name, method)) in methods.into_iter().enumerate() {
-        let m = fit(
-            &data,
-            &FitOptions::DEFAULT
-                .with_method(method)
-                .with_delta(delta)
-                .with_frame(Frame::Given),
-        )?;
+        let m = fit_as_source(&data, method, delta)?;
         let fitted = path_of(&m, &Point3::origin())?;
         let data_u = data_parameters(&m);
         let between: Vec<f64> = (1..=5).map(|j| f64::from(j) / 6.0).collect();
