@@ -3,8 +3,36 @@
 
 use nalgebra::Quaternion;
 use rand::RngExt;
-use rational_motion::{HermiteData, Position};
+use rational_motion::{HermiteData, Position, RationalMotion, State};
 use rational_motion_testkit::{Samples, spec};
+
+/// The states of a timed motion at `count + 1` equally spaced times from its first to its
+/// last, each with its time, after checking what every timed motion must satisfy there:
+/// the map τ ↦ u strictly increasing with a positive derivative, finite velocities.
+///
+/// # Panics
+/// Where one of those fails (naming `name` and the time), or for a motion without times.
+pub fn states_in_time(m: &RationalMotion, count: u32, name: &str) -> Vec<(f64, State)> {
+    let (a, b) = m.time_range().expect("a motion with times");
+    let mut last = -1.0;
+    (0..=count)
+        .map(|j| {
+            let tau = (a + (b - a) * f64::from(j) / f64::from(count)).min(b);
+            let (u, du) = m.parameter_at_time(tau).expect("τ in range");
+            assert!(u > last && du > 0.0, "{name}: map at {tau}");
+            last = u;
+            let s = m.state_at_time(tau).expect("τ in range");
+            assert!(
+                s.linear_velocity
+                    .iter()
+                    .chain(s.angular_velocity.iter())
+                    .all(|x| x.is_finite()),
+                "{name}: velocity at {tau}"
+            );
+            (tau, s)
+        })
+        .collect()
+}
 
 /// The facade's positions for sampled test data: centre, rotation, velocity quaternion and
 /// tangent of every sample.

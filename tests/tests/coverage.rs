@@ -544,22 +544,7 @@ fn timed_pose_only_smooth_motions_always_fit() {
                     k.time.unwrap()
                 );
             }
-            let (a, b) = m.time_range().unwrap();
-            let mut last = -1.0;
-            for j in 0..=2000 {
-                let t = (a + (b - a) * f64::from(j) / 2000.0).min(b);
-                let (u, du) = m.parameter_at_time(t).unwrap();
-                assert!(u > last && du > 0.0, "{name}: map at {t}");
-                last = u;
-                let s = m.state_at_time(t).unwrap();
-                assert!(
-                    s.linear_velocity
-                        .iter()
-                        .chain(s.angular_velocity.iter())
-                        .all(|x| x.is_finite()),
-                    "{name}: velocity at {t}"
-                );
-            }
+            rational_motion_tests::states_in_time(&m, 2000, &name);
             let spans = m.time_map().unwrap().quintic_spans();
             quintic.0 += spans.iter().filter(|q| **q).count();
             quintic.1 += spans.len();

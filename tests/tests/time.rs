@@ -458,21 +458,7 @@ fn timed_degenerate_motions_fit_and_keep_their_rests_in_time() {
             let e = (pose.translation.vector - k.center).norm();
             assert!(e < 1e-12, "{name}: key at {}: {e:e}", k.time.unwrap());
         }
-        let (a, b) = m.time_range().unwrap();
-        let mut last = -1.0;
-        for j in 0..=4000 {
-            let tau = a + (b - a) * f64::from(j) / 4000.0;
-            let (u, du) = m.parameter_at_time(tau).unwrap();
-            assert!(u > last && du > 0.0, "{name}: map at {tau}");
-            last = u;
-            let s = m.state_at_time(tau).unwrap();
-            assert!(
-                s.linear_velocity
-                    .iter()
-                    .chain(s.angular_velocity.iter())
-                    .all(|x| x.is_finite()),
-                "{name}: velocity at {tau}"
-            );
+        for (tau, s) in rational_motion_tests::states_in_time(&m, 4000, name) {
             let pose = s.pose;
             match *name {
                 "slide" => assert!(
