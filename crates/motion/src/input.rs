@@ -149,8 +149,11 @@ impl HermiteData {
         let times = key_times(positions)?;
         // with times, seven-point velocity estimates (maths §11, which estimate); without,
         // the five points of every earlier fit
-        let rotations = if times.is_some() {
-            RotationKeys::with_stencil(&keys, TIMED_VELOCITY_STENCIL)?
+        // (and the durations, which set the least speed the rotation may take at a given
+        // velocity: maths §4b, speed floors)
+        let rotations = if let Some(t) = &times {
+            let durations: Vec<f64> = t.times.windows(2).map(|w| w[1] - w[0]).collect();
+            RotationKeys::with_stencil(&keys, TIMED_VELOCITY_STENCIL)?.with_durations(&durations)?
         } else {
             RotationKeys::new(&keys)?
         };

@@ -64,6 +64,14 @@ pub(crate) struct Run<'a> {
     /// Segment sizes $L_k > 0$: the weights $\psi$ of free knots and $w_k = L_k^{-3}$ of the
     /// energy.
     pub(crate) sizes: Vec<f64>,
+    /// Per knot, each side (0 left, 1 right) of a fixed direction: a speed factor φ held at
+    /// this value (a floor the energy would go below, [maths §4b](crate::maths#speed-floor)).
+    pub(crate) pins: Vec<[Option<f64>; 2]>,
+    /// Per segment: the speed factor $\varphi_2 = \kappa/\lambda_2$ of a given middle velocity
+    /// held at this value (the row $\kappa - \varphi_2\lambda_2 = 0$).
+    pub(crate) middle_pins: Vec<Option<f64>>,
+    /// Per segment: the scale $\lambda_2$, where it is an unknown, held at this value.
+    pub(crate) lambda_pins: Vec<Option<f64>>,
 }
 
 impl Run<'_> {
@@ -374,6 +382,21 @@ impl Problem {
                     }
                     rows.push((entries, rhs.coords[r]));
                 }
+            }
+            // speed factors held at their floors (maths §4b, "speed floors"): one row each
+            for (j, side) in [(s, 1), (s + 1, 0)] {
+                if let (Some(value), Some(i)) = (run.pins[j][side], layout.phi[j][side]) {
+                    rows.push((vec![(i, 1.0)], value));
+                }
+            }
+            if let (Some(value), Some(i)) = (run.middle_pins[s], layout.middle[s][1]) {
+                match layout.lambda[s] {
+                    Some(l) => rows.push((vec![(i, 1.0), (l, -value)], 0.0)),
+                    None => rows.push((vec![(i, 1.0)], value)),
+                }
+            }
+            if let (Some(value), Some(l)) = (run.lambda_pins[s], layout.lambda[s]) {
+                rows.push((vec![(l, 1.0)], value));
             }
             ends.push([m0, m1]);
         }
@@ -731,6 +754,9 @@ mod tests {
             middles: vec![Middle::Free; 2],
             t2: vec![0.4, 0.5],
             sizes: vec![1.0, 2.0],
+            pins: vec![[None; 2]; 3],
+            middle_pins: vec![None; 2],
+            lambda_pins: vec![None; 2],
         };
         for s in solve(&run).unwrap() {
             for t in [0.0, 0.3, 0.8, 1.0] {
@@ -752,6 +778,9 @@ mod tests {
             middles: vec![Middle::Free; 2],
             t2: vec![0.3 / 0.7, 0.2 / 0.8],
             sizes: vec![0.7, 0.8],
+            pins: vec![[None; 2]; 3],
+            middle_pins: vec![None; 2],
+            lambda_pins: vec![None; 2],
         };
         let solved = solve(&run).unwrap();
         for (k, s) in solved.iter().enumerate() {

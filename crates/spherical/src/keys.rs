@@ -87,6 +87,27 @@ pub enum KeyError {
         /// The position.
         position: usize,
     },
+    /// [`RotationKeys::with_durations`]: not one duration per interval between positions.
+    #[error(
+        "{count} interval durations given for {positions} positions: give one per interval ({} here)",
+        positions - 1
+    )]
+    DurationCount {
+        /// Number of durations.
+        count: usize,
+        /// Number of positions.
+        positions: usize,
+    },
+    /// [`RotationKeys::with_durations`]: a duration is not finite and positive.
+    #[error(
+        "the interval from position {interval} to the next takes {duration} time units: key times must be finite and strictly increasing"
+    )]
+    Duration {
+        /// The interval (its first position).
+        interval: usize,
+        /// Its duration.
+        duration: f64,
+    },
 }
 
 /// The points of a velocity estimate: five where the rotation moves through five
@@ -116,6 +137,7 @@ pub struct RotationKeys {
     given: Vec<Option<Quaternion<f64>>>,
     estimates: Vec<Option<Quaternion<f64>>>,
     flipped: Vec<usize>,
+    durations: Option<Vec<f64>>,
 }
 
 impl RotationKeys {
@@ -186,7 +208,42 @@ impl RotationKeys {
             given,
             estimates,
             flipped,
+            durations: None,
         })
+    }
+
+    /// The keys with the time each interval between consecutive positions takes (the
+    /// differences of the key times). Given velocities are then per time unit, magnitude
+    /// included, and the least speed factor the minimal-energy construction gives them is the
+    /// one at which a time map through the key times keeps its slope there within twice the
+    /// interval's secant ([maths §4b](crate::maths#speed-floor)).
+    ///
+    /// # Errors
+    /// [`KeyError::DurationCount`] unless there is one duration per interval,
+    /// [`KeyError::Duration`] for one that is not finite and positive.
+    pub fn with_durations(mut self, durations: &[f64]) -> Result<Self, KeyError> {
+        let positions = self.rotations.len();
+        if durations.len() + 1 != positions {
+            return Err(KeyError::DurationCount {
+                count: durations.len(),
+                positions,
+            });
+        }
+        if let Some((interval, &duration)) = durations
+            .iter()
+            .enumerate()
+            .find(|(_, d)| !(d.is_finite() && **d > 0.0))
+        {
+            return Err(KeyError::Duration { interval, duration });
+        }
+        self.durations = Some(durations.to_vec());
+        Ok(self)
+    }
+
+    /// The time each interval takes, where the keys have times
+    /// ([`RotationKeys::with_durations`]).
+    pub fn durations(&self) -> Option<&[f64]> {
+        self.durations.as_deref()
     }
 
     /// [`RotationKeys::new`] for rotations with velocity quaternions at the first

@@ -79,10 +79,11 @@ pub enum SegmentError {
         /// Its margin (positive when it holds).
         value: f64,
     },
-    /// A given velocity would make the body turn backwards through its position: no cubic
-    /// through the rotations moves along it ([maths §4b](crate::maths#spherical-energy)).
+    /// A given velocity would make the body turn backwards through its position: it points
+    /// against the turn the rotations make, or the segment's other data leave no cubic that
+    /// moves forwards along it ([maths §4b](crate::maths#speed-floor)).
     #[error(
-        "the given velocity at the segment's {} position points against the turn the rotations make (speed factor φ = {phi:.3e}); drop that velocity (it is then chosen) or check its sign and frame",
+        "no cubic through the rotations moves forwards along the given velocity at the segment's {} position (it would need the speed factor φ = {phi:.3e}; a velocity pointing against the turn the rotations make does that); drop that velocity (it is then chosen) or check its sign and frame",
         NODE_NAMES[*node]
     )]
     GivenVelocityBackwards {

@@ -229,7 +229,24 @@ impl SphericalSpline {
                 Ok(seg) => {
                     let trusted = normalised_determinant(&seg, &q) >= TRUST_ESTIMATES_ABOVE;
                     let shapely = norm_ratio_bound(seg.q()) >= TRUST_SHAPE_ABOVE;
-                    Ok((trusted && shapely && seg.is_admissible()).then_some(seg))
+                    // a given velocity the estimates would make slower than its floor: the
+                    // minimal-energy construction holds it there instead
+                    let (t2, size) = (seg.t2(), spacing.segment(k).1);
+                    let sides = [
+                        vec![(p, t2)],
+                        vec![(p, t2), (p + 1, 1.0 - t2)],
+                        vec![(p + 1, 1.0 - t2)],
+                    ];
+                    // (one pointing against the turn keeps the closed form's factor where
+                    // it is positive: the minimal-energy construction would refuse it)
+                    let steps = [(p, p, p + 1), (p + 1, p, p + 2), (p + 2, p + 1, p + 2)];
+                    let brisk = (0..3).all(|i| {
+                        let (at, before, after) = steps[i];
+                        !velocities[i].1
+                            || u[i].dot(&turn(rotations, at, before, after)) < 0.0
+                            || seg.phi()[i] >= speed_floor(keys, u[i], size, &sides[i])
+                    });
+                    Ok((trusted && shapely && brisk && seg.is_admissible()).then_some(seg))
                 }
                 // degenerate data (a rotation about one axis, repeated rotations): the
                 // cubic is not determined, and the minimal-energy construction chooses
@@ -450,6 +467,28 @@ impl SphericalSpline {
 /// run (measured: ×1250 where the run balloons, |q|² up to 10⁵; within ×3 on smooth data).
 const SPEED_MISMATCH: f64 = 10.0;
 
+/// A given direction's speed factor is at least this fraction of its natural value,
+/// $|\varphi U| = L/2$ (the speed of a turn by about the segment's size $L$): where the
+/// energy would go slower, or turn back along a direction that does not point against the
+/// turn the rotations make, the factor is held there ([maths §4b](crate::maths#speed-floor)).
+/// The same tenth as [`SPEED_MISMATCH`]: within it on smooth data, and below it the body
+/// nearly stops at the position and swings round.
+const SPEED_FLOOR: f64 = 0.1;
+
+/// With key times, a given velocity's speed factor is at least the one at which the time
+/// map's slope at its position is this many times the adjacent interval's secant
+/// ([maths §4b](crate::maths#speed-floor)): the map needs its slopes within
+/// [`MONOTONE_LIMIT`](rational_motion_poly::MONOTONE_LIMIT) (2.9) of the secants to increase, and 2 leaves room for the junction's
+/// speed ratio on the other side.
+const TIMED_SLOPE: f64 = 2.0;
+
+/// Where the scale $\lambda_2$ of the middle rotation is an unknown (a given middle velocity,
+/// or a rest that needs it), it is at least this ([maths §4b](crate::maths#speed-floor)): $r =
+/// |q|^2$ at the middle then keeps a quarter of its value at the ends. Lower, the energy is
+/// shrinking the cubic towards the origin of ℍ (its energy scales with $\lambda_2^2$), not
+/// fitting the data; at zero or below the cubic would reach $-Q_2$.
+const LAMBDA_FLOOR: f64 = 0.5;
+
 /// Why a run was not built.
 enum RunError {
     /// These closed-form segments share estimated directions the run cannot follow: they
@@ -500,80 +539,254 @@ fn solve_run(
         .collect();
     let (t2, sizes): (Vec<f64>, Vec<f64>) = (first..=last).map(|k| spacing.segment(k)).unzip();
     let fail = |segment: usize, error| RunError::Fail(SphericalError { segment, error });
-    let run = Run {
-        rotations: keys.rotations(),
+    let rotations = keys.rotations();
+    let floor = |u: Quaternion<f64>, s: usize, sides: &[(usize, f64)]| {
+        speed_floor(keys, u, sizes[s], sides)
+    };
+    let given_at = |p: usize| match known[p] {
+        Known::Given(u) => Some(u),
+        _ => None,
+    };
+    let turn = |p: usize, before: usize, after: usize| turn(rotations, p, before, after);
+    let mut run = Run {
+        rotations,
         first,
         knots: knots.clone(),
         middles,
         t2: t2.clone(),
         sizes: sizes.clone(),
+        pins: vec![[None; 2]; count + 1],
+        middle_pins: vec![None; count],
+        lambda_pins: vec![None; count],
     };
-    // the shared estimates the run cannot follow
-    let rejected: Vec<usize> = match energy::solve(&run) {
-        Ok(solved) => {
-            // followed only at a speed far from the natural one (the segment's size)
-            let mut out = Vec::new();
+    // an admissible solution from before the latest pins, and the error the pins were meant
+    // to avoid: the fallbacks when the pinned system has no solution
+    let mut unpinned: Option<Vec<energy::Solved>> = None;
+    let mut first_error: Option<RunError> = None;
+    let solved = 'solve: loop {
+        let outcome = energy::solve(&run);
+        if let Ok(solved) = &outcome {
+            // given directions followed below their floors: hold them there and solve again
+            let mut held = false;
             for (s, seg) in solved.iter().enumerate() {
-                for (node, knot) in [(0, s), (2, s + 1)] {
-                    let ratio = seg.phi[node] / sizes[s];
-                    let fixed = matches!(knots[knot], Knot::Fixed(_)) && shared(knot);
-                    if fixed && !(1.0 / SPEED_MISMATCH..=SPEED_MISMATCH).contains(&ratio) {
-                        out.push(knot);
+                let k = first + s;
+                for (node, knot, side) in [(0, s, 1), (2, s + 1, 0)] {
+                    let p = 2 * (first + knot);
+                    if let (Some(u), None) = (given_at(p), run.pins[knot][side]) {
+                        let f = floor(u, s, &[side_interval(p, side, t2[s])]);
+                        if seg.phi[node] < f {
+                            run.pins[knot][side] = Some(f);
+                            held = true;
+                        }
+                    }
+                }
+                if let (Some(u), None) = (given_at(2 * k + 1), run.middle_pins[s]) {
+                    let f = floor(u, s, &[(2 * k, t2[s]), (2 * k + 1, 1.0 - t2[s])]);
+                    if seg.phi[1] < f {
+                        run.middle_pins[s] = Some(f);
+                        held = true;
+                    }
+                }
+                if seg.lambda2 < LAMBDA_FLOOR && run.lambda_pins[s].is_none() {
+                    run.lambda_pins[s] = Some(LAMBDA_FLOOR);
+                    held = true;
+                }
+            }
+            if held {
+                unpinned = Some(solved.clone());
+                continue;
+            }
+        }
+        let pinned = unpinned.is_some() || first_error.is_some();
+        match outcome {
+            Ok(solved) => {
+                if std::env::var("DBG").is_ok() {
+                    eprintln!(
+                        "DBG run {first}..={last} pins {:?} {:?} {:?} phi {:?}",
+                        run.pins,
+                        run.middle_pins,
+                        run.lambda_pins,
+                        solved
+                            .iter()
+                            .map(|s| (s.phi, s.lambda2))
+                            .collect::<Vec<_>>()
+                    );
+                }
+                break solved;
+            }
+            Err(Infeasible::Backwards(list)) => {
+                let mut held = false;
+                for b in list.iter().filter(|b| !shared(b.knot)) {
+                    // a given direction the body would turn back on
+                    let j = first + b.knot;
+                    let (segment, node) = if b.side == 0 { (j - 1, 2) } else { (j, 0) };
+                    let p = 2 * j;
+                    let (before, after) = if b.side == 0 { (p - 1, p) } else { (p, p + 1) };
+                    let error = || {
+                        fail(
+                            segment,
+                            SegmentError::GivenVelocityBackwards { node, phi: b.phi },
+                        )
+                    };
+                    let Some(u) = given_at(p) else {
+                        return Err(error());
+                    };
+                    // pointing against the turn the data make: refused; otherwise held at
+                    // its floor
+                    if u.dot(&turn(p, before, after)) < 0.0 || run.pins[b.knot][b.side].is_some() {
+                        // (the solution before the pins, where there was one)
+                        if let Some(solved) = unpinned.take() {
+                            break 'solve solved;
+                        }
+                        return Err(first_error.unwrap_or_else(error));
+                    }
+                    let s = segment - first;
+                    run.pins[b.knot][b.side] =
+                        Some(floor(u, s, &[side_interval(p, b.side, t2[s])]));
+                    first_error.get_or_insert_with(error);
+                    held = true;
+                }
+                if held {
+                    continue;
+                }
+                // shared estimates the run cannot follow (with or without pins): their
+                // neighbours join the run
+                return Err(demote(list.iter().map(|b| b.knot).collect(), &neighbour));
+            }
+            Err(Infeasible::BackwardsMiddle { segment, phi }) => {
+                let k = first + segment;
+                let error = || fail(k, SegmentError::GivenVelocityBackwards { node: 1, phi });
+                match given_at(2 * k + 1) {
+                    Some(u)
+                        if run.middle_pins[segment].is_none()
+                            && u.dot(&turn(2 * k + 1, 2 * k, 2 * k + 2)) >= 0.0 =>
+                    {
+                        let sides = [(2 * k, t2[segment]), (2 * k + 1, 1.0 - t2[segment])];
+                        run.middle_pins[segment] = Some(floor(u, segment, &sides));
+                        first_error.get_or_insert_with(error);
+                    }
+                    _ => {
+                        if let Some(solved) = unpinned.take() {
+                            break 'solve solved;
+                        }
+                        return Err(first_error.unwrap_or_else(error));
                     }
                 }
             }
-            if out.is_empty() {
-                return build_chosen(&solved, &t2, first, &fail);
+            // a segment held by a shared estimate may have too few unknowns for its conditions
+            // (or for a pin as well): the estimate's neighbour joins the run, and the direction
+            // becomes the run's
+            Err(
+                Infeasible::Inconsistent { segment, .. }
+                | Infeasible::NegativeLambda { segment, .. },
+            ) if [segment, segment + 1]
+                .into_iter()
+                .any(|knot| shared(knot) && neighbour(knot).is_some()) =>
+            {
+                return Err(demote(vec![segment, segment + 1], &neighbour));
             }
-            out
-        }
-        Err(Infeasible::Backwards(list)) => {
-            if let Some(b) = list.iter().find(|b| !shared(b.knot)) {
-                // a given direction the body would turn against
-                let j = first + b.knot;
-                let (segment, node) = if b.side == 0 { (j - 1, 2) } else { (j, 0) };
+            // the scale, where it is an unknown, held at its floor
+            Err(Infeasible::NegativeLambda { segment, lambda2 })
+                if run.lambda_pins[segment].is_none() =>
+            {
+                run.lambda_pins[segment] = Some(LAMBDA_FLOOR);
+                first_error.get_or_insert_with(|| {
+                    fail(
+                        first + segment,
+                        SegmentError::NonPositiveLambda2 { lambda2 },
+                    )
+                });
+            }
+            // the pins leave the system no solution: the solution before them, or the error
+            // they were meant to avoid
+            Err(_) if pinned => match unpinned.take() {
+                Some(solved) => break solved,
+                None => {
+                    return Err(
+                        first_error.unwrap_or_else(|| fail(first, SegmentError::Unsolvable))
+                    );
+                }
+            },
+            Err(Infeasible::Inconsistent { segment, residual }) => {
                 return Err(fail(
-                    segment,
-                    SegmentError::GivenVelocityBackwards { node, phi: b.phi },
+                    first + segment,
+                    SegmentError::Contradictory { residual },
                 ));
             }
-            list.iter().map(|b| b.knot).collect()
+            Err(Infeasible::NegativeLambda { segment, lambda2 }) => {
+                return Err(first_error.unwrap_or_else(|| {
+                    fail(
+                        first + segment,
+                        SegmentError::NonPositiveLambda2 { lambda2 },
+                    )
+                }));
+            }
+            Err(Infeasible::Singular) => return Err(fail(first, SegmentError::Unsolvable)),
         }
-        Err(Infeasible::BackwardsMiddle { segment, phi }) => {
-            return Err(fail(
-                first + segment,
-                SegmentError::GivenVelocityBackwards { node: 1, phi },
-            ));
-        }
-        // a segment held by a shared estimate may have too few unknowns for its conditions:
-        // the estimate's neighbour joins the run, and the direction becomes the run's
-        Err(
-            Infeasible::Inconsistent { segment, .. } | Infeasible::NegativeLambda { segment, .. },
-        ) if [segment, segment + 1]
-            .into_iter()
-            .any(|knot| shared(knot) && neighbour(knot).is_some()) =>
-        {
-            vec![segment, segment + 1]
-        }
-        Err(Infeasible::Inconsistent { segment, residual }) => {
-            return Err(fail(
-                first + segment,
-                SegmentError::Contradictory { residual },
-            ));
-        }
-        Err(Infeasible::NegativeLambda { segment, lambda2 }) => {
-            return Err(fail(
-                first + segment,
-                SegmentError::NonPositiveLambda2 { lambda2 },
-            ));
-        }
-        Err(Infeasible::Singular) => return Err(fail(first, SegmentError::Unsolvable)),
     };
-    // estimates are fixed only where shared with a closed-form neighbour
+    // shared estimates followed only at a speed far from the natural one (the segment's size)
+    let mut rejected = Vec::new();
+    for (s, seg) in solved.iter().enumerate() {
+        for (node, knot) in [(0, s), (2, s + 1)] {
+            let ratio = seg.phi[node] / sizes[s];
+            let fixed = matches!(knots[knot], Knot::Fixed(_)) && shared(knot);
+            if fixed && !(1.0 / SPEED_MISMATCH..=SPEED_MISMATCH).contains(&ratio) {
+                rejected.push(knot);
+            }
+        }
+    }
+    if rejected.is_empty() {
+        build_chosen(&solved, &t2, first, &fail)
+    } else {
+        Err(demote(rejected, &neighbour))
+    }
+}
+
+/// The floor of a given velocity's speed factor ([maths §4b](crate::maths#speed-floor)):
+/// for the velocity quaternion `u` on a segment of size `size` whose sides at its position are
+/// the intervals `sides`, each with its parameter length. Without times, a tenth of the
+/// natural speed $|\varphi U| = L/2$ (a turn of about $L$ over the segment); with times, the
+/// factor at which the time map's slope there is [`TIMED_SLOPE`] times the interval's
+/// secant. Zero where that is not finite (a velocity too small to scale).
+fn speed_floor(keys: &RotationKeys, u: Quaternion<f64>, size: f64, sides: &[(usize, f64)]) -> f64 {
+    let f = match keys.durations() {
+        Some(d) => sides
+            .iter()
+            .map(|&(i, dt)| d[i] / (TIMED_SLOPE * dt))
+            .fold(0.0, f64::max),
+        None => SPEED_FLOOR * size / (2.0 * u.norm()),
+    };
+    if f.is_finite() { f } else { 0.0 }
+}
+
+/// Where the rotations turn at position `p`, from position `before` to `after` (`p` and the
+/// next on its right side, the previous and `p` on its left, the previous and the next at a
+/// middle): the step between them, orthogonal to $Q_p$. A given velocity $U$ with
+/// $U\cdot d < 0$ points against the turn ([maths §4b](crate::maths#speed-floor)).
+fn turn(rotations: &[Quaternion<f64>], p: usize, before: usize, after: usize) -> Quaternion<f64> {
+    let q = rotations[p];
+    let d = rotations[after] - rotations[before];
+    d - q * q.dot(&d)
+}
+
+/// The interval on `side` (0 left, 1 right) of the knot at position `p`, with its parameter
+/// length on a segment whose middle parameter is `t2`: the segment's second interval on the
+/// left, its first on the right.
+fn side_interval(p: usize, side: usize, t2: f64) -> (usize, f64) {
+    if side == 0 {
+        (p - 1, 1.0 - t2)
+    } else {
+        (p, t2)
+    }
+}
+
+/// The closed-form neighbours of the run's knots `rejected` (estimates are fixed only where
+/// shared with one), which join the run.
+fn demote(rejected: Vec<usize>, neighbour: &impl Fn(usize) -> Option<usize>) -> RunError {
     let mut demote: Vec<usize> = rejected.into_iter().filter_map(neighbour).collect();
     demote.sort_unstable();
     demote.dedup();
-    Err(RunError::Demote(demote))
+    RunError::Demote(demote)
 }
 
 /// The segments of a solved run.

@@ -42,6 +42,35 @@ fn data_of_cubic(c: &QuatPoly<4>, t2: f64) -> (Vec<Quaternion<f64>>, Vec<Quatern
 }
 
 #[test]
+fn durations_are_one_per_interval_finite_and_positive() {
+    let d = spec::five_positions();
+    let keys = || RotationKeys::from_quaternions(&d.rotations, &[]).unwrap();
+    assert_eq!(
+        keys().with_durations(&[1.0; 3]).unwrap_err(),
+        KeyError::DurationCount {
+            count: 3,
+            positions: 5
+        }
+    );
+    for (bad, interval) in [(0.0, 2), (-1.0, 0), (f64::NAN, 3), (f64::INFINITY, 1)] {
+        let mut durations = [0.5; 4];
+        durations[interval] = bad;
+        let e = keys().with_durations(&durations).unwrap_err();
+        assert!(
+            matches!(e, KeyError::Duration { interval: i, .. } if i == interval),
+            "{e:?}"
+        );
+        assert!(
+            e.to_string().contains(&format!("position {interval}")),
+            "{e}"
+        );
+    }
+    let timed = keys().with_durations(&[0.5, 1.0, 0.25, 2.0]).unwrap();
+    assert_eq!(timed.durations(), Some(&[0.5, 1.0, 0.25, 2.0][..]));
+    assert_eq!(keys().durations(), None);
+}
+
+#[test]
 fn position_counts() {
     let d = spec::five_positions();
     for n in [0, 1, 2, 4] {

@@ -1,0 +1,157 @@
+//! Given angular velocities oblique to the turn the rotations make (maths §4b, speed floors):
+//! a tumbling body's keys, pose-only but for one position whose exact angular velocity is
+//! turned by α away from itself. Every direction within 90° of the exact one fits, through
+//! the keys and along the given direction (with times: the given velocity, magnitude
+//! included); beyond 90° it fits or is refused with advice, never a panic or a NaN.
+
+use nalgebra::{Quaternion, Rotation3, Unit, Vector3};
+use rational_motion::{Error, FitOptions, HermiteData, Position, RationalMotion, fit};
+use rational_motion_testkit::{Samples, TumblingBody};
+use rational_motion_tests::states_in_time;
+
+/// ω = 2 vec(U Q̄)/|Q|² of a velocity quaternion.
+fn omega(q: Quaternion<f64>, u: Quaternion<f64>) -> Vector3<f64> {
+    (u * q.conjugate()).imag() * 2.0 / q.norm_squared()
+}
+
+/// The exact angular velocity at position `p`, turned by `degrees` about the axis
+/// `which` (0 or 1) of two orthogonal to it.
+fn turned(d: &Samples, p: usize, which: usize, degrees: f64) -> Vector3<f64> {
+    let w = omega(d.rotations[p], d.velocities[p]);
+    let e1 = w.cross(&Vector3::x()).normalize();
+    let axis = if which == 0 {
+        e1
+    } else {
+        w.normalize().cross(&e1)
+    };
+    Rotation3::from_axis_angle(&Unit::new_normalize(axis), degrees.to_radians()) * w
+}
+
+fn keys(d: &Samples, timed: bool, p: usize, given: Vector3<f64>) -> Vec<Position> {
+    (0..d.rotations.len())
+        .map(|l| {
+            let mut k = Position::from_quaternion(d.centers[l], d.rotations[l]);
+            if timed {
+                k = k.at_time(d.s[l]);
+            }
+            if l == p {
+                k = k.with_angular_velocity(given);
+            }
+            k
+        })
+        .collect()
+}
+
+fn fitted(keys: &[Position]) -> Result<RationalMotion, Error> {
+    fit(&HermiteData::new(keys)?, &FitOptions::DEFAULT)
+}
+
+/// The parameter u of position `l`: k at knot 2k, k + t₂ at the middle 2k + 1.
+fn parameter(m: &RationalMotion, l: usize) -> f64 {
+    let k = l / 2;
+    if l % 2 == 0 {
+        k as f64
+    } else {
+        k as f64 + m.diagnostics()[k].t2
+    }
+}
+
+#[test]
+fn every_direction_within_a_right_angle_of_the_turn_fits() {
+    let body = TumblingBody::new(6.0);
+    for count in [9usize, 17] {
+        let d = body.sample_uniform(count);
+        for timed in [false, true] {
+            for p in [0usize, 3, 4] {
+                for which in 0..2 {
+                    for degrees in (0..9).map(|i| f64::from(i) * 10.0) {
+                        let name = format!(
+                            "{count} keys, timed {timed}, position {p}, axis {which}, {degrees}°"
+                        );
+                        let given = turned(&d, p, which, degrees);
+                        let k = keys(&d, timed, p, given);
+                        let m = fitted(&k).unwrap_or_else(|e| panic!("{name}: {e}"));
+                        // through every key
+                        for (l, key) in k.iter().enumerate() {
+                            let pose = match key.time {
+                                Some(t) => m.at_time(t).unwrap(),
+                                None => m.pose(parameter(&m, l)).unwrap(),
+                            };
+                            let q = pose.rotation.into_inner();
+                            let dot = q.coords.dot(&key.rotation.normalize().coords).abs();
+                            assert!(1.0 - dot < 1e-12, "{name}: position {l}");
+                            assert!((pose.translation.vector - key.center).norm() < 1e-12);
+                        }
+                        if timed {
+                            // the given angular velocity itself, per time unit
+                            let s = m.state_at_time(d.s[p]).unwrap();
+                            let error = (s.angular_velocity - given).norm() / given.norm();
+                            assert!(error < 1e-9, "{name}: ω off by {error:e}");
+                            states_in_time(&m, 600, &name);
+                        } else {
+                            // its direction, forwards (from the left at an interior knot,
+                            // the same as from the right by G¹)
+                            let w = m.angular_velocity(parameter(&m, p)).unwrap();
+                            // (the sine, as acos near 1 resolves only 1e-8)
+                            let sine = w.cross(&given).norm() / (w.norm() * given.norm());
+                            assert!(
+                                w.dot(&given) > 0.0 && sine < 1e-9,
+                                "{name}: {sine:e} rad from the given"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn directions_against_the_turn_fit_or_are_refused_with_advice() {
+    let body = TumblingBody::new(6.0);
+    let (mut fits, mut refused) = (0, 0);
+    for count in [9usize, 17] {
+        let d = body.sample_uniform(count);
+        for timed in [false, true] {
+            for p in [0usize, 3, 4] {
+                for which in 0..2 {
+                    for degrees in (10..18).map(|i| f64::from(i) * 10.0) {
+                        let k = keys(&d, timed, p, turned(&d, p, which, degrees));
+                        match fitted(&k) {
+                            Ok(m) => {
+                                fits += 1;
+                                if timed {
+                                    states_in_time(&m, 200, "against");
+                                }
+                            }
+                            Err(e) => {
+                                refused += 1;
+                                let text = e.to_string();
+                                assert!(text.contains("drop"), "{text}");
+                                assert!(
+                                    text.contains("segment") || text.contains("position"),
+                                    "{text}"
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    // both outcomes occur (measured: 45 of 192 fit, 147 are refused)
+    assert!(fits > 0 && refused > 0, "{fits} fit, {refused} refused");
+}
+
+#[test]
+fn a_velocity_slightly_off_the_turn_at_the_first_key_fits() {
+    // the case users bring: an angular velocity typed by hand, 10° off the exact one at the
+    // start of 17 keys. Before the speed floors the energy took its factor below zero and
+    // the fit was refused ("points against the turn").
+    let d = TumblingBody::new(6.0).sample_uniform(17);
+    for timed in [false, true] {
+        let m = fitted(&keys(&d, timed, 0, turned(&d, 0, 0, 10.0))).unwrap();
+        let diagnostics = &m.diagnostics()[0];
+        assert!(diagnostics.admissible, "timed {timed}");
+    }
+}
