@@ -405,6 +405,11 @@ fn motion_file_of_another_format_version() {
         },
         "motion file: format \"rational-motion\" version 3 is not supported (this build reads \"rational-motion\" versions 1 to 2)",
     );
+    // a positions file read as a motion: said so, with what to do
     let e = RationalMotion::from_json(r#"{"positions": []}"#).unwrap_err();
+    assert!(matches!(e, Error::PositionsNotMotion), "{e:?}");
+    assert!(e.to_string().contains("fit it first"), "{e}");
+    // anything else without a format tag
+    let e = RationalMotion::from_json(r#"{"segments": []}"#).unwrap_err();
     assert!(matches!(e, Error::Format { version: 0, .. }), "{e:?}");
 }

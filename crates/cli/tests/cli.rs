@@ -544,6 +544,24 @@ fn export_and_plot() {
         "{}",
         stderr(&o)
     );
+    // the positions file where the motion belongs (a newcomer's first mistake): said so,
+    // with the command that makes the motion
+    let positions = five_positions_file(&d);
+    let html = d.join("view.html");
+    for command in [
+        &["check"][..],
+        &["view", "-o", p(&html)],
+        &["sample", "--dt", "0.1"],
+    ] {
+        let o = ratmotion(&[command, &[p(&positions)]].concat());
+        assert_eq!(o.status.code(), Some(2), "{command:?}");
+        let e = stderr(&o);
+        assert!(
+            e.contains("is a positions file") && e.contains("ratmotion fit FILE"),
+            "{command:?}: {e}"
+        );
+    }
+    assert!(!html.exists());
 }
 
 #[test]

@@ -83,6 +83,12 @@ pub enum Error {
         /// The version supported.
         supported: u32,
     },
+    /// A positions file (the input of a fit, with `"positions"` and no `"format"`) where a
+    /// motion file was expected.
+    #[error(
+        "this is a positions file (the input of a fit), not a motion file: fit it first (`ratmotion fit FILE -o FILE.motion.json`, or `fit` in the library) and use the motion it writes"
+    )]
+    PositionsNotMotion,
     /// Writing a file failed.
     #[error("cannot write the {what}: {message}")]
     Io {

@@ -273,6 +273,8 @@ fn to_json<T: Serialize>(what: &'static str, value: &T, finite: bool) -> Result<
 struct Header {
     format: Option<String>,
     version: Option<u32>,
+    /// Present in a positions file (the input of a fit), which is read here by mistake.
+    positions: Option<serde::de::IgnoredAny>,
 }
 
 /// The motion file, version 1.
@@ -657,7 +659,8 @@ impl RationalMotion {
     ///
     /// # Errors
     /// [`Error::Json`] for malformed JSON, wrong shapes or unknown fields;
-    /// [`Error::Format`] for another format tag or version; [`Error::InvalidMotion`] for
+    /// [`Error::Format`] for another format tag or version; [`Error::PositionsNotMotion`]
+    /// for a positions file (the input of a fit); [`Error::InvalidMotion`] for
     /// an unknown method, non-finite or out-of-range coefficients (q within 1e-100 … 1e100,
     /// w at most 1e100), no segments, a cubic whose $|q|^2$ nearly vanishes on its segment
     /// (as the solver refuses), or an `r` that is not $|q|^2$.
@@ -676,6 +679,9 @@ impl RationalMotion {
             Err(e) => {
                 let header: Header =
                     serde_json::from_str(text).map_err(|_| json_error("motion file", &e))?;
+                if header.format.is_none() && header.positions.is_some() {
+                    return Err(Error::PositionsNotMotion);
+                }
                 let (found, version) = (
                     header.format.unwrap_or_default(),
                     header.version.unwrap_or(0),
