@@ -231,20 +231,14 @@ impl SphericalSpline {
                     let shapely = norm_ratio_bound(seg.q()) >= TRUST_SHAPE_ABOVE;
                     // a given velocity the estimates would make slower than its floor: the
                     // minimal-energy construction holds it there instead
-                    let (t2, size) = (seg.t2(), spacing.segment(k).1);
-                    let sides = [
-                        vec![(p, t2)],
-                        vec![(p, t2), (p + 1, 1.0 - t2)],
-                        vec![(p + 1, 1.0 - t2)],
-                    ];
                     // (one pointing against the turn keeps the closed form's factor where
                     // it is positive: the minimal-energy construction would refuse it)
-                    let steps = [(p, p, p + 1), (p + 1, p, p + 2), (p + 2, p + 1, p + 2)];
-                    let brisk = (0..3).all(|i| {
-                        let (at, before, after) = steps[i];
-                        !velocities[i].1
-                            || u[i].dot(&turn(rotations, at, before, after)) < 0.0
-                            || seg.phi()[i] >= speed_floor(keys, u[i], size, &sides[i])
+                    let (t2, size) = (seg.t2(), spacing.segment(k).1);
+                    let brisk = (0..3).all(|node| {
+                        let sides = node_intervals(p, node, t2);
+                        !velocities[node].1
+                            || u[node].dot(&node_turn(rotations, p, node)) < 0.0
+                            || seg.phi()[node] >= speed_floor(keys, u[node], size, &sides)
                     });
                     Ok((trusted && shapely && brisk && seg.is_admissible()).then_some(seg))
                 }
@@ -540,14 +534,22 @@ fn solve_run(
     let (t2, sizes): (Vec<f64>, Vec<f64>) = (first..=last).map(|k| spacing.segment(k)).unzip();
     let fail = |segment: usize, error| RunError::Fail(SphericalError { segment, error });
     let rotations = keys.rotations();
-    let floor = |u: Quaternion<f64>, s: usize, sides: &[(usize, f64)]| {
-        speed_floor(keys, u, sizes[s], sides)
+    // the floor and the turn at `node` of the run's segment `s`
+    let floor = |u: Quaternion<f64>, s: usize, node: usize| {
+        speed_floor(
+            keys,
+            u,
+            sizes[s],
+            &node_intervals(2 * (first + s), node, t2[s]),
+        )
+    };
+    let against = |u: Quaternion<f64>, s: usize, node: usize| {
+        u.dot(&node_turn(rotations, 2 * (first + s), node)) < 0.0
     };
     let given_at = |p: usize| match known[p] {
         Known::Given(u) => Some(u),
         _ => None,
     };
-    let turn = |p: usize, before: usize, after: usize| turn(rotations, p, before, after);
     let mut run = Run {
         rotations,
         first,
@@ -573,7 +575,7 @@ fn solve_run(
                 for (node, knot, side) in [(0, s, 1), (2, s + 1, 0)] {
                     let p = 2 * (first + knot);
                     if let (Some(u), None) = (given_at(p), run.pins[knot][side]) {
-                        let f = floor(u, s, &[side_interval(p, side, t2[s])]);
+                        let f = floor(u, s, node);
                         if seg.phi[node] < f {
                             run.pins[knot][side] = Some(f);
                             held = true;
@@ -581,7 +583,7 @@ fn solve_run(
                     }
                 }
                 if let (Some(u), None) = (given_at(2 * k + 1), run.middle_pins[s]) {
-                    let f = floor(u, s, &[(2 * k, t2[s]), (2 * k + 1, 1.0 - t2[s])]);
+                    let f = floor(u, s, 1);
                     if seg.phi[1] < f {
                         run.middle_pins[s] = Some(f);
                         held = true;
@@ -599,21 +601,7 @@ fn solve_run(
         }
         let pinned = unpinned.is_some() || first_error.is_some();
         match outcome {
-            Ok(solved) => {
-                if std::env::var("DBG").is_ok() {
-                    eprintln!(
-                        "DBG run {first}..={last} pins {:?} {:?} {:?} phi {:?}",
-                        run.pins,
-                        run.middle_pins,
-                        run.lambda_pins,
-                        solved
-                            .iter()
-                            .map(|s| (s.phi, s.lambda2))
-                            .collect::<Vec<_>>()
-                    );
-                }
-                break solved;
-            }
+            Ok(solved) => break solved,
             Err(Infeasible::Backwards(list)) => {
                 let mut held = false;
                 for b in list.iter().filter(|b| !shared(b.knot)) {
@@ -621,7 +609,6 @@ fn solve_run(
                     let j = first + b.knot;
                     let (segment, node) = if b.side == 0 { (j - 1, 2) } else { (j, 0) };
                     let p = 2 * j;
-                    let (before, after) = if b.side == 0 { (p - 1, p) } else { (p, p + 1) };
                     let error = || {
                         fail(
                             segment,
@@ -633,16 +620,15 @@ fn solve_run(
                     };
                     // pointing against the turn the data make: refused; otherwise held at
                     // its floor
-                    if u.dot(&turn(p, before, after)) < 0.0 || run.pins[b.knot][b.side].is_some() {
+                    let s = segment - first;
+                    if against(u, s, node) || run.pins[b.knot][b.side].is_some() {
                         // (the solution before the pins, where there was one)
                         if let Some(solved) = unpinned.take() {
                             break 'solve solved;
                         }
                         return Err(first_error.unwrap_or_else(error));
                     }
-                    let s = segment - first;
-                    run.pins[b.knot][b.side] =
-                        Some(floor(u, s, &[side_interval(p, b.side, t2[s])]));
+                    run.pins[b.knot][b.side] = Some(floor(u, s, node));
                     first_error.get_or_insert_with(error);
                     held = true;
                 }
@@ -657,12 +643,8 @@ fn solve_run(
                 let k = first + segment;
                 let error = || fail(k, SegmentError::GivenVelocityBackwards { node: 1, phi });
                 match given_at(2 * k + 1) {
-                    Some(u)
-                        if run.middle_pins[segment].is_none()
-                            && u.dot(&turn(2 * k + 1, 2 * k, 2 * k + 2)) >= 0.0 =>
-                    {
-                        let sides = [(2 * k, t2[segment]), (2 * k + 1, 1.0 - t2[segment])];
-                        run.middle_pins[segment] = Some(floor(u, segment, &sides));
+                    Some(u) if run.middle_pins[segment].is_none() && !against(u, segment, 1) => {
+                        run.middle_pins[segment] = Some(floor(u, segment, 1));
                         first_error.get_or_insert_with(error);
                     }
                     _ => {
@@ -759,24 +741,32 @@ fn speed_floor(keys: &RotationKeys, u: Quaternion<f64>, size: f64, sides: &[(usi
     if f.is_finite() { f } else { 0.0 }
 }
 
-/// Where the rotations turn at position `p`, from position `before` to `after` (`p` and the
-/// next on its right side, the previous and `p` on its left, the previous and the next at a
-/// middle): the step between them, orthogonal to $Q_p$. A given velocity $U$ with
-/// $U\cdot d < 0$ points against the turn ([maths §4b](crate::maths#speed-floor)).
-fn turn(rotations: &[Quaternion<f64>], p: usize, before: usize, after: usize) -> Quaternion<f64> {
-    let q = rotations[p];
+/// Where the rotations turn at `node` (0 first, 1 middle, 2 last) of the segment starting at
+/// position `p`: the step to the next rotation at the first, from the previous one at the
+/// last, from the previous to the next at the middle, orthogonal to the node's rotation. A
+/// given velocity $U$ with $U\cdot d < 0$ points against the turn
+/// ([maths §4b](crate::maths#speed-floor)).
+fn node_turn(rotations: &[Quaternion<f64>], p: usize, node: usize) -> Quaternion<f64> {
+    let (before, after) = match node {
+        0 => (p, p + 1),
+        1 => (p, p + 2),
+        _ => (p + 1, p + 2),
+    };
+    let q = rotations[p + node];
     let d = rotations[after] - rotations[before];
     d - q * q.dot(&d)
 }
 
-/// The interval on `side` (0 left, 1 right) of the knot at position `p`, with its parameter
-/// length on a segment whose middle parameter is `t2`: the segment's second interval on the
-/// left, its first on the right.
-fn side_interval(p: usize, side: usize, t2: f64) -> (usize, f64) {
-    if side == 0 {
-        (p - 1, 1.0 - t2)
-    } else {
-        (p, t2)
+/// The intervals next to `node` (0 first, 1 middle, 2 last) within the segment starting at
+/// position `p`, each with its parameter length on a segment whose middle parameter is
+/// `t2`: the first interval at the first node, the second at the last (each twice), both at
+/// the middle.
+fn node_intervals(p: usize, node: usize, t2: f64) -> [(usize, f64); 2] {
+    let (first, second) = ((p, t2), (p + 1, 1.0 - t2));
+    match node {
+        0 => [first, first],
+        1 => [first, second],
+        _ => [second, second],
     }
 }
 
