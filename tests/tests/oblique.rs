@@ -139,8 +139,9 @@ fn directions_against_the_turn_fit_or_are_refused_with_advice() {
             }
         }
     }
-    // both outcomes occur (measured: 45 of 192 fit, 147 are refused)
-    assert!(fits > 0 && refused > 0, "{fits} fit, {refused} refused");
+    // both outcomes occur, and at least as many fit as before the speed floors (45 of the
+    // 192 then; 61 now)
+    assert!(fits >= 45 && refused > 0, "{fits} fit, {refused} refused");
 }
 
 #[test]

@@ -5,7 +5,7 @@ use crate::energy::{self, Infeasible, Knot, Middle, Run};
 use crate::segment::norm_ratio_bound;
 use crate::{REST_ANGLE, RotationKeys, SegmentError, Spacing, SphericalSegment};
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
-use rational_motion_poly::{InteriorNode, OutOfRange, locate_checked, map_pieces};
+use rational_motion_poly::{InteriorNode, MONOTONE_LIMIT, OutOfRange, locate_checked, map_pieces};
 use rational_motion_quat::{angular_velocity_body, angular_velocity_fixed, chi, rotation_angle};
 use thiserror::Error;
 
@@ -231,15 +231,20 @@ impl SphericalSpline {
                     let shapely = norm_ratio_bound(seg.q()) >= TRUST_SHAPE_ABOVE;
                     // a given velocity the estimates would make slower than its floor: the
                     // minimal-energy construction holds it there instead
-                    // (one pointing against the turn keeps the closed form's factor where
-                    // it is positive: the minimal-energy construction would refuse it)
-                    let (t2, size) = (seg.t2(), spacing.segment(k).1);
-                    let brisk = (0..3).all(|node| {
-                        let sides = node_intervals(p, node, t2);
-                        !velocities[node].1
-                            || u[node].dot(&node_turn(rotations, p, node)) < 0.0
-                            || seg.phi()[node] >= speed_floor(keys, u[node], size, &sides)
-                    });
+                    // with times, a given velocity the estimates would make too slow for
+                    // the time map to follow: the minimal-energy construction holds it at
+                    // its floor instead (without times the closed form's factor stands, and
+                    // so does one pointing against the turn, which that construction would
+                    // refuse)
+                    let t2 = seg.t2();
+                    let brisk = keys.durations().is_none()
+                        || (0..3).all(|node| {
+                            let sides = node_intervals(p, node, t2);
+                            !velocities[node].1
+                                || u[node].dot(&node_turn(rotations, p, node)) < 0.0
+                                || seg.phi()[node]
+                                    >= speed_floor(keys, u[node], 0.0, &sides, MONOTONE_LIMIT)
+                        });
                     Ok((trusted && shapely && brisk && seg.is_admissible()).then_some(seg))
                 }
                 // degenerate data (a rotation about one axis, repeated rotations): the
@@ -472,7 +477,7 @@ const SPEED_FLOOR: f64 = 0.1;
 /// With key times, a given velocity's speed factor is at least the one at which the time
 /// map's slope at its position is this many times the adjacent interval's secant
 /// ([maths §4b](crate::maths#speed-floor)): the map needs its slopes within
-/// [`MONOTONE_LIMIT`](rational_motion_poly::MONOTONE_LIMIT) (2.9) of the secants to increase, and 2 leaves room for the junction's
+/// [`MONOTONE_LIMIT`] (2.9) of the secants to increase, and 2 leaves room for the junction's
 /// speed ratio on the other side.
 const TIMED_SLOPE: f64 = 2.0;
 
@@ -536,12 +541,8 @@ fn solve_run(
     let rotations = keys.rotations();
     // the floor and the turn at `node` of the run's segment `s`
     let floor = |u: Quaternion<f64>, s: usize, node: usize| {
-        speed_floor(
-            keys,
-            u,
-            sizes[s],
-            &node_intervals(2 * (first + s), node, t2[s]),
-        )
+        let sides = node_intervals(2 * (first + s), node, t2[s]);
+        speed_floor(keys, u, sizes[s], &sides, TIMED_SLOPE)
     };
     let against = |u: Quaternion<f64>, s: usize, node: usize| {
         u.dot(&node_turn(rotations, 2 * (first + s), node)) < 0.0
@@ -565,6 +566,25 @@ fn solve_run(
     // to avoid: the fallbacks when the pinned system has no solution
     let mut unpinned: Option<Vec<energy::Solved>> = None;
     let mut first_error: Option<RunError> = None;
+    // where the pins would send a closed-form neighbour into the run, the solution from
+    // before them stands if it can: without times always (its factors are positive; the
+    // floors shape the fit), with times where the time map can follow its given factors
+    // (slopes within MONOTONE_LIMIT of the secants); otherwise the neighbour joins
+    let followed = |solved: &[energy::Solved]| {
+        keys.durations().is_none()
+            || solved.iter().enumerate().all(|(s, seg)| {
+                let start = 2 * (first + s);
+                (0..3).all(|node| {
+                    given_at(start + node).is_none_or(|u| {
+                        let sides = node_intervals(start, node, t2[s]);
+                        seg.phi[node] >= speed_floor(keys, u, sizes[s], &sides, MONOTONE_LIMIT)
+                    })
+                })
+            })
+    };
+    let unpinned_usable = |unpinned: &mut Option<Vec<energy::Solved>>| {
+        unpinned.take().filter(|solved| followed(solved))
+    };
     let solved = 'solve: loop {
         let outcome = energy::solve(&run);
         if let Ok(solved) = &outcome {
@@ -637,6 +657,9 @@ fn solve_run(
                 }
                 // shared estimates the run cannot follow (with or without pins): their
                 // neighbours join the run
+                if let Some(solved) = unpinned_usable(&mut unpinned) {
+                    break 'solve solved;
+                }
                 return Err(demote(list.iter().map(|b| b.knot).collect(), &neighbour));
             }
             Err(Infeasible::BackwardsMiddle { segment, phi }) => {
@@ -665,6 +688,9 @@ fn solve_run(
                 .into_iter()
                 .any(|knot| shared(knot) && neighbour(knot).is_some()) =>
             {
+                if let Some(solved) = unpinned_usable(&mut unpinned) {
+                    break 'solve solved;
+                }
                 return Err(demote(vec![segment, segment + 1], &neighbour));
             }
             // the scale, where it is an unknown, held at its floor
@@ -728,13 +754,20 @@ fn solve_run(
 /// for the velocity quaternion `u` on a segment of size `size` whose sides at its position are
 /// the intervals `sides`, each with its parameter length. Without times, a tenth of the
 /// natural speed $|\varphi U| = L/2$ (a turn of about $L$ over the segment); with times, the
-/// factor at which the time map's slope there is [`TIMED_SLOPE`] times the interval's
-/// secant. Zero where that is not finite (a velocity too small to scale).
-fn speed_floor(keys: &RotationKeys, u: Quaternion<f64>, size: f64, sides: &[(usize, f64)]) -> f64 {
+/// factor at which the time map's slope there is `slope` times the interval's secant
+/// ([`TIMED_SLOPE`] for the floor itself). Zero where that is not finite (a velocity too
+/// small to scale).
+fn speed_floor(
+    keys: &RotationKeys,
+    u: Quaternion<f64>,
+    size: f64,
+    sides: &[(usize, f64)],
+    slope: f64,
+) -> f64 {
     let f = match keys.durations() {
         Some(d) => sides
             .iter()
-            .map(|&(i, dt)| d[i] / (TIMED_SLOPE * dt))
+            .map(|&(i, dt)| d[i] / (slope * dt))
             .fold(0.0, f64::max),
         None => SPEED_FLOOR * size / (2.0 * u.norm()),
     };
