@@ -42,6 +42,45 @@ fn keys(d: &Samples, timed: bool, p: usize, given: Vector3<f64>) -> Vec<Position
         .collect()
 }
 
+/// One case of the sweep: the samples, the position given a velocity and whether the
+/// keys have times, with that velocity and the keys.
+struct Case<'a> {
+    d: &'a Samples,
+    timed: bool,
+    p: usize,
+    given: Vector3<f64>,
+    keys: Vec<Position>,
+    name: String,
+}
+
+/// Every case of the sweep at the angles `degrees`: 9 and 17 keys, with and without times,
+/// the velocity at a first, a middle and an interior position, turned about either axis.
+fn each_case(degrees: &[f64], mut f: impl FnMut(Case)) {
+    let body = TumblingBody::new(6.0);
+    for count in [9usize, 17] {
+        let d = body.sample_uniform(count);
+        for timed in [false, true] {
+            for p in [0usize, 3, 4] {
+                for which in 0..2 {
+                    for &angle in degrees {
+                        let given = turned(&d, p, which, angle);
+                        f(Case {
+                            d: &d,
+                            timed,
+                            p,
+                            given,
+                            keys: keys(&d, timed, p, given),
+                            name: format!(
+                                "{count} keys, timed {timed}, position {p}, axis {which}, {angle}°"
+                            ),
+                        });
+                    }
+                }
+            }
+        }
+    }
+}
+
 fn fitted(keys: &[Position]) -> Result<RationalMotion, Error> {
     fit(&HermiteData::new(keys)?, &FitOptions::DEFAULT)
 }
@@ -58,87 +97,63 @@ fn parameter(m: &RationalMotion, l: usize) -> f64 {
 
 #[test]
 fn every_direction_within_a_right_angle_of_the_turn_fits() {
-    let body = TumblingBody::new(6.0);
-    for count in [9usize, 17] {
-        let d = body.sample_uniform(count);
-        for timed in [false, true] {
-            for p in [0usize, 3, 4] {
-                for which in 0..2 {
-                    for degrees in (0..9).map(|i| f64::from(i) * 10.0) {
-                        let name = format!(
-                            "{count} keys, timed {timed}, position {p}, axis {which}, {degrees}°"
-                        );
-                        let given = turned(&d, p, which, degrees);
-                        let k = keys(&d, timed, p, given);
-                        let m = fitted(&k).unwrap_or_else(|e| panic!("{name}: {e}"));
-                        // through every key
-                        for (l, key) in k.iter().enumerate() {
-                            let pose = match key.time {
-                                Some(t) => m.at_time(t).unwrap(),
-                                None => m.pose(parameter(&m, l)).unwrap(),
-                            };
-                            let q = pose.rotation.into_inner();
-                            let dot = q.coords.dot(&key.rotation.normalize().coords).abs();
-                            assert!(1.0 - dot < 1e-12, "{name}: position {l}");
-                            assert!((pose.translation.vector - key.center).norm() < 1e-12);
-                        }
-                        if timed {
-                            // the given angular velocity itself, per time unit
-                            let s = m.state_at_time(d.s[p]).unwrap();
-                            let error = (s.angular_velocity - given).norm() / given.norm();
-                            assert!(error < 1e-9, "{name}: ω off by {error:e}");
-                            states_in_time(&m, 600, &name);
-                        } else {
-                            // its direction, forwards (from the left at an interior knot,
-                            // the same as from the right by G¹)
-                            let w = m.angular_velocity(parameter(&m, p)).unwrap();
-                            // (the sine, as acos near 1 resolves only 1e-8)
-                            let sine = w.cross(&given).norm() / (w.norm() * given.norm());
-                            assert!(
-                                w.dot(&given) > 0.0 && sine < 1e-9,
-                                "{name}: {sine:e} rad from the given"
-                            );
-                        }
-                    }
-                }
-            }
+    let degrees: Vec<f64> = (0..9).map(|i| f64::from(i) * 10.0).collect();
+    each_case(&degrees, |c| {
+        let name = &c.name;
+        let m = fitted(&c.keys).unwrap_or_else(|e| panic!("{name}: {e}"));
+        // through every key
+        for (l, key) in c.keys.iter().enumerate() {
+            let pose = match key.time {
+                Some(t) => m.at_time(t).unwrap(),
+                None => m.pose(parameter(&m, l)).unwrap(),
+            };
+            let q = pose.rotation.into_inner();
+            let dot = q.coords.dot(&key.rotation.normalize().coords).abs();
+            assert!(1.0 - dot < 1e-12, "{name}: position {l}");
+            assert!((pose.translation.vector - key.center).norm() < 1e-12);
         }
-    }
+        if c.timed {
+            // the given angular velocity itself, per time unit
+            let s = m.state_at_time(c.d.s[c.p]).unwrap();
+            let error = (s.angular_velocity - c.given).norm() / c.given.norm();
+            assert!(error < 1e-9, "{name}: ω off by {error:e}");
+            states_in_time(&m, 600, name);
+        } else {
+            // its direction, forwards (from the left at an interior knot, the same as from
+            // the right by G¹)
+            let w = m.angular_velocity(parameter(&m, c.p)).unwrap();
+            // (the sine, as acos near 1 resolves only 1e-8)
+            let sine = w.cross(&c.given).norm() / (w.norm() * c.given.norm());
+            assert!(
+                w.dot(&c.given) > 0.0 && sine < 1e-9,
+                "{name}: {sine:e} rad from the given"
+            );
+        }
+    });
 }
 
 #[test]
 fn directions_against_the_turn_fit_or_are_refused_with_advice() {
-    let body = TumblingBody::new(6.0);
+    let degrees: Vec<f64> = (10..18).map(|i| f64::from(i) * 10.0).collect();
     let (mut fits, mut refused) = (0, 0);
-    for count in [9usize, 17] {
-        let d = body.sample_uniform(count);
-        for timed in [false, true] {
-            for p in [0usize, 3, 4] {
-                for which in 0..2 {
-                    for degrees in (10..18).map(|i| f64::from(i) * 10.0) {
-                        let k = keys(&d, timed, p, turned(&d, p, which, degrees));
-                        match fitted(&k) {
-                            Ok(m) => {
-                                fits += 1;
-                                if timed {
-                                    states_in_time(&m, 200, "against");
-                                }
-                            }
-                            Err(e) => {
-                                refused += 1;
-                                let text = e.to_string();
-                                assert!(text.contains("drop"), "{text}");
-                                assert!(
-                                    text.contains("segment") || text.contains("position"),
-                                    "{text}"
-                                );
-                            }
-                        }
-                    }
-                }
+    each_case(&degrees, |c| match fitted(&c.keys) {
+        Ok(m) => {
+            fits += 1;
+            if c.timed {
+                states_in_time(&m, 200, &c.name);
             }
         }
-    }
+        Err(e) => {
+            refused += 1;
+            let text = e.to_string();
+            assert!(text.contains("drop"), "{}: {text}", c.name);
+            assert!(
+                text.contains("segment") || text.contains("position"),
+                "{}: {text}",
+                c.name
+            );
+        }
+    });
     // both outcomes occur, and at least as many fit as before the speed floors (45 of the
     // 192 then; 61 now)
     assert!(fits >= 45 && refused > 0, "{fits} fit, {refused} refused");
