@@ -239,11 +239,16 @@ impl SphericalSpline {
                     let t2 = seg.t2();
                     let brisk = keys.durations().is_none()
                         || (0..3).all(|node| {
-                            let sides = node_intervals(p, node, t2);
                             !velocities[node].1
                                 || u[node].dot(&node_turn(rotations, p, node)) < 0.0
                                 || seg.phi()[node]
-                                    >= speed_floor(keys, u[node], 0.0, &sides, MONOTONE_LIMIT)
+                                    >= speed_floor(
+                                        keys,
+                                        u[node],
+                                        0.0,
+                                        (p, node, t2),
+                                        MONOTONE_LIMIT,
+                                    )
                         });
                     Ok((trusted && shapely && brisk && seg.is_admissible()).then_some(seg))
                 }
@@ -541,8 +546,13 @@ fn solve_run(
     let rotations = keys.rotations();
     // the floor and the turn at `node` of the run's segment `s`
     let floor = |u: Quaternion<f64>, s: usize, node: usize| {
-        let sides = node_intervals(2 * (first + s), node, t2[s]);
-        speed_floor(keys, u, sizes[s], &sides, TIMED_SLOPE)
+        speed_floor(
+            keys,
+            u,
+            sizes[s],
+            (2 * (first + s), node, t2[s]),
+            TIMED_SLOPE,
+        )
     };
     let against = |u: Quaternion<f64>, s: usize, node: usize| {
         u.dot(&node_turn(rotations, 2 * (first + s), node)) < 0.0
@@ -576,8 +586,8 @@ fn solve_run(
                 let start = 2 * (first + s);
                 (0..3).all(|node| {
                     given_at(start + node).is_none_or(|u| {
-                        let sides = node_intervals(start, node, t2[s]);
-                        seg.phi[node] >= speed_floor(keys, u, sizes[s], &sides, MONOTONE_LIMIT)
+                        let at = (start, node, t2[s]);
+                        seg.phi[node] >= speed_floor(keys, u, sizes[s], at, MONOTONE_LIMIT)
                     })
                 })
             })
@@ -591,22 +601,14 @@ fn solve_run(
             // given directions followed below their floors: hold them there and solve again
             let mut held = false;
             for (s, seg) in solved.iter().enumerate() {
-                let k = first + s;
-                for (node, knot, side) in [(0, s, 1), (2, s + 1, 0)] {
-                    let p = 2 * (first + knot);
-                    if let (Some(u), None) = (given_at(p), run.pins[knot][side]) {
+                for node in 0..3 {
+                    let pin = pin_of(&mut run, s, node);
+                    if let (Some(u), None) = (given_at(2 * (first + s) + node), *pin) {
                         let f = floor(u, s, node);
                         if seg.phi[node] < f {
-                            run.pins[knot][side] = Some(f);
+                            *pin = Some(f);
                             held = true;
                         }
-                    }
-                }
-                if let (Some(u), None) = (given_at(2 * k + 1), run.middle_pins[s]) {
-                    let f = floor(u, s, 1);
-                    if seg.phi[1] < f {
-                        run.middle_pins[s] = Some(f);
-                        held = true;
                     }
                 }
                 if seg.lambda2 < LAMBDA_FLOOR && run.lambda_pins[s].is_none() {
@@ -751,8 +753,9 @@ fn solve_run(
 }
 
 /// The floor of a given velocity's speed factor ([maths §4b](crate::maths#speed-floor)):
-/// for the velocity quaternion `u` on a segment of size `size` whose sides at its position are
-/// the intervals `sides`, each with its parameter length. Without times, a tenth of the
+/// for the velocity quaternion `u` at `node` (0 first, 1 middle, 2 last) of the segment
+/// starting at position `p`, with size `size` and middle parameter `t2` (`at` = (p, node,
+/// t2); the intervals next to the node are its [`node_intervals`]). Without times, a tenth of the
 /// natural speed $|\varphi U| = L/2$ (a turn of about $L$ over the segment); with times, the
 /// factor at which the time map's slope there is `slope` times the interval's secant
 /// ([`TIMED_SLOPE`] for the floor itself). Zero where that is not finite (a velocity too
@@ -761,17 +764,27 @@ fn speed_floor(
     keys: &RotationKeys,
     u: Quaternion<f64>,
     size: f64,
-    sides: &[(usize, f64)],
+    (p, node, t2): (usize, usize, f64),
     slope: f64,
 ) -> f64 {
     let f = match keys.durations() {
-        Some(d) => sides
+        Some(d) => node_intervals(p, node, t2)
             .iter()
             .map(|&(i, dt)| d[i] / (slope * dt))
             .fold(0.0, f64::max),
         None => SPEED_FLOOR * size / (2.0 * u.norm()),
     };
     if f.is_finite() { f } else { 0.0 }
+}
+
+/// The pin of the speed factor at `node` (0 first, 1 middle, 2 last) of the run's segment
+/// `s`: the right side of its first knot, its middle, the left side of its last knot.
+fn pin_of<'r>(run: &'r mut Run, s: usize, node: usize) -> &'r mut Option<f64> {
+    match node {
+        0 => &mut run.pins[s][1],
+        1 => &mut run.middle_pins[s],
+        _ => &mut run.pins[s + 1][0],
+    }
 }
 
 /// Where the rotations turn at `node` (0 first, 1 middle, 2 last) of the segment starting at
