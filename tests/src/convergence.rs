@@ -6,7 +6,9 @@
 //! cubic spline through the centres on the key index).
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
-use rational_motion::{Coupling, FitOptions, HermiteData, Method, Position, RationalMotion, fit};
+use rational_motion::{
+    Coupling, FitOptions, HermiteData, Layout, Method, Position, RationalMotion, fit,
+};
 use rational_motion_testkit::{Samples, TumblingBody, distance_to_curve, distance_to_path};
 
 /// Numbers of keys (2N + 1 for N segments).
@@ -41,16 +43,18 @@ fn body() -> TumblingBody {
 }
 
 /// The largest errors of a curve `pose(u)` for `u` in `[0, segments]`, whose segment `k`
-/// spans the body's parameters `s[2k] … s[2k + 2]`.
+/// spans the body's parameters `s[a] … s[b]` for `(a, b) = positions(k)`.
 fn errors(
     pose: impl Fn(f64) -> (Quaternion<f64>, Vector3<f64>),
     segments: usize,
+    positions: impl Fn(usize) -> (usize, usize),
     s: &[f64],
 ) -> (f64, f64) {
     let body = body();
     let (mut rot, mut cen) = (0.0f64, 0.0f64);
     for k in 0..segments {
-        let (s0, s1) = (s[2 * k], s[2 * k + 2]);
+        let (a, b) = positions(k);
+        let (s0, s1) = (s[a], s[b]);
         let pad = 0.5 * (s1 - s0);
         let (lo, hi) = ((s0 - pad).max(0.0), (s1 + pad).min(body.duration()));
         for j in 0..=PER_SEGMENT {
@@ -85,6 +89,7 @@ fn motion_errors(m: &RationalMotion, s: &[f64]) -> (f64, f64) {
             (p.rotation.into_inner(), p.translation.vector)
         },
         m.segment_count(),
+        |k| m.segment_positions(k),
         s,
     )
 }
@@ -124,28 +129,50 @@ fn baseline_errors(d: &Samples) -> (f64, f64) {
         a.slerp(&b, t).into_inner()
     };
     let segments = (n - 1) / 2;
-    errors(|u| (slerp(2.0 * u), spline(2.0 * u)), segments, &d.s)
+    errors(
+        |u| (slerp(2.0 * u), spline(2.0 * u)),
+        segments,
+        |k| (2 * k, 2 * k + 2),
+        &d.s,
+    )
 }
 
 /// The study: every method with exact and estimated data, and the baseline.
 pub fn study() -> Vec<Series> {
+    let triples = FitOptions::DEFAULT.with_layout(Layout::Triples);
+    let keys = FitOptions::DEFAULT.with_layout(Layout::Keys);
     let methods = [
-        ("natural (default)", Method::Natural),
-        ("deg5 local", Method::Degree5(Coupling::Local)),
-        ("deg5 coupled", Method::Degree5(Coupling::Coupled)),
-        ("deg6 local", Method::Degree6(Coupling::Local)),
-        ("fixed β = 1", Method::FixedBeta(None)),
+        ("key layout (the default without velocities)", keys),
+        (
+            "natural, triple layout (the default with velocities)",
+            triples,
+        ),
+        (
+            "deg5 local",
+            FitOptions::DEFAULT.with_method(Method::Degree5(Coupling::Local)),
+        ),
+        (
+            "deg5 coupled",
+            FitOptions::DEFAULT.with_method(Method::Degree5(Coupling::Coupled)),
+        ),
+        (
+            "deg6 local",
+            FitOptions::DEFAULT.with_method(Method::Degree6(Coupling::Local)),
+        ),
+        (
+            "fixed β = 1",
+            FitOptions::DEFAULT.with_method(Method::FixedBeta(None)),
+        ),
     ];
     let samples: Vec<Samples> = KEYS.iter().map(|&n| body().sample_uniform(n)).collect();
     let mut out = Vec::new();
     for exact in [true, false] {
-        for (name, method) in &methods {
-            let options = FitOptions::DEFAULT.with_method(method.clone());
+        for (name, options) in &methods {
             let (mut rotation, mut centre) = (Vec::new(), Vec::new());
             for d in &samples {
                 let data = HermiteData::new(&positions(d, exact))
                     .unwrap_or_else(|e| unreachable!("the tumbling body's keys are valid: {e}"));
-                let m = fit(&data, &options)
+                let m = fit(&data, options)
                     .unwrap_or_else(|e| unreachable!("{name} fits the tumbling body: {e}"));
                 let (r, c) = motion_errors(&m, &d.s);
                 rotation.push(r);

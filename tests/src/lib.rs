@@ -120,3 +120,4 @@ pub fn rounded(v: serde_json::Value) -> serde_json::Value {
 
 pub mod convergence;
 pub mod fuzz;
+pub mod logs;

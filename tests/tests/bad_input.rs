@@ -5,10 +5,13 @@
 use nalgebra::{Isometry3, Quaternion, Vector3};
 use rational_motion::format::positions_from_json;
 use rational_motion::poly::OutOfRange;
-use rational_motion::spherical::{AdmissibilityCondition, KeyError, SegmentError, SphericalError};
+use rational_motion::spherical::{
+    AdmissibilityCondition, KeyError, SegmentError, SphericalError, VelocitySource,
+};
 use rational_motion::translation::{CentreKeyError, OptionsError, TranslationError};
 use rational_motion::{
-    Coupling, Error, FitOptions, HermiteData, Method, Mode, Position, RationalMotion, Velocity, fit,
+    Coupling, Error, FitOptions, HermiteData, Layout, Method, Mode, Position, RationalMotion,
+    Velocity, fit,
 };
 use rational_motion_tests::{five_positions, spec_positions};
 
@@ -38,16 +41,23 @@ fn check(e: Error, want: Error, message: &str) {
 
 #[test]
 fn even_or_too_few_positions() {
-    let e = prepare(|p| p.truncate(4)).unwrap_err();
     check(
-        e,
-        Error::Rotations(KeyError::PositionCount { count: 4 }),
-        "4 positions given: a motion needs an odd number of positions, at least 3 (2N + 1 for N segments)",
-    );
-    assert_eq!(
         prepare(|p| p.truncate(1)).unwrap_err(),
-        Error::Rotations(KeyError::PositionCount { count: 1 })
+        Error::Rotations(KeyError::PositionCount { count: 1 }),
+        "1 position given: a motion needs at least 2 positions",
     );
+    // four positions fit in the key layout; the triple layout asks for 2N + 1
+    let four = prepare(|p| p.truncate(4)).unwrap();
+    let triples = FitOptions::DEFAULT.with_layout(Layout::Triples);
+    check(
+        fit(&four, &triples).unwrap_err(),
+        Error::Spherical(SphericalError {
+            segment: 1,
+            error: SegmentError::EvenCount { count: 4 },
+        }),
+        "segment 1 (positions 2–4): 4 positions: the triple layout needs an odd number, at least 3 (2N + 1 for N segments); use the key layout (the default), or drop or repeat a position",
+    );
+    assert_eq!(fit(&four, &FitOptions::DEFAULT).unwrap().segment_count(), 3);
     assert_eq!(
         HermiteData::new(&[]).unwrap_err(),
         Error::Rotations(KeyError::PositionCount { count: 0 })
@@ -155,6 +165,9 @@ fn two_kinds_of_velocity_on_one_position() {
 
 #[test]
 fn given_velocities_no_cubic_can_meet() {
+    // the triple layout's refusals (the key layout meets these data, below)
+    let triples = FitOptions::DEFAULT.with_layout(Layout::Triples);
+    let fit_with = |p: &[Position], o: FitOptions| fit_with(p, o.with_layout(Layout::Triples));
     // position 1 repeats position 0, velocity included: the body would have to leave
     // position 0 along U₀ and be back there at the middle, moving along U₀ again
     let mut p = three();
@@ -197,9 +210,27 @@ fn given_velocities_no_cubic_can_meet() {
         ),
         "{e:?}"
     );
+    // the key layout: the body rests from 0 to 1, then turns to arrive at 2 along its
+    // given direction
+    let keys = fit(&HermiteData::new(&p).unwrap(), &FitOptions::DEFAULT).unwrap();
+    let k = keys.key_diagnostics().unwrap();
+    assert_eq!(
+        k.rotation_sources,
+        [
+            VelocitySource::Rest,
+            VelocitySource::Rest,
+            VelocitySource::Given
+        ]
+    );
+    let w = keys.angular_velocity(2.0).unwrap();
+    let Some(Velocity::Quaternion(u2)) = p[2].velocity else {
+        panic!()
+    };
+    let given = rational_motion::quat::angular_velocity_fixed(&p[2].rotation, &u2);
+    assert!(w.angle(&given) < 1e-12, "{}", w.angle(&given));
     // without it as well, it fits
     p[2].velocity = None;
-    let m = fit(&HermiteData::new(&p).unwrap(), &FitOptions::DEFAULT).unwrap();
+    let m = fit(&HermiteData::new(&p).unwrap(), &triples).unwrap();
     assert!(m.diagnostics()[0].admissible && !m.diagnostics()[0].closed_form);
     // position 2 the same rotation as position 0: out and back, which needs a stop at the
     // middle and a return the given velocities do not describe; the error names a
@@ -222,7 +253,7 @@ fn given_velocities_no_cubic_can_meet() {
     for x in &mut p {
         x.velocity = None;
     }
-    let m = fit(&HermiteData::new(&p).unwrap(), &FitOptions::DEFAULT).unwrap();
+    let m = fit(&HermiteData::new(&p).unwrap(), &triples).unwrap();
     assert!(m.diagnostics()[0].admissible);
 }
 
@@ -394,16 +425,16 @@ fn motion_file_of_another_format_version() {
     let text = m
         .to_json()
         .unwrap()
-        .replacen("\"version\": 1", "\"version\": 3", 1);
+        .replacen("\"version\": 1", "\"version\": 4", 1);
     check(
         RationalMotion::from_json(&text).unwrap_err(),
         Error::Format {
             found: "rational-motion".into(),
-            version: 3,
+            version: 4,
             expected: "rational-motion",
-            supported: 2,
+            supported: 3,
         },
-        "motion file: format \"rational-motion\" version 3 is not supported (this build reads \"rational-motion\" versions 1 to 2)",
+        "motion file: format \"rational-motion\" version 4 is not supported (this build reads \"rational-motion\" versions 1 to 3)",
     );
     // a positions file read as a motion: said so, with what to do
     let e = RationalMotion::from_json(r#"{"positions": []}"#).unwrap_err();

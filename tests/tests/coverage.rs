@@ -11,8 +11,8 @@ use rational_motion::quat::rotation_angle;
 use rational_motion::spherical::{SegmentError, SphericalError, VelocitySource};
 use rational_motion::translation::{SegmentError as CentreSegmentError, TranslationError};
 use rational_motion::{
-    Coupling, Error, FitOptions, HermiteData, Method, Mode, Position, RationalMotion, box_corners,
-    fit,
+    Coupling, Error, FitOptions, HermiteData, Layout, Method, Mode, Position, RationalMotion,
+    box_corners, fit,
 };
 use rational_motion_testkit::SmoothMotion;
 
@@ -40,13 +40,12 @@ fn every_option() -> Vec<FitOptions> {
 fn interpolation_residual(m: &RationalMotion, p: &[Position]) -> f64 {
     let size = p.iter().map(|x| x.center.norm()).fold(1.0, f64::max);
     let mut worst = 0.0f64;
-    for (k, d) in m.diagnostics().iter().enumerate() {
-        for (i, t) in [0.0, d.t2, 1.0].into_iter().enumerate() {
-            let pos = &p[2 * k + i];
-            let pose = m.segments()[k].pose(t);
-            worst = worst.max(rotation_angle(pose.rotation.quaternion(), &pos.rotation));
-            worst = worst.max((pose.translation.vector - pos.center).norm() / size);
-        }
+    let u = m.key_parameters();
+    assert_eq!(u.len(), p.len());
+    for (pos, u) in p.iter().zip(u) {
+        let pose = m.pose(u).unwrap();
+        worst = worst.max(rotation_angle(pose.rotation.quaternion(), &pos.rotation));
+        worst = worst.max((pose.translation.vector - pos.center).norm() / size);
     }
     worst
 }
@@ -104,8 +103,10 @@ fn smooth_poses(seed: u64, step: f64, count: usize) -> Vec<Position> {
 
 #[test]
 fn pose_only_smooth_motions_always_fit_at_steps_up_to_a_radian() {
-    // 150 seeded motions at each step size; the largest single steps exceed 1.7 rad
+    // 150 seeded motions at each step size; the largest single steps exceed 1.7 rad. The
+    // default (the key layout) and the triple layout fit every one
     let mut closed = [0usize; 3];
+    let triples = FitOptions::DEFAULT.with_layout(Layout::Triples);
     for (s, step) in [0.15, 0.5, 1.0].into_iter().enumerate() {
         let mut largest = 0.0f64;
         for seed in 0..150 {
@@ -113,11 +114,15 @@ fn pose_only_smooth_motions_always_fit_at_steps_up_to_a_radian() {
             for w in p.windows(2) {
                 largest = largest.max(rotation_angle(&w[0].rotation, &w[1].rotation));
             }
-            let m = fit_and_check(
-                &format!("seed {seed} step {step}"),
-                &p,
-                &FitOptions::DEFAULT,
+            let name = format!("seed {seed} step {step}");
+            let keys = fit_and_check(&name, &p, &FitOptions::DEFAULT);
+            let k = keys.key_diagnostics().expect("the key layout");
+            assert!(
+                k.rotation_sources
+                    .iter()
+                    .all(|v| *v == VelocitySource::Estimated)
             );
+            let m = fit_and_check(&name, &p, &triples);
             closed[s] += m.diagnostics().iter().filter(|d| d.closed_form).count();
             // the chosen and estimated directions are reported
             for d in m.diagnostics() {
@@ -130,12 +135,12 @@ fn pose_only_smooth_motions_always_fit_at_steps_up_to_a_radian() {
             }
         }
         println!(
-            "step {step}: 150 of 150 fit (largest step {largest:.2} rad), {} of 600 segments by the closed form",
+            "step {step}: 150 of 150 fit in both layouts (largest step {largest:.2} rad); triple layout: {} of 600 segments by the closed form",
             closed[s]
         );
         assert!(largest > step);
     }
-    // smooth small steps mostly keep the closed form's accuracy
+    // in the triple layout, smooth small steps mostly keep the closed form's accuracy
     assert!(closed[0] > 350, "{closed:?}");
 }
 
@@ -311,6 +316,29 @@ fn stop_and_go() -> Vec<Position> {
 #[test]
 fn rests_hold_still_and_the_motion_turns_on() {
     let p = stop_and_go();
+    // the key layout: segments 4 and 5 (positions 4–6) stand exactly still, and the body
+    // stops at 4 and starts again at 6
+    let m = fit_and_check("stop and go, keys", &p, &FitOptions::DEFAULT);
+    for j in 0..=20 {
+        let u = 4.0 + j as f64 / 10.0;
+        let pose = m.pose(u).unwrap();
+        assert!(rotation_angle(pose.rotation.quaternion(), &p[4].rotation) <= 4.0 * f64::EPSILON);
+        assert!(
+            (pose.translation.vector - p[4].center).norm() < 1e-12,
+            "{u}"
+        );
+    }
+    let k = m.key_diagnostics().unwrap();
+    assert_eq!(k.rotation_sources[4..=6], [VelocitySource::Rest; 3]);
+    for u in [3.5, 6.5] {
+        assert!(m.linear_velocity(u).unwrap().norm() > 0.1);
+    }
+    for u in [4.0, 6.0] {
+        assert!(m.linear_velocity(u).unwrap().norm() < 1e-12);
+        assert!(m.angular_velocity(u).unwrap().norm() < 1e-12);
+    }
+    let junctions = m.junctions(&box_corners(&[0.0; 3].into(), &[1.0; 3].into()));
+    assert!(junctions[3].rests && junctions[5].rests && !junctions[2].rests);
     for options in every_option() {
         if options.method == Method::Degree4 {
             // method (b) cannot hold the centre still
@@ -495,12 +523,10 @@ fn velocity_data_at_some_positions_are_honoured_exactly() {
     ] {
         let m = fit_and_check("partial", &p, &options);
         let data = HermiteData::new(&p).unwrap();
+        let u = m.key_parameters();
         for pos in [0usize, 3, 4] {
-            let (k, i) = (pos / 2, pos % 2);
-            let d = &m.diagnostics()[k];
-            let t = [0.0, d.t2, 1.0][i];
-            let [q, dq, _] = m.segments()[k].q().eval_with_derivatives(t);
-            let fitted = rational_motion::quat::angular_velocity_fixed(&q, &dq);
+            // the side the motion evaluates at a knot (the left, except at u = 0)
+            let fitted = m.angular_velocity(u[pos]).unwrap();
             let u: Quaternion<f64> = data.rotations().given(pos).unwrap();
             let given = rational_motion::quat::angular_velocity_fixed(
                 &data.rotations().rotations()[pos],
@@ -508,7 +534,11 @@ fn velocity_data_at_some_positions_are_honoured_exactly() {
             );
             let angle = fitted.cross(&given).norm().atan2(fitted.dot(&given));
             assert!(angle < 1e-12, "position {pos}: {angle:e}");
-            assert_eq!(d.velocity_sources[i], VelocitySource::Given);
+            let source = match m.key_diagnostics() {
+                Some(k) => k.rotation_sources[pos],
+                None => m.diagnostics()[pos / 2].velocity_sources[pos % 2],
+            };
+            assert_eq!(source, VelocitySource::Given);
         }
     }
 }
@@ -516,10 +546,13 @@ fn velocity_data_at_some_positions_are_honoured_exactly() {
 #[test]
 fn timed_pose_only_smooth_motions_always_fit() {
     // the motions above at uneven random times (intervals from 0.1 to 2, neighbours up to
-    // 20 times apart): every fit succeeds, passes its keys at their times, and its map and
-    // velocities in time are increasing and finite
+    // 20 times apart): every fit succeeds in both layouts, passes its keys at their times,
+    // and its map and velocities in time are increasing and finite
     let mut quintic = (0usize, 0usize);
-    for step in [0.15, 0.5, 1.0] {
+    for (step, layout) in [0.15, 0.5, 1.0]
+        .into_iter()
+        .flat_map(|s| [(s, Layout::Auto), (s, Layout::Triples)])
+    {
         for seed in 0..50 {
             let mut rng = StdRng::seed_from_u64(1000 + seed);
             let mut tau = 0.0;
@@ -531,9 +564,12 @@ fn timed_pose_only_smooth_motions_always_fit() {
                     p.at_time(at)
                 })
                 .collect();
-            let name = format!("seed {seed} step {step}");
-            let m = fit(&HermiteData::new(&p).unwrap(), &FitOptions::DEFAULT)
-                .unwrap_or_else(|e| panic!("{name}: {e}"));
+            let name = format!("seed {seed} step {step} {layout}");
+            let m = fit(
+                &HermiteData::new(&p).unwrap(),
+                &FitOptions::DEFAULT.with_layout(layout),
+            )
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
             let scale = p.iter().map(|k| k.center.norm()).fold(1.0f64, f64::max);
             for k in &p {
                 let pose = m.at_time(k.time.unwrap()).unwrap();
@@ -545,13 +581,16 @@ fn timed_pose_only_smooth_motions_always_fit() {
                 );
             }
             rational_motion_tests::states_in_time(&m, 2000, &name);
-            let spans = m.time_map().unwrap().quintic_spans();
-            quintic.0 += spans.iter().filter(|q| **q).count();
-            quintic.1 += spans.len();
+            if layout == Layout::Triples {
+                let spans = m.time_map().unwrap().quintic_spans();
+                quintic.0 += spans.iter().filter(|q| **q).count();
+                quintic.1 += spans.len();
+            }
         }
     }
-    // random times make the timing itself rough: measured 264 of 600 spans quintic, the
-    // others keep their (increasing) cubics
+    // in the triple layout, random times make the timing itself rough: measured 264 of 600
+    // spans quintic, the others keep their (increasing) cubics (the key layout's map is
+    // linear on every segment)
     println!("{} of {} segments' time maps quintic", quintic.0, quintic.1);
     assert!(quintic.0 > 0 && quintic.0 < quintic.1, "{quintic:?}");
 }

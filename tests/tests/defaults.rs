@@ -1,10 +1,11 @@
 //! How the default fit was chosen: the centre's accuracy of every method on a held-out smooth
-//! motion (a tumbling rigid body, exact derivative data), and the default's G¹ for every body
+//! motion (a tumbling rigid body, exact derivative data: the source's case, which the default
+//! fits in the triple layout), pose-only in both layouts, and the default's G¹ for every body
 //! point.
 
 use nalgebra::Vector3;
 use rational_motion::{
-    Coupling, FitOptions, Frame, HermiteData, Method, RationalMotion, box_corners, fit,
+    Coupling, FitOptions, Frame, HermiteData, Layout, Method, RationalMotion, box_corners, fit,
 };
 use rational_motion_testkit::{TumblingBody, distance_to_path};
 use rational_motion_tests::positions;
@@ -13,7 +14,8 @@ use rational_motion_tests::positions;
 fn centre_error(body: &TumblingBody, m: &RationalMotion, s: &[f64]) -> f64 {
     let mut worst = 0.0f64;
     for k in 0..m.segment_count() {
-        let (s0, s1) = (s[2 * k], s[2 * k + 2]);
+        let (first, last) = m.segment_positions(k);
+        let (s0, s1) = (s[first], s[last]);
         let pad = 0.5 * (s1 - s0);
         for j in 0..=40 {
             let c: Vector3<f64> = m
@@ -81,16 +83,27 @@ fn the_default_is_natural_beta_in_local_frames_chosen_by_its_order() {
     }
     // pose-only, the default against the coupled energy minimiser
     let body = TumblingBody::new(6.0);
-    for method in [Method::Natural, Method::Degree5(Coupling::Coupled)] {
+    for (name, options) in [
+        ("default (key layout)", FitOptions::DEFAULT),
+        (
+            "natural (triple layout)",
+            FitOptions::DEFAULT.with_layout(Layout::Triples),
+        ),
+        (
+            "deg5 coupled",
+            FitOptions::DEFAULT.with_method(Method::Degree5(Coupling::Coupled)),
+        ),
+    ] {
         let e: Vec<f64> = KEYS
             .iter()
             .map(|&n| {
                 let d = body.sample_uniform(n);
                 let data = HermiteData::new(&rational_motion_tests::poses(&d)).unwrap();
-                let m = fit(&data, &FitOptions::DEFAULT.with_method(method.clone())).unwrap();
+                let m = fit(&data, &options).unwrap();
                 centre_error(&body, &m, &d.s)
             })
             .collect();
+        let method = name;
         println!(
             "| {method}, pose-only | {:.1e} | {:.1e} | {:.1e} | {:.1e} | {:.1} |",
             e[0],
@@ -99,7 +112,18 @@ fn the_default_is_natural_beta_in_local_frames_chosen_by_its_order() {
             e[3],
             order(&e)
         );
-        assert!(order(&e) >= 4.0, "{method} pose-only: order {}", order(&e));
+        // the key layout's C² cubic splines converge at order 4 (measured 3.7 over these
+        // halvings), the triple layout's closed form with estimated velocities at ≈ 5
+        let least = if options.layout == Layout::Auto {
+            3.5
+        } else {
+            4.0
+        };
+        assert!(
+            order(&e) >= least,
+            "{method} pose-only: order {}",
+            order(&e)
+        );
     }
     let default = FitOptions::DEFAULT;
     assert_eq!(default.method, Method::Natural);

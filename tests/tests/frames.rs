@@ -262,8 +262,10 @@ fn coupled_fits_minimise_the_total_energy_over_local_frames() {
 #[test]
 fn a_turn_of_nearly_180_degrees_between_keys_is_flagged() {
     // five positions along a line, the body turning a little except between positions 2
-    // and 3, where it turns by 179°: the rotation's cubic dips towards the origin of ℍ, and
-    // the centre path swings far outside the data
+    // and 3, where it turns by 179°: which way it turns is decided by a hair. In the key
+    // layout that is what is flagged (its centre stays on the line); in the triple layout
+    // the rotation's cubic dips towards the origin of ℍ, and the centre path swings far
+    // outside the data
     let angles = [
         0.0,
         0.1,
@@ -281,7 +283,31 @@ fn a_turn_of_nearly_180_degrees_between_keys_is_flagged() {
             )
         })
         .collect();
-    let m = fit(&HermiteData::new(&p).unwrap(), &FitOptions::DEFAULT).unwrap();
+    let keys = fit(&HermiteData::new(&p).unwrap(), &FitOptions::DEFAULT).unwrap();
+    let w = keys.warnings();
+    assert!(
+        matches!(w[..], [Warning::AmbiguousTurn { segment: 2, positions: (2, 3), angle }] if angle.to_degrees() > 175.0),
+        "{w:?}"
+    );
+    assert!(
+        w[0].to_string()
+            .starts_with("segment 2 (positions 2–3): the rotation turns by 178.1°"),
+        "{}",
+        w[0]
+    );
+    assert!(
+        !rational_motion_cli::check::check_report(
+            &keys,
+            Point3::origin(),
+            Point3::new(1.0, 1.0, 1.0)
+        )
+        .ok
+    );
+    let m = fit(
+        &HermiteData::new(&p).unwrap(),
+        &FitOptions::DEFAULT.with_layout(rational_motion::Layout::Triples),
+    )
+    .unwrap();
     let w = m.warnings();
     println!("{w:?}");
     assert!(
@@ -310,6 +336,7 @@ fn a_turn_of_nearly_180_degrees_between_keys_is_flagged() {
     assert!(smooth.warnings().is_empty(), "{:?}", smooth.warnings());
     let _ = Warning::Excursion {
         segment: 0,
+        positions: (0, 2),
         ratio: 0.0,
     };
 }

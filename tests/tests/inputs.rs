@@ -104,8 +104,8 @@ fn signs_are_aligned_and_reported() {
 #[test]
 fn bad_inputs_name_the_position() {
     assert_eq!(
-        err(|p| p.truncate(4)),
-        Error::Rotations(KeyError::PositionCount { count: 4 })
+        err(|p| p.truncate(1)),
+        Error::Rotations(KeyError::PositionCount { count: 1 })
     );
     assert_eq!(
         err(|p| p[2].center.x = f64::NAN),

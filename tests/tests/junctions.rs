@@ -33,9 +33,9 @@ fn local_fits_kink_and_coupled_fits_do_not() {
         "{}",
         j[0].worst_corner_angle.to_degrees()
     );
+    let beta = j[0].beta.unwrap();
     assert!(
-        (j[0].beta[0] - 2.9403469171187138).abs() < 1e-9
-            && (j[0].beta[1] - 3.7358240049250333).abs() < 1e-9
+        (beta[0] - 2.9403469171187138).abs() < 1e-9 && (beta[1] - 3.7358240049250333).abs() < 1e-9
     );
     let report = check_report(&local, lo, hi);
     assert!(!report.ok);
@@ -57,7 +57,8 @@ fn local_fits_kink_and_coupled_fits_do_not() {
         "{:e}",
         j[0].worst_corner_angle
     );
-    assert_eq!(j[0].beta[0], j[0].beta[1]);
+    let beta = j[0].beta.unwrap();
+    assert_eq!(beta[0], beta[1]);
     assert!(check_report(&coupled, lo, hi).ok);
 }
 

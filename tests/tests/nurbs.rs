@@ -6,7 +6,9 @@ use nalgebra::{Point3, UnitQuaternion, Vector3};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use rational_motion::poly::nurbs::KnotContinuity;
-use rational_motion::{Coupling, FitOptions, HermiteData, Method, Position, RationalMotion, fit};
+use rational_motion::{
+    Coupling, FitOptions, HermiteData, Layout, Method, Position, RationalMotion, fit,
+};
 
 /// Nine pose-only keys of a random motion turning by `step` radians per key (about a
 /// random axis that changes from key to key) while the centre wanders.
@@ -59,11 +61,12 @@ fn large_rotation_fits_export_with_positive_weights_and_match_the_motion() {
     let mut split = 0;
     let mut fits = 0;
     let mut worst: f64 = 0.0;
-    for seed in 0..12 {
+    for (seed, layout) in (0..12).flat_map(|s| [(s, Layout::Auto), (s, Layout::Triples)]) {
         for step in [1.0, 2.0, 3.0] {
             let keys = large_rotations(seed, step);
-            let Ok(m) = fit(&HermiteData::new(&keys).unwrap(), &FitOptions::DEFAULT) else {
-                panic!("seed {seed}, step {step}: the default fit refused");
+            let options = FitOptions::DEFAULT.with_layout(layout);
+            let Ok(m) = fit(&HermiteData::new(&keys).unwrap(), &options) else {
+                panic!("seed {seed}, step {step}, {layout}: the fit refused");
             };
             fits += 1;
             for point in [
@@ -74,12 +77,17 @@ fn large_rotation_fits_export_with_positive_weights_and_match_the_motion() {
                 let (d, s) = deviation(&m, point);
                 assert!(d < 1e-12, "seed {seed}, step {step}, point {point}: {d:e}");
                 worst = worst.max(d);
-                split += s;
+                // the key layout's cubics through unit keys keep |q|² near 1: no splits
+                if layout == Layout::Triples {
+                    split += s;
+                } else {
+                    assert_eq!(s, 0, "seed {seed}, step {step}");
+                }
             }
         }
     }
-    assert_eq!(fits, 36);
-    // the suite does exercise the splitting (today's export refused these)
+    assert_eq!(fits, 72);
+    // the triple layout's wilder cubics do exercise the splitting
     assert!(split > 0, "no segment needed splitting");
     println!("{split} segment paths split; worst deviation {worst:e} of the path size");
 }

@@ -1,11 +1,12 @@
-//! Given angular velocities oblique to the turn the rotations make (maths §4b, speed floors):
-//! a tumbling body's keys, pose-only but for one position whose exact angular velocity is
-//! turned by α away from itself. Every direction within 90° of the exact one fits, through
-//! the keys and along the given direction (with times: the given velocity, magnitude
-//! included); beyond 90° it fits or is refused with advice, never a panic or a NaN.
+//! Given angular velocities oblique to the turn the rotations make: a tumbling body's keys,
+//! pose-only but for one position whose exact angular velocity is turned by α away from
+//! itself. In both layouts every direction within 90° of the exact one fits, through the
+//! keys and along the given direction (with times: the given velocity, magnitude included);
+//! beyond 90° it fits or is refused with advice, never a panic or a NaN. The triple layout
+//! does it with speed floors (maths §4b), the key layout by clamping its spline (maths (K4)).
 
 use nalgebra::{Quaternion, Rotation3, Unit, Vector3};
-use rational_motion::{Error, FitOptions, HermiteData, Position, RationalMotion, fit};
+use rational_motion::{Error, FitOptions, HermiteData, Layout, Position, RationalMotion, fit};
 use rational_motion_testkit::{Samples, TumblingBody};
 use rational_motion_tests::states_in_time;
 
@@ -81,53 +82,55 @@ fn each_case(degrees: &[f64], mut f: impl FnMut(Case)) {
     }
 }
 
-fn fitted(keys: &[Position]) -> Result<RationalMotion, Error> {
-    fit(&HermiteData::new(keys)?, &FitOptions::DEFAULT)
+fn fitted(keys: &[Position], layout: Layout) -> Result<RationalMotion, Error> {
+    fit(
+        &HermiteData::new(keys)?,
+        &FitOptions::DEFAULT.with_layout(layout),
+    )
 }
 
-/// The parameter u of position `l`: k at knot 2k, k + t₂ at the middle 2k + 1.
+/// The parameter u of position `l`.
 fn parameter(m: &RationalMotion, l: usize) -> f64 {
-    let k = l / 2;
-    if l % 2 == 0 {
-        k as f64
-    } else {
-        k as f64 + m.diagnostics()[k].t2
-    }
+    m.key_parameters()[l]
 }
+
+const LAYOUTS: [Layout; 2] = [Layout::Keys, Layout::Triples];
 
 #[test]
 fn every_direction_within_a_right_angle_of_the_turn_fits() {
     let degrees: Vec<f64> = (0..9).map(|i| f64::from(i) * 10.0).collect();
     each_case(&degrees, |c| {
-        let name = &c.name;
-        let m = fitted(&c.keys).unwrap_or_else(|e| panic!("{name}: {e}"));
-        // through every key
-        for (l, key) in c.keys.iter().enumerate() {
-            let pose = match key.time {
-                Some(t) => m.at_time(t).unwrap(),
-                None => m.pose(parameter(&m, l)).unwrap(),
-            };
-            let q = pose.rotation.into_inner();
-            let dot = q.coords.dot(&key.rotation.normalize().coords).abs();
-            assert!(1.0 - dot < 1e-12, "{name}: position {l}");
-            assert!((pose.translation.vector - key.center).norm() < 1e-12);
-        }
-        if c.timed {
-            // the given angular velocity itself, per time unit
-            let s = m.state_at_time(c.d.s[c.p]).unwrap();
-            let error = (s.angular_velocity - c.given).norm() / c.given.norm();
-            assert!(error < 1e-9, "{name}: ω off by {error:e}");
-            states_in_time(&m, 600, name);
-        } else {
-            // its direction, forwards (from the left at an interior knot, the same as from
-            // the right by G¹)
-            let w = m.angular_velocity(parameter(&m, c.p)).unwrap();
-            // (the sine, as acos near 1 resolves only 1e-8)
-            let sine = w.cross(&c.given).norm() / (w.norm() * c.given.norm());
-            assert!(
-                w.dot(&c.given) > 0.0 && sine < 1e-9,
-                "{name}: {sine:e} rad from the given"
-            );
+        for layout in LAYOUTS {
+            let name = &format!("{} {layout}", c.name);
+            let m = fitted(&c.keys, layout).unwrap_or_else(|e| panic!("{name}: {e}"));
+            // through every key
+            for (l, key) in c.keys.iter().enumerate() {
+                let pose = match key.time {
+                    Some(t) => m.at_time(t).unwrap(),
+                    None => m.pose(parameter(&m, l)).unwrap(),
+                };
+                let q = pose.rotation.into_inner();
+                let dot = q.coords.dot(&key.rotation.normalize().coords).abs();
+                assert!(1.0 - dot < 1e-12, "{name}: position {l}");
+                assert!((pose.translation.vector - key.center).norm() < 1e-12);
+            }
+            if c.timed {
+                // the given angular velocity itself, per time unit
+                let s = m.state_at_time(c.d.s[c.p]).unwrap();
+                let error = (s.angular_velocity - c.given).norm() / c.given.norm();
+                assert!(error < 1e-9, "{name}: ω off by {error:e}");
+                states_in_time(&m, 600, name);
+            } else {
+                // its direction, forwards (from the left at an interior knot, the same as from
+                // the right by G¹)
+                let w = m.angular_velocity(parameter(&m, c.p)).unwrap();
+                // (the sine, as acos near 1 resolves only 1e-8)
+                let sine = w.cross(&c.given).norm() / (w.norm() * c.given.norm());
+                assert!(
+                    w.dot(&c.given) > 0.0 && sine < 1e-9,
+                    "{name}: {sine:e} rad from the given"
+                );
+            }
         }
     });
 }
@@ -135,28 +138,49 @@ fn every_direction_within_a_right_angle_of_the_turn_fits() {
 #[test]
 fn directions_against_the_turn_fit_or_are_refused_with_advice() {
     let degrees: Vec<f64> = (10..18).map(|i| f64::from(i) * 10.0).collect();
-    let (mut fits, mut refused) = (0, 0);
-    each_case(&degrees, |c| match fitted(&c.keys) {
-        Ok(m) => {
-            fits += 1;
-            if c.timed {
-                states_in_time(&m, 200, &c.name);
+    let mut counts = [(0, 0); 2];
+    each_case(&degrees, |c| {
+        for (i, layout) in LAYOUTS.into_iter().enumerate() {
+            match fitted(&c.keys, layout) {
+                Ok(m) => {
+                    counts[i].0 += 1;
+                    if c.timed {
+                        states_in_time(&m, 200, &c.name);
+                    }
+                }
+                Err(e) => {
+                    counts[i].1 += 1;
+                    let text = e.to_string();
+                    assert!(text.contains("drop"), "{} {layout}: {text}", c.name);
+                    assert!(
+                        text.contains("segment") || text.contains("position"),
+                        "{}: {text}",
+                        c.name
+                    );
+                    if layout == Layout::Keys {
+                        // the key layout names the position and says why
+                        assert!(
+                            text.starts_with(&format!(
+                                "position {}: the given angular velocity points",
+                                c.p
+                            )) && text.contains("check its sign"),
+                            "{}: {text}",
+                            c.name
+                        );
+                    }
+                }
             }
         }
-        Err(e) => {
-            refused += 1;
-            let text = e.to_string();
-            assert!(text.contains("drop"), "{}: {text}", c.name);
-            assert!(
-                text.contains("segment") || text.contains("position"),
-                "{}: {text}",
-                c.name
-            );
-        }
     });
-    // both outcomes occur, and at least as many fit as before the speed floors (45 of the
-    // 192 then; 61 now)
-    assert!(fits >= 45 && refused > 0, "{fits} fit, {refused} refused");
+    // the key layout honours a timed velocity up to 120° off the turn and refuses the rest
+    // (measured: 33 of 192 fit); the triple layout fits at least as many as before its speed
+    // floors (45 of the 192 then; 61 now)
+    println!(
+        "key layout {:?}, triple layout {:?} (fit, refused)",
+        counts[0], counts[1]
+    );
+    assert!(counts[0].0 > 0 && counts[0].1 > 0, "{counts:?}");
+    assert!(counts[1].0 >= 45 && counts[1].1 > 0, "{counts:?}");
 }
 
 #[test]
@@ -166,8 +190,10 @@ fn a_velocity_slightly_off_the_turn_at_the_first_key_fits() {
     // the fit was refused ("points against the turn").
     let d = TumblingBody::new(6.0).sample_uniform(17);
     for timed in [false, true] {
-        let m = fitted(&keys(&d, timed, 0, turned(&d, 0, 0, 10.0))).unwrap();
+        let m = fitted(&keys(&d, timed, 0, turned(&d, 0, 0, 10.0)), Layout::Triples).unwrap();
         let diagnostics = &m.diagnostics()[0];
         assert!(diagnostics.admissible, "timed {timed}");
+        let m = fitted(&keys(&d, timed, 0, turned(&d, 0, 0, 10.0)), Layout::Auto).unwrap();
+        assert_eq!(m.layout(), Layout::Keys);
     }
 }

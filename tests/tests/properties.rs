@@ -77,7 +77,7 @@ proptest! {
             for j in m.junctions(&unit_cube()) {
                 // the centre is G¹ when the two sides' β agree in sign (a minimiser may
                 // return β ≤ 0 on wild data: reported, and the tangent reverses there)
-                if j.beta[0] * j.beta[1] > 0.0 {
+                if j.beta.is_some_and(|b| b[0] * b[1] > 0.0) {
                     prop_assert!(j.center_angle < 1e-9, "centre kinks: {}", j.center_angle);
                 }
                 prop_assert!(j.rotation_g1_residual < 1e-10);

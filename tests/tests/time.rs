@@ -2,7 +2,9 @@
 //! position, given angular velocities reproduced per time unit, and the version 2 file.
 
 use nalgebra::{Point3, Vector3};
-use rational_motion::{Error, FitOptions, HermiteData, Method, Position, RationalMotion, fit};
+use rational_motion::{
+    Error, FitOptions, HermiteData, Layout, Method, Position, RationalMotion, fit,
+};
 use rational_motion_testkit::TumblingBody;
 
 /// Keys of a tumbling body at 17 parameters s, with times τ = s (so the body's velocity
@@ -30,6 +32,11 @@ fn timed(exact: bool) -> (TumblingBody, Vec<Position>) {
 
 fn fitted(keys: &[Position]) -> RationalMotion {
     fit(&HermiteData::new(keys).unwrap(), &FitOptions::DEFAULT).unwrap()
+}
+
+fn fitted_triples(keys: &[Position]) -> RationalMotion {
+    let options = FitOptions::DEFAULT.with_layout(Layout::Triples);
+    fit(&HermiteData::new(keys).unwrap(), &options).unwrap()
 }
 
 #[test]
@@ -125,16 +132,32 @@ fn given_angular_velocities_are_reproduced_per_time_unit() {
 
 #[test]
 fn a_timed_motion_file_is_version_2_and_reads_back() {
+    // the key layout's file is version 3, with the times and the key record
     let (_, keys) = timed(false);
     let m = fitted(&keys);
+    let text = m.to_json().unwrap();
+    assert!(
+        text.contains("\"version\": 3")
+            && text.contains("\"time_map\"")
+            && text.contains("\"keys\"")
+    );
+    let back = RationalMotion::from_json(&text).unwrap();
+    assert_eq!(back, m);
+    assert_eq!(back.at_time(2.5).unwrap(), m.at_time(2.5).unwrap());
+    let untimed: Vec<Position> = keys.iter().map(|k| Position { time: None, ..*k }).collect();
+    let u = fitted(&untimed);
+    let text = u.to_json().unwrap();
+    assert!(text.contains("\"version\": 3") && !text.contains("\"time_map\""));
+    assert_eq!(RationalMotion::from_json(&text).unwrap(), u);
+    // the triple layout's: version 2
+    let m = fitted_triples(&keys);
     let text = m.to_json().unwrap();
     assert!(text.contains("\"version\": 2") && text.contains("\"time_map\""));
     let back = RationalMotion::from_json(&text).unwrap();
     assert_eq!(back, m);
     assert_eq!(back.at_time(2.5).unwrap(), m.at_time(2.5).unwrap());
     // without times: version 1, no time map, and a clear error for times
-    let untimed: Vec<Position> = keys.iter().map(|k| Position { time: None, ..*k }).collect();
-    let m = fitted(&untimed);
+    let m = fitted_triples(&untimed);
     assert!(m.to_json().unwrap().contains("\"version\": 1"));
     let e = m.at_time(1.0).unwrap_err();
     assert!(e.to_string().contains("has no times"), "{e}");
@@ -212,10 +235,10 @@ fn given_linear_velocities_are_reproduced_per_time_unit() {
 
 #[test]
 fn beta_from_the_speeds_is_a_named_method() {
-    // the default with times and speeds is method (e), recorded with its β; asking for it
-    // gives the same motion, which a motion file reproduces
+    // in the triple layout, the default with times and speeds is method (e), recorded with
+    // its β; asking for it gives the same motion, which a motion file reproduces
     let (body, keys) = timed(false);
-    let m = fitted(&keys);
+    let m = fitted_triples(&keys);
     let Method::Speeds(Some(betas)) = &m.info().method else {
         panic!("recorded {:?}", m.info().method)
     };
@@ -228,6 +251,7 @@ fn beta_from_the_speeds_is_a_named_method() {
     )
     .unwrap();
     assert_eq!(asked, m);
+    assert_eq!(asked.layout(), Layout::Triples);
     let text = m.to_json().unwrap();
     assert!(text.contains("\"method\": \"speeds\""));
     assert_eq!(RationalMotion::from_json(&text).unwrap(), m);
@@ -308,7 +332,9 @@ fn uneven_times(count: usize) -> Vec<f64> {
 #[test]
 fn with_times_the_centre_is_at_least_as_accurate_as_a_cubic_spline_on_the_times() {
     // uneven key times (τ = s, the keys at s = 6 (ℓ/16)^1.3): poses and times only; the
-    // error measured in time, at the body's own time, like the spline's
+    // error measured in time, at the body's own time, like the spline's. The key layout's
+    // centre is that spline up to its rational form, c = w/r with r = |q|² of the rotation:
+    // equal to 0.2 % at 9 keys and closer at more (measured 1.0019, 1.0000, …)
     let body = TumblingBody::new(6.0);
     for count in [9usize, 17, 33, 65] {
         let s = uneven_times(count);
@@ -316,7 +342,21 @@ fn with_times_the_centre_is_at_least_as_accurate_as_a_cubic_spline_on_the_times(
             .iter()
             .map(|&t| Position::from_quaternion(body.center(t).0, body.rotation(t).0).at_time(t))
             .collect();
-        let m = fitted(&keys);
+        let centres: Vec<Vector3<f64>> = keys.iter().map(|k| k.center).collect();
+        let spline = spline_on_times(&body, &s, &centres);
+        let k = fitted(&keys);
+        let mut ours: f64 = 0.0;
+        for j in 0..=3000 {
+            let tau = 6.0 * f64::from(j) / 3000.0;
+            let c = k.at_time(tau).unwrap().translation.vector;
+            ours = ours.max((c - body.center(tau).0).norm());
+        }
+        println!("{count} keys, key layout: {ours:.4e} against the spline's {spline:.4e}");
+        assert!(
+            ours <= 1.005 * spline,
+            "{count} keys: ours {ours:e}, spline {spline:e}"
+        );
+        let m = fitted_triples(&keys);
         // every segment's time map is its quintic here (smooth data)
         let map = m.time_map().unwrap();
         assert!(map.quintic_spans().iter().all(|q| *q), "{count} keys");
@@ -326,10 +366,8 @@ fn with_times_the_centre_is_at_least_as_accurate_as_a_cubic_spline_on_the_times(
             let c = m.at_time(tau).unwrap().translation.vector;
             ours = ours.max((c - body.center(tau).0).norm());
         }
-        let centres: Vec<Vector3<f64>> = keys.iter().map(|k| k.center).collect();
-        let spline = spline_on_times(&body, &s, &centres);
         println!(
-            "{count} keys: ours {ours:.2e}, not-a-knot cubic spline on the times {spline:.2e}"
+            "{count} keys, triple layout: {ours:.2e}, not-a-knot cubic spline on the times {spline:.2e}"
         );
         // measured: 2.3e-3 / 6.9e-3, 1.7e-4 / 7.2e-4, 1.9e-6 / 5.3e-5, 2.9e-8 / 3.5e-6 at
         // 9, 17, 33, 65 keys (with five-point rotation estimates: 9.1e-3 at 9 keys, behind)

@@ -147,10 +147,10 @@ fn convergence_svg(series: &[Series]) -> String {
     let _ = writeln!(svg, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
     let _ = writeln!(
         svg,
-        r#"<text x="{}" y="24" font-size="16" text-anchor="middle">Largest errors on a tumbling body against the number of segments (solid: exact derivative data, dashed: estimated)</text>"#,
+        r#"<text x="{}" y="24" font-size="16" text-anchor="middle">Largest errors on a tumbling body against the number of keys (solid: exact derivative data, dashed: estimated)</text>"#,
         w / 2.0
     );
-    let segments: Vec<f64> = KEYS.iter().map(|k| ((k - 1) / 2) as f64).collect();
+    let segments: Vec<f64> = KEYS.iter().map(|k| *k as f64).collect();
     for (panel, (title, pick)) in [
         (
             "rotation error (rad)",
@@ -201,7 +201,7 @@ fn convergence_svg(series: &[Series]) -> String {
         }
         let _ = writeln!(
             svg,
-            r#"<text x="{:.2}" y="{:.2}" font-size="13" text-anchor="middle">number of segments</text>"#,
+            r#"<text x="{:.2}" y="{:.2}" font-size="13" text-anchor="middle">number of keys</text>"#,
             x0 + pw / 2.0,
             y0 + ph + 34.0
         );
@@ -273,19 +273,23 @@ fn convergence_svg(series: &[Series]) -> String {
             Series::order(&b.centre)
         );
     }
-    if let Some(r) = series.iter().find(|s| s.exact) {
-        y += 22.0;
-        let estimated = series
+    // the rotation: one spherical part per layout, the same for every method of the triple
+    // layout
+    let rotation_order = |name: &str, exact: bool| {
+        series
             .iter()
-            .find(|s| !s.exact)
-            .map_or(f64::NAN, |s| Series::order(&s.rotation));
-        let _ = writeln!(
-            svg,
-            r#"<text x="70" y="{y:.2}" font-size="12">rotation (the same spherical part for every method): order {:.1} with exact velocities, {:.1} with estimated</text>"#,
-            Series::order(&r.rotation),
-            estimated
-        );
-    }
+            .find(|s| s.exact == exact && s.name.starts_with(name))
+            .map_or(f64::NAN, |s| Series::order(&s.rotation))
+    };
+    y += 22.0;
+    let _ = writeln!(
+        svg,
+        r#"<text x="70" y="{y:.2}" font-size="12">rotation: key layout order {:.1} with exact velocities, {:.1} with estimated; triple layout (every method) {:.1} and {:.1}</text>"#,
+        rotation_order("key layout", true),
+        rotation_order("key layout", false),
+        rotation_order("natural, triple", true),
+        rotation_order("natural, triple", false),
+    );
     svg.push_str("</svg>\n");
     svg
 }

@@ -25,16 +25,16 @@ fn is_closed_form(construction: &&'static str) -> bool {
 pub struct SegmentCheck {
     /// The segment.
     pub segment: usize,
-    /// How the rotation was built: `closed form` (the data determine it, (3)–(5)) or
-    /// `minimal energy` (velocity directions chosen, maths §4b). The JSON report omits it
-    /// for the closed form, the source's case.
+    /// How the rotation was built: `closed form` (the data determine it, (3)–(5)),
+    /// `minimal energy` (velocity directions chosen, maths §4b), or `key spline` (the key
+    /// layout, maths §12). The JSON report omits it for the closed form, the source's case.
     #[serde(skip_serializing_if = "is_closed_form")]
     pub construction: &'static str,
-    /// Where the velocities of the segment's three positions come from: `given`,
-    /// `estimated`, `chosen` or `rest`; `None` (omitted from the JSON report) when all three
-    /// are given.
+    /// Where the rotational velocities of the segment's positions (three in the triple
+    /// layout, two in the key layout) come from: `given`, `estimated`, `chosen` or `rest`;
+    /// `None` (omitted from the JSON report) when all are given.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub velocity_sources: Option<[String; 3]>,
+    pub velocity_sources: Option<Vec<String>>,
     /// Whether the segment is admissible ((6) for the closed form; minimal-energy segments
     /// always are).
     pub admissible: bool,
@@ -42,11 +42,16 @@ pub struct SegmentCheck {
     pub failed_conditions: Vec<String>,
     /// Positions where β ≤ 0 (the centre reverses: not G¹ there).
     pub nonpositive_beta: Vec<usize>,
-    /// $t_2$.
-    pub t2: f64,
-    /// The segment's energy.
-    pub energy: f64,
+    /// $t_2$ (triple layout).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub t2: Option<f64>,
+    /// The segment's energy (triple layout).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub energy: Option<f64>,
 }
+
+/// The construction name of the key layout's segments.
+pub const KEY_SPLINE: &str = "key spline";
 
 /// The whole check.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -78,45 +83,65 @@ pub struct CheckReport {
 /// Checks `motion` with the corners of the box $[\text{lo}, \text{hi}]$ (body coordinates)
 /// as the body points of the G¹ test.
 pub fn check_report(motion: &RationalMotion, lo: Point3<f64>, hi: Point3<f64>) -> CheckReport {
-    let segments: Vec<SegmentCheck> = motion
-        .diagnostics()
-        .iter()
-        .enumerate()
-        .map(|(k, d)| SegmentCheck {
-            segment: k,
-            construction: if d.closed_form {
-                CLOSED_FORM
-            } else {
-                "minimal energy"
-            },
-            velocity_sources: d
-                .velocity_sources
-                .iter()
-                .any(|s| *s != VelocitySource::Given)
-                .then(|| d.velocity_sources.map(|s| s.to_string())),
-            admissible: d.admissible,
-            failed_conditions: d
-                .admissibility_margins
-                .map(|margins| {
-                    AdmissibilityCondition::ALL
+    let segments: Vec<SegmentCheck> = match motion.key_diagnostics() {
+        Some(keys) => (0..motion.segment_count())
+            .map(|k| {
+                let sources = &keys.rotation_sources[k..=k + 1];
+                SegmentCheck {
+                    segment: k,
+                    construction: KEY_SPLINE,
+                    velocity_sources: sources
                         .iter()
-                        .zip(margins)
-                        .filter(|(_, m)| !(*m > 0.0))
-                        .map(|(c, _)| c.to_string())
-                        .collect()
-                })
-                .unwrap_or_default(),
-            nonpositive_beta: d
-                .nonpositive_beta
-                .iter()
-                .enumerate()
-                .filter(|(_, f)| **f)
-                .map(|(i, _)| 2 * k + i)
-                .collect(),
-            t2: d.t2,
-            energy: d.energy.total,
-        })
-        .collect();
+                        .any(|s| *s != VelocitySource::Given)
+                        .then(|| sources.iter().map(ToString::to_string).collect()),
+                    admissible: true,
+                    failed_conditions: Vec::new(),
+                    nonpositive_beta: Vec::new(),
+                    t2: None,
+                    energy: None,
+                }
+            })
+            .collect(),
+        None => motion
+            .diagnostics()
+            .iter()
+            .enumerate()
+            .map(|(k, d)| SegmentCheck {
+                segment: k,
+                construction: if d.closed_form {
+                    CLOSED_FORM
+                } else {
+                    "minimal energy"
+                },
+                velocity_sources: d
+                    .velocity_sources
+                    .iter()
+                    .any(|s| *s != VelocitySource::Given)
+                    .then(|| d.velocity_sources.iter().map(ToString::to_string).collect()),
+                admissible: d.admissible,
+                failed_conditions: d
+                    .admissibility_margins
+                    .map(|margins| {
+                        AdmissibilityCondition::ALL
+                            .iter()
+                            .zip(margins)
+                            .filter(|(_, m)| !(*m > 0.0))
+                            .map(|(c, _)| c.to_string())
+                            .collect()
+                    })
+                    .unwrap_or_default(),
+                nonpositive_beta: d
+                    .nonpositive_beta
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, f)| **f)
+                    .map(|(i, _)| 2 * k + i)
+                    .collect(),
+                t2: Some(d.t2),
+                energy: Some(d.energy.total),
+            })
+            .collect(),
+    };
     let junctions = motion.junctions(&box_corners(&lo, &hi));
     let warnings: Vec<String> = motion.warnings().iter().map(ToString::to_string).collect();
     let extent = motion_extent(motion);
@@ -124,11 +149,10 @@ pub fn check_report(motion: &RationalMotion, lo: Point3<f64>, hi: Point3<f64>) -
     let mut problems = Vec::new();
     for s in &segments {
         if !s.admissible {
+            let (first, last) = motion.segment_positions(s.segment);
             problems.push(format!(
-                "segment {} (positions {}–{}) is not admissible ({}): the rotation turns backwards through a position; drop or correct the velocity data there and refit",
+                "segment {} (positions {first}–{last}) is not admissible ({}): the rotation turns backwards through a position; drop or correct the velocity data there and refit",
                 s.segment,
-                2 * s.segment,
-                2 * s.segment + 2,
                 s.failed_conditions.join(", ")
             ));
         }
@@ -139,7 +163,12 @@ pub fn check_report(motion: &RationalMotion, lo: Point3<f64>, hi: Point3<f64>) -
         }
     }
     for j in &junctions {
-        if j.center_gap > GAP_TOLERANCE * extent || j.rotation_gap > GAP_TOLERANCE {
+        let gap = j.center_gap > GAP_TOLERANCE * extent || j.rotation_gap > GAP_TOLERANCE;
+        if j.rests && !gap {
+            // the whole body stops there: a change of direction is a stop, not a kink
+            continue;
+        }
+        if gap {
             problems.push(format!(
                 "junction at position {}: the motion jumps (centre {:.3e} apart, rotation {:.3e} rad): the segments do not meet, so this is not one motion; refit it from its positions",
                 j.position, j.center_gap, j.rotation_gap

@@ -8,12 +8,12 @@ use crate::progress::Progress;
 use crate::writers::{
     ExportFormat, SampleRows, WriteError, write_export, write_samples, write_samples_with,
 };
-use crate::{Command, ExportFormatArg, FrameArg, MethodArg, Outcome, UnitArg};
+use crate::{Command, ExportFormatArg, FrameArg, LayoutArg, MethodArg, Outcome, UnitArg};
 use rational_motion::format::positions_from_json;
 use rational_motion::nalgebra::Point3;
 use rational_motion::poly::nurbs::KnotContinuity;
 use rational_motion::{
-    Coupling, FitOptions, Frame, HermiteData, Method, Mode, RationalMotion, fit,
+    Coupling, FitOptions, Frame, HermiteData, Layout, Method, Mode, RationalMotion, fit,
 };
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -31,8 +31,20 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
             coupled,
             strict,
             frame,
+            layout,
+            body_size,
             output,
-        } => run_fit(&input, method, beta, delta, coupled, strict, frame, &output),
+        } => run_fit(
+            &input,
+            method,
+            beta,
+            delta,
+            coupled,
+            strict,
+            frame,
+            (layout, body_size),
+            &output,
+        ),
         Command::Sample {
             motion,
             per_segment,
@@ -272,9 +284,17 @@ fn run_fit(
     coupled: bool,
     strict: bool,
     frame: FrameArg,
+    (layout, body_size): (LayoutArg, Option<f64>),
     output: &Path,
 ) -> Result<Outcome, CliError> {
     let method = method(m, beta, coupled)?;
+    if let Some(b) = body_size {
+        if !(b.is_finite() && b > 0.0) {
+            return Err(CliError::Usage(format!(
+                "--body-size {b}: give a positive length"
+            )));
+        }
+    }
     let progress = Progress::start("reading the positions");
     let positions = positions_from_json(&read(input)?).map_err(in_file(input))?;
     let data = HermiteData::new(&positions).map_err(in_file(input))?;
@@ -287,7 +307,16 @@ fn run_fit(
         .with_frame(match frame {
             FrameArg::Local => Frame::Local,
             FrameArg::Given => Frame::Given,
+        })
+        .with_layout(match layout {
+            LayoutArg::Auto => Layout::Auto,
+            LayoutArg::Keys => Layout::Keys,
+            LayoutArg::Triples => Layout::Triples,
         });
+    let options = match body_size {
+        Some(b) => options.with_body_size(b),
+        None => options,
+    };
     progress.stage(&format!(
         "fitting {}",
         count(data.position_count(), "position")
@@ -304,17 +333,48 @@ fn run_fit(
     })?;
     out.finish()?;
     progress.done();
-    let total: f64 = motion.diagnostics().iter().map(|d| d.energy.total).sum();
     let info = motion.info();
-    let mut summary = format!(
-        "fitted {} through {} ({}, δ = {delta}, {} frames); total energy {}; wrote {name}",
-        count(motion.segment_count(), "segment"),
-        count(data.position_count(), "position"),
-        info.method,
-        info.frame,
-        num(total),
-    );
-    if info.estimated_velocities || info.estimated_tangents {
+    let mut summary = match motion.key_diagnostics() {
+        Some(keys) => {
+            let knots = match keys.knots {
+                rational_motion::spherical::KnotSource::Times => "on the key times".to_string(),
+                rational_motion::spherical::KnotSource::Sizes { body_size } => {
+                    format!("on the step sizes, body size {}", num(body_size))
+                }
+            };
+            let mut text = format!(
+                "fitted {} through {} (key layout, {knots}); wrote {name}",
+                count(motion.segment_count(), "segment"),
+                count(data.position_count(), "position"),
+            );
+            let estimated = keys
+                .rotation_sources
+                .iter()
+                .filter(|s| **s == rational_motion::spherical::VelocitySource::Estimated)
+                .count();
+            if estimated > 0 || info.estimated_tangents {
+                let _ = write!(
+                    text,
+                    "\nnote: derivative data not given everywhere: estimated at {} (the C² splines' own slopes; see `ratmotion check`)",
+                    count(estimated, "position")
+                );
+            }
+            text
+        }
+        None => {
+            let total: f64 = motion.diagnostics().iter().map(|d| d.energy.total).sum();
+            format!(
+                "fitted {} through {} ({}, δ = {delta}, {} frames); total energy {}; wrote {name}",
+                count(motion.segment_count(), "segment"),
+                count(data.position_count(), "position"),
+                info.method,
+                info.frame,
+                num(total),
+            )
+        }
+    };
+    if motion.key_diagnostics().is_none() && (info.estimated_velocities || info.estimated_tangents)
+    {
         let chosen = motion
             .diagnostics()
             .iter()
@@ -460,13 +520,10 @@ fn run_check(path: &Path, json: bool, quiet: bool, b: &[f64; 6]) -> Result<Outco
     // what is recomputed and what is the fit's record, so that a reader knows which to trust
     out += "(gaps, G¹ of the centre and the box corners and r = |q|² are recomputed from the segments; admissibility and β relate the fit to its input data, which a motion file does not hold, and are as the fit recorded them)\n";
     for s in &report.segments {
-        let _ = write!(
-            out,
-            "segment {}: t₂ = {:.6}, E = {}, ",
-            s.segment,
-            s.t2,
-            num(s.energy)
-        );
+        let _ = write!(out, "segment {}: ", s.segment);
+        if let (Some(t2), Some(e)) = (s.t2, s.energy) {
+            let _ = write!(out, "t₂ = {t2:.6}, E = {}, ", num(e));
+        }
         if s.admissible {
             out += "admissible";
         } else {
@@ -490,13 +547,15 @@ fn run_check(path: &Path, json: bool, quiet: bool, b: &[f64; 6]) -> Result<Outco
     for j in &report.junctions {
         let _ = writeln!(
             out,
-            "junction at position {} (u = {}): gap {} (centre) and {} rad (rotation), rotation G¹ residual {:.1e}{}, centre angle {:.2e} rad, worst box-corner angle {:.3e} rad ({:.4}°) at {:?}, β = {} | {}",
+            "junction at position {} (u = {}): gap {} (centre) and {} rad (rotation), rotation G¹ residual {:.1e}{}, centre angle {:.2e} rad, worst box-corner angle {:.3e} rad ({:.4}°) at {:?}{}",
             j.position,
             j.u,
             num(j.center_gap),
             num(j.rotation_gap),
             j.rotation_g1_residual,
-            if j.speed_ratio.is_none() {
+            if j.rests {
+                " (the body rests)"
+            } else if j.speed_ratio.is_none() {
                 " (at rest)"
             } else {
                 ""
@@ -505,8 +564,9 @@ fn run_check(path: &Path, json: bool, quiet: bool, b: &[f64; 6]) -> Result<Outco
             j.worst_corner_angle,
             j.worst_corner_angle.to_degrees(),
             [j.worst_corner.x, j.worst_corner.y, j.worst_corner.z],
-            num(j.beta[0]),
-            num(j.beta[1])
+            j.beta
+                .map(|b| format!(", β = {} | {}", num(b[0]), num(b[1])))
+                .unwrap_or_default()
         );
     }
     for p in &report.problems {

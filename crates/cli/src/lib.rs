@@ -63,6 +63,17 @@ enum MethodArg {
     Speeds,
 }
 
+/// `--layout` of `fit`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum LayoutArg {
+    /// keys, except for the source's case (a rotational velocity at every position, an odd count) and the methods defined on triples (fixed, deg4, deg5, deg6, speeds)
+    Auto,
+    /// One segment per interval between positions: C² splines on the key times (or on the step sizes without times); any count from 2
+    Keys,
+    /// The source's layout: segments over three positions, t₂ chosen by the closed form; needs an odd count
+    Triples,
+}
+
 /// `--format` of `export`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub(crate) enum ExportFormatArg {
@@ -130,6 +141,12 @@ enum Command {
         /// The frame each segment is fitted in: `local` (origin at its middle centre: the fit does not depend on the world's origin or axes) or `given` (the coordinates as they are: the source's formulation)
         #[arg(long, value_enum, default_value_t = FrameArg::Local)]
         frame: FrameArg,
+        /// How the segments lie over the positions
+        #[arg(long, value_enum, default_value_t = LayoutArg::Auto)]
+        layout: LayoutArg,
+        /// Without times, the key layout's knots are the step sizes √(|ΔC|² + (ρθ)²): the body size ρ (a length) weighs the rotation angle θ against the centre's step (default: the centres' RMS spread)
+        #[arg(long, value_name = "LENGTH")]
+        body_size: Option<f64>,
         /// Where to write the motion file (`-` for standard output; a file is replaced atomically)
         #[arg(short, long, value_name = "MOTION.json")]
         output: PathBuf,

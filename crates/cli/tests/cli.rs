@@ -259,13 +259,27 @@ fn fit_errors_are_one_line_and_leave_outputs_alone() {
     assert!(e.contains("bad.json") && e.contains("line 2"), "{e}");
     assert!(!e.contains("panicked") && !e.contains("backtrace"));
     assert_eq!(std::fs::read_to_string(&out).unwrap(), "previous content");
-    // even number of positions
+    // one position: no motion; an even number in the triple layout: refused with advice
+    let input = d.join("one.json");
+    let one = rational_motion::format::positions_to_json(&five()[..1]).unwrap();
+    std::fs::write(&input, one).unwrap();
+    let o = ratmotion(&["fit", p(&input), "-o", p(&out)]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("1 position given: a motion needs at least 2 positions"),
+        "{}",
+        stderr(&o)
+    );
     let input = d.join("four.json");
     let four = rational_motion::format::positions_to_json(&five()[..4]).unwrap();
     std::fs::write(&input, four).unwrap();
-    let o = ratmotion(&["fit", p(&input), "-o", p(&out)]);
+    let o = ratmotion(&["fit", p(&input), "--layout", "triples", "-o", p(&out)]);
     assert!(!o.status.success());
-    assert!(stderr(&o).contains("4 positions given"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("4 positions: the triple layout needs an odd number"),
+        "{}",
+        stderr(&o)
+    );
     assert_eq!(std::fs::read_to_string(&out).unwrap(), "previous content");
     // --beta with the wrong count, and with a method that chooses β itself
     let input = five_positions_file(&d);
@@ -577,8 +591,9 @@ fn every_subcommand_has_help() {
 
 #[test]
 fn pose_only_turntable_fits_and_check_reports_the_construction() {
-    // a box sliding while it turns a quarter turn about z: poses only; the rotation's
-    // determinants vanish (one axis), so every segment is chosen by minimal energy
+    // a box sliding while it turns a quarter turn about z: poses only; in the triple layout
+    // the rotation's determinants vanish (one axis), so every segment is chosen by minimal
+    // energy
     let d = scratch("turntable");
     let input = d.join("turntable.json");
     let positions: Vec<String> = (0..5)
@@ -600,7 +615,7 @@ fn pose_only_turntable_fits_and_check_reports_the_construction() {
     )
     .unwrap();
     let out = d.join("motion.json");
-    let o = ratmotion(&["fit", p(&input), "-o", p(&out)]);
+    let o = ratmotion(&["fit", p(&input), "--layout", "triples", "-o", p(&out)]);
     assert!(o.status.success(), "{}", stderr(&o));
     // (the fit's summary goes to standard error)
     assert!(
@@ -774,9 +789,9 @@ fn sample_by_time_with_velocities() {
         .collect();
     assert_eq!(rows[0][0], 0.0);
     assert_eq!(rows[8][0], 4.0);
-    // the key at τ = 2.5 is position 2, the junction u = 1
+    // the key at τ = 2.5 is position 2, at u = 2 (the key layout: a segment per interval)
     assert_eq!(rows[5][0], 2.5);
-    assert_eq!(rows[5][1], 1.0);
+    assert_eq!(rows[5][1], 2.0);
     let c = keys[2].center;
     assert!(
         (rational_motion::nalgebra::Vector3::new(rows[5][2], rows[5][3], rows[5][4]) - c).norm()

@@ -2,8 +2,25 @@
 
 use nalgebra::{Point3, Quaternion, Vector3};
 use rational_motion_quat::QuatPoly;
-use rational_motion_spherical::{SphericalSegment, VelocitySource};
-use rational_motion_translation::{Energy, TranslationalSegment};
+use rational_motion_spherical::{KnotSource, SphericalSegment, VelocitySource};
+use rational_motion_translation::{Energy, TangentSource, TranslationalSegment};
+
+/// What the key layout's fit found ([maths §12](crate::maths#key-spline)): one record for
+/// the whole motion, since its segments share one spline.
+#[derive(Debug, Clone, PartialEq)]
+pub struct KeyDiagnostics {
+    /// Where each position's rotational velocity comes from: given, a rest (given as zero,
+    /// or next to a repeated rotation), or estimated (the spline's own slope).
+    pub rotation_sources: Vec<VelocitySource>,
+    /// Where each position's centre velocity comes from: given (a linear velocity or a
+    /// tangent), a rest, or estimated.
+    pub centre_sources: Vec<TangentSource>,
+    /// The secant weights $w$ of the rotation's first and last end conditions (0:
+    /// not-a-knot, 1: the secant; [maths (K3)](crate::maths#eq-k3)).
+    pub secant_weights: [f64; 2],
+    /// Where the knots come from: the times, or the step sizes with the body size.
+    pub knots: KnotSource,
+}
 
 /// What the construction found on one segment.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -106,7 +123,8 @@ pub(crate) fn cubic_velocities(
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct JunctionDiagnostics {
-    /// The position at the junction (even, 2k + 2 between segments k and k + 1).
+    /// The position at the junction: $k + 1$ between segments $k$ and $k + 1$ in the key
+    /// layout, $2k + 2$ in the triple layout.
     pub position: usize,
     /// The global parameter of the junction.
     pub u: f64,
@@ -125,6 +143,21 @@ pub struct JunctionDiagnostics {
     pub worst_corner_angle: f64,
     /// The body point attaining it.
     pub worst_corner: Point3<f64>,
-    /// β of the segment ending and of the segment starting here.
-    pub beta: [f64; 2],
+    /// β of the segment ending and of the segment starting here (triple layout only).
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub beta: Option<[f64; 2]>,
+    /// Whether the whole body rests at the junction: the centre's and the angular velocity
+    /// vanish on both sides (to rounding), so a change of direction there is a stop, not a
+    /// kink. (Reported only when true.)
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "is_false"))]
+    pub rests: bool,
+}
+
+#[cfg(feature = "serde")]
+#[expect(
+    clippy::trivially_copy_pass_by_ref,
+    reason = "serde's skip_serializing_if signature"
+)]
+fn is_false(b: &bool) -> bool {
+    !*b
 }

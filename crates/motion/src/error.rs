@@ -1,10 +1,11 @@
 use rational_motion_poly::OutOfRange;
-use rational_motion_spherical::{KeyError, SphericalError};
-use rational_motion_translation::{CentreKeyError, TranslationError};
+use rational_motion_spherical::{KeyError, KeySplineError, KnotError, SphericalError};
+use rational_motion_translation::{CentreKeyError, CentreSplineError, TranslationError};
 use thiserror::Error;
 
 /// Errors of the facade: the layers' errors, evaluation and files. Positions and segments
-/// are numbered from 0; segment `k` spans positions `2k` to `2k + 2`.
+/// are numbered from 0; in the key layout segment `k` spans positions `k` to `k + 1`, in
+/// the triple layout positions `2k` to `2k + 2`.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum Error {
@@ -20,6 +21,18 @@ pub enum Error {
     /// The translational solver refused the data or the options.
     #[error(transparent)]
     TranslationalPart(#[from] TranslationError),
+    /// The key layout's knots could not be formed (times or a body size).
+    #[error(transparent)]
+    Knots(#[from] KnotError),
+    /// The key layout's rotation refused the data.
+    #[error(transparent)]
+    KeyRotation(#[from] KeySplineError),
+    /// The key layout's centre refused the data.
+    #[error(transparent)]
+    KeyCentre(#[from] CentreSplineError),
+    /// Options that do not go together (a method defined on triples with the key layout).
+    #[error("{0}")]
+    Options(String),
     /// A parameter outside $\[0, N\]$.
     #[error(transparent)]
     OutOfRange(#[from] OutOfRange),

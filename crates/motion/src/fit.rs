@@ -1,15 +1,21 @@
 //! Fitting a rational motion to validated data.
 
 use crate::input::KeyTimes;
-use crate::{Error, FitOptions, HermiteData, MotionSegment, RationalMotion, SegmentDiagnostics};
+use crate::{
+    Error, FitOptions, HermiteData, KeyDiagnostics, Layout, MotionSegment, RationalMotion,
+    SegmentDiagnostics,
+};
 use rational_motion_poly::{Form, MONOTONE_LIMIT, TimeMap};
 use rational_motion_quat::angular_velocity_fixed;
-use rational_motion_spherical::{Spacing, SphericalSpline, VelocitySource};
-use rational_motion_translation::{Frame, Method};
+use rational_motion_spherical::{KeySpline, Knots, Spacing, SphericalSpline, VelocitySource};
+use rational_motion_translation::{CentreKeys, CentreSpline, Frame, Method, TangentSource};
 
 /// How a motion was made: everything needed to reproduce it from its data.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FitInfo {
+    /// How the segments lie over the positions ([`Layout::Keys`] or [`Layout::Triples`],
+    /// never [`Layout::Auto`]).
+    pub layout: Layout,
     /// The translational method, with the β it used for [`Method::FixedBeta`] (one per
     /// position) and its coupling.
     pub method: Method,
@@ -26,15 +32,117 @@ pub struct FitInfo {
     pub estimated_tangents: bool,
 }
 
-/// Fits the rational spline motion of degree six to `data`: the spherical part
-/// ([maths §4](crate::maths#spherical-part)), then the translational part by the method of
-/// `options` ([maths §5](crate::maths#translational-part)).
+/// Fits the rational spline motion of degree six to `data`, in the layout `options` ask
+/// for ([`Layout::Auto`] by default: the key layout of [maths §12](crate::maths#key-spline)
+/// for pose-only, partial and recorded data and any number of positions; the source's
+/// triple layout, [maths §4](crate::maths#spherical-part) and
+/// [§5](crate::maths#translational-part), where every position has a rotational velocity
+/// and the count is odd, or where the method is one of the source's).
 ///
 /// # Errors
-/// [`Error::Spherical`] (vanishing determinants, $t_2 \notin (0,1)$, $\lambda_2 \le 0$,
-/// inadmissible data in strict mode) and [`Error::TranslationalPart`] (bad options, singular
-/// systems, β ≤ 0 in strict mode), each naming the segment or position.
+/// In the key layout [`Error::Knots`], [`Error::KeyRotation`] and [`Error::KeyCentre`]
+/// (given velocities against the keys, a turn of nearly 180° between two keys), each naming
+/// the position or segment. In the triple layout [`Error::Spherical`] (vanishing
+/// determinants, $t_2 \notin (0,1)$, $\lambda_2 \le 0$, an even count, inadmissible data
+/// in strict mode) and [`Error::TranslationalPart`] (bad options, singular systems, β ≤ 0
+/// in strict mode). [`Error::Options`] for a method of the triple layout with the key layout.
 pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, Error> {
+    let triples_method = !matches!(options.method, Method::Natural);
+    let layout = match options.layout {
+        Layout::Auto => {
+            let n = data.position_count();
+            let source_case = data.all_velocities_given() && n >= 3 && n % 2 == 1;
+            if triples_method || source_case {
+                Layout::Triples
+            } else {
+                Layout::Keys
+            }
+        }
+        other => other,
+    };
+    match layout {
+        Layout::Keys if triples_method => Err(Error::Options(format!(
+            "method {} is defined on the triple layout (segments over three positions); use the default method with the key layout, or the layout auto or triples",
+            options.method
+        ))),
+        Layout::Keys => key_fit(data, options),
+        _ => triple_fit(data, options),
+    }
+}
+
+/// The key layout ([maths §12](crate::maths#key-spline)): knots from the times (or the step
+/// sizes), the rotation's $C^2$ spline, the centre's $c = w/r$, and with times the linear
+/// time map $u = k + (\tau - \tau_k)/h_k$.
+fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, Error> {
+    let rotations = data.rotations();
+    let knots = match data.times() {
+        Some(t) => Knots::from_times(&t.times)?,
+        None => Knots::from_sizes(
+            rotations.rotations(),
+            data.centres().centres(),
+            options.body_size,
+        )?,
+    };
+    options
+        .settings()
+        .map_err(|e| Error::TranslationalPart(e.into()))?;
+    let rotation = KeySpline::fit(rotations, &knots)?;
+    let centres = CentreKeys::new(data.centres().centres(), data.given_tangents())?;
+    let velocities: &[Option<nalgebra::Vector3<f64>>] = if knots.is_timed() {
+        data.given_linear_velocities()
+    } else {
+        &[]
+    };
+    let centre = CentreSpline::fit(&centres, velocities, &knots, rotation.segments())?;
+    let segments: Vec<MotionSegment> = rotation
+        .segments()
+        .iter()
+        .zip(centre.numerators())
+        .map(|(q, w)| MotionSegment::new(*q, *w))
+        .collect();
+    let keys = KeyDiagnostics {
+        rotation_sources: rotation.sources().to_vec(),
+        centre_sources: centre.sources().to_vec(),
+        secant_weights: rotation.secant_weights(),
+        knots: knots.source(),
+    };
+    let info = FitInfo {
+        layout: Layout::Keys,
+        method: Method::Natural,
+        delta: options.delta,
+        frame: options.frame,
+        flipped: rotations.flipped().to_vec(),
+        estimated_velocities: keys.rotation_sources.contains(&VelocitySource::Estimated),
+        estimated_tangents: keys.centre_sources.contains(&TangentSource::Estimated),
+    };
+    let motion = RationalMotion::from_key_parts(segments, keys, info);
+    if !knots.is_timed() {
+        return Ok(motion);
+    }
+    // u = k + (τ − τ_k)/h_k: slopes equal to the secants, so every piece is linear
+    let h = knots.spacing();
+    let n = h.len();
+    let slopes: Vec<[f64; 2]> = (0..=n)
+        .map(|l| {
+            let left = 1.0 / h[l.saturating_sub(1).min(n - 1)];
+            let right = 1.0 / h[l.min(n - 1)];
+            [left, right]
+        })
+        .collect();
+    let values: Vec<f64> = (0..=n).map(|l| l as f64).collect();
+    let map = TimeMap::new(knots.values().to_vec(), values, slopes, Form::Cubic).map_err(|e| {
+        Error::Time {
+            position: 0,
+            reason: format!("no time map through the key times: {e}"),
+        }
+    })?;
+    Ok(motion.with_time_map(map))
+}
+
+/// The triple layout: the spherical part ([maths §4](crate::maths#spherical-part)), then
+/// the translational part by the method of `options`
+/// ([maths §5](crate::maths#translational-part)).
+fn triple_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, Error> {
     let spline = SphericalSpline::fit_with(data.rotations(), &spacing(data), options.mode)?;
     // β from the speeds (method (e)): asked for, or the default's choice where the
     // positions have times and some speed
@@ -87,6 +195,7 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         segments,
         diagnostics,
         FitInfo {
+            layout: Layout::Triples,
             method,
             delta: translation.delta,
             frame: options.frame,

@@ -41,21 +41,22 @@
 //! before; a file of another `format` or `version` is refused.
 
 use crate::{
-    Error, FitInfo, MotionSegment, Position, RationalMotion, SegmentDiagnostics, Velocity,
+    Error, FitInfo, KeyDiagnostics, Layout, MotionSegment, Position, RationalMotion,
+    SegmentDiagnostics, Velocity,
 };
 use nalgebra::{Quaternion, Vector3};
 use rational_motion_poly::{Coefficient, Form, Poly, Poly3, TimeMap};
 use rational_motion_quat::QuatPoly;
-use rational_motion_spherical::{VelocitySource, check_norm};
-use rational_motion_translation::{Coupling, Energy, Frame, Method};
+use rational_motion_spherical::{KnotSource, VelocitySource, check_norm};
+use rational_motion_translation::{Coupling, Energy, Frame, Method, TangentSource};
 use serde::{Deserialize, Serialize};
 
 /// The `format` tag of motion files.
 pub const MOTION_FORMAT: &str = "rational-motion";
-/// The motion file version this build writes for a motion with a time map (and reads,
-/// with version 1, which has none). A motion without times is written as version 1,
-/// byte for byte as before.
-pub const MOTION_VERSION: u32 = 2;
+/// The newest motion file version this build writes and reads: 3 for a motion in the key
+/// layout ([maths §12](crate::maths#key-spline)). A triple-layout motion is written as
+/// version 2 with a time map and as version 1 without, byte for byte as before.
+pub const MOTION_VERSION: u32 = 3;
 
 /// Bounds on the coefficients a motion file may hold, so that evaluating the motion (up
 /// to second powers of $q$ and quotients by $|q|^2$) cannot overflow: $10^{100}$ squared is
@@ -294,10 +295,50 @@ struct MotionFile {
     flipped: Vec<usize>,
     estimated_velocities: bool,
     estimated_tangents: bool,
+    /// Version 3: the key layout's record (absent in the triple layout).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    keys: Option<KeysFile>,
     /// Version 2: the time map τ ↦ u (maths §11), when the positions had times.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     time_map: Option<TimeMapFile>,
     segments: Vec<SegmentFile>,
+}
+
+/// [`KeyDiagnostics`] as the file spells it (version 3, the key layout).
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct KeysFile {
+    /// `times` or `sizes`.
+    knots: String,
+    /// The body size of `sizes` knots.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    body_size: Option<f64>,
+    /// Per position: `given`, `estimated` or `rest`.
+    rotation_sources: Vec<SourceFile>,
+    /// Per position: `given`, `estimated` or `rest`.
+    centre_sources: Vec<SourceFile>,
+    secant_weights: [f64; 2],
+}
+
+impl From<TangentSource> for SourceFile {
+    fn from(s: TangentSource) -> Self {
+        match s {
+            TangentSource::Given => SourceFile::Given,
+            TangentSource::Estimated => SourceFile::Estimated,
+            TangentSource::Rest => SourceFile::Rest,
+        }
+    }
+}
+
+impl SourceFile {
+    fn tangent(self) -> Option<TangentSource> {
+        match self {
+            SourceFile::Given => Some(TangentSource::Given),
+            SourceFile::Estimated => Some(TangentSource::Estimated),
+            SourceFile::Rest => Some(TangentSource::Rest),
+            SourceFile::Chosen => None,
+        }
+    }
 }
 
 /// The time map: the key times, their parameters u and the one-sided slopes du/dτ, and its
@@ -322,7 +363,9 @@ struct SegmentFile {
     q: [[f64; 4]; 4],
     w: [[f64; 3]; 7],
     r: [f64; 7],
-    diagnostics: DiagnosticsFile,
+    /// The triple layout's record of the segment (absent in the key layout).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    diagnostics: Option<DiagnosticsFile>,
 }
 
 /// [`SegmentDiagnostics`] as the file spells it. Other fields are ignored: the
@@ -586,8 +629,10 @@ impl RationalMotion {
             ),
             (
                 "version",
-                if self.time_map().is_some() {
-                    MOTION_VERSION
+                if self.layout() == Layout::Keys {
+                    3
+                } else if self.time_map().is_some() {
+                    2
                 } else {
                     1
                 }
@@ -620,6 +665,23 @@ impl RationalMotion {
         for (key, value) in header {
             text.push_str(&format!("  \"{key}\": {value},\n"));
         }
+        if let Some(k) = self.key_diagnostics() {
+            let (knots, body_size) = match k.knots {
+                KnotSource::Times => ("times", None),
+                KnotSource::Sizes { body_size } => ("sizes", Some(body_size)),
+            };
+            let file = KeysFile {
+                knots: knots.to_string(),
+                body_size,
+                rotation_sources: k.rotation_sources.iter().map(|s| (*s).into()).collect(),
+                centre_sources: k.centre_sources.iter().map(|s| (*s).into()).collect(),
+                secant_weights: k.secant_weights,
+            };
+            text.push_str(&format!(
+                "  \"keys\": {},\n",
+                serde_json::to_string(&file).map_err(json)?
+            ));
+        }
         if let Some(map) = self.time_map() {
             let file = TimeMapFile {
                 times: map.times().to_vec(),
@@ -635,12 +697,12 @@ impl RationalMotion {
         text.push_str("  \"segments\": [\n");
         out.write_all(text.as_bytes()).map_err(io)?;
         let mut line = Vec::with_capacity(4096);
-        for (k, (s, d)) in self.segments().iter().zip(self.diagnostics()).enumerate() {
+        for (k, s) in self.segments().iter().enumerate() {
             let seg = SegmentFile {
                 q: s.q().coeffs.map(|q| quat_array(&q)),
                 w: s.w().coeffs.map(|w| [w.x, w.y, w.z]),
                 r: s.r().coeffs,
-                diagnostics: d.into(),
+                diagnostics: self.diagnostics().get(k).map(Into::into),
             };
             line.clear();
             line.extend_from_slice(b"    ");
@@ -701,6 +763,13 @@ impl RationalMotion {
                 reason: "a version 1 file has no time map; a file with one is version 2",
             });
         }
+        let keyed = file.version == 3;
+        if keyed != file.keys.is_some() {
+            return Err(Error::InvalidMotion {
+                segment: 0,
+                reason: "a version 3 file is a motion in the key layout and has a \"keys\" record; versions 1 and 2 have none",
+            });
+        }
         if file.segments.is_empty() {
             return Err(Error::InvalidMotion {
                 segment: 0,
@@ -745,7 +814,15 @@ impl RationalMotion {
             {
                 return Err(invalid("r is not |q|² of the segment's cubic"));
             }
-            diagnostics.push(s.diagnostics.into_diagnostics(segment.q()));
+            match (keyed, s.diagnostics) {
+                (true, None) => {}
+                (false, Some(d)) => diagnostics.push(d.into_diagnostics(segment.q())),
+                _ => {
+                    return Err(invalid(
+                        "segments have diagnostics in versions 1 and 2 (the triple layout) and none in version 3 (the key layout)",
+                    ));
+                }
+            }
             segments.push(segment);
         }
         let frame = match file.frame.as_str() {
@@ -765,18 +842,54 @@ impl RationalMotion {
             },
         )?;
         let n = segments.len();
-        let motion = RationalMotion::from_parts(
-            segments,
-            diagnostics,
-            FitInfo {
-                method,
-                delta: file.delta,
-                frame,
-                flipped: file.flipped,
-                estimated_velocities: file.estimated_velocities,
-                estimated_tangents: file.estimated_tangents,
-            },
-        );
+        let info = FitInfo {
+            layout: if keyed { Layout::Keys } else { Layout::Triples },
+            method,
+            delta: file.delta,
+            frame,
+            flipped: file.flipped,
+            estimated_velocities: file.estimated_velocities,
+            estimated_tangents: file.estimated_tangents,
+        };
+        let motion = match file.keys {
+            None => RationalMotion::from_parts(segments, diagnostics, info),
+            Some(k) => {
+                let bad = Error::InvalidMotion {
+                    segment: 0,
+                    reason: "the keys record needs knots \"times\" or \"sizes\" (with a positive body_size), and one rotation and one centre source (given, estimated or rest) per position",
+                };
+                let knots = match (k.knots.as_str(), k.body_size) {
+                    ("times", None) => KnotSource::Times,
+                    ("sizes", Some(b)) if b.is_finite() && b > 0.0 => {
+                        KnotSource::Sizes { body_size: b }
+                    }
+                    _ => return Err(bad),
+                };
+                let centre_sources: Option<Vec<TangentSource>> =
+                    k.centre_sources.iter().map(|s| s.tangent()).collect();
+                let (Some(centre_sources), true, true) = (
+                    centre_sources,
+                    k.rotation_sources.len() == n + 1,
+                    k.centre_sources.len() == n + 1
+                        && k.secant_weights.iter().all(|w| (0.0..=1.0).contains(w)),
+                ) else {
+                    return Err(bad);
+                };
+                if (knots == KnotSource::Times) != file.time_map.is_some() {
+                    return Err(Error::InvalidMotion {
+                        segment: 0,
+                        reason: "a key-layout motion has a time map exactly when its knots are the times",
+                    });
+                }
+                let keys = KeyDiagnostics {
+                    rotation_sources: k.rotation_sources.into_iter().map(Into::into).collect(),
+                    centre_sources,
+                    secant_weights: k.secant_weights,
+                    knots,
+                };
+                RationalMotion::from_key_parts(segments, keys, info)
+            }
+        };
         match file.time_map {
             None => Ok(motion),
             Some(t) => {
@@ -784,10 +897,12 @@ impl RationalMotion {
                     segment: 0,
                     reason: "the time map is not strictly increasing, does not have one time per position, does not pass through u = k at the start of each segment k, or has an unknown form",
                 };
-                // u = k at the start of segment k: the map's pieces lie two per segment
-                if t.times.len() != 2 * n + 1
-                    || t.u.len() != 2 * n + 1
-                    || (0..=n).any(|k| t.u[2 * k] != k as f64)
+                // u = k at the start of segment k: the map's pieces lie one per segment in
+                // the key layout, two per segment in the triple layout
+                let per = if keyed { 1 } else { 2 };
+                if t.times.len() != per * n + 1
+                    || t.u.len() != per * n + 1
+                    || (0..=n).any(|k| t.u[per * k] != k as f64)
                 {
                     return Err(bad);
                 }

@@ -108,6 +108,11 @@ pub struct HermiteData {
     centres: CentreKeys,
     /// Key times and the given angular speeds per time unit, when the positions have times.
     times: Option<KeyTimes>,
+    /// The centre data as given, per position: the linear velocity (with times) and the
+    /// tangent. [`HermiteData::centres`] holds the triple layout's tangents, which with times
+    /// include the directions of estimated velocities; the key layout reads these.
+    given_linear_velocities: Vec<Option<Vector3<f64>>>,
+    given_tangents: Vec<Option<Vector3<f64>>>,
 }
 
 /// The key times of timed data, and the angular speed $\lvert\omega\rvert$ per time unit
@@ -131,7 +136,7 @@ pub struct KeyTimes {
 
 impl HermiteData {
     /// Validates and prepares positions: the rotational data by
-    /// [`RotationKeys::new`] (count 2N + 1, finiteness, normalisation, sign alignment,
+    /// [`RotationKeys::new`] (at least two positions, finiteness, normalisation, sign alignment,
     /// velocity estimates for pose-only rotations), the centres and tangents by
     /// [`CentreKeys::new`] (finiteness, normalisation, tangent estimates when none is
     /// given).
@@ -177,7 +182,26 @@ impl HermiteData {
             rotations,
             centres,
             times,
+            given_linear_velocities: positions.iter().map(|p| p.linear_velocity).collect(),
+            given_tangents: positions.iter().map(|p| p.tangent).collect(),
         })
+    }
+
+    /// The linear velocities given with the positions (per time unit; only with times).
+    pub fn given_linear_velocities(&self) -> &[Option<Vector3<f64>>] {
+        &self.given_linear_velocities
+    }
+
+    /// The tangents given with the positions (directions of the centre's motion; zero for a
+    /// rest).
+    pub fn given_tangents(&self) -> &[Option<Vector3<f64>>] {
+        &self.given_tangents
+    }
+
+    /// Whether every position has a given rotational velocity (the source's case, which the
+    /// default layout fits by the triple layout's closed form when the count is odd).
+    pub fn all_velocities_given(&self) -> bool {
+        (0..self.position_count()).all(|p| self.rotations.given(p).is_some())
     }
 
     /// The key times, when the positions have them.
@@ -185,7 +209,7 @@ impl HermiteData {
         self.times.as_ref()
     }
 
-    /// Number of positions, 2N + 1 (at least 3).
+    /// Number of positions (at least 2).
     pub fn position_count(&self) -> usize {
         self.rotations.position_count()
     }

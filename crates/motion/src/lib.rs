@@ -25,7 +25,7 @@
 //! let data = HermiteData::new(&positions)?;
 //! let motion = fit(&data, &FitOptions::DEFAULT)?;
 //!
-//! assert_eq!(motion.segment_count(), 2); // five positions, two segments on u ∈ [0, 2]
+//! assert_eq!(motion.segment_count(), 4); // five positions, a segment per interval: u ∈ [0, 4]
 //! let pose = motion.pose(0.0)?;
 //! assert!((pose.translation.vector - poses[0].0).norm() < 1e-12);
 //! // every body point moves on a rational curve of degree six: here its Bézier form
@@ -72,7 +72,7 @@ pub use rational_motion_spherical as spherical;
 pub use rational_motion_translation as translation;
 
 pub use rational_motion_spherical::{Mode, Velocity};
-pub use rational_motion_translation::{Coupling, Energy, FitOptions, Frame, Method};
+pub use rational_motion_translation::{Coupling, Energy, FitOptions, Frame, Layout, Method};
 
 mod bezier;
 #[cfg(feature = "cad")]
@@ -88,13 +88,15 @@ mod nurbs;
 mod plausibility;
 
 pub use bezier::{BezierPiece, MAX_SPLIT_DEPTH, RationalBezier};
-pub use diagnostics::{JunctionDiagnostics, SegmentDiagnostics};
+pub use diagnostics::{JunctionDiagnostics, KeyDiagnostics, SegmentDiagnostics};
 pub use error::Error;
 pub use fit::{FitInfo, fit};
 pub use input::{HermiteData, KeyTimes, Position};
 pub use motion::{MotionSegment, RationalMotion, State, box_corners};
 pub use nurbs::{NurbsKnot, NurbsPiece, PathNurbs};
-pub use plausibility::{ENERGY_LIMIT, EXCURSION_LIMIT, Warning};
+pub use plausibility::{
+    AMBIGUOUS_TURN, ENERGY_LIMIT, EXCURSION_LIMIT, KEY_EXCURSION_LIMIT, Warning,
+};
 
 #[doc = include_str!("../maths.md")]
 pub mod maths {}

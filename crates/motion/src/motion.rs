@@ -1,6 +1,6 @@
 //! The fitted motion and its evaluation.
 
-use crate::{Error, FitInfo, JunctionDiagnostics, SegmentDiagnostics};
+use crate::{Error, FitInfo, JunctionDiagnostics, KeyDiagnostics, Layout, SegmentDiagnostics};
 use nalgebra::{Isometry3, Matrix3, Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use rational_motion_poly::{OutOfRange, Poly, Poly3, Quotient, TimeMap, angle_between, locate};
 use rational_motion_quat::{
@@ -128,10 +128,18 @@ impl MotionSegment {
 /// A rational spline motion of degree six on $\[0, N\]$ with integer knots: segment $k$
 /// (0-based) on $\[k, k+1\]$, local parameter $t = u - k$; an integer $u = k$ belongs to the
 /// end of segment $k - 1$ ([maths §3](crate::maths#problem)).
+///
+/// Its segments lie over the positions in one of two ways ([`RationalMotion::layout`]): in
+/// the key layout segment $k$ runs from position $k$ to $k + 1$; in the triple layout (the
+/// source's) it interpolates positions $2k, 2k+1, 2k+2$ at $u = k, k + t_2, k + 1$.
+/// [`RationalMotion::key_parameters`] gives every position's $u$ either way.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RationalMotion {
     segments: Vec<MotionSegment>,
+    /// One per segment in the triple layout; empty in the key layout.
     diagnostics: Vec<SegmentDiagnostics>,
+    /// The key layout's record; `None` in the triple layout.
+    keys: Option<KeyDiagnostics>,
     info: FitInfo,
     /// τ ↦ u, when the positions had times.
     time_map: Option<TimeMap>,
@@ -148,17 +156,88 @@ impl RationalMotion {
         Self {
             segments,
             diagnostics,
+            keys: None,
             info,
             time_map: None,
         }
     }
 
-    /// With a time map (a fit of timed positions, or a version 2 file): one point per
-    /// position, $u_{2k} = k$ (so piece $\ell$ of the map lies on segment $\ell/2$, what
+    /// A key-layout motion from its segments (one per interval between positions) and the
+    /// fit's record.
+    pub(crate) fn from_key_parts(
+        segments: Vec<MotionSegment>,
+        keys: KeyDiagnostics,
+        info: FitInfo,
+    ) -> Self {
+        Self {
+            segments,
+            diagnostics: Vec::new(),
+            keys: Some(keys),
+            info,
+            time_map: None,
+        }
+    }
+
+    /// With a time map (a fit of timed positions, or a version 2 or 3 file): one point per
+    /// position at its [`RationalMotion::key_parameters`] (so piece $\ell$ of the map lies on
+    /// segment $\ell$ in the key layout and $\ell/2$ in the triple layout, what
     /// [`RationalMotion::at_time`] relies on).
     pub(crate) fn with_time_map(mut self, map: TimeMap) -> Self {
         self.time_map = Some(map);
         self
+    }
+
+    /// How the segments lie over the positions: [`Layout::Keys`] or [`Layout::Triples`].
+    pub fn layout(&self) -> Layout {
+        if self.keys.is_some() {
+            Layout::Keys
+        } else {
+            Layout::Triples
+        }
+    }
+
+    /// The key layout's record (velocity sources per position, the rotation's end
+    /// conditions, the knots' source); `None` for a triple-layout motion, whose record is
+    /// per segment ([`RationalMotion::diagnostics`]).
+    pub fn key_diagnostics(&self) -> Option<&KeyDiagnostics> {
+        self.keys.as_ref()
+    }
+
+    /// The number of positions the motion interpolates: $N + 1$ in the key layout,
+    /// $2N + 1$ in the triple layout.
+    pub fn position_count(&self) -> usize {
+        match self.layout() {
+            Layout::Keys => self.segments.len() + 1,
+            _ => 2 * self.segments.len() + 1,
+        }
+    }
+
+    /// The parameter $u$ of every position: $0, 1, \dots, N$ in the key layout;
+    /// $k$ and $k + t_2^{(k)}$ for each segment, then $N$, in the triple layout.
+    pub fn key_parameters(&self) -> Vec<f64> {
+        let n = self.segments.len();
+        match self.layout() {
+            Layout::Keys => (0..=n).map(|k| k as f64).collect(),
+            _ => {
+                let mut u: Vec<f64> = self
+                    .diagnostics
+                    .iter()
+                    .enumerate()
+                    .flat_map(|(k, d)| [k as f64, k as f64 + d.t2])
+                    .collect();
+                u.push(n as f64);
+                u
+            }
+        }
+    }
+
+    /// The first and last position segment `k` interpolates: $k, k + 1$ in the key layout,
+    /// $2k, 2k + 2$ in the triple layout.
+    pub fn segment_positions(&self, k: usize) -> (usize, usize) {
+        match self.layout() {
+            Layout::Keys => (k, k + 1),
+            _ => (2 * k, 2 * k + 2),
+        }
     }
 
     /// The time map τ ↦ u, when the motion was fitted to positions with times
@@ -199,12 +278,14 @@ impl RationalMotion {
     pub fn at_time(&self, tau: f64) -> Result<Isometry3<f64>, Error> {
         match &self.time_map {
             Some(map) if tau >= map.range().0 && tau <= map.range().1 => {
-                // the map has two pieces per segment (points at k, k + t₂, k + 1), so the
-                // piece names the segment, whose loads then need not wait for u; u lies in
-                // [k, k + 1] up to a rounding error (which the pose extrapolates by), and
-                // u − k is exact (Sterbenz)
+                // the map has one piece per segment in the key layout and two in the
+                // triple layout (points at k, k + t₂, k + 1), so the piece names the
+                // segment, whose loads then need not wait for u; u lies in [k, k + 1] up to
+                // a rounding error (which the pose extrapolates by), and u − k is exact
+                // (Sterbenz)
                 let (l, u) = map.piece_value(tau);
-                let k = (l / 2).min(self.segments.len().saturating_sub(1));
+                let l = if self.keys.is_some() { l } else { l / 2 };
+                let k = l.min(self.segments.len().saturating_sub(1));
                 let t = u - k as f64;
                 match self.segments.get(k) {
                     Some(segment) => Ok(segment.pose(t)),
@@ -435,7 +516,7 @@ impl RationalMotion {
                     }
                 }
                 JunctionDiagnostics {
-                    position: 2 * k + 2,
+                    position: self.segment_positions(k).1,
                     u: (k + 1) as f64,
                     rotation_gap: rotation_angle(&qa, &qb),
                     rotation_g1_residual: split.residual,
@@ -444,11 +525,34 @@ impl RationalMotion {
                     center_angle: angle_between(&va, &vb),
                     worst_corner_angle: worst,
                     worst_corner: corner,
-                    beta: [self.diagnostics[k].beta[2], self.diagnostics[k + 1].beta[0]],
+                    beta: self
+                        .keys
+                        .is_none()
+                        .then(|| [self.diagnostics[k].beta[2], self.diagnostics[k + 1].beta[0]]),
+                    rests: rests_at(a, b),
                 }
             })
             .collect()
     }
+}
+
+/// Speeds below this fraction of the two segments' own (at their middles) count as zero
+/// at a junction: a stop, where the direction of motion may change.
+const STOP_FRACTION: f64 = 1e-8;
+
+/// Whether the whole body rests at the junction of `a` (ending) and `b` (starting): the
+/// centre's and the angular velocity vanish on both sides, relative to the segments' own
+/// speeds.
+fn rests_at(a: &MotionSegment, b: &MotionSegment) -> bool {
+    let speeds = |s: &MotionSegment, t: f64| {
+        let st = s.state(t);
+        (st.linear_velocity.norm(), st.angular_velocity.norm())
+    };
+    let (ma, mb) = (speeds(a, 0.5), speeds(b, 0.5));
+    let (ea, sb) = (speeds(a, 1.0), speeds(b, 0.0));
+    let centre = STOP_FRACTION * ma.0.max(mb.0);
+    let angular = STOP_FRACTION * ma.1.max(mb.1);
+    ea.0 <= centre && sb.0 <= centre && ea.1 <= angular && sb.1 <= angular
 }
 
 /// The corners of the box $\[\text{lo}, \text{hi}\]$ (body coordinates): the body points a

@@ -4,13 +4,25 @@
 //! a segment whose energy dwarfs its neighbours'. [`RationalMotion::warnings`] finds them;
 //! `ratmotion fit` prints them and `ratmotion check` fails on them.
 
-use crate::RationalMotion;
+use crate::{Layout, RationalMotion};
+use nalgebra::Vector3;
 use thiserror::Error;
 
 /// A centre path that leaves its data by more than this many times their spread is
 /// implausible. Smooth fits stay within about 1× (measured ≤ 0.6 on the random smooth
 /// suites); the 180° flip of the tests reaches 60×.
 pub const EXCURSION_LIMIT: f64 = 10.0;
+
+/// In the key layout, a segment whose centre leaves the box around its neighbouring
+/// positions (the two it joins and one on either side) by more than this many times the
+/// box's size is implausible: the data's own scale there. A cubic spline through data stays
+/// within a fraction of it (measured ≤ 0.3 on the real logs of the README, noise included).
+pub const KEY_EXCURSION_LIMIT: f64 = 1.0;
+
+/// In the key layout, a rotation step of more than this (radians, 170°) between consecutive
+/// positions is ambiguous: a turn of 180° one way is the same pair of rotations as one of
+/// 180° the other, so near it the data (and their noise) decide the direction by a hair.
+pub const AMBIGUOUS_TURN: f64 = 170.0 * std::f64::consts::PI / 180.0;
 
 /// A segment whose energy is more than this many times that of each neighbour is
 /// implausible (smooth data vary by a few times between neighbours; the 180° flip by 10⁵).
@@ -20,29 +32,61 @@ pub const ENERGY_LIMIT: f64 = 1e3;
 const SAMPLES: usize = 64;
 
 /// Something implausible about one segment of a fitted motion. Positions and segments are
-/// numbered from 0; segment `k` interpolates positions `2k`, `2k + 1`, `2k + 2`.
+/// numbered from 0; `positions` are the first and last the segment interpolates.
 #[derive(Debug, Clone, Copy, PartialEq, Error)]
 #[non_exhaustive]
 pub enum Warning {
     /// The centre leaves the segment's positions by `ratio` times their spread.
     #[error(
         "segment {segment} (positions {}–{}): the centre path leaves its positions by {ratio:.0}× their spread; check the rotations there (a turn of nearly 180° between two keys makes the path swing), or add positions",
-        2 * segment, 2 * segment + 2
+        positions.0, positions.1
     )]
     Excursion {
         /// The segment.
         segment: usize,
+        /// The first and last position of the segment.
+        positions: (usize, usize),
         /// Largest distance from the positions' centroid over their spread.
         ratio: f64,
+    },
+    /// The key layout's centre leaves the box around its neighbouring positions by
+    /// `ratio` times the box's size.
+    #[error(
+        "segment {segment} (positions {}–{}): the centre path leaves the box around its neighbouring positions by {ratio:.2}× the box's size; check the positions there (a glitch, or times out of step with the poses), or add positions",
+        positions.0, positions.1
+    )]
+    LocalExcursion {
+        /// The segment.
+        segment: usize,
+        /// The first and last position of the segment.
+        positions: (usize, usize),
+        /// The distance outside the box over the box's diagonal.
+        ratio: f64,
+    },
+    /// The key layout's rotation turns by nearly 180° (more than [`AMBIGUOUS_TURN`])
+    /// between the segment's two positions.
+    #[error(
+        "segment {segment} (positions {}–{}): the rotation turns by {:.1}° between these positions, so which way it turns is decided by a hair (180° one way is 180° the other); add positions between them",
+        positions.0, positions.1, angle.to_degrees()
+    )]
+    AmbiguousTurn {
+        /// The segment.
+        segment: usize,
+        /// The first and last position of the segment.
+        positions: (usize, usize),
+        /// The rotation angle between them (radians).
+        angle: f64,
     },
     /// The segment's energy is `ratio` times the larger of its neighbours'.
     #[error(
         "segment {segment} (positions {}–{}): its energy is {ratio:.0}× its neighbours'; check the positions there, or add positions",
-        2 * segment, 2 * segment + 2
+        positions.0, positions.1
     )]
     Energy {
         /// The segment.
         segment: usize,
+        /// The first and last position of the segment.
+        positions: (usize, usize),
         /// Its energy over the larger neighbouring energy.
         ratio: f64,
     },
@@ -52,7 +96,10 @@ impl Warning {
     /// The segment it concerns.
     pub fn segment(&self) -> usize {
         match self {
-            Warning::Excursion { segment, .. } | Warning::Energy { segment, .. } => *segment,
+            Warning::Excursion { segment, .. }
+            | Warning::LocalExcursion { segment, .. }
+            | Warning::AmbiguousTurn { segment, .. }
+            | Warning::Energy { segment, .. } => *segment,
         }
     }
 }
@@ -63,6 +110,9 @@ impl RationalMotion {
     /// [`ENERGY_LIMIT`] times the neighbours'. Computed from the motion alone, so a motion
     /// read from a file is judged as the fit judged it.
     pub fn warnings(&self) -> Vec<Warning> {
+        if self.layout() == Layout::Keys {
+            return self.key_warnings();
+        }
         let n = self.segments().len();
         // the spread of all the data: the floor of a segment's own (a segment whose three
         // positions coincide has no spread of its own)
@@ -93,7 +143,11 @@ impl RationalMotion {
                     .fold(0.0f64, f64::max);
                 let ratio = far / spread;
                 if ratio > EXCURSION_LIMIT || !ratio.is_finite() {
-                    out.push(Warning::Excursion { segment: k, ratio });
+                    out.push(Warning::Excursion {
+                        segment: k,
+                        positions: self.segment_positions(k),
+                        ratio,
+                    });
                 }
             }
         }
@@ -108,11 +162,76 @@ impl RationalMotion {
             if !neighbours.is_empty() && largest > 0.0 && energy(k) > ENERGY_LIMIT * largest {
                 out.push(Warning::Energy {
                     segment: k,
+                    positions: self.segment_positions(k),
                     ratio: energy(k) / largest,
                 });
             }
         }
         out.sort_by_key(Warning::segment);
+        out
+    }
+
+    /// The key layout's warnings: centres that leave the box around their neighbouring
+    /// positions by more than [`KEY_EXCURSION_LIMIT`] times its size.
+    fn key_warnings(&self) -> Vec<Warning> {
+        let segs = self.segments();
+        let n = segs.len();
+        let centres: Vec<Vector3<f64>> = segs
+            .iter()
+            .map(|s| s.center(0.0).0)
+            .chain(segs.last().map(|s| s.center(1.0).0))
+            .collect();
+        let mut lo_all = Vector3::repeat(f64::INFINITY);
+        let mut hi_all = Vector3::repeat(f64::NEG_INFINITY);
+        for c in &centres {
+            lo_all = lo_all.inf(c);
+            hi_all = hi_all.sup(c);
+        }
+        // the floor of a box's size: the rounding of the coordinates and a millionth of the
+        // whole motion's extent (a box of repeated centres has no size of its own)
+        let floor =
+            1e-6 * (hi_all - lo_all).norm() + 1e-12 * lo_all.abs().max().max(hi_all.abs().max());
+        let mut out = Vec::new();
+        for (k, seg) in segs.iter().enumerate() {
+            let first = k.saturating_sub(1);
+            let last = (k + 2).min(n);
+            let mut lo = Vector3::repeat(f64::INFINITY);
+            let mut hi = Vector3::repeat(f64::NEG_INFINITY);
+            for c in &centres[first..=last] {
+                lo = lo.inf(c);
+                hi = hi.sup(c);
+            }
+            let size = (hi - lo).norm().max(floor);
+            let outside = (0..=SAMPLES)
+                .map(|j| {
+                    let c = seg.center(j as f64 / SAMPLES as f64).0;
+                    (lo - c).sup(&(c - hi)).sup(&Vector3::zeros()).norm()
+                })
+                .fold(0.0f64, |m, d| {
+                    if d.is_finite() {
+                        m.max(d)
+                    } else {
+                        f64::INFINITY
+                    }
+                });
+            let ratio = outside / size;
+            if ratio > KEY_EXCURSION_LIMIT || !ratio.is_finite() {
+                out.push(Warning::LocalExcursion {
+                    segment: k,
+                    positions: self.segment_positions(k),
+                    ratio,
+                });
+            }
+            let angle =
+                rational_motion_quat::rotation_angle(&seg.q().eval(0.0), &seg.q().eval(1.0));
+            if angle > AMBIGUOUS_TURN {
+                out.push(Warning::AmbiguousTurn {
+                    segment: k,
+                    positions: self.segment_positions(k),
+                    angle,
+                });
+            }
+        }
         out
     }
 }

@@ -89,53 +89,10 @@ pub fn stretch_slopes<T: Coefficient>(
 /// ([maths §11](crate::maths#speeds-in-time)). Three points give the parabola's slopes, two
 /// the secant.
 ///
-/// With $\delta_i = (p_{i+1} - p_i)/h_i$, the slopes $m_i$ solve the tridiagonal system
-/// $h_i m_{i-1} + 2(h_{i-1} + h_i) m_i + h_{i-1} m_{i+1} = 3(h_i\delta_{i-1} + h_{i-1}
-/// \delta_i)$ inside, and at the ends $h_1 m_0 + d\,m_1 = ((h_0 + 2d)h_1\delta_0 +
-/// h_0^2\delta_1)/d$ with $d = h_0 + h_1$ (mirrored at the end). Eliminated in order,
-/// every pivot is positive (the first is $h_1$, the second $h_0 + h_1$, the inner rows are
-/// diagonally dominant, the last keeps $h_{n-3}(1 - d'/\text{pivot}) > 0$), so no pivoting
-/// is needed.
+/// It is [`spline_slopes_with`](crate::spline_slopes_with) without clamps and with
+/// not-a-knot ends.
 pub fn spline_slopes<T: Coefficient>(points: &[T], spacing: &[f64]) -> Vec<T> {
-    let n = points.len();
-    if n < 4 {
-        return lagrange_slopes(points, spacing, n);
-    }
-    let h = spacing;
-    let delta: Vec<T> = (0..n - 1)
-        .map(|i| (points[i + 1] - points[i]) * (1.0 / h[i]))
-        .collect();
-    // row i: sub[i] m_{i-1} + diag[i] m_i + sup[i] m_{i+1} = rhs[i]
-    let (mut sub, mut diag, mut sup) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    let mut rhs = vec![T::zero(); n];
-    let d = h[0] + h[1];
-    diag[0] = h[1];
-    sup[0] = d;
-    rhs[0] = (delta[0] * ((h[0] + 2.0 * d) * h[1]) + delta[1] * (h[0] * h[0])) * (1.0 / d);
-    for i in 1..n - 1 {
-        sub[i] = h[i];
-        diag[i] = 2.0 * (h[i - 1] + h[i]);
-        sup[i] = h[i - 1];
-        rhs[i] = (delta[i - 1] * h[i] + delta[i] * h[i - 1]) * 3.0;
-    }
-    let d = h[n - 2] + h[n - 3];
-    sub[n - 1] = d;
-    diag[n - 1] = h[n - 3];
-    rhs[n - 1] = (delta[n - 3] * (h[n - 2] * h[n - 2])
-        + delta[n - 2] * ((2.0 * d + h[n - 2]) * h[n - 3]))
-        * (1.0 / d);
-    // forward elimination, then back substitution
-    for i in 1..n {
-        let factor = sub[i] / diag[i - 1];
-        diag[i] -= factor * sup[i - 1];
-        rhs[i] = rhs[i] - rhs[i - 1] * factor;
-    }
-    let mut m = vec![T::zero(); n];
-    m[n - 1] = rhs[n - 1] * (1.0 / diag[n - 1]);
-    for i in (0..n - 1).rev() {
-        m[i] = (rhs[i] - m[i + 1] * sup[i]) * (1.0 / diag[i]);
-    }
-    m
+    crate::spline_slopes_with(points, spacing, &[], [0.0, 0.0])
 }
 
 #[cfg(test)]

@@ -49,12 +49,19 @@ pub fn split_tangent(
     let perp = |m: &Quaternion<f64>| m - q * (q.dot(m) / g11);
     let left_norm = left.norm();
     let relative = |x: f64| if left_norm > 0.0 { x / left_norm } else { 0.0 };
-    if perp(right).norm() <= REST_SPEED * g11.sqrt() {
+    let rest = REST_SPEED * g11.sqrt();
+    if perp(right).norm() <= rest {
         let along = q.dot(left) / g11;
+        // both sides at rest: G¹ holds (the left side's rounding is no rotation)
+        let turning = perp(left).norm();
         return TangentSplit {
             along,
             ratio: None,
-            residual: relative(perp(left).norm()),
+            residual: if turning <= rest {
+                0.0
+            } else {
+                relative(turning)
+            },
         };
     }
     let (g12, g22) = (q.dot(right), right.dot(right));

@@ -59,10 +59,8 @@ pub struct RotationKey {
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum KeyError {
-    /// Not 2N + 1 positions with N ≥ 1.
-    #[error(
-        "{count} positions given: a motion needs an odd number of positions, at least 3 (2N + 1 for N segments)"
-    )]
+    /// Fewer than two positions.
+    #[error("{} given: a motion needs at least 2 positions", if *count == 1 { "1 position".to_string() } else { format!("{count} positions") })]
     PositionCount {
         /// Number of positions.
         count: usize,
@@ -125,7 +123,7 @@ pub const TIMED_VELOCITY_STENCIL: usize = 7;
 /// (about $10^{-7}$), far below any turn a motion means to make between keys.
 pub const REST_ANGLE: f64 = 1e-6;
 
-/// Validated rotation data of $2N + 1$ positions: unit quaternions with consecutive dot
+/// Validated rotation data of two or more positions: unit quaternions with consecutive dot
 /// products $\ge 0$, the velocity quaternions given (at some, all or none of the positions),
 /// and estimates of the missing ones where the rotation moves.
 ///
@@ -143,7 +141,7 @@ pub struct RotationKeys {
 impl RotationKeys {
     /// Validates and prepares rotation keys:
     ///
-    /// 1. checks the count (2N + 1, N ≥ 1) and that every number is finite;
+    /// 1. checks the count (at least 2) and that every number is finite;
     /// 2. normalises each rotation $Q$ (a zero quaternion is an error) and converts a given
     ///    derivative to a velocity quaternion $U$ of the unit curve (a given $U$ is divided
     ///    by $|Q|$; angular velocities give $\tfrac12\omega\hat Q$ or $\tfrac12\hat Q\omega$;
@@ -170,7 +168,7 @@ impl RotationKeys {
     /// As [`RotationKeys::new`].
     pub fn with_stencil(keys: &[RotationKey], stencil: usize) -> Result<Self, KeyError> {
         let count = keys.len();
-        if count < 3 || count % 2 == 0 {
+        if count < 2 {
             return Err(KeyError::PositionCount { count });
         }
         let mut rotations = Vec::with_capacity(count);
@@ -266,12 +264,13 @@ impl RotationKeys {
         Self::new(&keys)
     }
 
-    /// The number of positions, 2N + 1 (at least 3).
+    /// The number of positions (at least 2).
     pub fn position_count(&self) -> usize {
         self.rotations.len()
     }
 
-    /// The number of segments N.
+    /// The number of segments N of the triple layout, $\lfloor n/2 \rfloor$ for $n$
+    /// positions (whole only for an odd count, [`SphericalSpline::fit`](crate::SphericalSpline::fit)).
     pub fn segment_count(&self) -> usize {
         self.rotations.len() / 2
     }

@@ -106,17 +106,21 @@ mod admissibility;
 mod alphas;
 mod band;
 mod energy;
+mod key_spline;
 mod keys;
+mod knots;
 mod segment;
 mod spacing;
 mod spline;
 
 pub use admissibility::{Admissibility, AdmissibilityCondition};
 pub use alphas::{ACCURATE_BELOW, Alphas, DETERMINANT_TOLERANCE, ExistenceDeterminant};
+pub use key_spline::{AGAINST_THE_TURN, KeySpline, KeySplineError};
 pub use keys::{
     KeyError, REST_ANGLE, RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, VELOCITY_STENCIL,
     Velocity,
 };
+pub use knots::{KnotError, KnotSource, Knots};
 pub use segment::{NORM_TOLERANCE, SegmentError, SphericalSegment, check_norm};
 pub use spacing::{ANGLE_FLOOR, RELATIVE_FLOOR, Spacing};
 pub use spline::{

@@ -69,6 +69,14 @@ pub enum SegmentError {
         /// $\min r / \max r$ on $\[0, 1\]$.
         relative: f64,
     },
+    /// The triple layout needs $2N + 1$ positions: the last position has no segment.
+    #[error(
+        "{count} positions: the triple layout needs an odd number, at least 3 (2N + 1 for N segments); use the key layout (the default), or drop or repeat a position"
+    )]
+    EvenCount {
+        /// The number of positions.
+        count: usize,
+    },
     /// Strict mode: the data violate a condition of [(6)](crate::maths#eq-6).
     #[error(
         "inadmissible data, {condition} fails (value {value:.6e}): the rotation would reverse its turn there; drop or correct the velocity data of this segment, or use the lenient mode to build it anyway"

@@ -192,6 +192,13 @@ impl SphericalSpline {
     ) -> Result<Self, SphericalError> {
         let n = keys.segment_count();
         let rotations = keys.rotations();
+        let count = rotations.len();
+        if count < 3 || count % 2 == 0 {
+            return Err(SphericalError {
+                segment: n.saturating_sub(1),
+                error: SegmentError::EvenCount { count },
+            });
+        }
         let known: Vec<Known> = (0..rotations.len())
             .map(|p| match Known::of(keys, p, p % 2 == 0) {
                 Known::Estimated(_) if construction == Construction::MinimalEnergy => {

@@ -72,16 +72,28 @@ fn durations_are_one_per_interval_finite_and_positive() {
 
 #[test]
 fn position_counts() {
+    // the keys take any count from two; the triple layout needs 2N + 1 of them
     let d = spec::five_positions();
-    for n in [0, 1, 2, 4] {
+    for n in [0, 1] {
         let err = fit_err(&d.rotations[..n], &d.velocities[..n]);
         assert_eq!(err, Failure::Keys(KeyError::PositionCount { count: n }));
     }
-    assert!(
-        KeyError::PositionCount { count: 2 }
-            .to_string()
-            .contains("odd number")
+    assert_eq!(
+        KeyError::PositionCount { count: 1 }.to_string(),
+        "1 position given: a motion needs at least 2 positions"
     );
+    for n in [2, 4] {
+        let err = fit_err(&d.rotations[..n], &d.velocities[..n]);
+        let Failure::Segment(SphericalError { error, .. }) = err else {
+            panic!("{err:?}")
+        };
+        assert_eq!(error, SegmentError::EvenCount { count: n });
+        assert!(
+            error
+                .to_string()
+                .contains("the triple layout needs an odd number")
+        );
+    }
 }
 
 #[test]

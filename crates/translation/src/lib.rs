@@ -94,6 +94,7 @@ mod family;
 mod fit;
 mod gram;
 mod input;
+mod key_spline;
 mod keys;
 mod options;
 mod solve;
@@ -107,9 +108,10 @@ pub use error::{
 pub use fit::{NonPositiveBeta, TranslationalPart, fit};
 pub use gram::ACCEPTABLE_RELATIVE_ERROR;
 pub use input::SegmentInput;
+pub use key_spline::{CentreSpline, CentreSplineError};
 pub use keys::{CentreKeys, REST_STEP, Tangent, TangentSource};
 pub use options::{
-    Coupling, FitOptions, Frame, Method, QUADRATURE_TOLERANCE, SegmentMethod, Settings,
+    Coupling, FitOptions, Frame, Layout, Method, QUADRATURE_TOLERANCE, SegmentMethod, Settings,
 };
 pub use solve::{TranslationalSegment, solve_segment};
 

@@ -130,6 +130,40 @@ impl std::fmt::Display for Frame {
 /// The default relative tolerance of the energy integrals.
 pub const QUADRATURE_TOLERANCE: f64 = 1e-12;
 
+/// How a motion's segments lie over its positions, and so who chooses the parametrisation
+/// ([maths §12](crate::maths#key-spline)).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Layout {
+    /// [`Layout::Triples`] for the source's case — a rotational velocity given at every
+    /// position and an odd number of positions — and for the methods defined on triples
+    /// ([`Method::FixedBeta`], [`Method::Degree4`], [`Method::Degree5`],
+    /// [`Method::Degree6`], [`Method::Speeds`]); [`Layout::Keys`] for everything else:
+    /// pose-only, partial, noisy and recorded data, any number of positions.
+    #[default]
+    Auto,
+    /// The source's layout: segment $k$ interpolates positions $2k, 2k+1, 2k+2$ at
+    /// $t = 0, t_2, 1$, with $t_2$ chosen by the construction (the closed form (3)–(5) where
+    /// the data determine it) and β by the [`Method`]. Needs $2N + 1$ positions. Order ≈ 6
+    /// with exact derivative data.
+    Triples,
+    /// One segment per interval between consecutive positions, on knots from the key times
+    /// (or from the step sizes without times): the rotation is the $C^2$ cubic quaternion
+    /// spline through the keys and the centre $c = w/r$ follows the $C^2$ cubic spline through
+    /// the centres ([maths §12](crate::maths#key-spline)). Linear in the data, so continuous
+    /// in it; any number of positions from two.
+    Keys,
+}
+
+impl std::fmt::Display for Layout {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Layout::Auto => "auto",
+            Layout::Triples => "triples",
+            Layout::Keys => "keys",
+        })
+    }
+}
+
 /// The options of a fit ([`fit`](crate::fit)), built from [`FitOptions::DEFAULT`] with the
 /// `with_*` methods:
 ///
@@ -168,6 +202,19 @@ pub struct FitOptions {
     ///
     /// Default value: [`Frame::Local`].
     pub frame: Frame,
+    /// How the segments lie over the positions.
+    ///
+    /// Default value: [`Layout::Auto`] (the key layout unless the data are the source's
+    /// case or the method is defined on triples).
+    pub layout: Layout,
+    /// The body size $\rho$ (a length) that makes rotation angles commensurable with the
+    /// centre's steps in the key layout's knots without times
+    /// ([maths (K1)](crate::maths#eq-k1)): a step's size is $\sqrt{|\Delta C|^2 +
+    /// \rho^2\theta^2}$. Unused with times.
+    ///
+    /// Default value: `None`, the root-mean-square distance of the centres from their
+    /// centroid (1 where the centre never moves).
+    pub body_size: Option<f64>,
 }
 
 impl FitOptions {
@@ -178,7 +225,21 @@ impl FitOptions {
         mode: Mode::Lenient,
         tolerance: QUADRATURE_TOLERANCE,
         frame: Frame::Local,
+        layout: Layout::Auto,
+        body_size: None,
     };
+
+    /// With another layout.
+    pub fn with_layout(mut self, layout: Layout) -> Self {
+        self.layout = layout;
+        self
+    }
+
+    /// With a body size for the key layout's knots without times.
+    pub fn with_body_size(mut self, body_size: f64) -> Self {
+        self.body_size = Some(body_size);
+        self
+    }
 
     /// With another method.
     pub fn with_method(mut self, method: Method) -> Self {

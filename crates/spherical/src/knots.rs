@@ -1,0 +1,266 @@
+//! The parametrisation of the key layout: one knot per position, from the key times or
+//! from the sizes of the steps between positions ([maths (K1)](crate::maths#eq-k1)).
+
+use nalgebra::{Quaternion, Vector3};
+use rational_motion_quat::rotation_angle;
+use thiserror::Error;
+
+/// Where a motion's knots come from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum KnotSource {
+    /// The key times: the motion passes each position at its time, and its parameter is
+    /// linear in time on every segment.
+    Times,
+    /// The sizes of the steps, $\ell_i = \sqrt{|\Delta C_i|^2 + \rho^2\theta_i^2}$ with the
+    /// body size $\rho$ (a length): the distance a point at distance $\rho$ from the centre
+    /// moves, as far as the centre's step and the rotation angle tell.
+    Sizes {
+        /// The body size $\rho$ the sizes were computed with.
+        body_size: f64,
+    },
+}
+
+/// Why knots could not be formed. Positions are numbered from 0.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum KnotError {
+    /// Fewer than two positions, or a number of times or centres that is not the number
+    /// of rotations.
+    #[error("{count} positions given: a motion needs at least 2")]
+    Count {
+        /// The number of positions.
+        count: usize,
+    },
+    /// The inputs disagree in length.
+    #[error("{given} {what} for {positions} positions: give one per position")]
+    Length {
+        /// What was counted.
+        what: &'static str,
+        /// How many were given.
+        given: usize,
+        /// The number of positions.
+        positions: usize,
+    },
+    /// A time that is not finite, or not after the one before.
+    #[error(
+        "position {position}: its time {time} is not a finite number after the time of the position before"
+    )]
+    Time {
+        /// The position.
+        position: usize,
+        /// Its time.
+        time: f64,
+    },
+    /// A body size that is not finite and positive.
+    #[error("the body size {0} is not a finite positive length")]
+    BodySize(f64),
+}
+
+/// The knots $s_0 < s_1 < \dots < s_n$ of a key-layout motion, one per position: segment
+/// $k$ runs over $[s_k, s_{k+1}]$, and its local parameter is $t = (s - s_k)/h_k$ with
+/// $h_k = s_{k+1} - s_k$ ([maths §12](crate::maths#key-spline)). The rotation, the centre and
+/// the time map all read these; nothing else chooses the parametrisation.
+///
+/// Built by [`Knots::from_times`] or [`Knots::from_sizes`], which guarantee strictly
+/// increasing finite values, so the fields are private.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Knots {
+    values: Vec<f64>,
+    spacing: Vec<f64>,
+    source: KnotSource,
+}
+
+impl Knots {
+    /// The key times as knots.
+    ///
+    /// # Errors
+    /// [`KnotError::Count`] for fewer than two, [`KnotError::Time`] for a time that is not
+    /// finite or not after its predecessor (the interval lengths must be positive floats:
+    /// times equal to rounding are equal).
+    pub fn from_times(times: &[f64]) -> Result<Self, KnotError> {
+        if times.len() < 2 {
+            return Err(KnotError::Count { count: times.len() });
+        }
+        let mut spacing = Vec::with_capacity(times.len() - 1);
+        for (position, t) in times.iter().enumerate() {
+            let ok = t.is_finite() && (position == 0 || t - times[position - 1] > 0.0);
+            if !ok {
+                return Err(KnotError::Time { position, time: *t });
+            }
+            if position > 0 {
+                spacing.push(t - times[position - 1]);
+            }
+        }
+        Ok(Self {
+            values: times.to_vec(),
+            spacing,
+            source: KnotSource::Times,
+        })
+    }
+
+    /// Knots from the step sizes $\ell_i = \sqrt{|C_{i+1} - C_i|^2 + \rho^2\theta_i^2}$, $\theta_i$
+    /// the rotation angle between consecutive rotations ([maths (K1)](crate::maths#eq-k1)).
+    /// `body_size` is $\rho$; `None` takes the root-mean-square distance of the centres from
+    /// their centroid (the size of the region the motion covers), or 1 where the centre
+    /// never moves (then only the angles count, and their scale does not matter). A step
+    /// where neither the centre nor the rotation moves (a repeated pose, which the motion
+    /// holds still) gets the mean size of the other steps, or 1.
+    ///
+    /// # Errors
+    /// [`KnotError::Count`], [`KnotError::Length`], [`KnotError::BodySize`].
+    pub fn from_sizes(
+        rotations: &[Quaternion<f64>],
+        centres: &[Vector3<f64>],
+        body_size: Option<f64>,
+    ) -> Result<Self, KnotError> {
+        let n = rotations.len();
+        if n < 2 {
+            return Err(KnotError::Count { count: n });
+        }
+        if centres.len() != n {
+            return Err(KnotError::Length {
+                what: "centres",
+                given: centres.len(),
+                positions: n,
+            });
+        }
+        let rho = match body_size {
+            Some(b) if !(b.is_finite() && b > 0.0) => return Err(KnotError::BodySize(b)),
+            Some(b) => b,
+            None => default_body_size(centres),
+        };
+        let mut spacing: Vec<f64> = (0..n - 1)
+            .map(|i| {
+                let step = (centres[i + 1] - centres[i]).norm();
+                step.hypot(rho * rotation_angle(&rotations[i], &rotations[i + 1]))
+            })
+            .collect();
+        let moving: Vec<f64> = spacing
+            .iter()
+            .copied()
+            .filter(|h| *h > 0.0 && h.is_finite())
+            .collect();
+        let fill = if moving.is_empty() {
+            1.0
+        } else {
+            moving.iter().sum::<f64>() / moving.len() as f64
+        };
+        for h in &mut spacing {
+            if !(*h > 0.0 && h.is_finite()) {
+                *h = fill;
+            }
+        }
+        let mut values = Vec::with_capacity(n);
+        values.push(0.0);
+        for h in &spacing {
+            let last = values[values.len() - 1];
+            values.push(last + h);
+        }
+        Ok(Self {
+            values,
+            spacing,
+            source: KnotSource::Sizes { body_size: rho },
+        })
+    }
+
+    /// The knot values $s_\ell$, one per position.
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// The interval lengths $h_i = s_{i+1} - s_i > 0$, one per segment.
+    pub fn spacing(&self) -> &[f64] {
+        &self.spacing
+    }
+
+    /// The number of positions.
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    /// Never true: there are at least two knots.
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+
+    /// Where the knots come from.
+    pub fn source(&self) -> KnotSource {
+        self.source
+    }
+
+    /// Whether the knots are the key times.
+    pub fn is_timed(&self) -> bool {
+        self.source == KnotSource::Times
+    }
+}
+
+/// The default body size: the root-mean-square distance of the centres from their
+/// centroid, or 1 where that is zero (or not finite).
+fn default_body_size(centres: &[Vector3<f64>]) -> f64 {
+    let n = centres.len() as f64;
+    let mean = centres.iter().sum::<Vector3<f64>>() / n;
+    let rms = (centres
+        .iter()
+        .map(|c| (c - mean).norm_squared())
+        .sum::<f64>()
+        / n)
+        .sqrt();
+    if rms > 0.0 && rms.is_finite() {
+        rms
+    } else {
+        1.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::UnitQuaternion;
+
+    #[test]
+    fn times_must_increase() {
+        let k = Knots::from_times(&[1.0e9, 1.0e9 + 0.01, 1.0e9 + 0.03]).unwrap();
+        assert!(k.is_timed());
+        assert!((k.spacing()[1] - 0.02).abs() < 1e-6);
+        assert_eq!(
+            Knots::from_times(&[0.0, 1.0, 1.0]),
+            Err(KnotError::Time {
+                position: 2,
+                time: 1.0
+            })
+        );
+        assert!(Knots::from_times(&[0.0, f64::NAN]).is_err());
+        assert_eq!(
+            Knots::from_times(&[0.0]),
+            Err(KnotError::Count { count: 1 })
+        );
+    }
+
+    #[test]
+    fn sizes_combine_steps_and_angles() {
+        let z = |a: f64| *UnitQuaternion::from_axis_angle(&Vector3::z_axis(), a).quaternion();
+        let rotations = [z(0.0), z(0.0), z(0.5), z(0.5), z(0.5)];
+        let centres = [
+            Vector3::new(0.0, 0.0, 0.0),
+            Vector3::new(3.0, 0.0, 0.0),
+            Vector3::new(3.0, 0.0, 0.0),
+            Vector3::new(3.0, 4.0, 0.0),
+            Vector3::new(3.0, 4.0, 0.0),
+        ];
+        let k = Knots::from_sizes(&rotations, &centres, Some(2.0)).unwrap();
+        let h = k.spacing();
+        assert!((h[0] - 3.0).abs() < 1e-15);
+        assert!((h[1] - 1.0).abs() < 1e-12); // ρθ = 2 · 0.5
+        assert!((h[2] - 4.0).abs() < 1e-15);
+        // the repeated pose takes the mean of the others
+        assert!((h[3] - (8.0 / 3.0)).abs() < 1e-12);
+        assert_eq!(k.source(), KnotSource::Sizes { body_size: 2.0 });
+        // the default body size is the centres' spread
+        let d = Knots::from_sizes(&rotations, &centres, None).unwrap();
+        let KnotSource::Sizes { body_size } = d.source() else {
+            panic!()
+        };
+        assert!(body_size > 1.0 && body_size < 3.0);
+        assert!(Knots::from_sizes(&rotations, &centres, Some(-1.0)).is_err());
+    }
+}

@@ -1,0 +1,303 @@
+//! The centre of the key layout: $c = w/r$ on every interval, with $r = |q|^2$ of the
+//! rotation's cubic and $w$ of degree six matching the $C^2$ cubic spline through the
+//! centres to second order at both ends ([maths (K5)](crate::maths#eq-k5)).
+
+use crate::{CentreKeys, REST_STEP, TangentSource};
+use nalgebra::Vector3;
+use rational_motion_poly::{Poly, Poly3, spline_slopes_with};
+/// A cubic quaternion curve (the rotation crate's `QuatPoly<4>`).
+type QuatPoly<const C: usize> = Poly<C, nalgebra::Quaternion<f64>>;
+use rational_motion_spherical::{AGAINST_THE_TURN, Knots};
+use thiserror::Error;
+
+/// Why the key layout's centre could not be built. Positions are numbered from 0.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum CentreSplineError {
+    /// The centres, the knots, the velocities and the rotation's segments disagree in
+    /// number.
+    #[error(
+        "{centres} centres, {knots} knots, {velocities} velocities and {segments} rotation segments: give one per position (one segment per interval)"
+    )]
+    Count {
+        /// Centres.
+        centres: usize,
+        /// Knots.
+        knots: usize,
+        /// Linear velocities.
+        velocities: usize,
+        /// Segments of the rotation.
+        segments: usize,
+    },
+    /// A tangent (a direction) given where the centre does not move, so that its speed
+    /// cannot come from the centres.
+    #[error(
+        "position {position}: a tangent is given where the centre does not move (a neighbouring centre is the same), so its speed cannot come from the centres; drop it, give a zero tangent for a rest, or give times and a linear velocity"
+    )]
+    TangentAtRest {
+        /// The position.
+        position: usize,
+    },
+    /// A given linear velocity or tangent points against the path the centres take there.
+    #[error(
+        "position {position}: the given {what} points {angle_degrees:.0}° away from the way the centres move there; check its sign and frame, or drop it so that it is estimated"
+    )]
+    AgainstThePath {
+        /// The position.
+        position: usize,
+        /// `linear velocity` or `tangent`.
+        what: &'static str,
+        /// The angle between it and the spline's own slope there.
+        angle_degrees: f64,
+    },
+}
+
+/// The centre of a key-layout motion: per segment the numerator $w_k$ (degree ≤ 6, local
+/// parameter $t \in [0, 1]$) of $c = w_k/|q_k|^2$ ([maths (K5)](crate::maths#eq-k5)), which
+/// interpolates the centres and is $C^2$ in the knots' parameter wherever the cubic spline
+/// through the centres is (everywhere but at given velocities and rests, where it is $C^1$).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CentreSpline {
+    w: Vec<Poly3<7>>,
+    slopes: Vec<Vector3<f64>>,
+    sources: Vec<TangentSource>,
+}
+
+impl CentreSpline {
+    /// Fits the centre to the `centres` on the `knots`, over the rotation's `segments`
+    /// (one cubic per interval): the cubic spline $s$ through the centres (not-a-knot ends;
+    /// given `velocities`, per time unit with times, met exactly; given tangent directions
+    /// met with the spline's own speed along them; a rest at a zero tangent and at both ends
+    /// of every step of at most [`REST_STEP`] times the largest), then on each segment the
+    /// $w$ of [(K5)](crate::maths#eq-k5).
+    ///
+    /// # Errors
+    /// [`CentreSplineError::Count`], and [`CentreSplineError::AgainstThePath`] for a given
+    /// velocity more than 120° from the spline's own slope there ([`AGAINST_THE_TURN`]) or
+    /// a tangent with no part along it.
+    pub fn fit(
+        centres: &CentreKeys,
+        velocities: &[Option<Vector3<f64>>],
+        knots: &Knots,
+        segments: &[QuatPoly<4>],
+    ) -> Result<Self, CentreSplineError> {
+        let c = centres.centres();
+        let n = c.len();
+        if knots.len() != n
+            || (!velocities.is_empty() && velocities.len() != n)
+            || segments.len() + 1 != n
+        {
+            return Err(CentreSplineError::Count {
+                centres: n,
+                knots: knots.len(),
+                velocities: velocities.len(),
+                segments: segments.len(),
+            });
+        }
+        let h = knots.spacing();
+        let mut sources = vec![TangentSource::Estimated; n];
+        let mut clamps: Vec<Option<Vector3<f64>>> = vec![None; n];
+        let largest = c
+            .windows(2)
+            .map(|p| (p[1] - p[0]).norm())
+            .fold(0.0f64, f64::max);
+        for i in 0..n - 1 {
+            let step = (c[i + 1] - c[i]).norm();
+            if !(step > REST_STEP * largest) {
+                for p in [i, i + 1] {
+                    clamps[p] = Some(Vector3::zeros());
+                    sources[p] = TangentSource::Rest;
+                }
+            }
+        }
+        // given data: a linear velocity (per time unit), or a direction, or a rest
+        enum Given {
+            Velocity(Vector3<f64>),
+            Direction(Vector3<f64>),
+        }
+        let mut given = Vec::new();
+        for p in 0..n {
+            if let Some(v) = velocities.get(p).copied().flatten() {
+                if v.norm_squared() == 0.0 {
+                    clamps[p] = Some(Vector3::zeros());
+                    sources[p] = TangentSource::Rest;
+                } else {
+                    given.push((p, Given::Velocity(v)));
+                }
+            } else if centres.sources()[p] == TangentSource::Given {
+                let d = centres.tangents()[p].vector();
+                if d.norm_squared() == 0.0 {
+                    clamps[p] = Some(Vector3::zeros());
+                    sources[p] = TangentSource::Rest;
+                } else {
+                    given.push((p, Given::Direction(d)));
+                }
+            }
+        }
+        if !given.is_empty() {
+            let free = spline_slopes_with(c, h, &clamps, [0.0, 0.0]);
+            for (p, g) in &given {
+                let m = free[*p];
+                let (d, what) = match g {
+                    Given::Velocity(v) => (*v, "linear velocity"),
+                    Given::Direction(d) => (*d, "tangent"),
+                };
+                let cos = m.dot(&d) / (m.norm() * d.norm());
+                let refuse = match g {
+                    Given::Velocity(_) => cos < AGAINST_THE_TURN,
+                    Given::Direction(_) => !(cos > 0.0),
+                };
+                if matches!(g, Given::Direction(_)) && m.norm_squared() == 0.0 {
+                    return Err(CentreSplineError::TangentAtRest { position: *p });
+                }
+                if refuse && m.norm() > 0.0 {
+                    return Err(CentreSplineError::AgainstThePath {
+                        position: *p,
+                        what,
+                        angle_degrees: cos.clamp(-1.0, 1.0).acos().to_degrees(),
+                    });
+                }
+                clamps[*p] = Some(match g {
+                    Given::Velocity(v) => *v,
+                    Given::Direction(d) => d * (m.dot(d) / d.norm_squared()).max(0.0),
+                });
+                sources[*p] = TangentSource::Given;
+            }
+        }
+        let slopes = spline_slopes_with(c, h, &clamps, [0.0, 0.0]);
+        let w = (0..n - 1)
+            .map(|k| centre_numerator(c[k], slopes[k], c[k + 1], slopes[k + 1], h[k], &segments[k]))
+            .collect();
+        Ok(Self { w, slopes, sources })
+    }
+
+    /// The numerators $w_k$, one per segment.
+    pub fn numerators(&self) -> &[Poly3<7>] {
+        &self.w
+    }
+
+    /// The slopes of the cubic spline through the centres at the knots (per time unit with
+    /// times): the centre's velocities there.
+    pub fn slopes(&self) -> &[Vector3<f64>] {
+        &self.slopes
+    }
+
+    /// Where each position's velocity comes from: given, a rest, or estimated (the
+    /// spline's own slope).
+    pub fn sources(&self) -> &[TangentSource] {
+        &self.sources
+    }
+}
+
+/// The numerator $w$ on one interval ([maths (K5)](crate::maths#eq-k5)): with the local
+/// origin $T$ at the middle of the two centres and the cubic $S$ of the spline in the local
+/// parameter, $w = W + \gamma b + T r$, where $W$ is the quintic Hermite interpolant of
+/// $rS$ and its first two derivatives at both ends, $b = t^3(1-t)^3$, and $\gamma$ makes
+/// $W + \gamma b$ the least-squares fit of $rS$ on $[0, 1]$.
+fn centre_numerator(
+    c0: Vector3<f64>,
+    m0: Vector3<f64>,
+    c1: Vector3<f64>,
+    m1: Vector3<f64>,
+    h: f64,
+    q: &QuatPoly<4>,
+) -> Poly3<7> {
+    let origin = (c0 + c1) * 0.5;
+    let s: Poly3<4> = Poly::cubic_hermite(c0 - origin, m0 * h, c1 - origin, m1 * h);
+    let r: Poly<7> = q.norm_squared();
+    let rs: Poly3<10> = Poly::product(&r, &s);
+    let [v0, d0, dd0] = rs.eval_with_derivatives(0.0);
+    let [v1, d1, dd1] = rs.eval_with_derivatives(1.0);
+    let quintic = quintic_hermite([v0, d0, dd0], [v1, d1, dd1]);
+    // b = t³(1 − t)³ and ∫₀¹ b² = 1/24024
+    let b: Poly<7> = Poly::new([0.0, 0.0, 0.0, 1.0, -3.0, 3.0, -1.0]);
+    let residual: Poly3<10> = rs - quintic.widen();
+    let overlap: Poly3<16> = Poly::product(&b, &residual);
+    let gamma = overlap.integrate_unit() * 24024.0;
+    let mut w: Poly3<7> = quintic.widen() + b.times_vector(&gamma);
+    for (wi, ri) in w.coeffs.iter_mut().zip(r.coeffs) {
+        *wi += origin * ri;
+    }
+    w
+}
+
+/// The quintic with the given value, first and second derivative at $t = 0$ and $t = 1$.
+fn quintic_hermite(at0: [Vector3<f64>; 3], at1: [Vector3<f64>; 3]) -> Poly3<6> {
+    let [p0, v0, a0] = at0;
+    let [p1, v1, a1] = at1;
+    // p(t) = p₀ + v₀t + a₀t²/2 + c₃t³ + c₄t⁴ + c₅t⁵; the three end conditions at t = 1
+    // give c₃, c₄, c₅ (the inverse of the 3×3 system of t³, t⁴, t⁵ and their derivatives)
+    let e0 = p1 - p0 - v0 - a0 * 0.5;
+    let e1 = v1 - v0 - a0;
+    let e2 = a1 - a0;
+    let c3 = e0 * 10.0 - e1 * 4.0 + e2 * 0.5;
+    let c4 = e0 * -15.0 + e1 * 7.0 - e2;
+    let c5 = e0 * 6.0 - e1 * 3.0 + e2 * 0.5;
+    Poly::new([p0, v0, a0 * 0.5, c3, c4, c5])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::UnitQuaternion;
+
+    #[test]
+    fn the_quintic_meets_its_six_conditions() {
+        let a = [
+            Vector3::new(1.0, 2.0, 3.0),
+            Vector3::new(-1.0, 0.5, 0.0),
+            Vector3::new(0.3, 0.0, -2.0),
+        ];
+        let b = [
+            Vector3::new(0.0, 1.0, -1.0),
+            Vector3::new(2.0, 0.0, 1.0),
+            Vector3::new(-0.4, 1.0, 0.0),
+        ];
+        let p = quintic_hermite(a, b);
+        let at0 = p.eval_with_derivatives(0.0);
+        let at1 = p.eval_with_derivatives(1.0);
+        for i in 0..3 {
+            assert!(
+                (at0[i] - a[i]).norm() < 1e-13 && (at1[i] - b[i]).norm() < 1e-13,
+                "{i}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_centre_follows_the_spline_to_second_order_at_the_keys() {
+        // a turning cubic quaternion and a curved centre: c = w/r matches s, s', s'' at
+        // both ends and stays within the spline's curvature effect inside
+        let q0 = *UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3).quaternion();
+        let q1 = *UnitQuaternion::from_euler_angles(0.3, -0.1, 0.6).quaternion();
+        let q: QuatPoly<4> = Poly::cubic_hermite(q0, (q1 - q0) * 1.1, q1, (q1 - q0) * 0.9);
+        let (c0, c1) = (
+            Vector3::new(1e6, 2.0, 3.0),
+            Vector3::new(1e6 + 0.5, 2.2, 2.9),
+        );
+        let (m0, m1) = (Vector3::new(0.4, 0.3, 0.0), Vector3::new(0.6, -0.1, -0.2));
+        let h = 0.8;
+        let w = centre_numerator(c0, m0, c1, m1, h, &q);
+        let r: Poly<7> = q.norm_squared();
+        let s: Poly3<4> = Poly::cubic_hermite(c0, m0 * h, c1, m1 * h);
+        for t in [0.0, 1.0] {
+            let [w0, w1, w2] = w.eval_with_derivatives(t);
+            let [r0, r1, r2] = r.eval_with_derivatives(t);
+            let [s0, s1, s2] = s.eval_with_derivatives(t);
+            // (r s)^(j) = w^(j): the quotient c = w/r has s's value and two derivatives
+            assert!((w0 - s0 * r0).norm() < 1e-9, "{t}");
+            assert!((w1 - (s1 * r0 + s0 * r1)).norm() < 1e-8, "{t}");
+            assert!(
+                (w2 - (s2 * r0 + s1 * (2.0 * r1) + s0 * r2)).norm() < 1e-7,
+                "{t}"
+            );
+        }
+        let worst = (0..=50)
+            .map(|j| {
+                let t = j as f64 / 50.0;
+                (w.eval(t) / r.eval(t) - s.eval(t)).norm()
+            })
+            .fold(0.0f64, f64::max);
+        assert!(worst < 1e-4, "{worst}");
+    }
+}

@@ -1,0 +1,91 @@
+//! Recorded data: the TUM RGB-D `freiburg1_xyz` motion-capture log in `tests/data/`, by the
+//! left-out-poses protocol of `rational_motion_tests::logs`, against SciPy's numbers.
+
+use rational_motion::FitOptions;
+use rational_motion_tests::logs::{left_out_errors, tum_fr1_xyz};
+
+/// SciPy 1.17.1 `CubicSpline` + `RotationSpline` on the same keys and times, by
+/// `tests/reference/logs.py tests/data/tum-fr1-xyz-groundtruth.txt`: per key spacing k (in
+/// poses; the log is at 100 Hz, so 0.05, 0.1, 0.2, 0.5 s), position RMS and max (m),
+/// rotation RMS and max (rad).
+const SCIPY: [(usize, [f64; 4]); 4] = [
+    (
+        5,
+        [
+            0.00026128382858902423,
+            0.001233945161884918,
+            0.0025956067304958625,
+            0.012867025629553596,
+        ],
+    ),
+    (
+        10,
+        [
+            0.00034111578309020094,
+            0.0016275842396773837,
+            0.004484601949860667,
+            0.014887694346061364,
+        ],
+    ),
+    (
+        20,
+        [
+            0.000857140624702333,
+            0.0055139200024075415,
+            0.00905866513501419,
+            0.04230651811753662,
+        ],
+    ),
+    (
+        50,
+        [
+            0.008536971843440844,
+            0.028323098526241226,
+            0.02503963208742029,
+            0.09028910498882507,
+        ],
+    ),
+];
+
+#[test]
+fn recorded_log_at_least_as_accurate_as_scipy() {
+    // the default fit is SciPy's spline in position, to the rational form's deviation, and
+    // its rotation is RotationSpline's at the ends (K3) and a spline of its own inside:
+    // measured 0.99992 … 1.00004 of SciPy's RMS, 0.9999 … 1.0004 of its maximum
+    let log = tum_fr1_xyz();
+    for (k, s) in SCIPY {
+        let (m, e) = left_out_errors(&log, k, &FitOptions::DEFAULT);
+        assert!(m.warnings().is_empty(), "k = {k}: {:?}", m.warnings());
+        let ours = [
+            e.position_rms,
+            e.position_max,
+            e.rotation_rms,
+            e.rotation_max,
+        ];
+        let ratio: Vec<f64> = ours.iter().zip(s).map(|(a, b)| a / b).collect();
+        println!("k = {k}: ours {ours:?}, SciPy {s:?}, ratio {ratio:.6?}");
+        // RMS: equal to SciPy's to 1e-3 relative; maximum: at most 2× (the bound)
+        assert!(ratio[0] <= 1.001 && ratio[2] <= 1.001, "k = {k}: {ratio:?}");
+        assert!(ratio[1] <= 2.0 && ratio[3] <= 2.0, "k = {k}: {ratio:?}");
+    }
+}
+
+/// Our numbers on any TUM-format log: `RATMOTION_LOG=path RATMOTION_K=5,10 cargo test
+/// --test real_logs other_log -- --ignored --nocapture`, beside `tests/reference/logs.py`.
+#[test]
+#[ignore = "needs a log outside the repository"]
+fn other_log() {
+    let path = std::env::var("RATMOTION_LOG").expect("RATMOTION_LOG");
+    let log = rational_motion_tests::logs::read_tum(&std::fs::read_to_string(path).unwrap());
+    for k in std::env::var("RATMOTION_K")
+        .expect("RATMOTION_K")
+        .split(',')
+    {
+        let k: usize = k.parse().unwrap();
+        let (_, e) = left_out_errors(&log, k, &FitOptions::DEFAULT);
+        println!(
+            "({k}, [{:?}, {:?}, {:?}, {:?}]),",
+            e.position_rms, e.position_max, e.rotation_rms, e.rotation_max
+        );
+    }
+}
