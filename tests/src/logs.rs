@@ -109,3 +109,73 @@ pub fn errors_at(motion: &RationalMotion, log: &[Pose], which: &[usize]) -> Erro
         rotation_max: rm,
     }
 }
+
+/// A synthetic recorded log of `count` poses at `rate` Hz (seeded): a handheld-like motion
+/// (a few incommensurate sinusoids, centre spread about a metre, turning up to a radian a
+/// second) with white noise (0.1 mm, 1 mrad), rounded to 0.1 mm and 1e-4 in the quaternion
+/// as motion-capture logs are, three stretches where the body holds still, timestamps
+/// jittered by 2 % of the interval, and one frame in a thousand delivered late: its time
+/// 0.1 ms after its predecessor's.
+pub fn synthetic_log(count: usize, rate: f64, seed: u64) -> Vec<Pose> {
+    use rand::{RngExt, SeedableRng};
+    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+    let mut normal = move || {
+        let (a, b): (f64, f64) = (rng.random_range(1e-300..1.0), rng.random_range(0.0..1.0));
+        (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
+    };
+    let duration = count as f64 / rate;
+    // the body holds still from a to b: its clock for the motion stops
+    let holds = [(0.2, 0.23), (0.5, 0.52), (0.8, 0.81)].map(|(a, b)| (a * duration, b * duration));
+    let clock = |t: f64| {
+        let mut c = t;
+        for (a, b) in holds {
+            c -= (t.min(b) - a).max(0.0);
+        }
+        c
+    };
+    let round = |x: f64, step: f64| (x / step).round() * step;
+    let dt = 1.0 / rate;
+    let mut out: Vec<Pose> = Vec::with_capacity(count);
+    for i in 0..count {
+        let t = i as f64 * dt;
+        let s = clock(t);
+        let c = Vector3::new(
+            0.6 * (0.31 * s).sin() + 0.1 * (1.7 * s).sin(),
+            0.5 * (0.23 * s + 1.0).cos() + 0.05 * (2.3 * s).cos(),
+            1.2 + 0.2 * (0.41 * s).sin(),
+        ) + Vector3::new(normal(), normal(), normal()) * 1e-4;
+        let r = UnitQuaternion::from_euler_angles(
+            0.4 * (0.37 * s).sin() + 1e-3 * normal(),
+            0.3 * (0.29 * s).cos() + 1e-3 * normal(),
+            0.8 * (0.19 * s).sin() + 0.2 * (1.1 * s).sin() + 1e-3 * normal(),
+        );
+        let q = r.quaternion();
+        let held = holds.iter().any(|(a, b)| t >= *a && t <= *b);
+        let pose = if held && !out.is_empty() {
+            // a held body: the same rounded pose again
+            Pose {
+                time: 0.0,
+                ..out[out.len() - 1]
+            }
+        } else {
+            Pose {
+                time: 0.0,
+                center: c.map(|x| round(x, 1e-4)),
+                rotation: Quaternion::new(
+                    round(q.w, 1e-4),
+                    round(q.i, 1e-4),
+                    round(q.j, 1e-4),
+                    round(q.k, 1e-4),
+                ),
+            }
+        };
+        let jitter = 0.02 * dt * normal().clamp(-2.0, 2.0);
+        let late = i % 1000 == 500;
+        let time = match out.last() {
+            Some(prev) if late => prev.time + 1e-4,
+            _ => 1.3e9 + t + jitter,
+        };
+        out.push(Pose { time, ..pose });
+    }
+    out
+}

@@ -1,8 +1,10 @@
 //! Recorded data: the TUM RGB-D `freiburg1_xyz` motion-capture log in `tests/data/`, by the
 //! left-out-poses protocol of `rational_motion_tests::logs`, against SciPy's numbers.
 
-use rational_motion::FitOptions;
-use rational_motion_tests::logs::{left_out_errors, tum_fr1_xyz};
+use nalgebra::Point3;
+use rational_motion::{FitOptions, HermiteData, Position, fit};
+use rational_motion_cli::check::check_report;
+use rational_motion_tests::logs::{Pose, left_out_errors, tum_fr1_xyz};
 
 /// SciPy 1.17.1 `CubicSpline` + `RotationSpline` on the same keys and times, by
 /// `tests/reference/logs.py tests/data/tum-fr1-xyz-groundtruth.txt`: per key spacing k (in
@@ -88,4 +90,50 @@ fn other_log() {
             e.position_rms, e.position_max, e.rotation_rms, e.rotation_max
         );
     }
+}
+
+/// The whole log, every pose with its time: no warning, and `check` passes.
+fn whole(log: &[Pose], name: &str) {
+    let keys: Vec<Position> = log
+        .iter()
+        .map(|p| Position::from_quaternion(p.center, p.rotation).at_time(p.time))
+        .collect();
+    let m = fit(&HermiteData::new(&keys).unwrap(), &FitOptions::DEFAULT).unwrap();
+    assert_eq!(m.segment_count(), log.len() - 1);
+    assert!(
+        m.warnings().is_empty(),
+        "{name}: {:?}",
+        &m.warnings()[..m.warnings().len().min(4)]
+    );
+    let report = check_report(&m, Point3::origin(), Point3::new(0.1, 0.1, 0.1));
+    assert!(
+        report.ok,
+        "{name}: {:?}",
+        &report.problems[..report.problems.len().min(4)]
+    );
+    // every key at its time
+    for p in log.iter().step_by(97) {
+        let pose = m.at_time(p.time).unwrap();
+        assert!((pose.translation.vector - p.center).norm() < 1e-9, "{name}");
+    }
+}
+
+#[test]
+fn the_whole_recorded_log_fits_without_warning_and_passes_check() {
+    whole(&tum_fr1_xyz(), "TUM fr1/xyz");
+}
+
+#[test]
+fn a_long_log_with_timing_glitches_fits_without_warning() {
+    // 20 000 poses at 300 Hz of a handheld-like motion, rounded to 0.1 mm and 1e-4 as
+    // motion-capture logs are, with white noise, stretches where the body holds still
+    // (repeated rounded poses), jittered timestamps and twenty frames delivered late (their
+    // time 0.1 ms after their predecessor's, their pose a whole step on): maths (K6)
+    let log = rational_motion_tests::logs::synthetic_log(20_000, 300.0, 7);
+    let glitches = log
+        .windows(2)
+        .filter(|w| w[1].time - w[0].time < 2e-4)
+        .count();
+    assert!(glitches >= 20, "{glitches}");
+    whole(&log, "synthetic 20 000 poses");
 }

@@ -76,7 +76,12 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
 fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, Error> {
     let rotations = data.rotations();
     let knots = match data.times() {
-        Some(t) => Knots::from_times(&t.times)?,
+        Some(t) => Knots::from_times_and_poses(
+            &t.times,
+            rotations.rotations(),
+            data.centres().centres(),
+            options.body_size,
+        )?,
         None => Knots::from_sizes(
             rotations.rotations(),
             data.centres().centres(),

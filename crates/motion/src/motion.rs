@@ -498,6 +498,27 @@ impl RationalMotion {
     /// G¹ diagnostics at every junction ([maths §2](crate::maths#junction-test)), with
     /// `points` (body coordinates) as the body points checked.
     pub fn junctions(&self, points: &[Point3<f64>]) -> Vec<JunctionDiagnostics> {
+        // the motion's own speeds (at the segments' middles): what a stop is measured
+        // against, so that a path held still on whole segments is a stop too
+        let fastest =
+            |f: &dyn Fn(&MotionSegment) -> f64| self.segments.iter().map(f).fold(0.0f64, f64::max);
+        let centre_ref = fastest(&|s| s.center(0.5).1.norm());
+        let angular_ref = fastest(&|s| s.state(0.5).angular_velocity.norm());
+        let point_ref: Vec<f64> = points
+            .iter()
+            .map(|p| fastest(&|s| s.point_velocity(0.5, p).norm()))
+            .collect();
+        // the angle between one-sided velocities, where they are not a stop (both at rounding
+        // level against the motion's speed): where a path stops, a change of direction is no
+        // kink
+        let turn = |left: Vector3<f64>, right: Vector3<f64>, reference: f64| {
+            let floor = STOP_FRACTION * reference;
+            if left.norm() <= floor && right.norm() <= floor {
+                0.0
+            } else {
+                angle_between(&left, &right)
+            }
+        };
         (0..self.segments.len().saturating_sub(1))
             .map(|k| {
                 let (a, b) = (&self.segments[k], &self.segments[k + 1]);
@@ -508,13 +529,23 @@ impl RationalMotion {
                 let (cb, vb) = b.center(0.0);
                 let (mut worst, mut corner) =
                     (0.0f64, points.first().copied().unwrap_or(Point3::origin()));
-                for p in points {
-                    let ang = angle_between(&a.point_velocity(1.0, p), &b.point_velocity(0.0, p));
+                for (p, reference) in points.iter().zip(&point_ref) {
+                    let ang = turn(
+                        a.point_velocity(1.0, p),
+                        b.point_velocity(0.0, p),
+                        *reference,
+                    );
                     if ang > worst {
                         worst = ang;
                         corner = *p;
                     }
                 }
+                let angular = [a.state(1.0).angular_velocity, b.state(0.0).angular_velocity];
+                let floor = |x: f64, r: f64| x <= STOP_FRACTION * r;
+                let rests = floor(va.norm(), centre_ref)
+                    && floor(vb.norm(), centre_ref)
+                    && floor(angular[0].norm(), angular_ref)
+                    && floor(angular[1].norm(), angular_ref);
                 JunctionDiagnostics {
                     position: self.segment_positions(k).1,
                     u: (k + 1) as f64,
@@ -522,38 +553,23 @@ impl RationalMotion {
                     rotation_g1_residual: split.residual,
                     speed_ratio: split.ratio,
                     center_gap: (ca - cb).norm(),
-                    center_angle: angle_between(&va, &vb),
+                    center_angle: turn(va, vb, centre_ref),
                     worst_corner_angle: worst,
                     worst_corner: corner,
                     beta: self
                         .keys
                         .is_none()
                         .then(|| [self.diagnostics[k].beta[2], self.diagnostics[k + 1].beta[0]]),
-                    rests: rests_at(a, b),
+                    rests,
                 }
             })
             .collect()
     }
 }
 
-/// Speeds below this fraction of the two segments' own (at their middles) count as zero
-/// at a junction: a stop, where the direction of motion may change.
+/// Speeds below this fraction of the motion's fastest (at the segments' middles) count as
+/// zero at a junction: a stop, where the direction of motion may change.
 const STOP_FRACTION: f64 = 1e-8;
-
-/// Whether the whole body rests at the junction of `a` (ending) and `b` (starting): the
-/// centre's and the angular velocity vanish on both sides, relative to the segments' own
-/// speeds.
-fn rests_at(a: &MotionSegment, b: &MotionSegment) -> bool {
-    let speeds = |s: &MotionSegment, t: f64| {
-        let st = s.state(t);
-        (st.linear_velocity.norm(), st.angular_velocity.norm())
-    };
-    let (ma, mb) = (speeds(a, 0.5), speeds(b, 0.5));
-    let (ea, sb) = (speeds(a, 1.0), speeds(b, 0.0));
-    let centre = STOP_FRACTION * ma.0.max(mb.0);
-    let angular = STOP_FRACTION * ma.1.max(mb.1);
-    ea.0 <= centre && sb.0 <= centre && ea.1 <= angular && sb.1 <= angular
-}
 
 /// The corners of the box $\[\text{lo}, \text{hi}\]$ (body coordinates): the body points a
 /// check usually tests.

@@ -157,6 +157,46 @@ fn solve_run<T: Coefficient>(
     }
 }
 
+/// Clamps for the two knots of every interval `i` with a weight `weights[i]` $= \lambda > 0$
+/// (and no clamp yet): $(1 - \lambda)\,m_j + \lambda\,\bar m_i$, where $m$ = `free` are the
+/// slopes of the spline without them and $\bar m_i$ is the secant across the interval and its
+/// neighbours, $(p_{i+2} - p_{i-1})/(s_{i+2} - s_{i-1})$ (cut at the ends). A knot between two
+/// weighted intervals takes the heavier one's. With every $\lambda$ zero nothing changes; the
+/// clamps, and the spline solved with them, depend continuously on the weights (a clamp at the
+/// free spline's own slope leaves the spline as it was). This is how the key layout takes its
+/// slopes across a timing glitch ([maths (K6)](crate::maths#eq-k6)).
+pub fn glitch_clamps<T: Coefficient>(
+    points: &[T],
+    spacing: &[f64],
+    clamps: &mut [Option<T>],
+    free: &[T],
+    weights: &[f64],
+) {
+    let n = points.len();
+    let mut best = vec![0.0f64; n];
+    let mut slope = vec![None; n];
+    for (i, &w) in weights.iter().enumerate().take(n.saturating_sub(1)) {
+        if !(w > 0.0) {
+            continue;
+        }
+        let (a, b) = (i.saturating_sub(1), (i + 2).min(n - 1));
+        let span: f64 = spacing[a..b].iter().sum();
+        let across = (points[b] - points[a]) * (1.0 / span);
+        for j in [i, i + 1] {
+            if w > best[j] {
+                best[j] = w;
+                slope[j] = Some(across);
+            }
+        }
+    }
+    for j in 0..n {
+        if let (None, Some(across)) = (clamps[j], slope[j]) {
+            let w = best[j].min(1.0);
+            clamps[j] = Some(free[j] * (1.0 - w) + across * w);
+        }
+    }
+}
+
 /// The second derivatives of the cubic Hermite piece $p_0, m_0, p_1, m_1$ on $[0, h]$ at
 /// its two ends: $(6\delta - 4m_0 - 2m_1)/h$ and $(-6\delta + 2m_0 + 4m_1)/h$ with
 /// $\delta = (p_1 - p_0)/h$. Inside a run of [`spline_slopes_with`] the two pieces at a knot

@@ -4,7 +4,7 @@
 
 use crate::{Knots, REST_ANGLE, RotationKeys, VelocitySource, check_norm};
 use nalgebra::Quaternion;
-use rational_motion_poly::{Poly, spline_slopes_with};
+use rational_motion_poly::{Poly, glitch_clamps, spline_slopes_with};
 use rational_motion_quat::{QuatPoly, rotation_angle};
 use thiserror::Error;
 
@@ -167,6 +167,12 @@ impl KeySpline {
                 });
                 sources[p] = VelocitySource::Given;
             }
+        }
+        let glitches = knots.timing_glitches();
+        if glitches.iter().any(|w| *w > 0.0) {
+            // slopes across timing glitches (K6), from the spline without them
+            let free = spline_slopes_with(q, h, &clamps, end_weights(q, h, &clamps));
+            glitch_clamps(q, h, &mut clamps, &free, glitches);
         }
         let secant_weights = end_weights(q, h, &clamps);
         let slopes = spline_slopes_with(q, h, &clamps, secant_weights);

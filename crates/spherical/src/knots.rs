@@ -68,7 +68,19 @@ pub struct Knots {
     values: Vec<f64>,
     spacing: Vec<f64>,
     source: KnotSource,
+    /// Per interval, how far its time is out of step with its poses (0: not at all, 1:
+    /// wholly; [`Knots::timing_glitches`]).
+    glitches: Vec<f64>,
 }
+
+/// An interval whose implied speed (step size over duration) is more than this many times
+/// both neighbours' starts to count as a timing glitch ([maths (K6)](crate::maths#eq-k6));
+/// at twice this it counts fully.
+pub const GLITCH_SPEED_RATIO: f64 = 3.0;
+
+/// … and whose duration is below this fraction of its shorter neighbour's (fully below half
+/// of it): a timestamp squeezed against its neighbour's, as a frame delivered late gets.
+pub const GLITCH_DURATION_RATIO: f64 = 0.5;
 
 impl Knots {
     /// The key times as knots.
@@ -91,11 +103,68 @@ impl Knots {
                 spacing.push(t - times[position - 1]);
             }
         }
+        let glitches = vec![0.0; spacing.len()];
         Ok(Self {
             values: times.to_vec(),
             spacing,
             source: KnotSource::Times,
+            glitches,
         })
+    }
+
+    /// [`Knots::from_times`] that also marks the intervals whose times are out of step with
+    /// their poses ([`Knots::timing_glitches`], [maths (K6)](crate::maths#eq-k6)): a step far
+    /// faster than both neighbours' over an interval far shorter than theirs, the mark of a
+    /// timestamp off by a fraction of the sampling interval. The speeds are the step sizes of
+    /// [`Knots::from_sizes`] (with `body_size`) over the durations.
+    ///
+    /// # Errors
+    /// As [`Knots::from_times`], and [`KnotError::Length`], [`KnotError::BodySize`].
+    pub fn from_times_and_poses(
+        times: &[f64],
+        rotations: &[Quaternion<f64>],
+        centres: &[Vector3<f64>],
+        body_size: Option<f64>,
+    ) -> Result<Self, KnotError> {
+        let mut knots = Self::from_times(times)?;
+        let sizes = Self::from_sizes(rotations, centres, body_size)?;
+        if sizes.len() != knots.len() {
+            return Err(KnotError::Length {
+                what: "rotations",
+                given: sizes.len(),
+                positions: knots.len(),
+            });
+        }
+        let h = &knots.spacing;
+        let n = h.len();
+        // speeds from the raw steps (a repeated pose's filled size would count as motion)
+        let speed: Vec<f64> = (0..n)
+            .map(|i| {
+                let step = (centres[i + 1] - centres[i]).norm().hypot(
+                    sizes.body_size().unwrap_or(1.0)
+                        * rotation_angle(&rotations[i], &rotations[i + 1]),
+                );
+                step / h[i]
+            })
+            .collect();
+        for i in 0..n {
+            let neighbours = [i.checked_sub(1), (i + 1 < n).then_some(i + 1)];
+            let mut fastest = 0.0f64;
+            let mut shortest = f64::INFINITY;
+            for j in neighbours.into_iter().flatten() {
+                fastest = fastest.max(speed[j]);
+                shortest = shortest.min(h[j]);
+            }
+            if !(fastest > 0.0 && shortest.is_finite()) {
+                continue;
+            }
+            let fast =
+                ((speed[i] / fastest - GLITCH_SPEED_RATIO) / GLITCH_SPEED_RATIO).clamp(0.0, 1.0);
+            let short = ((GLITCH_DURATION_RATIO - h[i] / shortest) / (0.5 * GLITCH_DURATION_RATIO))
+                .clamp(0.0, 1.0);
+            knots.glitches[i] = fast * short;
+        }
+        Ok(knots)
     }
 
     /// Knots from the step sizes $\ell_i = \sqrt{|C_{i+1} - C_i|^2 + \rho^2\theta_i^2}$, $\theta_i$
@@ -156,11 +225,31 @@ impl Knots {
             let last = values[values.len() - 1];
             values.push(last + h);
         }
+        let glitches = vec![0.0; spacing.len()];
         Ok(Self {
             values,
             spacing,
             source: KnotSource::Sizes { body_size: rho },
+            glitches,
         })
+    }
+
+    /// The body size of sizes knots.
+    pub fn body_size(&self) -> Option<f64> {
+        match self.source {
+            KnotSource::Sizes { body_size } => Some(body_size),
+            KnotSource::Times => None,
+        }
+    }
+
+    /// Per interval, the weight $\lambda \in [0, 1]$ with which its time is out of step with
+    /// its poses ([maths (K6)](crate::maths#eq-k6)): 0 for every interval of knots from sizes
+    /// and of [`Knots::from_times`]; from [`Knots::from_times_and_poses`], rising from 0 to 1
+    /// as the interval's speed passes [`GLITCH_SPEED_RATIO`] to twice it (against the faster
+    /// neighbour) and its duration falls from [`GLITCH_DURATION_RATIO`] to half of it (against
+    /// the shorter one). The splines then take their slopes at its two knots from across it.
+    pub fn timing_glitches(&self) -> &[f64] {
+        &self.glitches
     }
 
     /// The knot values $s_\ell$, one per position.

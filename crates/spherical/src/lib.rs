@@ -120,7 +120,7 @@ pub use keys::{
     KeyError, REST_ANGLE, RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, VELOCITY_STENCIL,
     Velocity,
 };
-pub use knots::{KnotError, KnotSource, Knots};
+pub use knots::{GLITCH_DURATION_RATIO, GLITCH_SPEED_RATIO, KnotError, KnotSource, Knots};
 pub use segment::{NORM_TOLERANCE, SegmentError, SphericalSegment, check_norm};
 pub use spacing::{ANGLE_FLOOR, RELATIVE_FLOOR, Spacing};
 pub use spline::{

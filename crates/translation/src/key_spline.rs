@@ -4,7 +4,7 @@
 
 use crate::{CentreKeys, REST_STEP, TangentSource};
 use nalgebra::Vector3;
-use rational_motion_poly::{Poly, Poly3, spline_slopes_with};
+use rational_motion_poly::{Poly, Poly3, glitch_clamps, spline_slopes_with};
 /// A cubic quaternion curve (the rotation crate's `QuatPoly<4>`).
 type QuatPoly<const C: usize> = Poly<C, nalgebra::Quaternion<f64>>;
 use rational_motion_spherical::{AGAINST_THE_TURN, Knots};
@@ -163,6 +163,12 @@ impl CentreSpline {
                 });
                 sources[*p] = TangentSource::Given;
             }
+        }
+        let glitches = knots.timing_glitches();
+        if glitches.iter().any(|w| *w > 0.0) {
+            // slopes across timing glitches (K6), from the spline without them
+            let free = spline_slopes_with(c, h, &clamps, [0.0, 0.0]);
+            glitch_clamps(c, h, &mut clamps, &free, glitches);
         }
         let slopes = spline_slopes_with(c, h, &clamps, [0.0, 0.0]);
         let w = (0..n - 1)
