@@ -263,7 +263,21 @@ fn inadmissible_data_in_strict_mode() {
     if let Some(Velocity::Quaternion(u)) = p[0].velocity {
         p[0].velocity = Some(Velocity::Quaternion(-u)); // reverses φ₁
     }
-    let e = fit_with(&p, FitOptions::DEFAULT.with_mode(Mode::Strict));
+    // the default refuses a velocity pointing against the turn, naming it (maths (K4))
+    let e = fit_with(&p, FitOptions::DEFAULT);
+    assert!(
+        matches!(
+            e,
+            Error::KeyRotation(rational_motion::spherical::KeySplineError::AgainstTheTurn {
+                position: 0,
+                ..
+            })
+        ),
+        "{e:?}"
+    );
+    // the triple layout asked for builds it (leniently) or refuses it by (6) (strictly)
+    let triples = FitOptions::DEFAULT.with_layout(Layout::Triples);
+    let e = fit_with(&p, triples.clone().with_mode(Mode::Strict));
     match &e {
         Error::Spherical(SphericalError {
             segment: 0,
@@ -283,7 +297,7 @@ fn inadmissible_data_in_strict_mode() {
         "{e}"
     );
     // lenient: fitted, and reported
-    let m = fit(&HermiteData::new(&p).unwrap(), &FitOptions::DEFAULT).unwrap();
+    let m = fit(&HermiteData::new(&p).unwrap(), &triples).unwrap();
     assert!(!m.diagnostics()[0].admissible);
 }
 

@@ -31,3 +31,35 @@ fn the_example_motion_is_coupled_degree6_and_g1_for_every_corner() {
     let report = check_report(&m, Point3::origin(), Point3::new(1.0, 1.0, 1.0));
     assert!(report.ok);
 }
+
+#[test]
+fn the_readmes_input_example_fits_and_passes_check() {
+    // the JSON block under "Input format", as a newcomer pastes it
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md")).unwrap();
+    let section = &readme[readme.find("### Input format").unwrap()..];
+    let start = section.find("```json\n").unwrap() + "```json\n".len();
+    let json = &section[start..start + section[start..].find("```").unwrap()];
+    let positions = positions_from_json(json).unwrap();
+    assert_eq!(positions.len(), 3);
+    let data = rational_motion::HermiteData::new(&positions).unwrap();
+    let m = rational_motion::fit(&data, &rational_motion::FitOptions::DEFAULT).unwrap();
+    assert!(m.warnings().is_empty(), "{:?}", m.warnings());
+    assert!(check_report(&m, Point3::origin(), Point3::new(1.0, 1.0, 1.0)).ok);
+    // every given velocity is met (the three forms are the same kind of data)
+    for (p, u) in positions.iter().zip(m.key_parameters()) {
+        let w = m.angular_velocity(u).unwrap();
+        let given = match p.velocity.unwrap() {
+            rational_motion::Velocity::Fixed(w) => w,
+            rational_motion::Velocity::Body(b) => {
+                rational_motion::nalgebra::UnitQuaternion::from_quaternion(p.rotation) * b
+            }
+            rational_motion::Velocity::Quaternion(v) => {
+                rational_motion::quat::angular_velocity_fixed(&p.rotation.normalize(), &v)
+            }
+        };
+        // (the sine: acos near 1 resolves only 1e-8)
+        let sine = w.cross(&given).norm() / (w.norm() * given.norm());
+        assert!(w.dot(&given) > 0.0 && sine < 1e-12, "{u}: {sine:e}");
+    }
+}

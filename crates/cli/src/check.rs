@@ -173,12 +173,12 @@ pub fn check_report(motion: &RationalMotion, lo: Point3<f64>, hi: Point3<f64>) -
                 "junction at position {}: the motion jumps (centre {:.3e} apart, rotation {:.3e} rad): the segments do not meet, so this is not one motion; refit it from its positions",
                 j.position, j.center_gap, j.rotation_gap
             ));
-        } else if j.center_angle >= G1_TOLERANCE {
+        } else if j.center_angle >= G1_TOLERANCE.max(j.resolution) {
             problems.push(format!(
                 "junction at position {}: the centre path kinks by {:.3e} rad; refit it (a fit is G¹ for the centre at every junction)",
                 j.position, j.center_angle
             ));
-        } else if j.worst_corner_angle >= G1_TOLERANCE {
+        } else if j.worst_corner_angle >= G1_TOLERANCE.max(j.resolution) {
             let fix = if coupled {
                 "refit it"
             } else {

@@ -99,7 +99,10 @@ pub(crate) fn render(
     let kinks = motion
         .junctions(&tested)
         .iter()
-        .filter(|j| j.center_angle > G1_TOLERANCE || j.worst_corner_angle > G1_TOLERANCE)
+        .filter(|j| {
+            let tolerance = G1_TOLERANCE.max(j.resolution);
+            j.center_angle > tolerance || j.worst_corner_angle > tolerance
+        })
         .map(|j| j.u)
         .collect();
     let time = motion.time_map().map(|m| TimeData {

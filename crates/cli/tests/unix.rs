@@ -352,10 +352,27 @@ fn check_exit_statuses() {
     )
     .unwrap();
     let inadmissible = d.join("inadmissible.json");
+    // the default refuses the reversed velocity, naming it; the triple layout asked for
+    // builds the inadmissible segment and reports it
+    let o = run(&["fit", p(&bad), "-o", p(&inadmissible)]);
+    assert_eq!(o.status.code(), Some(2));
     assert!(
-        run(&["fit", p(&bad), "-o", p(&inadmissible)])
-            .status
-            .success()
+        String::from_utf8_lossy(&o.stderr)
+            .contains("position 0: the given angular velocity points"),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(
+        run(&[
+            "fit",
+            p(&bad),
+            "--layout",
+            "triples",
+            "-o",
+            p(&inadmissible)
+        ])
+        .status
+        .success()
     );
     let o = run(&["check", p(&inadmissible)]);
     assert_eq!(o.status.code(), Some(1));

@@ -146,6 +146,13 @@ pub struct JunctionDiagnostics {
     /// β of the segment ending and of the segment starting here (triple layout only).
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub beta: Option<[f64; 2]>,
+    /// The smallest angle the junction's one-sided velocities resolve: the rounding of the
+    /// quotient rule $c' = (w' - c\,r')/r$ at these coordinates over the slowest of the
+    /// velocities compared (about $10^{-16}$ of the coordinates' size over the speed). A
+    /// motion far from the origin resolves less; angles below this are rounding, not kinks.
+    /// (Reported when above $10^{-12}$.)
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "negligible"))]
+    pub resolution: f64,
     /// Whether the whole body rests at the junction: the centre's and the angular velocity
     /// vanish on both sides (to rounding), so a change of direction there is a stop, not a
     /// kink. (Reported only when true.)
@@ -160,4 +167,13 @@ pub struct JunctionDiagnostics {
 )]
 fn is_false(b: &bool) -> bool {
     !*b
+}
+
+#[cfg(feature = "serde")]
+#[expect(
+    clippy::trivially_copy_pass_by_ref,
+    reason = "serde's skip_serializing_if signature"
+)]
+fn negligible(x: &f64) -> bool {
+    *x <= 1e-12
 }

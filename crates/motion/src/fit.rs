@@ -60,6 +60,15 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         }
         other => other,
     };
+    if options.layout == Layout::Auto && layout == Layout::Triples && !triples_method {
+        // the source's case: its closed form takes the given velocities, and would let one
+        // that points against the keys through as an inadmissible segment (a swing); the
+        // key layout's test refuses it, naming the position (maths (K4))
+        let knots = knots(data, options)?;
+        KeySpline::check_velocities(data.rotations(), &knots)?;
+        let centres = CentreKeys::new(data.centres().centres(), data.given_tangents())?;
+        CentreSpline::check_velocities(&centres, given_linear(data, &knots), &knots)?;
+    }
     match layout {
         Layout::Keys if triples_method => Err(Error::Options(format!(
             "method {} is defined on the triple layout (segments over three positions); use the default method with the key layout, or the layout auto or triples",
@@ -75,29 +84,13 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
 /// time map $u = k + (\tau - \tau_k)/h_k$.
 fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, Error> {
     let rotations = data.rotations();
-    let knots = match data.times() {
-        Some(t) => Knots::from_times_and_poses(
-            &t.times,
-            rotations.rotations(),
-            data.centres().centres(),
-            options.body_size,
-        )?,
-        None => Knots::from_sizes(
-            rotations.rotations(),
-            data.centres().centres(),
-            options.body_size,
-        )?,
-    };
+    let knots = knots(data, options)?;
     options
         .settings()
         .map_err(|e| Error::TranslationalPart(e.into()))?;
     let rotation = KeySpline::fit(rotations, &knots)?;
     let centres = CentreKeys::new(data.centres().centres(), data.given_tangents())?;
-    let velocities: &[Option<nalgebra::Vector3<f64>>] = if knots.is_timed() {
-        data.given_linear_velocities()
-    } else {
-        &[]
-    };
+    let velocities = given_linear(data, &knots);
     let centre = CentreSpline::fit(&centres, velocities, &knots, rotation.segments())?;
     let segments: Vec<MotionSegment> = rotation
         .segments()
@@ -142,6 +135,25 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         }
     })?;
     Ok(motion.with_time_map(map))
+}
+
+/// The key layout's knots ([maths (K1)](crate::maths#eq-k1)): the times, with their timing
+/// glitches (K6), or the step sizes.
+fn knots(data: &HermiteData, options: &FitOptions) -> Result<Knots, Error> {
+    let (rotations, centres) = (data.rotations().rotations(), data.centres().centres());
+    Ok(match data.times() {
+        Some(t) => Knots::from_times_and_poses(&t.times, rotations, centres, options.body_size)?,
+        None => Knots::from_sizes(rotations, centres, options.body_size)?,
+    })
+}
+
+/// The linear velocities given with times (none without).
+fn given_linear<'a>(data: &'a HermiteData, knots: &Knots) -> &'a [Option<nalgebra::Vector3<f64>>] {
+    if knots.is_timed() {
+        data.given_linear_velocities()
+    } else {
+        &[]
+    }
 }
 
 /// The triple layout: the spherical part ([maths §4](crate::maths#spherical-part)), then

@@ -88,13 +88,12 @@ impl MotionSegment {
         &self,
         t: f64,
     ) -> (Quaternion<f64>, Quaternion<f64>, Vector3<f64>, Vector3<f64>) {
-        let [q, dq, ddq] = self.q.eval_with_derivatives(t);
+        let [q, dq, _] = self.q.eval_with_derivatives(t);
         let [w0, w1, _] = self.w.eval_with_derivatives(t);
-        let r = [
-            q.norm_squared(),
-            2.0 * q.dot(&dq),
-            2.0 * (dq.norm_squared() + q.dot(&ddq)),
-        ];
+        // r and r' from r's own coefficients: 2 q·q' would carry the rounding of q·q'
+        // (about ε|q||q'|) into c' multiplied by |c|, which far from the origin (a motion at
+        // 1e9) is larger than the velocity's own digits
+        let r = self.r.eval_with_derivatives(t);
         let [c, dc] = Quotient::new(r).apply_first([w0, w1]);
         (q, dq, c, dc)
     }
@@ -115,6 +114,21 @@ impl MotionSegment {
             linear_velocity: dc,
             angular_velocity: angular_velocity_fixed(&q, &dq),
         }
+    }
+
+    /// A bound on the rounding of the centre's velocity $c' = (w' - c\,r')/r$ at local `t`
+    /// (absolute): the unit roundoff times the sizes the two terms are formed from,
+    /// $\sum_i i\lvert w_i\rvert t^{i-1} + \lvert c\rvert \sum_i i\lvert r_i\rvert t^{i-1}$, over $r$.
+    /// Far from the origin $w' \approx T r'$ and the subtraction cancels: this is what is left.
+    pub fn velocity_rounding(&self, t: f64) -> f64 {
+        let (mut dw, mut dr, mut power) = (0.0, 0.0, 1.0);
+        for i in 1..7 {
+            dw += i as f64 * self.w.coeffs[i].amax() * power;
+            dr += i as f64 * self.r.coeffs[i].abs() * power;
+            power *= t;
+        }
+        let (c, _) = self.center(t);
+        8.0 * f64::EPSILON * (dw + c.amax() * dr) / self.r.eval(t)
     }
 
     /// The velocity of the body point `p` at local `t`: $c' + R'\hat p$
@@ -529,17 +543,24 @@ impl RationalMotion {
                 let (cb, vb) = b.center(0.0);
                 let (mut worst, mut corner) =
                     (0.0f64, points.first().copied().unwrap_or(Point3::origin()));
+                let mut slowest = va.norm().min(vb.norm());
                 for (p, reference) in points.iter().zip(&point_ref) {
-                    let ang = turn(
-                        a.point_velocity(1.0, p),
-                        b.point_velocity(0.0, p),
-                        *reference,
-                    );
+                    let (left, right) = (a.point_velocity(1.0, p), b.point_velocity(0.0, p));
+                    let ang = turn(left, right, *reference);
+                    if left.norm().max(right.norm()) > STOP_FRACTION * reference {
+                        slowest = slowest.min(left.norm()).min(right.norm());
+                    }
                     if ang > worst {
                         worst = ang;
                         corner = *p;
                     }
                 }
+                let rounding = a.velocity_rounding(1.0) + b.velocity_rounding(0.0);
+                let resolution = if slowest > 0.0 {
+                    rounding / slowest
+                } else {
+                    0.0
+                };
                 let angular = [a.state(1.0).angular_velocity, b.state(0.0).angular_velocity];
                 let floor = |x: f64, r: f64| x <= STOP_FRACTION * r;
                 let rests = floor(va.norm(), centre_ref)
@@ -554,6 +575,7 @@ impl RationalMotion {
                     speed_ratio: split.ratio,
                     center_gap: (ca - cb).norm(),
                     center_angle: turn(va, vb, centre_ref),
+                    resolution,
                     worst_corner_angle: worst,
                     worst_corner: corner,
                     beta: self

@@ -102,72 +102,10 @@ impl KeySpline {
     /// # Errors
     /// [`KeySplineError`] naming the position or segment.
     pub fn fit(keys: &RotationKeys, knots: &Knots) -> Result<Self, KeySplineError> {
+        let (mut clamps, sources) = clamps(keys, knots)?;
         let q = keys.rotations();
         let n = q.len();
-        if knots.len() != n {
-            return Err(KeySplineError::KnotCount {
-                knots: knots.len(),
-                positions: n,
-            });
-        }
         let h = knots.spacing();
-        let mut sources = vec![VelocitySource::Estimated; n];
-        let mut clamps: Vec<Option<Quaternion<f64>>> = vec![None; n];
-        let zero = Quaternion::new(0.0, 0.0, 0.0, 0.0);
-        for i in 0..n - 1 {
-            if rotation_angle(&q[i], &q[i + 1]) <= REST_ANGLE {
-                for p in [i, i + 1] {
-                    clamps[p] = Some(zero);
-                    sources[p] = VelocitySource::Rest;
-                }
-            }
-        }
-        let mut given = Vec::new();
-        for p in 0..n {
-            if let Some(u) = keys.given(p) {
-                if u.norm_squared() == 0.0 {
-                    clamps[p] = Some(zero);
-                    sources[p] = VelocitySource::Rest;
-                } else {
-                    given.push((p, u));
-                }
-            }
-        }
-        if !given.is_empty() {
-            let free = spline_slopes_with(q, h, &clamps, end_weights(q, h, &clamps));
-            for &(p, u) in &given {
-                let m = free[p];
-                let cos = m.dot(&u) / (m.norm() * u.norm());
-                let timed = knots.is_timed();
-                // with times the velocity is met as given; without, only its direction is
-                // data, and its size is the spline's own speed along it
-                let refuse = if timed {
-                    cos < AGAINST_THE_TURN
-                } else {
-                    !(cos > 0.0)
-                };
-                if !timed && m.norm_squared() == 0.0 {
-                    return Err(KeySplineError::GivenAtRest { position: p });
-                }
-                if refuse && m.norm() > 0.0 {
-                    return Err(KeySplineError::AgainstTheTurn {
-                        position: p,
-                        angle_degrees: cos.clamp(-1.0, 1.0).acos().to_degrees(),
-                        kind: if timed {
-                            "more than 120° off, with times"
-                        } else {
-                            "no part along the turn, without times"
-                        },
-                    });
-                }
-                clamps[p] = Some(if timed {
-                    u
-                } else {
-                    u * (m.dot(&u) / u.norm_squared()).max(0.0)
-                });
-                sources[p] = VelocitySource::Given;
-            }
-        }
         let glitches = knots.timing_glitches();
         if glitches.iter().any(|w| *w > 0.0) {
             // slopes across timing glitches (K6), from the spline without them
@@ -195,6 +133,23 @@ impl KeySpline {
         })
     }
 
+    /// The test [`KeySpline::fit`] applies to given velocities, alone: every given velocity
+    /// either within the bounds of [`AGAINST_THE_TURN`] of the turn the keys make there, or
+    /// the error naming the first that is not. The facade runs it where the source's closed
+    /// form takes the velocities instead (the triple layout's own tests let a reversed
+    /// velocity through as an inadmissible segment).
+    ///
+    /// # Errors
+    /// [`KeySplineError::KnotCount`] and [`KeySplineError::AgainstTheTurn`].
+    pub fn check_velocities(keys: &RotationKeys, knots: &Knots) -> Result<(), KeySplineError> {
+        match clamps(keys, knots) {
+            Err(e @ (KeySplineError::AgainstTheTurn { .. } | KeySplineError::KnotCount { .. })) => {
+                Err(e)
+            }
+            _ => Ok(()),
+        }
+    }
+
     /// The cubics, one per segment, in the local parameter $t \in [0, 1]$.
     pub fn segments(&self) -> &[QuatPoly<4>] {
         &self.segments
@@ -216,6 +171,86 @@ impl KeySpline {
     pub fn secant_weights(&self) -> [f64; 2] {
         self.secant_weights
     }
+}
+
+/// The rotation's clamps and velocity sources ([maths (K4)](crate::maths#eq-k4)): rests at
+/// given zero velocities and at repeated rotations, given velocities tested against the
+/// spline with the rests alone and clamped.
+#[expect(
+    clippy::type_complexity,
+    reason = "one clamp and one source per position"
+)]
+fn clamps(
+    keys: &RotationKeys,
+    knots: &Knots,
+) -> Result<(Vec<Option<Quaternion<f64>>>, Vec<VelocitySource>), KeySplineError> {
+    let q = keys.rotations();
+    let n = q.len();
+    if knots.len() != n {
+        return Err(KeySplineError::KnotCount {
+            knots: knots.len(),
+            positions: n,
+        });
+    }
+    let h = knots.spacing();
+    let mut sources = vec![VelocitySource::Estimated; n];
+    let mut clamps: Vec<Option<Quaternion<f64>>> = vec![None; n];
+    let zero = Quaternion::new(0.0, 0.0, 0.0, 0.0);
+    for i in 0..n - 1 {
+        if rotation_angle(&q[i], &q[i + 1]) <= REST_ANGLE {
+            for p in [i, i + 1] {
+                clamps[p] = Some(zero);
+                sources[p] = VelocitySource::Rest;
+            }
+        }
+    }
+    let mut given = Vec::new();
+    for p in 0..n {
+        if let Some(u) = keys.given(p) {
+            if u.norm_squared() == 0.0 {
+                clamps[p] = Some(zero);
+                sources[p] = VelocitySource::Rest;
+            } else {
+                given.push((p, u));
+            }
+        }
+    }
+    if !given.is_empty() {
+        let free = spline_slopes_with(q, h, &clamps, end_weights(q, h, &clamps));
+        for &(p, u) in &given {
+            let m = free[p];
+            let cos = m.dot(&u) / (m.norm() * u.norm());
+            let timed = knots.is_timed();
+            // with times the velocity is met as given; without, only its direction is
+            // data, and its size is the spline's own speed along it
+            let refuse = if timed {
+                cos < AGAINST_THE_TURN
+            } else {
+                !(cos > 0.0)
+            };
+            if !timed && m.norm_squared() == 0.0 {
+                return Err(KeySplineError::GivenAtRest { position: p });
+            }
+            if refuse && m.norm() > 0.0 {
+                return Err(KeySplineError::AgainstTheTurn {
+                    position: p,
+                    angle_degrees: cos.clamp(-1.0, 1.0).acos().to_degrees(),
+                    kind: if timed {
+                        "more than 120° off, with times"
+                    } else {
+                        "no part along the turn, without times"
+                    },
+                });
+            }
+            clamps[p] = Some(if timed {
+                u
+            } else {
+                u * (m.dot(&u) / u.norm_squared()).max(0.0)
+            });
+            sources[p] = VelocitySource::Given;
+        }
+    }
+    Ok((clamps, sources))
 }
 
 /// The secant weights of the two ends: $w = \rho^2$ from the roughness $\rho$ of the third

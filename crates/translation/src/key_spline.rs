@@ -94,87 +94,38 @@ impl CentreSpline {
                 segments: segments.len(),
             });
         }
+        let (mut clamps, sources) = clamps(centres, velocities, knots);
+        let clamps = &mut clamps;
+        let sources = sources?;
         let h = knots.spacing();
-        let mut sources = vec![TangentSource::Estimated; n];
-        let mut clamps: Vec<Option<Vector3<f64>>> = vec![None; n];
-        let largest = c
-            .windows(2)
-            .map(|p| (p[1] - p[0]).norm())
-            .fold(0.0f64, f64::max);
-        for i in 0..n - 1 {
-            let step = (c[i + 1] - c[i]).norm();
-            if !(step > REST_STEP * largest) {
-                for p in [i, i + 1] {
-                    clamps[p] = Some(Vector3::zeros());
-                    sources[p] = TangentSource::Rest;
-                }
-            }
-        }
-        // given data: a linear velocity (per time unit), or a direction, or a rest
-        enum Given {
-            Velocity(Vector3<f64>),
-            Direction(Vector3<f64>),
-        }
-        let mut given = Vec::new();
-        for p in 0..n {
-            if let Some(v) = velocities.get(p).copied().flatten() {
-                if v.norm_squared() == 0.0 {
-                    clamps[p] = Some(Vector3::zeros());
-                    sources[p] = TangentSource::Rest;
-                } else {
-                    given.push((p, Given::Velocity(v)));
-                }
-            } else if centres.sources()[p] == TangentSource::Given {
-                let d = centres.tangents()[p].vector();
-                if d.norm_squared() == 0.0 {
-                    clamps[p] = Some(Vector3::zeros());
-                    sources[p] = TangentSource::Rest;
-                } else {
-                    given.push((p, Given::Direction(d)));
-                }
-            }
-        }
-        if !given.is_empty() {
-            let free = spline_slopes_with(c, h, &clamps, [0.0, 0.0]);
-            for (p, g) in &given {
-                let m = free[*p];
-                let (d, what) = match g {
-                    Given::Velocity(v) => (*v, "linear velocity"),
-                    Given::Direction(d) => (*d, "tangent"),
-                };
-                let cos = m.dot(&d) / (m.norm() * d.norm());
-                let refuse = match g {
-                    Given::Velocity(_) => cos < AGAINST_THE_TURN,
-                    Given::Direction(_) => !(cos > 0.0),
-                };
-                if matches!(g, Given::Direction(_)) && m.norm_squared() == 0.0 {
-                    return Err(CentreSplineError::TangentAtRest { position: *p });
-                }
-                if refuse && m.norm() > 0.0 {
-                    return Err(CentreSplineError::AgainstThePath {
-                        position: *p,
-                        what,
-                        angle_degrees: cos.clamp(-1.0, 1.0).acos().to_degrees(),
-                    });
-                }
-                clamps[*p] = Some(match g {
-                    Given::Velocity(v) => *v,
-                    Given::Direction(d) => d * (m.dot(d) / d.norm_squared()).max(0.0),
-                });
-                sources[*p] = TangentSource::Given;
-            }
-        }
         let glitches = knots.timing_glitches();
         if glitches.iter().any(|w| *w > 0.0) {
             // slopes across timing glitches (K6), from the spline without them
-            let free = spline_slopes_with(c, h, &clamps, [0.0, 0.0]);
-            glitch_clamps(c, h, &mut clamps, &free, glitches);
+            let free = spline_slopes_with(c, h, clamps, [0.0, 0.0]);
+            glitch_clamps(c, h, clamps, &free, glitches);
         }
-        let slopes = spline_slopes_with(c, h, &clamps, [0.0, 0.0]);
+        let slopes = spline_slopes_with(c, h, clamps, [0.0, 0.0]);
         let w = (0..n - 1)
             .map(|k| centre_numerator(c[k], slopes[k], c[k + 1], slopes[k + 1], h[k], &segments[k]))
             .collect();
         Ok(Self { w, slopes, sources })
+    }
+
+    /// The test [`CentreSpline::fit`] applies to given linear velocities and tangents, alone:
+    /// the error naming the first that points against the centres' path, if any (the triple
+    /// layout takes given tangents as they are).
+    ///
+    /// # Errors
+    /// [`CentreSplineError::AgainstThePath`].
+    pub fn check_velocities(
+        centres: &CentreKeys,
+        velocities: &[Option<Vector3<f64>>],
+        knots: &Knots,
+    ) -> Result<(), CentreSplineError> {
+        match clamps(centres, velocities, knots).1 {
+            Err(e @ CentreSplineError::AgainstThePath { .. }) => Err(e),
+            _ => Ok(()),
+        }
     }
 
     /// The numerators $w_k$, one per segment.
@@ -193,6 +144,100 @@ impl CentreSpline {
     pub fn sources(&self) -> &[TangentSource] {
         &self.sources
     }
+}
+
+/// The centre's clamps and velocity sources ([maths (K4)](crate::maths#eq-k4)): rests at
+/// repeated centres and given zeros, given velocities and tangents tested against the spline
+/// with the rests alone and clamped. The clamps are returned even when a test fails.
+#[expect(
+    clippy::type_complexity,
+    reason = "one clamp and one source per position"
+)]
+fn clamps(
+    centres: &CentreKeys,
+    velocities: &[Option<Vector3<f64>>],
+    knots: &Knots,
+) -> (
+    Vec<Option<Vector3<f64>>>,
+    Result<Vec<TangentSource>, CentreSplineError>,
+) {
+    let c = centres.centres();
+    let n = c.len();
+    let h = knots.spacing();
+    let mut sources = vec![TangentSource::Estimated; n];
+    let mut clamps: Vec<Option<Vector3<f64>>> = vec![None; n];
+    let largest = c
+        .windows(2)
+        .map(|p| (p[1] - p[0]).norm())
+        .fold(0.0f64, f64::max);
+    for i in 0..n - 1 {
+        let step = (c[i + 1] - c[i]).norm();
+        if !(step > REST_STEP * largest) {
+            for p in [i, i + 1] {
+                clamps[p] = Some(Vector3::zeros());
+                sources[p] = TangentSource::Rest;
+            }
+        }
+    }
+    // given data: a linear velocity (per time unit), or a direction, or a rest
+    enum Given {
+        Velocity(Vector3<f64>),
+        Direction(Vector3<f64>),
+    }
+    let mut given = Vec::new();
+    for p in 0..n {
+        if let Some(v) = velocities.get(p).copied().flatten() {
+            if v.norm_squared() == 0.0 {
+                clamps[p] = Some(Vector3::zeros());
+                sources[p] = TangentSource::Rest;
+            } else {
+                given.push((p, Given::Velocity(v)));
+            }
+        } else if centres.sources()[p] == TangentSource::Given {
+            let d = centres.tangents()[p].vector();
+            if d.norm_squared() == 0.0 {
+                clamps[p] = Some(Vector3::zeros());
+                sources[p] = TangentSource::Rest;
+            } else {
+                given.push((p, Given::Direction(d)));
+            }
+        }
+    }
+    if !given.is_empty() {
+        let free = spline_slopes_with(c, h, &clamps, [0.0, 0.0]);
+        for (p, g) in &given {
+            let m = free[*p];
+            let (d, what) = match g {
+                Given::Velocity(v) => (*v, "linear velocity"),
+                Given::Direction(d) => (*d, "tangent"),
+            };
+            let cos = m.dot(&d) / (m.norm() * d.norm());
+            let refuse = match g {
+                Given::Velocity(_) => cos < AGAINST_THE_TURN,
+                Given::Direction(_) => !(cos > 0.0),
+            };
+            if matches!(g, Given::Direction(_)) && m.norm_squared() == 0.0 {
+                return (
+                    clamps,
+                    Err(CentreSplineError::TangentAtRest { position: *p }),
+                );
+            }
+            if refuse && m.norm() > 0.0 {
+                let e = CentreSplineError::AgainstThePath {
+                    position: *p,
+                    what,
+                    angle_degrees: cos.clamp(-1.0, 1.0).acos().to_degrees(),
+                };
+                return (clamps, Err(e));
+            }
+            clamps[*p] = Some(match g {
+                Given::Velocity(v) => *v,
+                Given::Direction(d) => d * (m.dot(d) / d.norm_squared()).max(0.0),
+            });
+            sources[*p] = TangentSource::Given;
+        }
+    }
+    (clamps, Ok(sources))
 }
 
 /// The numerator $w$ on one interval ([maths (K5)](crate::maths#eq-k5)): with the local
