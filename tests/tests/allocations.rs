@@ -91,3 +91,42 @@ fn fits_allocate_a_bounded_number_of_buffers_of_size_linear_in_n() {
         );
     }
 }
+
+#[test]
+fn evaluation_at_times_allocates_nothing() {
+    // a key-layout motion through 2001 timed poses; 10 000 times, into a caller's buffer
+    let d = HelicalMotion::new(2).sample_uniform(0.05, 2001);
+    let keys: Vec<rational_motion::Position> = d
+        .rotations
+        .iter()
+        .zip(&d.centers)
+        .enumerate()
+        .map(|(i, (q, c))| {
+            rational_motion::Position::from_quaternion(*c, *q).at_time(0.01 * i as f64)
+        })
+        .collect();
+    let m = fit(&HermiteData::new(&keys).unwrap(), &FitOptions::DEFAULT).unwrap();
+    assert_eq!(m.layout(), rational_motion::Layout::Keys);
+    let times: Vec<f64> = (0..10_000).map(|j| 20.0 * f64::from(j) / 9_999.0).collect();
+    let mut out = vec![Isometry3::identity(); times.len()];
+    let info = measure(|| {
+        m.poses_at_times_into(&times, &mut out).unwrap();
+    });
+    assert_eq!(info.count_total, 0, "{info:?}");
+    // the same poses as one at a time, and the keys at their times
+    assert_eq!(out[1234], m.at_time(times[1234]).unwrap());
+    assert_eq!(m.poses_at_times(&times).unwrap(), out);
+    let at = m.poses_at_times(&[0.0, 5.0]).unwrap();
+    assert!((at[1].translation.vector - d.centers[500]).norm() < 1e-12);
+    // a time outside the range names its index
+    let e = m.poses_at_times(&[1.0, 25.0]).unwrap_err();
+    assert!(
+        matches!(e, rational_motion::Error::TimeOutOfRange { index: 1, .. }),
+        "{e:?}"
+    );
+    assert!(
+        e.to_string()
+            .starts_with("time 1 of the list, 25, is outside the motion's times 0 … 20"),
+        "{e}"
+    );
+}

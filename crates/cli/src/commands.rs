@@ -49,14 +49,14 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
             motion,
             per_segment,
             dt,
+            times,
             arc_length,
             point,
             velocities,
             output,
         } => run_sample(
             &motion,
-            per_segment,
-            dt,
+            (per_segment, dt, times.as_deref()),
             arc_length,
             point,
             velocities,
@@ -420,8 +420,7 @@ fn run_fit(
 
 fn run_sample(
     path: &Path,
-    per_segment: Option<u32>,
-    dt: Option<f64>,
+    (per_segment, dt, times): (Option<u32>, Option<f64>, Option<&Path>),
     arc_length: Option<f64>,
     point: Option<[f64; 3]>,
     velocities: bool,
@@ -429,6 +428,24 @@ fn run_sample(
 ) -> Result<Outcome, CliError> {
     let m = load(path)?;
     let rows = match (per_segment, dt) {
+        _ if times.is_some() => {
+            let file = times.unwrap_or(Path::new("-"));
+            let Some((a, b)) = m.time_range() else {
+                return Err(CliError::Usage(format!(
+                    "--times: {} has no times (its positions had no \"time\"); fit positions with times, or sample with --per-segment",
+                    display(path)
+                )));
+            };
+            let list = read_times(&read(file)?)
+                .map_err(|e| CliError::Usage(format!("--times {}: {e}", display(file))))?;
+            if let Some((line, t)) = list.iter().find(|(_, t)| !(*t >= a && *t <= b)) {
+                return Err(CliError::Usage(format!(
+                    "--times {}: line {line}: the time {t} is outside the motion's times {a} … {b}",
+                    display(file)
+                )));
+            }
+            SampleRows::Times(list.into_iter().map(|(_, t)| t).collect())
+        }
         _ if arc_length.is_some() => {
             let step = arc_length.unwrap_or_default();
             if !(step > 0.0 && step.is_finite()) {
@@ -467,6 +484,52 @@ fn run_sample(
     .map_err(|e| writer_error(e, &shown, path))?;
     out.finish()?;
     Ok(Outcome::Done)
+}
+
+/// The times of a `--times` file, each with its line number (from 1): one number a line
+/// (the first field of a comma, tab or space separated line), or a CSV whose first line is a
+/// header naming its columns, whose `time` column is read (`t` or `timestamp` too, else the
+/// first). Empty lines and lines starting with `#` are skipped.
+fn read_times(text: &str) -> Result<Vec<(usize, f64)>, String> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let split = |line: &str| -> Vec<String> {
+        line.split([',', '\t', ' '])
+            .filter(|f| !f.is_empty())
+            .map(|f| f.trim().to_string())
+            .collect()
+    };
+    let mut column = 0;
+    let mut out = Vec::new();
+    let mut first = true;
+    for (i, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let fields = split(line);
+        if first {
+            first = false;
+            if fields.first().is_some_and(|f| f.parse::<f64>().is_err()) {
+                // a header: the time column by name
+                column = fields
+                    .iter()
+                    .position(|f| matches!(f.to_lowercase().as_str(), "time" | "t" | "timestamp"))
+                    .unwrap_or(0);
+                continue;
+            }
+        }
+        let field = fields
+            .get(column)
+            .ok_or_else(|| format!("line {}: no column {} here", i + 1, column + 1))?;
+        let t: f64 = field
+            .parse()
+            .map_err(|_| format!("line {}: {field:?} is not a number", i + 1))?;
+        out.push((i + 1, t));
+    }
+    if out.is_empty() {
+        return Err("no times in it".into());
+    }
+    Ok(out)
 }
 
 fn run_check(path: &Path, json: bool, quiet: bool, b: &[f64; 6]) -> Result<Outcome, CliError> {

@@ -214,11 +214,13 @@ fn format_rows(
 }
 
 /// Which rows [`write_samples_with`] writes.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum SampleRows {
     /// u = j/K, j = 0 … N·K.
     PerSegment(usize),
+    /// At the given times (a motion with times; each within its time range).
+    Times(Vec<f64>),
     /// τ = τ₀ + j·dt up to the last key time (a motion with times), and the last time.
     Time {
         /// The time step.
@@ -249,7 +251,7 @@ pub fn write_samples_with(
     velocities: bool,
     out: &mut impl Write,
 ) -> Result<(), WriteError> {
-    let timed = matches!(rows, SampleRows::Time { .. });
+    let timed = matches!(rows, SampleRows::Time { .. } | SampleRows::Times(_));
     let mut header = String::new();
     if timed {
         header += "time,";
@@ -272,6 +274,7 @@ pub fn write_samples_with(
         SampleRows::PerSegment(k) => {
             Box::new(m.uniform_parameters(k.max(1)).map(|u| (None, None, u)))
         }
+        SampleRows::Times(times) => Box::new(times.into_iter().map(|t| (Some(t), None, t))),
         SampleRows::Time { dt } => {
             let (a, b) = m.time_range().ok_or_else(|| {
                 WriteError::Motion(rational_motion::Error::NoTime(

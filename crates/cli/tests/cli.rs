@@ -902,3 +902,77 @@ fn sample_at_equal_arc_length() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("--arc-length"), "{}", stderr(&o));
 }
+
+#[test]
+fn sample_at_given_times_from_a_file_or_standard_input() {
+    // a timed pose-only motion; its keys' times and times between, as a list and as a CSV
+    let d = scratch("times");
+    let keys: Vec<rational_motion::Position> = five()
+        .into_iter()
+        .zip([0.0, 0.5, 1.25, 2.0, 3.0])
+        .map(|(p, t)| {
+            rational_motion::Position {
+                velocity: None,
+                tangent: None,
+                ..p
+            }
+            .at_time(t)
+        })
+        .collect();
+    let input = d.join("keys.json");
+    std::fs::write(
+        &input,
+        rational_motion::format::positions_to_json(&keys).unwrap(),
+    )
+    .unwrap();
+    let motion = d.join("keys.motion.json");
+    assert!(
+        ratmotion(&["fit", p(&input), "-o", p(&motion)])
+            .status
+            .success()
+    );
+    let list = d.join("times.txt");
+    std::fs::write(&list, "# camera frames\n0\n0.3\n1.25\n\n2.9\n").unwrap();
+    let o = ratmotion(&["sample", p(&motion), "--times", p(&list)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "time,u,cx,cy,cz,qw,qx,qy,qz");
+    assert_eq!(lines.len(), 5);
+    let row = |i: usize| -> Vec<f64> { lines[i].split(',').map(|x| x.parse().unwrap()).collect() };
+    // the key at 1.25 is position 2, at u = 2, at its centre
+    assert_eq!(row(3)[..2], [1.25, 2.0]);
+    assert!(
+        (rational_motion::nalgebra::Vector3::new(row(3)[2], row(3)[3], row(3)[4]) - keys[2].center)
+            .norm()
+            < 1e-12
+    );
+    // a CSV with a header names its time column; the same rows come out of standard input
+    let csv = "frame,time,exposure\n1,0,0.01\n2,0.3,0.01\n3,1.25,0.01\n4,2.9,0.01\n";
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ratmotion"))
+        .args(["sample", p(&motion), "--times", "-"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::io::Write::write_all(&mut child.stdin.take().unwrap(), csv.as_bytes()).unwrap();
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success());
+    assert_eq!(stdout(&o), text);
+    // a time outside the motion's, or a word, names the line
+    std::fs::write(&list, "0\n3.5\n").unwrap();
+    let o = ratmotion(&["sample", p(&motion), "--times", p(&list)]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("line 2: the time 3.5 is outside the motion's times 0 … 3"),
+        "{}",
+        stderr(&o)
+    );
+    std::fs::write(&list, "0\nsoon\n").unwrap();
+    let o = ratmotion(&["sample", p(&motion), "--times", p(&list)]);
+    assert!(
+        stderr(&o).contains("line 2: \"soon\" is not a number"),
+        "{}",
+        stderr(&o)
+    );
+}

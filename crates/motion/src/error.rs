@@ -144,4 +144,18 @@ pub enum Error {
     /// A time outside the motion's time range, or a motion without times.
     #[error("{0}")]
     NoTime(String),
+    /// One of a list of times is outside the motion's times (or not a number).
+    #[error(
+        "time {index} of the list, {time}, is outside the motion's times {first} … {last}; give times within them"
+    )]
+    TimeOutOfRange {
+        /// Its index in the list (from 0).
+        index: usize,
+        /// The time.
+        time: f64,
+        /// The motion's first key time.
+        first: f64,
+        /// Its last.
+        last: f64,
+    },
 }

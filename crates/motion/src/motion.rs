@@ -470,6 +470,55 @@ impl RationalMotion {
         Ok(())
     }
 
+    /// The poses at the times `times` (a timed motion): what a recorded log's left-out
+    /// samples, or a camera's frame times, are compared with.
+    ///
+    /// # Errors
+    /// As [`RationalMotion::poses_at_times_into`].
+    pub fn poses_at_times(&self, times: &[f64]) -> Result<Vec<Isometry3<f64>>, Error> {
+        let mut out = vec![Isometry3::identity(); times.len()];
+        self.poses_at_times_into(times, &mut out)?;
+        Ok(out)
+    }
+
+    /// The poses at the times `times`, written into `out` (same length). Allocates nothing:
+    /// each pose is [`RationalMotion::at_time`]'s, whose lookup of the time is a bucket
+    /// table and two comparisons.
+    ///
+    /// # Errors
+    /// [`Error::BufferLength`]; [`Error::TimeOutOfRange`] naming the first time (its index)
+    /// that is outside the motion's times or not a number (`out` is then written up to it);
+    /// [`Error::NoTime`] for a motion without times.
+    pub fn poses_at_times_into(
+        &self,
+        times: &[f64],
+        out: &mut [Isometry3<f64>],
+    ) -> Result<(), Error> {
+        if times.len() != out.len() {
+            return Err(Error::BufferLength {
+                given: out.len(),
+                expected: times.len(),
+            });
+        }
+        let Some((a, b)) = self.time_range() else {
+            return Err(Error::NoTime(
+                "the motion has no times: fit positions that each have a \"time\" to evaluate it at times".into(),
+            ));
+        };
+        for (index, (tau, o)) in times.iter().zip(out.iter_mut()).enumerate() {
+            if !(*tau >= a && *tau <= b) {
+                return Err(Error::TimeOutOfRange {
+                    index,
+                    time: *tau,
+                    first: a,
+                    last: b,
+                });
+            }
+            *o = self.at_time(*tau)?;
+        }
+        Ok(())
+    }
+
     /// Poses at $u = j/K$ for $j = 0, \dots, NK$ ($K$ = `per_segment` ≥ 1), written into
     /// `out`, which must hold $NK + 1$ poses. Allocates nothing.
     ///
