@@ -179,3 +179,46 @@ pub fn synthetic_log(count: usize, rate: f64, seed: u64) -> Vec<Pose> {
     }
     out
 }
+
+/// A smooth log with white noise: the tumbling body of the testkit (turning about 1.2 rad
+/// per second, its centre moving about a unit per second) sampled at 1 000 poses over 6 s,
+/// every centre coordinate given white noise of `sigma` (length) and every rotation one of
+/// `sigma` radians per axis (a random rotation vector), seeded.
+pub fn noisy_log(sigma: f64, seed: u64) -> Vec<Pose> {
+    use rand::{RngExt, SeedableRng};
+    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+    let mut normal = move || {
+        let (a, b): (f64, f64) = (rng.random_range(1e-300..1.0), rng.random_range(0.0..1.0));
+        (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
+    };
+    let body = rational_motion_testkit::TumblingBody::new(6.0);
+    let count = 1000;
+    (0..count)
+        .map(|i| {
+            let t = body.duration() * i as f64 / (count - 1) as f64;
+            let (c, _) = body.center(t);
+            let (q, _) = body.rotation(t);
+            let noise = UnitQuaternion::from_scaled_axis(
+                Vector3::new(normal(), normal(), normal()) * sigma,
+            );
+            Pose {
+                time: t,
+                center: c + Vector3::new(normal(), normal(), normal()) * sigma,
+                rotation: (noise * UnitQuaternion::from_quaternion(q)).into_inner(),
+            }
+        })
+        .collect()
+}
+
+/// Writes a log in the TUM format (for `tests/reference/logs.py`).
+pub fn write_tum(log: &[Pose]) -> String {
+    let mut s = String::from("# timestamp tx ty tz qx qy qz qw\n");
+    for p in log {
+        let q = p.rotation;
+        s += &format!(
+            "{:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?}\n",
+            p.time, p.center.x, p.center.y, p.center.z, q.i, q.j, q.k, q.w
+        );
+    }
+    s
+}

@@ -187,3 +187,109 @@ proptest! {
         let _ = RationalMotion::from_json(&text);
     }
 }
+
+/// Recorded-like keys: a seeded smooth motion at 2–40 keys (any count), with white noise of
+/// size `noise` (relative), at uneven random times or without times, exact velocity data at
+/// some positions and a rest (a repeated pose) at one.
+#[derive(Debug, Clone)]
+struct Recorded {
+    keys: Vec<Position>,
+}
+
+fn recorded() -> impl Strategy<Value = Recorded> {
+    (
+        any::<u64>(),
+        2usize..40,
+        prop_oneof![Just(0.0), 1e-6f64..1e-3],
+        any::<bool>(),
+        proptest::collection::vec(0usize..8, 0..4),
+        proptest::option::of(0usize..40),
+    )
+        .prop_map(|(seed, count, noise, timed, given, rest)| {
+            use rand::{RngExt, SeedableRng};
+            let motion = SmoothMotion::new(seed);
+            let mut rng = rand::rngs::StdRng::seed_from_u64(seed ^ 0x5eed);
+            let mut s = 0.0;
+            let mut keys: Vec<Position> = (0..count)
+                .map(|i| {
+                    let (q, dq) = motion.rotation(s);
+                    let (c, dc) = motion.center(s);
+                    let jitter = Vector3::new(
+                        rng.random_range(-1.0..1.0),
+                        rng.random_range(-1.0..1.0),
+                        rng.random_range(-1.0..1.0),
+                    ) * noise;
+                    let mut p =
+                        Position::from_quaternion(c + jitter, q + Quaternion::from_imag(jitter));
+                    if timed {
+                        p = p.at_time(s);
+                    }
+                    if given.contains(&(i % 8)) && noise == 0.0 {
+                        // exact data, per time unit with times (τ = s)
+                        p = p.with_velocity_quaternion(dq);
+                        p = if timed {
+                            p.with_linear_velocity(dc)
+                        } else {
+                            p.with_tangent(dc)
+                        };
+                    }
+                    s += rng.random_range(0.05..0.3);
+                    p
+                })
+                .collect();
+            if let Some(r) = rest.filter(|r| r + 1 < count) {
+                // a repeated pose: the body rests between r and r + 1 (a velocity given
+                // there would contradict the rest without times, and is refused: not here)
+                keys[r] = Position {
+                    velocity: None,
+                    tangent: None,
+                    linear_velocity: None,
+                    ..keys[r]
+                };
+                keys[r + 1] = Position {
+                    time: keys[r + 1].time,
+                    ..keys[r]
+                };
+            }
+            Recorded { keys }
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+    #[test]
+    fn recorded_like_keys_fit_through_every_pose_c1_without_a_swing(r in recorded()) {
+        let data = HermiteData::new(&r.keys).unwrap();
+        let m = fit(&data, &FitOptions::DEFAULT).unwrap();
+        // through every pose (at its time)
+        let scale = r.keys.iter().map(|k| k.center.norm()).fold(1.0, f64::max);
+        for (k, u) in r.keys.iter().zip(m.key_parameters()) {
+            let pose = match k.time {
+                Some(t) => m.at_time(t).unwrap(),
+                None => m.pose(u).unwrap(),
+            };
+            prop_assert!((pose.translation.vector - k.center).norm() <= 1e-11 * scale);
+            prop_assert!(rotation_angle(pose.rotation.quaternion(), &k.rotation) <= 1e-11);
+        }
+        // C¹ (hence G¹) for every body point at every junction that is not a stop
+        for j in m.junctions(&unit_cube()) {
+            prop_assert!(j.rotation_g1_residual < 1e-9, "{j:?}");
+            prop_assert!(j.center_angle < 1e-8 && j.worst_corner_angle < 1e-8, "{j:?}");
+        }
+        // no swing: the centre stays within its neighbours' box (maths §12, plausibility)
+        prop_assert!(
+            m.warnings().iter().all(|w| matches!(w, rational_motion::Warning::AmbiguousTurn { .. })),
+            "{:?}", m.warnings()
+        );
+        // continuous in the data: a perturbation of 1e-9 moves the motion by about that
+        let mut moved = r.keys.clone();
+        let last = moved.len() - 1;
+        moved[last / 2].center += Vector3::new(1e-9, -1e-9, 1e-9);
+        let m2 = fit(&HermiteData::new(&moved).unwrap(), &FitOptions::DEFAULT).unwrap();
+        for u in m.uniform_parameters(5) {
+            let (a, b) = (m.pose(u).unwrap(), m2.pose(u).unwrap());
+            prop_assert!((a.translation.vector - b.translation.vector).norm() < 1e-8 * scale.max(1.0), "{u}");
+        }
+    }
+}

@@ -100,7 +100,7 @@ pub use kronrod::GaussKronrod;
 pub use piecewise::{OutOfRange, locate, locate_checked, map_pieces};
 pub use polynomial::{Poly, Poly3, Powers};
 pub use rational::{Quotient, RationalCurve};
-pub use spline::{glitch_clamps, hermite_curvatures, spline_slopes_with};
+pub use spline::{against_every_step, glitch_clamps, hermite_curvatures, spline_slopes_with};
 pub use stencil::{lagrange_slopes, spline_slopes, stretch_slopes};
 pub use timemap::{Form, MONOTONE_LIMIT, TimeMap};
 

@@ -2,7 +2,7 @@
 //! the slopes of the key layout ([maths §12](crate::maths#key-spline)), shared by the
 //! rotation (quaternion points) and the centre (points of ℝ³).
 
-use crate::Coefficient;
+use crate::{Coefficient, InnerProduct};
 
 /// The slopes $m_\ell$ at the knots of the $C^2$ cubic spline through `points`, with the
 /// interval lengths `spacing` (`spacing.len() == points.len() − 1`, every $h_i > 0$), the
@@ -195,6 +195,28 @@ pub fn glitch_clamps<T: Coefficient>(
             clamps[j] = Some(free[j] * (1.0 - w) + across * w);
         }
     }
+}
+
+/// Whether `direction` at point `index` points backwards against every step of the data next
+/// to it: its inner product with each nonzero secant, $p_{i} - p_{i-1}$ and $p_{i+1} - p_i$,
+/// is negative. A velocity given with a sign or frame mistake does (a whole motion turned
+/// back); an exact one on data too sparse for a spline's estimate rarely does, since the body
+/// still moves on from one key to the next ([maths (K4)](crate::maths#eq-k4)).
+pub fn against_every_step<T: InnerProduct>(points: &[T], index: usize, direction: &T) -> bool {
+    let n = points.len();
+    let mut any = false;
+    for (a, b) in [(index.wrapping_sub(1), index), (index, index + 1)] {
+        if a < n && b < n {
+            let step = points[b] - points[a];
+            if step.norm_squared() > 0.0 {
+                any = true;
+                if !(direction.dot(&step) < 0.0) {
+                    return false;
+                }
+            }
+        }
+    }
+    any
 }
 
 /// The second derivatives of the cubic Hermite piece $p_0, m_0, p_1, m_1$ on $[0, h]$ at

@@ -4,18 +4,25 @@
 
 use crate::{Knots, REST_ANGLE, RotationKeys, VelocitySource, check_norm};
 use nalgebra::Quaternion;
-use rational_motion_poly::{Poly, glitch_clamps, spline_slopes_with};
+use rational_motion_poly::{Poly, against_every_step, glitch_clamps, spline_slopes_with};
 use rational_motion_quat::{QuatPoly, rotation_angle};
 use thiserror::Error;
 
 /// A given velocity whose direction is more than this far from the turn the keys make
 /// around its position (the angle between it and the spline's own slope there, cosine
-/// below $-\tfrac12$: more than 120°) is refused rather than honoured: honouring it would
-/// swing the body round against its keys, and such data are a sign or frame mistake far
-/// more often than a motion ([maths (K4)](crate::maths#eq-k4)). Between 90° and 120° a
-/// timed velocity is still honoured exactly (the body briefly turns back); an untimed one,
-/// a direction only, needs a positive component along the turn.
+/// below $-\tfrac12$: more than 120°), and that points back against every step of the keys
+/// next to it, is refused rather than honoured: honouring it would swing the body round
+/// against its keys, and such data are a sign or frame mistake far more often than a motion
+/// ([maths (K4)](crate::maths#eq-k4)). Otherwise a timed velocity is honoured exactly (the
+/// body may briefly turn back); an untimed one, a direction only, needs no part against
+/// every step, and its speed has the floor [`GIVEN_SPEED_FLOOR`].
 pub const AGAINST_THE_TURN: f64 = -0.5;
+
+/// Without times, a given direction moves at the spline's own speed times the cosine of its
+/// angle to the spline's slope there, but at least this fraction of that speed: a direction
+/// nearly across the keys' turn would otherwise bring the body almost to a stop there
+/// ([maths (K4)](crate::maths#eq-k4)). The speed is continuous in the data.
+pub const GIVEN_SPEED_FLOOR: f64 = 0.1;
 
 /// The fewest free knots at an end whose third differences decide its end condition:
 /// five points give two windows of four, the least that can show whether a cubic
@@ -221,31 +228,29 @@ fn clamps(
             let m = free[p];
             let cos = m.dot(&u) / (m.norm() * u.norm());
             let timed = knots.is_timed();
-            // with times the velocity is met as given; without, only its direction is
-            // data, and its size is the spline's own speed along it
-            let refuse = if timed {
-                cos < AGAINST_THE_TURN
-            } else {
-                !(cos > 0.0)
-            };
             if !timed && m.norm_squared() == 0.0 {
                 return Err(KeySplineError::GivenAtRest { position: p });
             }
+            // against the spline's slope, and against both steps of the keys next to it
+            let threshold = if timed { AGAINST_THE_TURN } else { 0.0 };
+            let refuse = !(cos >= threshold) && against_every_step(q, p, &u);
             if refuse && m.norm() > 0.0 {
                 return Err(KeySplineError::AgainstTheTurn {
                     position: p,
                     angle_degrees: cos.clamp(-1.0, 1.0).acos().to_degrees(),
                     kind: if timed {
-                        "more than 120° off, with times"
+                        "more than 120° off and against the steps of the keys, with times"
                     } else {
-                        "no part along the turn, without times"
+                        "against the turn and the steps of the keys, without times"
                     },
                 });
             }
+            // with times the velocity is met as given; without, only its direction is
+            // data, and its speed is the spline's own along it, with a floor
             clamps[p] = Some(if timed {
                 u
             } else {
-                u * (m.dot(&u) / u.norm_squared()).max(0.0)
+                u * (m.norm() / u.norm() * cos.max(GIVEN_SPEED_FLOOR))
             });
             sources[p] = VelocitySource::Given;
         }

@@ -115,7 +115,7 @@ mod spline;
 
 pub use admissibility::{Admissibility, AdmissibilityCondition};
 pub use alphas::{ACCURATE_BELOW, Alphas, DETERMINANT_TOLERANCE, ExistenceDeterminant};
-pub use key_spline::{AGAINST_THE_TURN, KeySpline, KeySplineError};
+pub use key_spline::{AGAINST_THE_TURN, GIVEN_SPEED_FLOOR, KeySpline, KeySplineError};
 pub use keys::{
     KeyError, REST_ANGLE, RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, VELOCITY_STENCIL,
     Velocity,

@@ -4,10 +4,10 @@
 
 use crate::{CentreKeys, REST_STEP, TangentSource};
 use nalgebra::Vector3;
-use rational_motion_poly::{Poly, Poly3, glitch_clamps, spline_slopes_with};
+use rational_motion_poly::{Poly, Poly3, against_every_step, glitch_clamps, spline_slopes_with};
 /// A cubic quaternion curve (the rotation crate's `QuatPoly<4>`).
 type QuatPoly<const C: usize> = Poly<C, nalgebra::Quaternion<f64>>;
-use rational_motion_spherical::{AGAINST_THE_TURN, Knots};
+use rational_motion_spherical::{AGAINST_THE_TURN, GIVEN_SPEED_FLOOR, Knots};
 use thiserror::Error;
 
 /// Why the key layout's centre could not be built. Positions are numbered from 0.
@@ -212,10 +212,12 @@ fn clamps(
                 Given::Direction(d) => (*d, "tangent"),
             };
             let cos = m.dot(&d) / (m.norm() * d.norm());
-            let refuse = match g {
-                Given::Velocity(_) => cos < AGAINST_THE_TURN,
-                Given::Direction(_) => !(cos > 0.0),
+            // against the spline's slope, and against both steps of the centres next to it
+            let threshold = match g {
+                Given::Velocity(_) => AGAINST_THE_TURN,
+                Given::Direction(_) => 0.0,
             };
+            let refuse = !(cos >= threshold) && against_every_step(c, *p, &d);
             if matches!(g, Given::Direction(_)) && m.norm_squared() == 0.0 {
                 return (
                     clamps,
@@ -232,7 +234,7 @@ fn clamps(
             }
             clamps[*p] = Some(match g {
                 Given::Velocity(v) => *v,
-                Given::Direction(d) => d * (m.dot(d) / d.norm_squared()).max(0.0),
+                Given::Direction(d) => d * (m.norm() / d.norm() * cos.max(GIVEN_SPEED_FLOOR)),
             });
             sources[*p] = TangentSource::Given;
         }
