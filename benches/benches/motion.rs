@@ -37,6 +37,21 @@ fn fits(c: &mut Criterion) {
     }
     // pose-only: estimated velocities and the closed form where they are trustworthy (the
     // helical motion: every segment), and the SciPy users' random walk (mostly chosen)
+    // a recorded log of 20 000 timed poses (300 Hz, noise, rounding, holds, late frames):
+    // validation and the key layout's fit, as a user calls them (against SciPy's CubicSpline
+    // + RotationSpline build on the same keys: benches/compare)
+    let log = rational_motion_benches::recorded_log();
+    g.bench_function(BenchmarkId::new("fit_log", log.len()), |b| {
+        single_threaded(|| {
+            b.iter(|| {
+                fit(
+                    &HermiteData::new(black_box(&log)).unwrap(),
+                    &FitOptions::DEFAULT,
+                )
+                .unwrap()
+            })
+        })
+    });
     let pose_only = pose_only_data(2001);
     let walk = HermiteData::new(&random_walk(2001, 0)).unwrap();
     for (name, data) in [("fit_pose_only", &pose_only), ("fit_pose_only_walk", &walk)] {

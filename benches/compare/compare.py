@@ -69,6 +69,7 @@ def main():
         keys = json.load(open(os.path.join(d, "keys.json")))
         ours = json.load(open(os.path.join(d, "ours.json")))
         walk = json.load(open(os.path.join(d, "walk.json")))
+        log = json.load(open(os.path.join(d, "log.json")))
         # SciPy on the tumbling body's keys, sampled where we compare
         for n in (9, 17, 33, 65):
             t = json.load(open(os.path.join(d, f"tumbling_{n}.json")))
@@ -129,7 +130,7 @@ def main():
     per_sample = lambda s: s / samples * 1e9
     ob, oe = per_key(ours["fit_seconds"]), per_sample(ours["sample_seconds"])
     rows = [
-        ("rational-motion (rotation + translation, default natural β)", ob, oe),
+        ("rational-motion (rotation + translation, default fit, triple layout)", ob, oe),
         ("SciPy RotationSpline (rotation only)", per_key(spline_build), per_sample(spline_eval)),
         ("SciPy Slerp (rotation only)", per_key(slerp_build), per_sample(slerp_eval)),
     ]
@@ -145,17 +146,27 @@ def main():
     print()
     print(f"random walk of {len(walk['rotations'])} rotations (from_rotvec(cumsum(normal(0.05)))), pose-only:")
     print(f"  rational-motion fits it in {walk['fit_seconds'] * 1e3:.1f} ms "
-          f"({walk['chosen_segments']} of {walk['segments']} segments chosen by minimal energy), "
+          f"({walk['layout']} layout, rotation and translation), "
           f"RotationSpline builds in {walk_build * 1e3:.1f} ms (rotation only)")
+    # a recorded log of 20 000 timed poses: SciPy's CubicSpline + RotationSpline build on the
+    # same keys and times against our validation and fit (rotation and centre, one motion)
+    log_t = np.array(log["times"])
+    log_c = np.array(log["centres"])
+    log_r = to_rotation(log["rotations"])
+    log_build = median_time(lambda: (CubicSpline(log_t, log_c), RotationSpline(log_t, log_r)), 7)
+    print(f"recorded log of {len(log_t)} timed poses (300 Hz, noise, rounding, holds, late frames):")
+    print(f"  rational-motion validates and fits it in {log['fit_seconds'] * 1e3:.1f} ms, "
+          f"SciPy's CubicSpline + RotationSpline build in {log_build * 1e3:.1f} ms "
+          f"({log['fit_seconds'] / log_build:.2f}× SciPy's time)")
 
     print()
     print("tumbling rigid body, pose-only keys: largest geometric rotation error (rad)")
-    print("| keys | ours, whole range | SciPy, whole range | ratio | ours, central half | SciPy, central half | ratio | closed-form segments |")
+    print("| keys | ours, whole range | SciPy, whole range | ratio | ours, central half | SciPy, central half | ratio | layout |")
     print("|---|---|---|---|---|---|---|---|")
     for r in accuracy:
         print(f"| {r['keys']} | {r['ours_full']:.2e} | {r['scipy_full']:.2e} | {r['scipy_full'] / r['ours_full']:.0f}× "
               f"| {r['ours_central']:.2e} | {r['scipy_central']:.2e} | {r['scipy_central'] / r['ours_central']:.1f}× "
-              f"| {r['closed_form']} of {r['segments']} |")
+              f"| {r['layout']}, {r['segments']} segments |")
 
     print()
     print("tumbling rigid body with uneven key times (poses and times only): largest error in time")

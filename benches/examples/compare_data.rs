@@ -6,6 +6,8 @@
 //! - `keys.json` (the 2001 rotations of the benchmark motion, scalar first, at key times
 //!   0, 1, …, 2000) and `ours.json` (median wall-clock times of our default fit of the
 //!   same positions and of 100 000 pose evaluations into a buffer, single-threaded);
+//! - `log.json`: a recorded log of 20 000 timed poses ([`rational_motion_benches::recorded_log`])
+//!   and the median time of our validation and fit of it, single-threaded;
 //! - `walk.json`: the 2001 rotations of the random walk SciPy users benchmark with
 //!   ([`random_walk`]) and the median time of our pose-only fit of them;
 //! - `tumbling_N.json` for N = 9, 17, 33, 65: N pose-only keys of the tumbling rigid body
@@ -136,21 +138,41 @@ fn generate(dir: &Path) {
     });
     write(dir, "ours.json", &ours);
 
+    // a recorded log of 20 000 timed poses: validation and fit, as a user calls them
+    let log = rational_motion_benches::recorded_log();
+    let log_seconds = single_threaded(|| {
+        median(
+            (0..7)
+                .map(|_| {
+                    let t = Instant::now();
+                    let m = fit(&HermiteData::new(&log).unwrap(), &FitOptions::DEFAULT).unwrap();
+                    std::hint::black_box(m);
+                    t.elapsed().as_secs_f64()
+                })
+                .collect(),
+        )
+    });
+    write(
+        dir,
+        "log.json",
+        &json!({
+            "times": log.iter().map(|p| p.time.unwrap()).collect::<Vec<_>>(),
+            "centres": log.iter().map(|p| [p.center.x, p.center.y, p.center.z]).collect::<Vec<_>>(),
+            "rotations": log.iter().map(|p| quat_json(&p.rotation)).collect::<Vec<_>>(),
+            "fit_seconds": log_seconds,
+        }),
+    );
+
     let walk = random_walk(KEYS, 0);
     let walk_data = HermiteData::new(&walk).unwrap();
     let (walk_seconds, walk_motion) = timed_fit(&walk_data);
-    let chosen = walk_motion
-        .diagnostics()
-        .iter()
-        .filter(|d| !d.closed_form)
-        .count();
     write(
         dir,
         "walk.json",
         &json!({
             "rotations": walk.iter().map(|p| quat_json(&p.rotation)).collect::<Vec<_>>(),
             "fit_seconds": walk_seconds,
-            "chosen_segments": chosen,
+            "layout": walk_motion.layout().to_string(),
             "segments": walk_motion.segment_count(),
         }),
     );
@@ -309,14 +331,9 @@ fn compare_errors(dir: &Path) {
             .collect();
         let (of, oc) = errors(&body, &ours_at, &ours, window);
         let (tf, tc) = errors(&body, &samples, &theirs, window);
-        let closed = motion
-            .diagnostics()
-            .iter()
-            .filter(|d| d.closed_form)
-            .count();
         rows.push(json!({
             "keys": keys, "ours_full": of, "ours_central": oc, "scipy_full": tf, "scipy_central": tc,
-            "closed_form": closed, "segments": motion.segment_count(),
+            "layout": motion.layout().to_string(), "segments": motion.segment_count(),
         }));
     }
     println!("{}", json!({"tumbling": rows, "timed": compare_timed(dir)}));

@@ -99,3 +99,13 @@ pub fn single_threaded<R: Send>(f: impl FnOnce() -> R + Send) -> R {
         f()
     }
 }
+
+/// The recorded-log benchmark: 20 000 timed poses of the synthetic motion-capture log of the
+/// tests (`rational_motion_tests::logs::synthetic_log`: 300 Hz, noise, rounding, holds, late
+/// frames), poses and times only.
+pub fn recorded_log() -> Vec<Position> {
+    rational_motion_tests::logs::synthetic_log(20_000, 300.0, 7)
+        .iter()
+        .map(|p| Position::from_quaternion(p.center, p.rotation).at_time(p.time))
+        .collect()
+}
