@@ -407,7 +407,12 @@ fn a_rest_at_the_middle_of_a_turning_segment_is_refused_with_advice() {
     // (the middle of segment 1) with the velocities of its knots given admits no cubic
     let mut p = rational_motion_tests::spec_positions(&[0.0, 0.5, 1.0, 1.5, 2.0]);
     p[3] = p[3].with_angular_velocity(Vector3::zeros());
-    let e = fit(&HermiteData::new(&p).unwrap(), &FitOptions::DEFAULT).unwrap_err();
+    // the default meets them in the key layout (the triple layout has no cubic for them)
+    let m = fit(&HermiteData::new(&p).unwrap(), &FitOptions::DEFAULT).unwrap();
+    assert_eq!(m.layout(), Layout::Keys);
+    assert!(m.angular_velocity(3.0).unwrap().norm() < 1e-14);
+    let triples = FitOptions::DEFAULT.with_layout(Layout::Triples);
+    let e = fit(&HermiteData::new(&p).unwrap(), &triples).unwrap_err();
     assert!(
         matches!(
             e,
@@ -593,4 +598,106 @@ fn timed_pose_only_smooth_motions_always_fit() {
     // linear on every segment)
     println!("{} of {} segments' time maps quintic", quintic.0, quintic.1);
     assert!(quintic.0 > 0 && quintic.0 < quintic.1, "{quintic:?}");
+}
+
+#[test]
+fn the_energy_minimisers_keep_every_beta_above_its_floor() {
+    // random smooth pose-only motions at 0.3 and 1 rad per key: without the floors 30 of 120
+    // coupled degree-5 fits ended with β ≤ 0 somewhere (maths, β floors); now none, with
+    // every energy minimiser, and every β at least its floor
+    for method in [
+        Method::Degree5(Coupling::Local),
+        Method::Degree5(Coupling::Coupled),
+        Method::Degree6(Coupling::Local),
+        Method::Degree6(Coupling::Coupled),
+    ] {
+        for seed in 0..60 {
+            for step in [0.3, 1.0] {
+                let p = smooth_poses(seed, step, 9);
+                let m = fit(
+                    &HermiteData::new(&p).unwrap(),
+                    &FitOptions::DEFAULT.with_method(method.clone()),
+                )
+                .unwrap();
+                // each segment's floors, and per position the smaller of its two segments'
+                // (what the coupled mode shares)
+                let floors: Vec<[f64; 3]> = m
+                    .diagnostics()
+                    .iter()
+                    .enumerate()
+                    .map(|(k, d)| {
+                        let chord = (p[2 * k + 1].center - p[2 * k].center).norm()
+                            + (p[2 * k + 2].center - p[2 * k + 1].center).norm();
+                        d.phi
+                            .map(|phi| rational_motion::translation::BETA_FLOOR * chord / phi)
+                    })
+                    .collect();
+                for (k, d) in m.diagnostics().iter().enumerate() {
+                    for i in 0..3 {
+                        if !d.center_rests[i] && d.phi[i] > 0.0 {
+                            let mut floor = floors[k][i];
+                            if method.coupling() == Coupling::Coupled {
+                                if i == 0 && k > 0 {
+                                    floor = floor.min(floors[k - 1][2]);
+                                }
+                                if i == 2 && k + 1 < floors.len() {
+                                    floor = floor.min(floors[k + 1][0]);
+                                }
+                            }
+                            assert!(
+                                d.beta[i] >= floor * (1.0 - 1e-12),
+                                "{method} seed {seed} step {step} segment {k} node {i}: β = {} below {floor}",
+                                d.beta[i]
+                            );
+                        }
+                    }
+                    assert!(d.nonpositive_beta.iter().all(|b| !b));
+                }
+                // and every junction G¹ for the centre
+                for j in m.junctions(&[]) {
+                    assert!(j.center_angle < 1e-8, "{method} seed {seed}: {j:?}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn dense_exact_derivative_data_fit_by_the_closed_form() {
+    // the source's case at 1 217 and 2 001 keys: determinants below 1e-13 of their column
+    // norms (they shrink like the spacing's sixth power) were routed to the minimal-energy
+    // construction, whose fixed t₂ over-determined the segment ("velocities contradict each
+    // other" at residuals of 1e-10 … 4e-9). The closed form in double-double is exact there.
+    let body = rational_motion_testkit::TumblingBody::new(6.0);
+    for n in [1217usize, 2001] {
+        let d = body.sample_uniform(n);
+        let m = fit(
+            &HermiteData::new(&rational_motion_tests::positions(&d)).unwrap(),
+            &FitOptions::DEFAULT,
+        )
+        .unwrap_or_else(|e| panic!("{n} keys: {e}"));
+        assert!(m.diagnostics().iter().all(|s| s.closed_form), "{n}");
+        let mut worst = 0.0f64;
+        for (k, _) in m.diagnostics().iter().enumerate() {
+            let (s0, s1) = (d.s[2 * k], d.s[2 * k + 2]);
+            for j in 0..=4 {
+                let p = m.pose(k as f64 + f64::from(j) / 4.0).unwrap();
+                let (e, _) = rational_motion_testkit::distance_to_path(
+                    &p.translation.vector,
+                    |x| body.center(x).0,
+                    s0,
+                    s1,
+                );
+                worst = worst.max(e);
+            }
+        }
+        assert!(worst < 1e-12, "{n} keys: centre {worst:e}");
+    }
+    // and the smooth random motion that also failed (a given velocity "against the turn")
+    let d = SmoothMotion::new(3).sample_uniform(0.0, 0.01, 2001);
+    fit(
+        &HermiteData::new(&rational_motion_tests::positions(&d)).unwrap(),
+        &FitOptions::DEFAULT,
+    )
+    .unwrap();
 }

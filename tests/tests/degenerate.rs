@@ -111,9 +111,9 @@ fn velocity_direction_error(m: &RationalMotion, d: &HermiteData) -> f64 {
 
 #[test]
 fn tiny_rotations_between_positions() {
-    // This motion turns by about half a radian per unit of s. Down to steps of ~15 mrad the
+    // This motion turns by about half a radian per unit of s. Down to steps of ~1.5 mrad the
     // closed form takes the given velocities (double-double determinants keep the
-    // residuals small); below, its determinants fall under 1e-13 of their column norms and
+    // residuals small); below, its determinants fall under 1e-18 of their column norms and
     // the minimal-energy construction takes the segments, meeting the given velocities to
     // its consistency tolerance.
     for h in [0.1, 0.03, 0.01, 3e-3, 1e-3, 3e-4, 1e-4] {
@@ -131,7 +131,10 @@ fn tiny_rotations_between_positions() {
             let closed = m.diagnostics().iter().filter(|d| d.closed_form).count();
             let err = velocity_direction_error(&m, &data);
             println!("spacing {h}: {closed} of 4 closed form, velocity direction error {err:.1e}");
-            assert_eq!(closed == 4, h > 0.02, "spacing {h}");
+            // given velocities keep the closed form while the determinants stay above
+            // DENSE_DETERMINANT_TOLERANCE (1e-18 of their column norms: down to 3 mrad
+            // steps here; before, 1e-13 stopped it below 20 mrad)
+            assert_eq!(closed == 4, h > 2e-3, "spacing {h}");
             assert!(err < 1e-9, "spacing {h}: {err:e}");
         }
     }

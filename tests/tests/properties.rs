@@ -50,7 +50,8 @@ fn admissible() -> impl Strategy<Value = Vec<Position>> {
             };
             let p = positions(&d);
             let data = HermiteData::new(&p).ok()?;
-            fit(&data, &FitOptions::DEFAULT.with_mode(Mode::Strict)).ok()?;
+            let triples = FitOptions::DEFAULT.with_layout(rational_motion::Layout::Triples);
+            fit(&data, &triples.with_mode(Mode::Strict)).ok()?;
             Some(p)
         },
     )

@@ -69,6 +69,15 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         let centres = CentreKeys::new(data.centres().centres(), data.given_tangents())?;
         CentreSpline::check_velocities(&centres, given_linear(data, &knots), &knots)?;
     }
+    if options.layout == Layout::Auto && layout == Layout::Triples && !triples_method {
+        // the source's case whose closed form has no admissible solution somewhere (a
+        // segment across a sign change of the rotation's torsion, or data whose rounding
+        // decides t₂): the key layout meets every given velocity as well
+        return match triple_fit(data, options) {
+            Err(Error::Spherical(_)) => key_fit(data, options),
+            other => other,
+        };
+    }
     match layout {
         Layout::Keys if triples_method => Err(Error::Options(format!(
             "method {} is defined on the triple layout (segments over three positions); use the default method with the key layout, or the layout auto or triples",

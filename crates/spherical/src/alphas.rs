@@ -17,6 +17,16 @@ use rational_motion_quat::{Accurate, ColumnMinors, Fast, MinorArithmetic};
 /// [`SegmentError::VanishingDeterminant`]: crate::SegmentError::VanishingDeterminant
 pub const DETERMINANT_TOLERANCE: f64 = 1e-13;
 
+/// Where every velocity of a segment is given, its determinants may fall to this fraction of
+/// their column norms before the closed form gives way ([maths §9](crate::maths#determinants)):
+/// exact data of a smooth motion sampled densely have determinants below
+/// [`DETERMINANT_TOLERANCE`] from about 1 200 keys on (they shrink like the spacing's sixth
+/// power), and the closed form in double-double still meets every condition and is exact to
+/// the data's rounding there (measured: 1.2e-14 rad and 1.1e-14 in the centre at 1 217 keys of
+/// a tumbling body). Where it is not usable (t₂ outside (0, 1), λ₂ ≤ 0: the data's rounding
+/// decided), the segment is chosen as before.
+pub const DENSE_DETERMINANT_TOLERANCE: f64 = 1e-18;
+
 /// When the smallest scale-free existence determinant is below this value, all α's of the
 /// segment are recomputed in double-double arithmetic. Above it, plain f64 keeps the
 /// closed form's residuals at the rounding level (about $10^{-15}$); below, f64 loses

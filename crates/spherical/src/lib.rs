@@ -114,7 +114,10 @@ mod spacing;
 mod spline;
 
 pub use admissibility::{Admissibility, AdmissibilityCondition};
-pub use alphas::{ACCURATE_BELOW, Alphas, DETERMINANT_TOLERANCE, ExistenceDeterminant};
+pub use alphas::{
+    ACCURATE_BELOW, Alphas, DENSE_DETERMINANT_TOLERANCE, DETERMINANT_TOLERANCE,
+    ExistenceDeterminant,
+};
 pub use key_spline::{AGAINST_THE_TURN, GIVEN_SPEED_FLOOR, KeySpline, KeySplineError};
 pub use keys::{
     KeyError, REST_ANGLE, RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, VELOCITY_STENCIL,

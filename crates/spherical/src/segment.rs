@@ -159,10 +159,25 @@ impl SphericalSegment {
     /// [`SegmentError::NonPositiveLambda2`], and [`SegmentError::VanishingNorm`] when
     /// $|q|^2$ nearly vanishes on the segment.
     pub fn solve(q: &[Quaternion<f64>; 3], u: &[Quaternion<f64>; 3]) -> Result<Self, SegmentError> {
+        Self::solve_with(q, u, DETERMINANT_TOLERANCE)
+    }
+
+    /// [`SphericalSegment::solve`] with determinants counted as vanishing at or below
+    /// `tolerance` of their column norms instead of [`DETERMINANT_TOLERANCE`] (the spline
+    /// takes [`DENSE_DETERMINANT_TOLERANCE`](crate::DENSE_DETERMINANT_TOLERANCE) for segments
+    /// whose velocities are all given).
+    ///
+    /// # Errors
+    /// As [`SphericalSegment::solve`].
+    pub fn solve_with(
+        q: &[Quaternion<f64>; 3],
+        u: &[Quaternion<f64>; 3],
+        tolerance: f64,
+    ) -> Result<Self, SegmentError> {
         let alphas = Alphas::new(q, u);
         for determinant in ExistenceDeterminant::ALL {
             let relative = alphas.existence_relative(determinant);
-            if !(relative > DETERMINANT_TOLERANCE) {
+            if !(relative > tolerance) {
                 return Err(SegmentError::VanishingDeterminant {
                     determinant,
                     value: alphas.existence(determinant),

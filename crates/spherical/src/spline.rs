@@ -3,7 +3,9 @@
 
 use crate::energy::{self, Infeasible, Knot, Middle, Run};
 use crate::segment::norm_ratio_bound;
-use crate::{REST_ANGLE, RotationKeys, SegmentError, Spacing, SphericalSegment};
+use crate::{
+    DENSE_DETERMINANT_TOLERANCE, REST_ANGLE, RotationKeys, SegmentError, Spacing, SphericalSegment,
+};
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use rational_motion_poly::{InteriorNode, MONOTONE_LIMIT, OutOfRange, locate_checked, map_pieces};
 use rational_motion_quat::{angular_velocity_body, angular_velocity_fixed, chi, rotation_angle};
@@ -219,7 +221,19 @@ impl SphericalSpline {
             let u = [velocities[0].0, velocities[1].0, velocities[2].0];
             let q = [rotations[p], rotations[p + 1], rotations[p + 2]];
             let in_segment = |error| SphericalError { segment: k, error };
-            match SphericalSegment::solve(&q, &u) {
+            let solved = match SphericalSegment::solve(&q, &u) {
+                // exact data sampled densely: determinants below the general tolerance,
+                // far above the data's rounding; the closed form where it is usable there,
+                // else the minimal-energy construction as for vanishing ones
+                Err(SegmentError::VanishingDeterminant { .. }) if all_given => {
+                    match SphericalSegment::solve_with(&q, &u, DENSE_DETERMINANT_TOLERANCE) {
+                        Ok(seg) if seg.is_admissible() => Ok(seg),
+                        _ => return Ok(None),
+                    }
+                }
+                other => other,
+            };
+            match solved {
                 Ok(seg) if all_given => {
                     if mode == Mode::Strict {
                         if let Some((condition, value)) =

@@ -22,8 +22,41 @@ pub(crate) struct NotFactorised;
 /// Solves the assembled system. `blocks[k]` is segment `k`'s local system in the order
 /// (β₁, β₂, β₃, e…); returns each segment's unknowns in its local order (its three β, then
 /// its own extra unknowns): the junction β agree between neighbours by construction.
+///
+/// Every β is held at least at its entry of `floors` (one per position; 0 for none) as the
+/// local minimisers hold theirs ([maths, β floors](crate::maths#beta-floor)): a β that falls
+/// below its floor is fixed there (an identity row and column, its value moved to the right
+/// side) and the system solved again; the set of held β only grows.
 pub(crate) fn solve_coupled<const S: usize>(
     blocks: &[&LocalSystem<S>],
+    floors: &[f64],
+) -> Result<Vec<[f64; S]>, NotFactorised> {
+    let n_beta = 2 * blocks.len() + 1;
+    let mut held = vec![false; n_beta];
+    loop {
+        let x = solve_held(blocks, floors, &held)?;
+        let mut more = false;
+        for (k, xs) in x.iter().enumerate() {
+            for a in 0..3 {
+                let p = 2 * k + a;
+                let floor = floors.get(p).copied().unwrap_or(0.0);
+                if !held[p] && floor > 0.0 && !(xs[a] >= floor) {
+                    held[p] = true;
+                    more = true;
+                }
+            }
+        }
+        if !more {
+            return Ok(x);
+        }
+    }
+}
+
+/// [`solve_coupled`] with the β of `held` positions fixed at their floors.
+fn solve_held<const S: usize>(
+    blocks: &[&LocalSystem<S>],
+    floors: &[f64],
+    held: &[bool],
 ) -> Result<Vec<[f64; S]>, NotFactorised> {
     let n_seg = blocks.len();
     let n_beta = 2 * n_seg + 1;
@@ -36,18 +69,33 @@ pub(crate) fn solve_coupled<const S: usize>(
             n_beta + extra * k + (a - 3)
         }
     };
-    let mut triplets = Vec::with_capacity(n_seg * S * (S + 1) / 2);
+    let mut triplets = Vec::with_capacity(n_seg * S * (S + 1) / 2 + n_beta);
     let mut rhs = faer::Mat::<f64>::zeros(n, 1);
+    let is_held = |i: usize| i < n_beta && held[i];
     for (k, block) in blocks.iter().enumerate() {
         for a in 0..S {
-            rhs[(index(k, a), 0)] += block.rhs[a];
+            let i = index(k, a);
+            if !is_held(i) {
+                rhs[(i, 0)] += block.rhs[a];
+            }
             for c in 0..S {
-                let (i, j) = (index(k, a), index(k, c));
-                if i >= j {
+                let j = index(k, c);
+                match (is_held(i), is_held(j)) {
                     // lower triangle; duplicates (shared β) are summed by faer
-                    triplets.push(Triplet::new(i, j, block.matrix[c][a]));
+                    (false, false) if i >= j => {
+                        triplets.push(Triplet::new(i, j, block.matrix[c][a]));
+                    }
+                    // a held β moves to the right side of the free rows
+                    (false, true) => rhs[(i, 0)] -= block.matrix[c][a] * floors[j],
+                    _ => {}
                 }
             }
+        }
+    }
+    for (p, h) in held.iter().enumerate() {
+        if *h {
+            triplets.push(Triplet::new(p, p, 1.0));
+            rhs[(p, 0)] = floors[p];
         }
     }
     let mat = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &triplets)

@@ -5,6 +5,7 @@ use crate::basis::{Basis, quintic, sextic};
 use crate::dense::{Solution, solve_spd};
 use crate::gram::{Gram, gram};
 use crate::systems::{LocalSystem, degree5, degree6};
+
 use crate::{IntegralError, SegmentError, SegmentInput, Settings, System};
 use nalgebra::Vector3;
 use rational_motion_poly::Poly;
@@ -61,11 +62,12 @@ impl<const K: usize, const S: usize> Family<K, S> {
         let basis = (self.basis)(input);
         let g = (self.gram)(&basis, input.r(), settings)?;
         let system = (self.system)(input, &g);
-        let solution =
-            solve_spd(&system.matrix, &system.rhs).map_err(|s| SegmentError::Singular {
+        let solution = solve_with_floors(&system, &input.beta_floors()).map_err(|s| {
+            SegmentError::Singular {
                 system: self.name,
                 rcond: s.rcond,
-            })?;
+            }
+        })?;
         Ok(Model {
             basis,
             system,
@@ -73,6 +75,47 @@ impl<const K: usize, const S: usize> Family<K, S> {
             quadrature_error: g.error,
             second_derivative: self.second_derivative,
         })
+    }
+}
+
+/// The minimiser of a local energy with its first three unknowns (the β) held at least at
+/// `floors` ([maths, β floors](crate::maths#beta-floor)): solve; hold every β below its floor
+/// at the floor (its row and column replaced by the identity, its value moved to the right
+/// side); solve again; repeat until none falls below. The set of held β only grows, so this
+/// ends after at most three more solves. The reported condition is the first solve's.
+pub(crate) fn solve_with_floors<const S: usize>(
+    system: &LocalSystem<S>,
+    floors: &[f64; 3],
+) -> Result<Solution<S>, crate::dense::Singular> {
+    let first = solve_spd(&system.matrix, &system.rhs)?;
+    let mut held = [false; 3];
+    let mut solution = first;
+    loop {
+        let below: Vec<usize> = (0..3)
+            .filter(|&i| !held[i] && floors[i] > 0.0 && !(solution.x[i] >= floors[i]))
+            .collect();
+        if below.is_empty() {
+            return Ok(Solution {
+                x: solution.x,
+                rcond: first.rcond,
+            });
+        }
+        for i in below {
+            held[i] = true;
+        }
+        let (mut a, mut b) = (system.matrix, system.rhs);
+        for (h, _) in held.iter().enumerate().filter(|(_, held)| **held) {
+            for i in 0..S {
+                if i != h {
+                    b[i] -= a[h][i] * floors[h];
+                    a[h][i] = 0.0;
+                    a[i][h] = 0.0;
+                }
+            }
+            a[h][h] = 1.0;
+            b[h] = floors[h];
+        }
+        solution = solve_spd(&a, &b)?;
     }
 }
 

@@ -268,7 +268,14 @@ fn fit_coupled<const K: usize, const S: usize>(
         family.model(&inputs[k], settings).map_err(in_segment(k))
     })?;
     let blocks: Vec<_> = models.iter().map(|m| &m.system).collect();
-    let x = solve_coupled(&blocks).map_err(|_| {
+    // one floor per position: the less demanding of its two segments' (maths, β floors)
+    let mut floors = vec![f64::INFINITY; 2 * inputs.len() + 1];
+    for (k, input) in inputs.iter().enumerate() {
+        for (i, f) in input.beta_floors().into_iter().enumerate() {
+            floors[2 * k + i] = floors[2 * k + i].min(f);
+        }
+    }
+    let x = solve_coupled(&blocks, &floors).map_err(|_| {
         // name the segment whose block is worst conditioned
         let (segment, rcond) = models.iter().map(|m| m.solution.rcond).enumerate().fold(
             (0, f64::INFINITY),

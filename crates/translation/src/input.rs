@@ -58,6 +58,24 @@ impl SegmentInput {
         self.phi
     }
 
+    /// The least β the energy minimisers may choose at each node
+    /// ([maths, β floors](crate::maths#beta-floor)): [`BETA_FLOOR`](crate::BETA_FLOOR) times
+    /// the segment's chord length (its two steps) over $\varphi_i$, so that
+    /// $\lvert c'(t_i)\rvert = \varphi_i\beta_i \ge$ a tenth of the chord; 0 where the centre
+    /// rests (β has no effect there) or where $\varphi_i \le 0$ (lenient inadmissible data).
+    pub fn beta_floors(&self) -> [f64; 3] {
+        let c = &self.centres;
+        let chord = (c[1] - c[0]).norm() + (c[2] - c[1]).norm();
+        std::array::from_fn(|i| {
+            let phi = self.phi[i];
+            if self.rests(i) || !(phi > 0.0) || !chord.is_finite() {
+                0.0
+            } else {
+                crate::BETA_FLOOR * chord / phi
+            }
+        })
+    }
+
     /// The denominator $r = |q|^2$ (degree 6).
     pub fn r(&self) -> &Poly<7> {
         &self.r

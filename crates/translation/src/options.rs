@@ -138,7 +138,11 @@ pub enum Layout {
     /// position and an odd number of positions — and for the methods defined on triples
     /// ([`Method::FixedBeta`], [`Method::Degree4`], [`Method::Degree5`],
     /// [`Method::Degree6`], [`Method::Speeds`]); [`Layout::Keys`] for everything else:
-    /// pose-only, partial, noisy and recorded data, any number of positions.
+    /// pose-only, partial, noisy and recorded data, any number of positions. In the source's
+    /// case a velocity pointing back against the keys is refused first (as the key layout
+    /// refuses it), and where the triple layout has no admissible cubic for the given
+    /// velocities (a segment across a sign change of the rotation's torsion), the key layout,
+    /// which meets them all, takes the data instead.
     #[default]
     Auto,
     /// The source's layout: segment $k$ interpolates positions $2k, 2k+1, 2k+2$ at
