@@ -701,3 +701,78 @@ fn dense_exact_derivative_data_fit_by_the_closed_form() {
     )
     .unwrap();
 }
+
+/// Noisy tracking data as the review's: a body on a circle of radius 1 at 100 Hz with Unix
+/// times, orientation noise `noise` rad per axis and centre noise a tenth of it (seeded).
+fn noisy_circle(noise: f64, count: usize, seed: u64) -> Vec<Position> {
+    let mut rng = StdRng::seed_from_u64(seed);
+    let mut normal = move || {
+        let (a, b): (f64, f64) = (rng.random_range(1e-300..1.0), rng.random_range(0.0..1.0));
+        (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
+    };
+    (0..count)
+        .map(|i| {
+            let t = 0.01 * i as f64;
+            let r = UnitQuaternion::from_scaled_axis(Vector3::new(0.0, 0.0, 0.5 * t))
+                * UnitQuaternion::from_scaled_axis(Vector3::new(0.3 * t.sin(), 0.0, 0.0))
+                * UnitQuaternion::from_scaled_axis(
+                    Vector3::new(normal(), normal(), normal()) * noise,
+                );
+            let c = Vector3::new(
+                (0.5 * t).cos() + 0.1 * noise * normal(),
+                (0.5 * t).sin() + 0.1 * noise * normal(),
+                0.05 * t,
+            );
+            Position::new(c, r).at_time(1.7e9 + t)
+        })
+        .collect()
+}
+
+#[test]
+fn the_energy_integrals_converge_on_noisy_data_in_the_triple_layout() {
+    // the triple layout on noisy tracking data swings (warned), and its wildest segments'
+    // integrands are spikes the adaptive rule's 64 subintervals could not resolve: "the
+    // energy integrals did not converge" for every method. Split into 16 and 256 pieces
+    // (maths §9) they do, to at most FALLBACK_RELATIVE_ERROR, recorded per segment
+    let mut fits = 0;
+    // the review's 257 poses (tests/data/noisy-circle-257.json: NumPy's seed 3, from
+    // t = 3.84 s, where segment 85 did not converge) and six draws of our own
+    let recorded =
+        rational_motion::format::positions_from_json(include_str!("../data/noisy-circle-257.json"))
+            .unwrap();
+    for seed in 0..7 {
+        let p = if seed == 6 {
+            recorded.clone()
+        } else {
+            noisy_circle(1e-3, 257, seed)
+        };
+        let data = HermiteData::new(&p).unwrap();
+        for method in [
+            Method::Natural,
+            Method::FixedBeta(None),
+            Method::Degree5(Coupling::Coupled),
+            Method::Degree6(Coupling::Local),
+        ] {
+            let options = FitOptions::DEFAULT
+                .with_layout(Layout::Triples)
+                .with_method(method.clone());
+            let m = fit(&data, &options).unwrap_or_else(|e| panic!("seed {seed} {method}: {e}"));
+            for d in m.diagnostics() {
+                assert!(
+                    d.energy.error
+                        <= rational_motion::translation::FALLBACK_RELATIVE_ERROR
+                            * d.energy.total.abs().max(1e-300)
+                            * 2.0
+                            + 1e-300,
+                    "seed {seed} {method}: {:?}",
+                    d.energy
+                );
+            }
+            fits += 1;
+        }
+        // the default (the key layout) neither swings nor integrates anything
+        let m = fit(&data, &FitOptions::DEFAULT).unwrap();
+        assert!(m.warnings().is_empty(), "seed {seed}: {:?}", m.warnings());
+    }
+    assert_eq!(fits, 28);
+}

@@ -1,8 +1,8 @@
 //! The shape energy [(8)](crate::maths#eq-8) of a segment's centre curve $c = w/r$.
 
-use crate::gram::accept;
+use crate::gram::integrate_robust;
 use crate::{IntegralError, Settings};
-use rational_motion_poly::{Poly, Poly3, RationalCurve, Tolerance, integrate_adaptive};
+use rational_motion_poly::{Poly, Poly3, RationalCurve, Tolerance};
 
 /// The energy [(8)](crate::maths#eq-8) of one segment: $E_1 = \int_0^1 |c'|^2$,
 /// $E_2 = \int_0^1 |c''|^2$ and $E = \delta E_1 + (1-\delta) E_2$.
@@ -45,17 +45,14 @@ impl Energy {
 /// tolerance cannot be met.
 pub fn energy(w: &Poly3<7>, r: &Poly<7>, settings: &Settings) -> Result<Energy, IntegralError> {
     let curve = RationalCurve::new(*w, *r);
-    let q = integrate_adaptive(
-        0.0,
-        1.0,
+    let q = integrate_robust(
         &Tolerance::relative(settings.tolerance()),
         |t, out: &mut [f64; 2]| {
             let [_, c1, c2] = curve.eval_with_derivatives(t);
             out[0] = c1.norm_squared();
             out[1] = c2.norm_squared();
         },
-    );
-    let q = accept(q)?;
+    )?;
     let [e1, e2] = q.value;
     let delta = settings.delta();
     Ok(Energy {

@@ -35,9 +35,7 @@ pub(crate) fn gram<const K: usize, const M: usize>(
         );
     };
     let delta = settings.delta();
-    let result = integrate_adaptive(
-        0.0,
-        1.0,
+    let result = integrate_robust(
         &Tolerance::relative(settings.tolerance()),
         |t, out: &mut [f64; M]| {
             let powers = Powers::<7>::new(t);
@@ -57,8 +55,7 @@ pub(crate) fn gram<const K: usize, const M: usize>(
                 }
             }
         },
-    );
-    let result = accept(result)?;
+    )?;
     let mut f = [[0.0; K]; K];
     let mut n = 0;
     for b in 3..K {
@@ -81,6 +78,82 @@ pub(crate) fn gram<const K: usize, const M: usize>(
 /// so a $10^{-12}$ request cannot be met there, while $10^{-8}$ still gives β and the
 /// energy to far better than any use needs.
 pub const ACCEPTABLE_RELATIVE_ERROR: f64 = 1e-8;
+
+/// Where the adaptive rule cannot reach [`ACCEPTABLE_RELATIVE_ERROR`] on $[0, 1]$ (a
+/// segment whose $r = |q|^2$ dips so far that the integrand is a spike its 64 subintervals
+/// cannot resolve), $[0, 1]$ is split into this many equal pieces, each integrated
+/// adaptively, and then into this many again ([maths §9](crate::maths#energy-integrals)).
+const SPLIT: usize = 16;
+
+/// Where even the split integration leaves an error above [`ACCEPTABLE_RELATIVE_ERROR`],
+/// its result is still used up to this relative error, and its error estimate is recorded
+/// in the segment's diagnostics: β and the energy then carry that many digits (a swinging
+/// segment's energy is a measure of the swing, not a number anyone needs to 8 digits).
+/// Beyond it the fit is refused, naming the segment.
+pub const FALLBACK_RELATIVE_ERROR: f64 = 1e-4;
+
+/// The integrals of `f` over $[0, 1]$ to `tol`: adaptive Gauss–Kronrod on the whole
+/// interval; where that cannot reach [`ACCEPTABLE_RELATIVE_ERROR`], on [`SPLIT`] and then
+/// [`SPLIT`]² equal pieces (the values and error estimates summed), accepted up to
+/// [`FALLBACK_RELATIVE_ERROR`]. Allocation free, like the rule itself.
+pub(crate) fn integrate_robust<const M: usize, F: FnMut(f64, &mut [f64; M])>(
+    tol: &Tolerance,
+    mut f: F,
+) -> Result<Quadrature<M>, IntegralError> {
+    let whole = integrate_adaptive(0.0, 1.0, tol, &mut f);
+    let first = match accept(whole) {
+        Err(IntegralError::NotConverged {
+            estimate,
+            requested,
+        }) => (estimate, requested),
+        other => return other,
+    };
+    let mut last = first;
+    for pieces in [SPLIT, SPLIT * SPLIT] {
+        let mut total = Quadrature {
+            value: [0.0; M],
+            error: 0.0,
+            subintervals: 0,
+            evaluations: 0,
+        };
+        let h = 1.0 / pieces as f64;
+        let mut converged = true;
+        for j in 0..pieces {
+            let (a, b) = (j as f64 * h, (j + 1) as f64 * h);
+            let q = match integrate_adaptive(a, b, tol, &mut f) {
+                Ok(q) => q,
+                Err(QuadratureError::NotConverged { best, .. }) => {
+                    converged = false;
+                    *best
+                }
+                Err(QuadratureError::NonFinite { t, .. }) => {
+                    return Err(IntegralError::NonFinite { t });
+                }
+                Err(QuadratureError::InvalidInput { reason }) => {
+                    return Err(IntegralError::Refused { reason });
+                }
+            };
+            for (v, x) in total.value.iter_mut().zip(q.value) {
+                *v += x;
+            }
+            total.error += q.error;
+            total.subintervals += q.subintervals;
+            total.evaluations += q.evaluations;
+        }
+        let scale = total.value.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if converged || total.error <= ACCEPTABLE_RELATIVE_ERROR * scale {
+            return Ok(total);
+        }
+        if pieces == SPLIT * SPLIT && total.error <= FALLBACK_RELATIVE_ERROR * scale {
+            return Ok(total);
+        }
+        last = (total.error, first.1);
+    }
+    Err(IntegralError::NotConverged {
+        estimate: last.0,
+        requested: last.1,
+    })
+}
 
 /// The quadrature's result, or — when the tolerance was not met but the estimate is
 /// within [`ACCEPTABLE_RELATIVE_ERROR`] of the value — its best estimate.

@@ -113,7 +113,7 @@ pub use error::{
     CentreKeyError, IntegralError, OptionsError, SegmentError, System, TranslationError,
 };
 pub use fit::{NonPositiveBeta, TranslationalPart, fit};
-pub use gram::ACCEPTABLE_RELATIVE_ERROR;
+pub use gram::{ACCEPTABLE_RELATIVE_ERROR, FALLBACK_RELATIVE_ERROR};
 pub use input::SegmentInput;
 pub use key_spline::{CentreSpline, CentreSplineError};
 pub use keys::{CentreKeys, REST_STEP, Tangent, TangentSource};
