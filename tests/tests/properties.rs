@@ -68,10 +68,15 @@ proptest! {
         for coupling in [Coupling::Local, Coupling::Coupled] {
             let method = if deg6 { Method::Degree6(coupling) } else { Method::Degree5(coupling) };
             let m = fit(&data, &with(method).with_delta(delta)).unwrap();
+            // a middle parameter t₂ near 0 or 1 stretches the quintic Hermite basis of w
+            // (maths (2)) by 1/t₂ or 1/(1 − t₂), and the rounding with it; an end position
+            // is shared by two segments
+            let skew = m.diagnostics().iter().map(|d| d.t2.min(1.0 - d.t2)).fold(0.5, f64::min);
             for (k, d) in m.diagnostics().iter().enumerate() {
                 for (i, t) in [0.0, d.t2, 1.0].into_iter().enumerate() {
                     let pose = m.pose(k as f64 + t).unwrap();
-                    prop_assert!((pose.translation.vector - centres[2 * k + i]).norm() <= 1e-11 * scale);
+                    let residual = (pose.translation.vector - centres[2 * k + i]).norm();
+                    prop_assert!(residual <= 1e-11 * scale / skew, "residual {residual} at segment {k}, t = {t}, t₂ = {}", d.t2);
                     prop_assert!(rotation_angle(pose.rotation.quaternion(), &rotations[2 * k + i]) <= 1e-11);
                 }
             }
@@ -79,7 +84,7 @@ proptest! {
                 // the centre is G¹ when the two sides' β agree in sign (a minimiser may
                 // return β ≤ 0 on wild data: reported, and the tangent reverses there)
                 if j.beta.is_some_and(|b| b[0] * b[1] > 0.0) {
-                    prop_assert!(j.center_angle < 1e-9, "centre kinks: {}", j.center_angle);
+                    prop_assert!(j.center_angle < 1e-9 / skew, "centre kinks: {}", j.center_angle);
                 }
                 prop_assert!(j.rotation_g1_residual < 1e-10);
                 if coupling == Coupling::Coupled {
@@ -117,10 +122,14 @@ proptest! {
         let point = Point3::new(px, py, pz);
         for k in 0..m.segment_count() {
             let b = m.bezier(k, point).unwrap();
+            // rounding grows like 1/t₂ or 1/(1 − t₂) on a skewed segment (maths (2))
+            let t2 = m.diagnostics()[k].t2;
+            let skew = t2.min(1.0 - t2);
             for j in 0..=8 {
                 let t = j as f64 / 8.0;
                 let exact = m.point(k as f64 + t, point).unwrap();
-                prop_assert!((b.eval(t) - exact).norm() <= 1e-11 * exact.coords.norm().max(1.0));
+                let difference = (b.eval(t) - exact).norm();
+                prop_assert!(difference <= 1e-11 * exact.coords.norm().max(1.0) / skew, "difference {difference} at segment {k}, t = {t}, t₂ = {t2}");
             }
         }
     }
