@@ -97,15 +97,10 @@ pub(crate) fn box_lines(
     Ok(out)
 }
 
-/// The parameters of the data positions: u = k, k + t₂, and N.
+/// The parameters of the data positions, in either layout (u = k, k + t₂ and N for
+/// triples; u = k for keys).
 pub(crate) fn data_parameters(motion: &RationalMotion) -> Vec<f64> {
-    let mut us = Vec::with_capacity(2 * motion.segment_count() + 1);
-    for (k, d) in motion.diagnostics().iter().enumerate() {
-        us.push(k as f64);
-        us.push(k as f64 + d.t2);
-    }
-    us.push(motion.segment_count() as f64);
-    us
+    motion.key_parameters()
 }
 
 /// At most [`MAX_BOXES`] of `us`, evenly thinned.

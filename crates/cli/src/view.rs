@@ -58,7 +58,6 @@ pub(crate) fn render(
     points: &[[f64; 3]],
     title: &str,
 ) -> Result<String, CliError> {
-    let n = motion.segment_count();
     let segments = motion
         .segments()
         .iter()
@@ -68,12 +67,7 @@ pub(crate) fn render(
             r: s.r().coeffs.to_vec(),
         })
         .collect();
-    let mut keys = Vec::with_capacity(2 * n + 1);
-    for (k, d) in motion.diagnostics().iter().enumerate() {
-        keys.push(k as f64);
-        keys.push(k as f64 + d.t2);
-    }
-    keys.push(n as f64);
+    let keys = motion.key_parameters();
     let half = match size {
         Some(s) => [s[0] / 2.0, s[1] / 2.0, s[2] / 2.0],
         None => {

@@ -677,13 +677,8 @@ fn write_motion(m: &RationalMotion, out: &mut impl Write) -> Result<(), WriteErr
         out.write_all(&text)?;
     }
     out.write_all(b"\n],\"orientations\":[\n")?;
-    let diagnostics = m.diagnostics();
-    let mut keys = Vec::with_capacity(2 * m.segment_count() + 1);
-    for (k, d) in diagnostics.iter().enumerate() {
-        keys.push((2 * k, k as f64));
-        keys.push((2 * k + 1, k as f64 + d.t2));
-    }
-    keys.push((2 * m.segment_count(), m.segment_count() as f64));
+    // position i sits at the i-th key parameter in either layout
+    let keys: Vec<(usize, f64)> = m.key_parameters().into_iter().enumerate().collect();
     for (i, (position, u)) in keys.iter().enumerate() {
         let pose = m.pose(*u)?;
         let q = pose.rotation;

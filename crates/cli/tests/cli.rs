@@ -976,3 +976,72 @@ fn sample_at_given_times_from_a_file_or_standard_input() {
         stderr(&o)
     );
 }
+
+#[test]
+fn key_layout_motions_export_plot_and_view_with_a_key_at_every_position() {
+    // six timed pose-only positions (an even count): the key layout, one segment per interval
+    let d = scratch("keys-export");
+    let keys: Vec<rational_motion::Position> =
+        rational_motion_cli::demo::positions(&[0.0, 0.4, 0.8, 1.2, 1.6, 2.0])
+            .into_iter()
+            .zip([0.0, 0.5, 1.25, 2.0, 3.0, 3.5])
+            .map(|(p, t)| {
+                rational_motion::Position {
+                    velocity: None,
+                    tangent: None,
+                    ..p
+                }
+                .at_time(t)
+            })
+            .collect();
+    let input = d.join("keys.json");
+    std::fs::write(
+        &input,
+        rational_motion::format::positions_to_json(&keys).unwrap(),
+    )
+    .unwrap();
+    let motion = d.join("keys.motion.json");
+    let o = ratmotion(&["fit", p(&input), "-o", p(&motion)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("5 segments through 6 positions (key layout"),
+        "{}",
+        stderr(&o)
+    );
+    // the orientations of the export are the six given ones, at u = 0, 1, …, 5
+    let o = ratmotion(&["export", p(&motion), "--point", "1,0.5,-0.7"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["paths"][0]["pieces"].as_array().unwrap().len(), 5);
+    let orientations = v["motion"]["orientations"].as_array().unwrap();
+    assert_eq!(orientations.len(), 6);
+    for (i, (o, position)) in orientations.iter().zip(&keys).enumerate() {
+        assert_eq!(o["position"], i);
+        assert_eq!(o["u"].as_f64(), Some(i as f64));
+        let q: Vec<f64> = o["quaternion"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        let given = position.rotation.normalize();
+        let dot = (q[0] * given.w + q[1] * given.i + q[2] * given.j + q[3] * given.k).abs();
+        assert!((dot - 1.0).abs() < 1e-12, "{o} against {given:?}");
+    }
+    // the viewer's keys and the plot's data boxes are the six positions too
+    let page = d.join("keys.html");
+    let o = ratmotion(&["view", p(&motion), "-o", p(&page)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let html = std::fs::read_to_string(&page).unwrap();
+    let data = html
+        .split("const DATA = ")
+        .nth(1)
+        .and_then(|rest| rest.split(";\n").next())
+        .unwrap();
+    let v: serde_json::Value = serde_json::from_str(data).unwrap();
+    assert_eq!(v["keys"], serde_json::json!([0.0, 1.0, 2.0, 3.0, 4.0, 5.0]));
+    let svg = d.join("keys.svg");
+    let o = ratmotion(&["plot", p(&motion), "-o", p(&svg)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    svg_is_sub_pixel_and_labels_are_inside(&std::fs::read_to_string(&svg).unwrap());
+}
