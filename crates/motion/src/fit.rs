@@ -123,27 +123,16 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         estimated_tangents: keys.centre_sources.contains(&TangentSource::Estimated),
     };
     let motion = RationalMotion::from_key_parts(segments, keys, info);
-    if !knots.is_timed() {
-        return Ok(motion);
-    }
-    // u = k + (τ − τ_k)/h_k: slopes equal to the secants, so every piece is linear
-    let h = knots.spacing();
-    let n = h.len();
-    let slopes: Vec<[f64; 2]> = (0..=n)
-        .map(|l| {
-            let left = 1.0 / h[l.saturating_sub(1).min(n - 1)];
-            let right = 1.0 / h[l.min(n - 1)];
-            [left, right]
-        })
-        .collect();
-    let values: Vec<f64> = (0..=n).map(|l| l as f64).collect();
-    let map = TimeMap::new(knots.values().to_vec(), values, slopes, Form::Cubic).map_err(|e| {
-        Error::Time {
+    // the time map is the knots' own: the one parametrisation the rotation and the centre
+    // were built on
+    match knots.time_map() {
+        Ok(Some(map)) => Ok(motion.with_time_map(map)),
+        Ok(None) => Ok(motion),
+        Err(e) => Err(Error::Time {
             position: 0,
             reason: format!("no time map through the key times: {e}"),
-        }
-    })?;
-    Ok(motion.with_time_map(map))
+        }),
+    }
 }
 
 /// The key layout's knots ([maths (K1)](crate::maths#eq-k1)): the times, with their timing

@@ -296,7 +296,7 @@ fn key_times(positions: &[Position]) -> Result<Option<KeyTimes>, Error> {
             return Err(Error::Time {
                 position,
                 reason: format!(
-                    "its time {t} is not after the time {} of position {}; times must strictly increase",
+                    "its time {t} is not after the time {} of position {}; times must strictly increase (a log that repeats a timestamp: drop one of the two poses)",
                     times[position - 1],
                     position - 1
                 ),

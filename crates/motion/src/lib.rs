@@ -46,7 +46,8 @@
 //!
 //! - [`Position`] and [`HermiteData`]: input positions (centre, rotation, optional velocity
 //!   data and tangent), validated once;
-//! - [`fit`] with [`FitOptions`] (the [`Method`] with its β or coupling, δ, the mode);
+//! - [`fit`] with [`FitOptions`] (the [`Layout`], the [`Method`] with its β or coupling, δ,
+//!   the mode);
 //! - [`RationalMotion`]: poses ([`RationalMotion::pose`]), body-point paths, velocities,
 //!   batch sampling into a buffer, per-segment [`SegmentDiagnostics`], G¹ diagnostics at
 //!   every junction ([`RationalMotion::junctions`]) and the exact rational Bézier export
@@ -56,9 +57,14 @@
 //!
 //! # Parameter and knots
 //!
-//! A motion through 2N + 1 positions has N segments on $u \in \[0, N\]$; segment $k$
-//! (0-based) interpolates positions $2k, 2k+1, 2k+2$ at $u = k$, $k + t_2^{(k)}$, $k + 1$.
-//! An integer $u = k \ge 1$ is evaluated as the end of segment $k - 1$.
+//! A motion of $N$ segments runs on $u \in \[0, N\]$, in one of two layouts
+//! ([`RationalMotion::layout`]): in the key layout ([maths §12](crate::maths#key-spline)),
+//! the default for pose-only, partial and recorded data, $n \ge 2$ positions give
+//! $N = n - 1$ segments and position $\ell$ lies at $u = \ell$; in the source's triple
+//! layout $2N + 1$ positions give $N$ segments, segment $k$ (0-based) interpolating positions
+//! $2k, 2k+1, 2k+2$ at $u = k$, $k + t_2^{(k)}$, $k + 1$. [`RationalMotion::key_parameters`]
+//! gives every position's $u$ in either. An integer $u = k \ge 1$ is evaluated as the end of
+//! segment $k - 1$.
 
 #![cfg_attr(
     not(test),

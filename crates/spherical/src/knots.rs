@@ -2,6 +2,7 @@
 //! from the sizes of the steps between positions ([maths (K1)](crate::maths#eq-k1)).
 
 use nalgebra::{Quaternion, Vector3};
+use rational_motion_poly::{Form, PolyError, TimeMap};
 use rational_motion_quat::rotation_angle;
 use thiserror::Error;
 
@@ -281,6 +282,32 @@ impl Knots {
     pub fn is_timed(&self) -> bool {
         self.source == KnotSource::Times
     }
+
+    /// With times, the key layout's time map $u(\tau) = k + (\tau - \tau_k)/h_k$ on
+    /// $[\tau_k, \tau_{k+1}]$ ([maths (K1)](crate::maths#eq-k1)): linear on every segment
+    /// (its one-sided slopes at a knot are the two neighbouring $1/h$), so position $\ell$
+    /// sits at $u = \ell$ and every velocity in time is the velocity in $u$ over $h_k$.
+    /// `None` for knots from sizes, which have no time.
+    ///
+    /// # Errors
+    /// [`PolyError`] only if the knots were not increasing, which their constructors rule out.
+    pub fn time_map(&self) -> Result<Option<TimeMap>, PolyError> {
+        if !self.is_timed() {
+            return Ok(None);
+        }
+        let h = &self.spacing;
+        let n = h.len();
+        let slopes: Vec<[f64; 2]> = (0..=n)
+            .map(|l| {
+                [
+                    1.0 / h[l.saturating_sub(1).min(n - 1)],
+                    1.0 / h[l.min(n - 1)],
+                ]
+            })
+            .collect();
+        let values: Vec<f64> = (0..=n).map(|l| l as f64).collect();
+        TimeMap::new(self.values.clone(), values, slopes, Form::Cubic).map(Some)
+    }
 }
 
 /// The default body size: the root-mean-square distance of the centres from their
@@ -323,6 +350,28 @@ mod tests {
             Knots::from_times(&[0.0]),
             Err(KnotError::Count { count: 1 })
         );
+    }
+
+    #[test]
+    fn the_time_map_of_times_is_linear_on_every_segment() {
+        let k = Knots::from_times(&[2.0, 2.5, 4.0, 4.25]).unwrap();
+        let map = k.time_map().unwrap().unwrap();
+        for (tau, u, slope) in [
+            (2.0, 0.0, 2.0),
+            (2.2, 0.4, 2.0),
+            (3.25, 1.5, 1.0 / 1.5),
+            // at a knot, the slope from the left (the unit-knot convention)
+            (4.0, 2.0, 1.0 / 1.5),
+            (4.2, 2.8, 4.0),
+            (4.25, 3.0, 4.0),
+        ] {
+            let (value, derivative) = map.eval(tau);
+            assert!((value - u).abs() < 1e-14, "{tau}: {value}");
+            assert!((derivative - slope).abs() < 1e-12, "{tau}: {derivative}");
+        }
+        let z = UnitQuaternion::identity().into_inner();
+        let sizes = Knots::from_sizes(&[z, z], &[Vector3::zeros(), Vector3::x()], None).unwrap();
+        assert_eq!(sizes.time_map(), Ok(None));
     }
 
     #[test]
