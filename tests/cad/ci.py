@@ -5,8 +5,8 @@ Usage: python ci.py PATH/TO/ratmotion WORKDIR
 
 The motions: the worked example's five positions fitted by default (natural β: every
 junction C1), coupled degree 5, local degree 5 (kinks: the export must say C0), and a
-pose-only motion turning up to 2.5 rad per key (segments split to keep the weights
-positive).
+pose-only motion turning up to 2.5 rad per key, by default (the key layout: every junction
+C1) and in the triple layout (segments split to keep the weights positive).
 """
 
 import json
@@ -61,7 +61,10 @@ def main():
         ("default", five, []),
         ("coupled", five, ["--method", "deg5", "--coupled"]),
         ("local", five, ["--method", "deg5"]),
+        # the default (the key layout): G1, its weights positive here
         ("turning", turning, []),
+        # the triple layout's minimal-energy segments at 2.5 rad steps: weights that need a split
+        ("turning-triples", turning, ["--layout", "triples"]),
     ]
     points = ["0,0,0", "1,0.5,-0.5", "-2,3,1"]
     results = []
@@ -81,9 +84,9 @@ def main():
         splits = sum(path["split_segments"] for path in summary)
         if name == "local" and "C0" not in continuity:
             raise Failure("the local fit's kinks are not reported as C0")
-        if name in ("default", "coupled") and "C0" in continuity:
+        if name in ("default", "coupled", "turning") and "C0" in continuity:
             raise Failure(f"the {name} fit is G1 but the export reports a kink")
-        if name == "turning" and splits == 0:
+        if name == "turning-triples" and splits == 0:
             raise Failure("the large-rotation motion needed no split: the case is not exercised")
         for ext, fmt in (("step", "step"), ("igs", "iges")):
             out = os.path.join(work, f"{name}.{ext}")
