@@ -169,16 +169,15 @@ pub fn replay(data: &[u8]) {
             Mode::Lenient
         })
         .with_delta(f64::from(opts >> 4) / 15.0);
-    if let Ok(positions) = positions_from_json(&text) {
-        if let Ok(d) = HermiteData::new(&positions) {
-            if let Ok(m) = fit(&d, &options) {
-                exercise(&m);
-                writers(&m);
-                let file = m.to_json().expect("a fitted motion has finite numbers");
-                let back = RationalMotion::from_json(&file).expect("own motion files read back");
-                assert!(back == m, "motion file round trip");
-            }
-        }
+    if let Ok(positions) = positions_from_json(&text)
+        && let Ok(d) = HermiteData::new(&positions)
+        && let Ok(m) = fit(&d, &options)
+    {
+        exercise(&m);
+        writers(&m);
+        let file = m.to_json().expect("a fitted motion has finite numbers");
+        let back = RationalMotion::from_json(&file).expect("own motion files read back");
+        assert!(back == m, "motion file round trip");
     }
     if let Ok(m) = RationalMotion::from_json(&text) {
         exercise(&m);

@@ -10,10 +10,10 @@ fn bezier_evaluation_equals_the_motion() {
     let mut datasets = vec![five_positions()];
     for seed in 0..30 {
         let d = SmoothMotion::new(seed).sample_uniform(0.0, 0.4, 9);
-        if let Ok(h) = HermiteData::new(&positions(&d)) {
-            if fit(&h, &FitOptions::DEFAULT).is_ok() {
-                datasets.push(h);
-            }
+        if let Ok(h) = HermiteData::new(&positions(&d))
+            && fit(&h, &FitOptions::DEFAULT).is_ok()
+        {
+            datasets.push(h);
         }
         if datasets.len() >= 6 {
             break;

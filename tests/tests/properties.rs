@@ -178,8 +178,8 @@ proptest! {
     #[test]
     fn garbage_never_panics(p in proptest::collection::vec(garbage_position(), 0..12), method in 0usize..4, coupled in any::<bool>(), strict in any::<bool>(), delta in wild()) {
         let mode = if strict { Mode::Strict } else { Mode::Lenient };
-        if let Ok(data) = HermiteData::new(&p) {
-            if let Ok(m) = fit(&data, &with(method_of(method, coupled)).with_mode(mode).with_delta(delta)) {
+        if let Ok(data) = HermiteData::new(&p)
+            && let Ok(m) = fit(&data, &with(method_of(method, coupled)).with_mode(mode).with_delta(delta)) {
                 for u in m.uniform_parameters(3) {
                     let pose = m.pose(u).unwrap();
                     prop_assert!(pose.translation.vector.iter().all(|x| x.is_finite()));
@@ -188,7 +188,6 @@ proptest! {
                 prop_assert!(m.junctions(&unit_cube()).iter().all(|j| j.worst_corner_angle.is_finite()));
                 let _ = RationalMotion::from_json(&m.to_json().unwrap()).unwrap();
             }
-        }
     }
 
     #[test]

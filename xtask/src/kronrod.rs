@@ -82,7 +82,7 @@ pub(crate) fn compute(n: usize) -> Result<ComputedKronrod, String> {
         kronrod_x[i] = -m;
         kronrod_x[j] = m;
     }
-    if n % 2 == 0 {
+    if n.is_multiple_of(2) {
         kronrod_x[n / 2] = 0.0;
     }
     // merged nodes: K₀ < G₁ < K₁ < … < Gₙ < Kₙ; the Gauss nodes on [0, 1] are taken

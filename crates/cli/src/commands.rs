@@ -288,12 +288,12 @@ fn run_fit(
     output: &Path,
 ) -> Result<Outcome, CliError> {
     let method = method(m, beta, coupled)?;
-    if let Some(b) = body_size {
-        if !(b.is_finite() && b > 0.0) {
-            return Err(CliError::Usage(format!(
-                "--body-size {b}: give a positive length"
-            )));
-        }
+    if let Some(b) = body_size
+        && !(b.is_finite() && b > 0.0)
+    {
+        return Err(CliError::Usage(format!(
+            "--body-size {b}: give a positive length"
+        )));
     }
     let progress = Progress::start("reading the positions");
     let positions = positions_from_json(&read(input)?).map_err(in_file(input))?;

@@ -300,11 +300,11 @@ impl Output {
                 }
             }
         })();
-        if result.is_err() {
-            if let Finish::Rename { tmp, .. } = &self.finish {
-                let _ = std::fs::remove_file(tmp);
-                unregister(tmp);
-            }
+        if result.is_err()
+            && let Finish::Rename { tmp, .. } = &self.finish
+        {
+            let _ = std::fs::remove_file(tmp);
+            unregister(tmp);
         }
         result.map_err(|source| write_error(&shown, source))
     }
@@ -358,13 +358,13 @@ impl Write for Output {
 
 impl Drop for Output {
     fn drop(&mut self) {
-        if let Finish::Rename { tmp, .. } = &self.finish {
-            if self.writer.is_some() {
-                // unfinished: an error or a panic elsewhere; the destination stays as it was
-                self.writer = None;
-                let _ = std::fs::remove_file(tmp);
-                unregister(tmp);
-            }
+        if let Finish::Rename { tmp, .. } = &self.finish
+            && self.writer.is_some()
+        {
+            // unfinished: an error or a panic elsewhere; the destination stays as it was
+            self.writer = None;
+            let _ = std::fs::remove_file(tmp);
+            unregister(tmp);
         }
     }
 }

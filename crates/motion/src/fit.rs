@@ -341,7 +341,7 @@ fn time_map_from(
     let speeds = |l: usize| -> [(f64, f64); 2] {
         let (k, t) = (
             l / 2,
-            if l % 2 == 0 {
+            if l.is_multiple_of(2) {
                 0.0
             } else {
                 values[l] - (l / 2) as f64
@@ -374,10 +374,11 @@ fn time_map_from(
             1.0
         };
         ratios[l] = rho;
-        if let Some(speed) = times.angular_speeds[l] {
-            if speed > 0.0 && left.0 > REST_SPEED * largest {
-                given[l] = Some(speed / left.0);
-            }
+        if let Some(speed) = times.angular_speeds[l]
+            && speed > 0.0
+            && left.0 > REST_SPEED * largest
+        {
+            given[l] = Some(speed / left.0);
         }
     }
     let secant = |a: usize| (values[a + 1] - values[a]) / (times.times[a + 1] - times.times[a]);

@@ -192,7 +192,7 @@ impl TimeMap {
         let (pieces, quintic) = match form {
             Form::Cubic => ((0..n - 1).map(cubic).collect(), Vec::new()),
             Form::QuinticSpans => {
-                if n % 2 == 0 {
+                if n.is_multiple_of(2) {
                     return Err(bad(format!(
                         "a map by spans of three points needs an odd number of points, not {n}"
                     )));

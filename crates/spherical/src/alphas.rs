@@ -195,10 +195,8 @@ impl Alphas {
             norms[c] = raw[c].norm();
         }
         let moderate = amax.iter().all(|m| *m > 1e-60 && *m < 1e60);
-        if moderate {
-            if let Some(alphas) = Self::in_f64(&raw, &norms, &[1.0; 6]) {
-                return alphas;
-            }
+        if moderate && let Some(alphas) = Self::in_f64(&raw, &norms, &[1.0; 6]) {
+            return alphas;
         }
         // Exact power-of-two scaling, then f64 (extreme sizes) or double-double minors.
         let mut scale = [1.0; 6];

@@ -628,14 +628,14 @@ fn finish(run: &Run, p: &Problem, x: &[f64]) -> Result<Vec<Solved>, Infeasible> 
     let mut backwards = Vec::new();
     for j in 0..=n {
         for side in 0..2 {
-            if let Some(i) = p.layout.phi[j][side] {
-                if !(x[i] > 0.0) {
-                    backwards.push(Backward {
-                        knot: j,
-                        side,
-                        phi: x[i],
-                    });
-                }
+            if let Some(i) = p.layout.phi[j][side]
+                && !(x[i] > 0.0)
+            {
+                backwards.push(Backward {
+                    knot: j,
+                    side,
+                    phi: x[i],
+                });
             }
         }
     }

@@ -195,7 +195,7 @@ impl SphericalSpline {
         let n = keys.segment_count();
         let rotations = keys.rotations();
         let count = rotations.len();
-        if count < 3 || count % 2 == 0 {
+        if count < 3 || count.is_multiple_of(2) {
             return Err(SphericalError {
                 segment: n.saturating_sub(1),
                 error: SegmentError::EvenCount { count },
@@ -235,15 +235,11 @@ impl SphericalSpline {
             };
             match solved {
                 Ok(seg) if all_given => {
-                    if mode == Mode::Strict {
-                        if let Some((condition, value)) =
+                    if mode == Mode::Strict
+                        && let Some((condition, value)) =
                             seg.admissibility().and_then(|a| a.failures().next())
-                        {
-                            return Err(in_segment(SegmentError::Inadmissible {
-                                condition,
-                                value,
-                            }));
-                        }
+                    {
+                        return Err(in_segment(SegmentError::Inadmissible { condition, value }));
                     }
                     Ok(Some(seg))
                 }
@@ -359,11 +355,11 @@ impl SphericalSpline {
         // a knot shared by a closed-form and a chosen segment keeps the estimate
         for k in 1..segments.len() {
             let p = 2 * k;
-            if segments[k - 1].is_closed_form() || segments[k].is_closed_form() {
-                if let Known::Estimated(u) = known[p] {
-                    velocities[p] = u;
-                    sources[p] = VelocitySource::Estimated;
-                }
+            if (segments[k - 1].is_closed_form() || segments[k].is_closed_form())
+                && let Known::Estimated(u) = known[p]
+            {
+                velocities[p] = u;
+                sources[p] = VelocitySource::Estimated;
             }
         }
         Ok(Self {
