@@ -16,7 +16,7 @@ use std::hint::black_box;
 fn input(d: &Samples) -> SegmentInput {
     let (q, u) = d.segment_quaternions(0);
     let s = SphericalSegment::solve(&q, &u).unwrap();
-    SegmentInput::new(&s, d.segment_centres(0), d.segment_tangents(0))
+    SegmentInput::new(&s, d.segment_centers(0), d.segment_tangents(0))
 }
 
 fn segment(c: &mut Criterion) {

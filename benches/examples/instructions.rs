@@ -31,7 +31,7 @@ fn main() {
             let d = HelicalMotion::new(SEED).sample_uniform(SPACING, 3);
             let (q, u) = d.segment_quaternions(0);
             let s = SphericalSegment::solve(&q, &u).unwrap();
-            let input = SegmentInput::new(&s, d.segment_centres(0), d.segment_tangents(0));
+            let input = SegmentInput::new(&s, d.segment_centers(0), d.segment_tangents(0));
             let settings = Settings::new(0.5, QUADRATURE_TOLERANCE).unwrap();
             for _ in 0..n {
                 black_box(

@@ -2,6 +2,7 @@
 //! and the replay of recorded crash inputs (`tests/tests/fuzz_regressions.rs`).
 
 use nalgebra::Point3;
+use rational_motion::cad::LengthUnit;
 use rational_motion::format::positions_from_json;
 use rational_motion::{
     Coupling, FitOptions, HermiteData, Method, Mode, RationalMotion, box_corners, fit,
@@ -112,7 +113,7 @@ pub fn writers(m: &RationalMotion) {
     let mut export = Vec::new();
     for format in [ExportFormat::Json, ExportFormat::Nurbs] {
         export.clear();
-        if write_export(m, &[point], format, "mm", &mut export).is_ok() {
+        if write_export(m, &[point], format, LengthUnit::Millimetre, &mut export).is_ok() {
             let value: serde_json::Value =
                 serde_json::from_slice(&export).expect("the export is JSON");
             assert!(!has_null(&value), "null in the export");
@@ -120,7 +121,7 @@ pub fn writers(m: &RationalMotion) {
     }
     for format in [ExportFormat::Step, ExportFormat::Iges] {
         export.clear();
-        if write_export(m, &[point], format, "mm", &mut export).is_ok() {
+        if write_export(m, &[point], format, LengthUnit::Millimetre, &mut export).is_ok() {
             let text = std::str::from_utf8(&export).expect("CAD files are text");
             assert!(
                 !text.contains("inf") && !text.contains("NaN"),

@@ -40,7 +40,7 @@ fn single_segment_solves_allocate_nothing() {
     let (q, u) = d.segment_quaternions(0);
     let (qc, uc) = spec::close_positions().segment_quaternions(0);
     let seg = SphericalSegment::solve(&q, &u).unwrap();
-    let input = SegmentInput::new(&seg, d.segment_centres(0), d.segment_tangents(0));
+    let input = SegmentInput::new(&seg, d.segment_centers(0), d.segment_tangents(0));
     let settings = Settings::new(0.5, rational_motion_translation::QUADRATURE_TOLERANCE).unwrap();
     let info = measure(|| {
         std::hint::black_box(SphericalSegment::solve(&q, &u).unwrap());

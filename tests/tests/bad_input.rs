@@ -8,7 +8,7 @@ use rational_motion::poly::OutOfRange;
 use rational_motion::spherical::{
     AdmissibilityCondition, KeyError, SegmentError, SphericalError, VelocitySource,
 };
-use rational_motion::translation::{CentreKeyError, OptionsError, TranslationError};
+use rational_motion::translation::{CenterKeyError, OptionsError, TranslationError};
 use rational_motion::{
     Coupling, Error, FitOptions, HermiteData, Layout, Method, Mode, Position, RationalMotion,
     Velocity, fit,
@@ -70,7 +70,7 @@ fn nan_or_infinite_coordinates_anywhere() {
     let cases: [(Edit, Error, &str); 4] = [
         (
             Box::new(|p| p[2].center.z = f64::NAN),
-            Error::Centres(CentreKeyError::NonFiniteCentre { position: 2 }),
+            Error::Centres(CenterKeyError::NonFiniteCenter { position: 2 }),
             "position 2: the center is not finite",
         ),
         (
@@ -80,7 +80,7 @@ fn nan_or_infinite_coordinates_anywhere() {
         ),
         (
             Box::new(|p| p[4].tangent = Some(Vector3::new(f64::NEG_INFINITY, 0.0, 1.0))),
-            Error::Centres(CentreKeyError::NonFiniteTangent { position: 4 }),
+            Error::Centres(CenterKeyError::NonFiniteTangent { position: 4 }),
             "position 4: the tangent is not finite",
         ),
         (

@@ -18,9 +18,9 @@ use rational_motion_tests::positions;
 /// data's size), rotations (angle), tangent directions (angle; where β > 0).
 fn residual(m: &RationalMotion, d: &HermiteData) -> f64 {
     let (centres, rotations, tangents) = (
-        d.centres().centres(),
+        d.centers().centers(),
         d.rotations().rotations(),
-        d.centres().tangents(),
+        d.centers().tangents(),
     );
     let scale = centres
         .iter()

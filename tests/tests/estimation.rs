@@ -11,7 +11,7 @@ fn pose_only_waypoints_fit_and_pass_through_the_data() {
     // 17 poses of the worked example's curve, no derivatives
     let s: Vec<f64> = (0..=16).map(|i| i as f64 / 8.0).collect();
     let data = HermiteData::new(&poses(&spec::sample(&s))).unwrap();
-    assert!(data.rotations().pose_only() && data.centres().estimated());
+    assert!(data.rotations().pose_only() && data.centers().estimated());
     let motion = fit(&data, &FitOptions::DEFAULT).unwrap();
     assert!(motion.info().estimated_velocities && motion.info().estimated_tangents);
     for (k, d) in motion.diagnostics().iter().enumerate() {

@@ -26,7 +26,7 @@ fn the_motion_passes_through_the_data() {
             for (i, t) in [0.0, d.t2, 1.0].into_iter().enumerate() {
                 let p = 2 * k + i;
                 let pose = m.pose(k as f64 + t).unwrap();
-                assert!((pose.translation.vector - data.centres().centres()[p]).norm() < 1e-12);
+                assert!((pose.translation.vector - data.centers().centers()[p]).norm() < 1e-12);
                 let q = UnitQuaternion::from_quaternion(data.rotations().rotations()[p]);
                 assert!(pose.rotation.angle_to(&q) < 1e-13);
                 let (r, c) = m.rotation_translation(k as f64 + t).unwrap();

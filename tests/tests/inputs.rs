@@ -4,7 +4,7 @@
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use rational_motion::quat::{angular_velocity_body, angular_velocity_fixed};
 use rational_motion::spherical::KeyError;
-use rational_motion::translation::CentreKeyError;
+use rational_motion::translation::CenterKeyError;
 use rational_motion::{Error, HermiteData, Position, Velocity};
 use rational_motion_tests::{given_velocities, spec_positions};
 
@@ -66,7 +66,7 @@ fn raw_quaternions_are_normalised_with_their_velocities() {
         assert!((a.rotations().rotations()[i] - b.rotations().rotations()[i]).norm() < 1e-15);
         assert!((given_velocities(&a)[i] - given_velocities(&b)[i]).norm() < 1e-15);
         assert!(
-            (a.centres().tangents()[i].vector() - b.centres().tangents()[i].vector()).norm()
+            (a.centers().tangents()[i].vector() - b.centers().tangents()[i].vector()).norm()
                 < 1e-15
         );
     }
@@ -109,7 +109,7 @@ fn bad_inputs_name_the_position() {
     );
     assert_eq!(
         err(|p| p[2].center.x = f64::NAN),
-        Error::Centres(CentreKeyError::NonFiniteCentre { position: 2 })
+        Error::Centres(CenterKeyError::NonFiniteCenter { position: 2 })
     );
     assert_eq!(
         err(|p| p[3].rotation.j = f64::INFINITY),
@@ -144,7 +144,7 @@ fn bad_inputs_name_the_position() {
     }
     assert_eq!(
         err(|p| p[2].tangent = Some(Vector3::new(1.0, f64::NAN, 0.0))),
-        Error::Centres(CentreKeyError::NonFiniteTangent { position: 2 })
+        Error::Centres(CenterKeyError::NonFiniteTangent { position: 2 })
     );
     assert_eq!(
         err(|p| p[2].rotation = Quaternion::new(0.0, 0.0, 0.0, 0.0)),
@@ -168,14 +168,14 @@ fn partial_derivative_data_and_rests_are_accepted() {
     assert_eq!(d.rotations().given(3), None);
     assert!(d.rotations().estimate(3).is_some() && !d.rotations().pose_only());
     use rational_motion::translation::{Tangent, TangentSource};
-    assert_eq!(d.centres().sources()[0], TangentSource::Estimated);
-    assert_eq!(d.centres().tangents()[1], Tangent::Rest);
-    assert_eq!(d.centres().sources()[1], TangentSource::Given);
+    assert_eq!(d.centers().sources()[0], TangentSource::Estimated);
+    assert_eq!(d.centers().tangents()[1], Tangent::Rest);
+    assert_eq!(d.centers().sources()[1], TangentSource::Given);
     // the estimate at 0 is close to the true tangent of the worked example (a one-sided
     // five-point stencil at spacing ½: 0.065 rad)
-    let angle = d.centres().tangents()[0]
+    let angle = d.centers().tangents()[0]
         .vector()
-        .angle(&full.centres().tangents()[0].vector());
+        .angle(&full.centers().tangents()[0].vector());
     assert!(angle < 0.1, "{angle}");
     // repeated centres and rotations are rests, not errors
     let mut p = five();
@@ -187,7 +187,7 @@ fn partial_derivative_data_and_rests_are_accepted() {
     p[1].rotation = p[0].rotation;
     let d = HermiteData::new(&p).unwrap();
     let rests: Vec<bool> = d
-        .centres()
+        .centers()
         .tangents()
         .iter()
         .map(Tangent::is_rest)

@@ -203,7 +203,7 @@ fn given_velocities_are_met_with_their_magnitude_or_refused_naming_the_position(
     let mut reversed = k.clone();
     reversed[12].linear_velocity = reversed[12].linear_velocity.map(|v| -v);
     let e = fit(&HermiteData::new(&reversed).unwrap(), &FitOptions::DEFAULT).unwrap_err();
-    assert!(matches!(e, Error::KeyCentre(_)), "{e:?}");
+    assert!(matches!(e, Error::KeyCenter(_)), "{e:?}");
     assert!(
         e.to_string()
             .starts_with("position 12: the given linear velocity points 180° away"),

@@ -63,7 +63,7 @@ proptest! {
     #[test]
     fn interpolation_and_g1(p in admissible(), deg6 in any::<bool>(), delta in 0.0f64..=1.0) {
         let data = HermiteData::new(&p).unwrap();
-        let (centres, rotations) = (data.centres().centres(), data.rotations().rotations());
+        let (centres, rotations) = (data.centers().centers(), data.rotations().rotations());
         let scale = centres.iter().map(|c| c.norm()).fold(1.0, f64::max);
         for coupling in [Coupling::Local, Coupling::Coupled] {
             let method = if deg6 { Method::Degree6(coupling) } else { Method::Degree5(coupling) };

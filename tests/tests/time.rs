@@ -291,7 +291,7 @@ fn beta_from_the_speeds_is_a_named_method() {
     .unwrap();
     let e = rational_motion::translation::fit(
         &spline,
-        data.centres(),
+        data.centers(),
         &FitOptions::DEFAULT.with_method(Method::Speeds(None)),
     )
     .unwrap_err();

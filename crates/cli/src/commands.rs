@@ -9,6 +9,7 @@ use crate::writers::{
     ExportFormat, SampleRows, WriteError, write_export, write_samples, write_samples_with,
 };
 use crate::{Command, ExportFormatArg, FrameArg, LayoutArg, MethodArg, Outcome, UnitArg};
+use rational_motion::cad::LengthUnit;
 use rational_motion::format::positions_from_json;
 use rational_motion::nalgebra::Point3;
 use rational_motion::poly::nurbs::KnotContinuity;
@@ -658,8 +659,8 @@ fn run_export(
         ExportFormatArg::Iges => ExportFormat::Iges,
     };
     let units = match units {
-        UnitArg::Mm => "mm",
-        UnitArg::M => "m",
+        UnitArg::Mm => LengthUnit::Millimetre,
+        UnitArg::M => LengthUnit::Metre,
     };
     write_export(&m, &points, format, units, &mut out)
         .map_err(|e| writer_error(e, &shown, path))?;

@@ -18,6 +18,7 @@
 //! ```
 
 use rational_motion::RationalMotion;
+use rational_motion::cad::LengthUnit;
 use rational_motion::nalgebra::Point3;
 use serde::Serialize;
 use std::io::Write;
@@ -388,11 +389,11 @@ pub const EXPORT_FORMAT: &str = "rational-motion-export";
 pub const EXPORT_VERSION: u32 = 2;
 
 #[derive(Serialize)]
-struct ExportHeader<'a> {
+struct ExportHeader {
     format: &'static str,
     version: u32,
     kind: &'static str,
-    units: &'a str,
+    units: &'static str,
     fit: FitRecord,
     degree: usize,
     note: &'static str,
@@ -482,8 +483,8 @@ fn finite_or_far(
     }
 }
 
-/// Writes the paths of `points` in `format` (`units` names the coordinates' length unit:
-/// `"mm"` or `"m"` for STEP and IGES, any label for JSON).
+/// Writes the paths of `points` in `format`; `unit` is the coordinates' length unit (STEP
+/// and IGES declare it, the JSON header names it `"mm"` or `"m"`).
 ///
 /// JSON and NURBS JSON are streamed: the header, then one piece or one path per line.
 ///
@@ -494,7 +495,7 @@ pub fn write_export(
     m: &RationalMotion,
     points: &[Point3<f64>],
     format: ExportFormat,
-    units: &str,
+    unit: LengthUnit,
     out: &mut impl Write,
 ) -> Result<(), WriteError> {
     let info = m.info();
@@ -510,11 +511,6 @@ pub fn write_export(
             for p in points {
                 paths.push(nurbs_of(m, p)?);
             }
-            let unit = if units == "m" {
-                rational_motion::cad::LengthUnit::Metre
-            } else {
-                rational_motion::cad::LengthUnit::Millimetre
-            };
             let options = rational_motion::cad::CadOptions::DEFAULT.with_unit(unit);
             let text = if format == ExportFormat::Step {
                 rational_motion::cad::step(&paths, &options)
@@ -530,7 +526,7 @@ pub fn write_export(
                 format: EXPORT_FORMAT,
                 version: EXPORT_VERSION,
                 kind: if bezier { "bezier" } else { "nurbs" },
-                units,
+                units: unit.symbol(),
                 fit,
                 degree: 6,
                 note: if bezier { BEZIER_NOTE } else { NURBS_NOTE },
@@ -634,7 +630,7 @@ fn nurbs_path(m: &RationalMotion, p: &Point3<f64>) -> Result<NurbsOut, WriteErro
 }
 
 /// The header object without its closing brace, so that arrays can follow.
-fn header_open(header: &ExportHeader<'_>) -> Result<Vec<u8>, WriteError> {
+fn header_open(header: &ExportHeader) -> Result<Vec<u8>, WriteError> {
     let head = serde_json::to_string(header).map_err(std::io::Error::other)?;
     let mut text = Vec::with_capacity(4096);
     text.extend_from_slice(head.trim_end_matches('}').as_bytes());

@@ -492,7 +492,10 @@ fn export_and_plot() {
     let poles = paths[0]["poles"].as_array().unwrap().len();
     assert_eq!(knots, poles + 7);
     // STEP and IGES to files, with the summary on standard error
-    for (format, head) in [("step", "ISO-10303-21;"), ("iges", "body-point paths")] {
+    for (format, head, unit) in [
+        ("step", "ISO-10303-21;", "SI_UNIT($,.METRE.)"),
+        ("iges", "body-point paths", ",6,1HM,"),
+    ] {
         let out = d.join(format!("paths.{format}"));
         let o = ratmotion(&[
             "export",
@@ -514,6 +517,8 @@ fn export_and_plot() {
         );
         let text = std::fs::read_to_string(&out).unwrap();
         assert!(text.starts_with(head), "{format}");
+        // `--units m` reaches the file: metres declared, not the default millimetres
+        assert!(text.contains(unit), "{format}: no {unit}");
     }
     let svg = d.join("fig.svg");
     let o = ratmotion(&["plot", p(&m), "-o", p(&svg)]);

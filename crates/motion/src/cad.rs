@@ -34,6 +34,17 @@ pub enum LengthUnit {
     Metre,
 }
 
+impl LengthUnit {
+    /// The unit's SI symbol: `"mm"` or `"m"`.
+    #[must_use]
+    pub const fn symbol(self) -> &'static str {
+        match self {
+            Self::Millimetre => "mm",
+            Self::Metre => "m",
+        }
+    }
+}
+
 /// Options of the CAD writers.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]

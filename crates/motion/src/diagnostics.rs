@@ -8,13 +8,14 @@ use rational_motion_translation::{Energy, TangentSource, TranslationalSegment};
 /// What the key layout's fit found ([maths §12](crate::maths#key-spline)): one record for
 /// the whole motion, since its segments share one spline.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct KeyDiagnostics {
     /// Where each position's rotational velocity comes from: given, a rest (given as zero,
     /// or next to a repeated rotation), or estimated (the spline's own slope).
     pub rotation_sources: Vec<VelocitySource>,
     /// Where each position's centre velocity comes from: given (a linear velocity or a
     /// tangent), a rest, or estimated.
-    pub centre_sources: Vec<TangentSource>,
+    pub center_sources: Vec<TangentSource>,
     /// The secant weights $w$ of the rotation's first and last end conditions (0:
     /// not-a-knot, 1: the secant; [maths (K3)](crate::maths#eq-k3)).
     pub secant_weights: [f64; 2],
@@ -24,6 +25,7 @@ pub struct KeyDiagnostics {
 
 /// What the construction found on one segment.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct SegmentDiagnostics {
     /// The parameter of the middle position, [(3)](crate::maths#eq-3).
     pub t2: f64,
@@ -122,6 +124,7 @@ pub(crate) fn cubic_velocities(
 /// report (the body point as `[x, y, z]`); it is not part of any file format.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[non_exhaustive]
 pub struct JunctionDiagnostics {
     /// The position at the junction: $k + 1$ between segments $k$ and $k + 1$ in the key
     /// layout, $2k + 2$ in the triple layout.

@@ -1,6 +1,6 @@
 use rational_motion_poly::OutOfRange;
 use rational_motion_spherical::{KeyError, KeySplineError, KnotError, SphericalError};
-use rational_motion_translation::{CentreKeyError, CentreSplineError, TranslationError};
+use rational_motion_translation::{CenterKeyError, CenterSplineError, TranslationError};
 use thiserror::Error;
 
 /// Errors of the facade: the layers' errors, evaluation and files. Positions and segments
@@ -14,7 +14,7 @@ pub enum Error {
     Rotations(#[from] KeyError),
     /// The centres or tangents of the input were refused.
     #[error(transparent)]
-    Centres(#[from] CentreKeyError),
+    Centres(#[from] CenterKeyError),
     /// The spherical solver refused a segment.
     #[error(transparent)]
     Spherical(#[from] SphericalError),
@@ -29,7 +29,7 @@ pub enum Error {
     KeyRotation(#[from] KeySplineError),
     /// The key layout's centre refused the data.
     #[error(transparent)]
-    KeyCentre(#[from] CentreSplineError),
+    KeyCenter(#[from] CenterSplineError),
     /// Options that do not go together (a method defined on triples with the key layout).
     #[error("{0}")]
     Options(String),

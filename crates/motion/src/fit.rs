@@ -8,10 +8,11 @@ use crate::{
 use rational_motion_poly::{Form, MONOTONE_LIMIT, TimeMap};
 use rational_motion_quat::angular_velocity_fixed;
 use rational_motion_spherical::{KeySpline, Knots, Spacing, SphericalSpline, VelocitySource};
-use rational_motion_translation::{CentreKeys, CentreSpline, Frame, Method, TangentSource};
+use rational_motion_translation::{CenterKeys, CenterSpline, Frame, Method, TangentSource};
 
 /// How a motion was made: everything needed to reproduce it from its data.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct FitInfo {
     /// How the segments lie over the positions ([`Layout::Keys`] or [`Layout::Triples`],
     /// never [`Layout::Auto`]).
@@ -40,7 +41,7 @@ pub struct FitInfo {
 /// and the count is odd, or where the method is one of the source's).
 ///
 /// # Errors
-/// In the key layout [`Error::Knots`], [`Error::KeyRotation`] and [`Error::KeyCentre`]
+/// In the key layout [`Error::Knots`], [`Error::KeyRotation`] and [`Error::KeyCenter`]
 /// (given velocities against the keys, a turn of nearly 180° between two keys), each naming
 /// the position or segment. In the triple layout [`Error::Spherical`] (vanishing
 /// determinants, $t_2 \notin (0,1)$, $\lambda_2 \le 0$, an even count, inadmissible data
@@ -66,8 +67,8 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         // key layout's test refuses it, naming the position (maths (K4))
         let knots = knots(data, options)?;
         KeySpline::check_velocities(data.rotations(), &knots)?;
-        let centres = CentreKeys::new(data.centres().centres(), data.given_tangents())?;
-        CentreSpline::check_velocities(&centres, given_linear(data, &knots), &knots)?;
+        let centres = CenterKeys::new(data.centers().centers(), data.given_tangents())?;
+        CenterSpline::check_velocities(&centres, given_linear(data, &knots), &knots)?;
     }
     if options.layout == Layout::Auto && layout == Layout::Triples && !triples_method {
         // the source's case whose closed form has no admissible solution somewhere (a
@@ -98,9 +99,9 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         .settings()
         .map_err(|e| Error::TranslationalPart(e.into()))?;
     let rotation = KeySpline::fit(rotations, &knots)?;
-    let centres = CentreKeys::new(data.centres().centres(), data.given_tangents())?;
+    let centres = CenterKeys::new(data.centers().centers(), data.given_tangents())?;
     let velocities = given_linear(data, &knots);
-    let centre = CentreSpline::fit(&centres, velocities, &knots, rotation.segments())?;
+    let centre = CenterSpline::fit(&centres, velocities, &knots, rotation.segments())?;
     let segments: Vec<MotionSegment> = rotation
         .segments()
         .iter()
@@ -109,7 +110,7 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         .collect();
     let keys = KeyDiagnostics {
         rotation_sources: rotation.sources().to_vec(),
-        centre_sources: centre.sources().to_vec(),
+        center_sources: centre.sources().to_vec(),
         secant_weights: rotation.secant_weights(),
         knots: knots.source(),
     };
@@ -120,7 +121,7 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         frame: options.frame,
         flipped: rotations.flipped().to_vec(),
         estimated_velocities: keys.rotation_sources.contains(&VelocitySource::Estimated),
-        estimated_tangents: keys.centre_sources.contains(&TangentSource::Estimated),
+        estimated_tangents: keys.center_sources.contains(&TangentSource::Estimated),
     };
     let motion = RationalMotion::from_key_parts(segments, keys, info);
     // the time map is the knots' own: the one parametrisation the rotation and the centre
@@ -138,7 +139,7 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
 /// The key layout's knots ([maths (K1)](crate::maths#eq-k1)): the times, with their timing
 /// glitches (K6), or the step sizes.
 fn knots(data: &HermiteData, options: &FitOptions) -> Result<Knots, Error> {
-    let (rotations, centres) = (data.rotations().rotations(), data.centres().centres());
+    let (rotations, centres) = (data.rotations().rotations(), data.centers().centers());
     Ok(match data.times() {
         Some(t) => Knots::from_times_and_poses(&t.times, rotations, centres, options.body_size)?,
         None => Knots::from_sizes(rotations, centres, options.body_size)?,
@@ -177,7 +178,7 @@ fn triple_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion
         {
             speeds_fit(&spline, data, times, options)?
         }
-        _ => rational_motion_translation::fit(&spline, data.centres(), options)?,
+        _ => rational_motion_translation::fit(&spline, data.centers(), options)?,
     };
     let mut segments = Vec::with_capacity(spline.segment_count());
     let mut diagnostics = Vec::with_capacity(spline.segment_count());
@@ -216,7 +217,7 @@ fn triple_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion
             frame: options.frame,
             flipped: data.rotations().flipped().to_vec(),
             estimated_velocities: sources.iter().any(|s| *s != VelocitySource::Given),
-            estimated_tangents: data.centres().estimated(),
+            estimated_tangents: data.centers().estimated(),
         },
     );
     match data.times() {
@@ -242,7 +243,7 @@ fn speeds_fit(
     let map = time_map_from_spline(spline, times)?;
     let natural = rational_motion_translation::fit(
         spline,
-        data.centres(),
+        data.centers(),
         &options.clone().with_method(Method::Natural),
     )?;
     let n = spline.segment_count();
@@ -276,7 +277,7 @@ fn speeds_fit(
     let fixed = options.clone().with_method(Method::Speeds(Some(betas)));
     Ok(rational_motion_translation::fit(
         spline,
-        data.centres(),
+        data.centers(),
         &fixed,
     )?)
 }
@@ -432,5 +433,5 @@ fn time_map_from(
 /// The interval sizes of the spherical part's minimal-energy segments: rotation angles, with
 /// the centre's steps where the rotation barely moves ([`Spacing`]).
 fn spacing(data: &HermiteData) -> Spacing {
-    Spacing::of_motion(data.rotations().rotations(), data.centres().centres())
+    Spacing::of_motion(data.rotations().rotations(), data.centers().centers())
 }

@@ -315,8 +315,10 @@ struct KeysFile {
     body_size: Option<f64>,
     /// Per position: `given`, `estimated` or `rest`.
     rotation_sources: Vec<SourceFile>,
-    /// Per position: `given`, `estimated` or `rest`.
-    centre_sources: Vec<SourceFile>,
+    /// Per position: `given`, `estimated` or `rest` (the file keeps the spelling of its
+    /// version 3).
+    #[serde(rename = "centre_sources")]
+    center_sources: Vec<SourceFile>,
     secant_weights: [f64; 2],
 }
 
@@ -674,7 +676,7 @@ impl RationalMotion {
                 knots: knots.to_string(),
                 body_size,
                 rotation_sources: k.rotation_sources.iter().map(|s| (*s).into()).collect(),
-                centre_sources: k.centre_sources.iter().map(|s| (*s).into()).collect(),
+                center_sources: k.center_sources.iter().map(|s| (*s).into()).collect(),
                 secant_weights: k.secant_weights,
             };
             text.push_str(&format!(
@@ -865,12 +867,12 @@ impl RationalMotion {
                     }
                     _ => return Err(bad),
                 };
-                let centre_sources: Option<Vec<TangentSource>> =
-                    k.centre_sources.iter().map(|s| s.tangent()).collect();
-                let (Some(centre_sources), true, true) = (
-                    centre_sources,
+                let center_sources: Option<Vec<TangentSource>> =
+                    k.center_sources.iter().map(|s| s.tangent()).collect();
+                let (Some(center_sources), true, true) = (
+                    center_sources,
                     k.rotation_sources.len() == n + 1,
-                    k.centre_sources.len() == n + 1
+                    k.center_sources.len() == n + 1
                         && k.secant_weights.iter().all(|w| (0.0..=1.0).contains(w)),
                 ) else {
                     return Err(bad);
@@ -883,7 +885,7 @@ impl RationalMotion {
                 }
                 let keys = KeyDiagnostics {
                     rotation_sources: k.rotation_sources.into_iter().map(Into::into).collect(),
-                    centre_sources,
+                    center_sources,
                     secant_weights: k.secant_weights,
                     knots,
                 };

@@ -3,7 +3,7 @@
 use crate::Error;
 use nalgebra::{Isometry3, Quaternion, UnitQuaternion, Vector3};
 use rational_motion_spherical::{RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, Velocity};
-use rational_motion_translation::{CentreKeys, REST_STEP};
+use rational_motion_translation::{CenterKeys, REST_STEP};
 
 /// One position of the body: a centre, a rotation, and optionally the derivative data (a
 /// rotational velocity and a centre tangent). Lengths of the derivative data do not matter
@@ -52,36 +52,42 @@ impl Position {
     }
 
     /// With a linear velocity of the centre per time unit (needs a time).
+    #[must_use]
     pub fn with_linear_velocity(mut self, v: Vector3<f64>) -> Self {
         self.linear_velocity = Some(v);
         self
     }
 
     /// At this time.
+    #[must_use]
     pub fn at_time(mut self, time: f64) -> Self {
         self.time = Some(time);
         self
     }
 
     /// With a velocity quaternion.
+    #[must_use]
     pub fn with_velocity_quaternion(mut self, u: Quaternion<f64>) -> Self {
         self.velocity = Some(Velocity::Quaternion(u));
         self
     }
 
     /// With an angular velocity in the fixed frame.
+    #[must_use]
     pub fn with_angular_velocity(mut self, omega: Vector3<f64>) -> Self {
         self.velocity = Some(Velocity::Fixed(omega));
         self
     }
 
     /// With an angular velocity in the body frame.
+    #[must_use]
     pub fn with_angular_velocity_body(mut self, omega: Vector3<f64>) -> Self {
         self.velocity = Some(Velocity::Body(omega));
         self
     }
 
     /// With a centre tangent.
+    #[must_use]
     pub fn with_tangent(mut self, tangent: Vector3<f64>) -> Self {
         self.tangent = Some(tangent);
         self
@@ -105,7 +111,7 @@ impl From<Isometry3<f64>> for Position {
 #[derive(Debug, Clone, PartialEq)]
 pub struct HermiteData {
     rotations: RotationKeys,
-    centres: CentreKeys,
+    centres: CenterKeys,
     /// Key times and the given angular speeds per time unit, when the positions have times.
     times: Option<KeyTimes>,
     /// The centre data as given, per position: the linear velocity (with times) and the
@@ -118,6 +124,7 @@ pub struct HermiteData {
 /// The key times of timed data, and the angular speed $\lvert\omega\rvert$ per time unit
 /// where a velocity was given.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct KeyTimes {
     /// $\tau_\ell$, strictly increasing.
     pub times: Vec<f64>,
@@ -138,7 +145,7 @@ impl HermiteData {
     /// Validates and prepares positions: the rotational data by
     /// [`RotationKeys::new`] (at least two positions, finiteness, normalisation, sign alignment,
     /// velocity estimates for pose-only rotations), the centres and tangents by
-    /// [`CentreKeys::new`] (finiteness, normalisation, tangent estimates when none is
+    /// [`CenterKeys::new`] (finiteness, normalisation, tangent estimates when none is
     /// given).
     ///
     /// # Errors
@@ -177,7 +184,7 @@ impl HermiteData {
                 })
             })
             .collect();
-        let centres = CentreKeys::new(&centres, &tangents)?;
+        let centres = CenterKeys::new(&centres, &tangents)?;
         Ok(Self {
             rotations,
             centres,
@@ -220,7 +227,7 @@ impl HermiteData {
     }
 
     /// The centre keys.
-    pub fn centres(&self) -> &CentreKeys {
+    pub fn centers(&self) -> &CenterKeys {
         &self.centres
     }
 }

@@ -111,6 +111,7 @@ impl DoubleDouble {
     /// is larger than that of `+`, but for determinants it is the absolute error that
     /// matters, and this costs half as much.
     #[inline]
+    #[must_use]
     pub fn sloppy_add(self, o: Self) -> Self {
         let s = two_sum(self.hi, o.hi);
         fast_two_sum(s.hi, s.lo + self.lo + o.lo)

@@ -92,6 +92,7 @@ impl<const C: usize, T: Coefficient> Poly<C, T> {
     }
 
     /// The derivative $p'$, with the same capacity (its top coefficient is zero).
+    #[must_use]
     pub fn derivative(&self) -> Self {
         let mut out = Self::zero();
         for k in 1..C {
@@ -118,6 +119,7 @@ impl<const C: usize, T: Coefficient> Poly<C, T> {
     }
 
     /// The polynomial $t \mapsto p(a + (b - a)t)$: $p$ on $\[a, b\]$ reparametrised to $\[0, 1\]$.
+    #[must_use]
     pub fn reparametrize(&self, a: f64, b: f64) -> Self {
         // Horner in the polynomial ring: p(a + h t) = (...(c_n (a + h t) + c_{n-1})(a + h t) ...).
         let h = b - a;

@@ -75,7 +75,7 @@ impl Samples {
     ///
     /// # Panics
     /// When fewer than `first + 3` positions were sampled.
-    pub fn segment_centres(&self, first: usize) -> [Vector3<f64>; 3] {
+    pub fn segment_centers(&self, first: usize) -> [Vector3<f64>; 3] {
         [
             self.centers[first],
             self.centers[first + 1],

@@ -58,7 +58,7 @@ pub(crate) fn assemble_w<const K: usize>(
     beta: &[f64; 3],
     e: Option<&Vector3<f64>>,
 ) -> Poly3<7> {
-    let (centres, tangents, phi) = (input.centres(), input.tangents(), input.phi());
+    let (centres, tangents, phi) = (input.centers(), input.tangents(), input.phi());
     // the coefficient vector of each basis function: C_i, β_i d_i, and e
     let mut columns = [Vector3::zeros(); K];
     for i in 0..3 {

@@ -3,14 +3,14 @@
 
 use thiserror::Error;
 
-/// Why centre keys were refused ([`CentreKeys::new`](crate::CentreKeys::new)). Positions
+/// Why centre keys were refused ([`CenterKeys::new`](crate::CenterKeys::new)). Positions
 /// are numbered from 0.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
-pub enum CentreKeyError {
+pub enum CenterKeyError {
     /// A centre component is NaN or infinite.
     #[error("position {position}: the center is not finite")]
-    NonFiniteCentre {
+    NonFiniteCenter {
         /// The position.
         position: usize,
     },

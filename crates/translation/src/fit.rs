@@ -5,7 +5,7 @@ use crate::coupled::solve_coupled;
 use crate::family::{Family, QUINTIC, SEXTIC};
 use crate::solve::build_member;
 use crate::{
-    CentreKeys, Coupling, Energy, FitOptions, Method, OptionsError, SegmentError, SegmentInput,
+    CenterKeys, Coupling, Energy, FitOptions, Method, OptionsError, SegmentError, SegmentInput,
     SegmentMethod, Settings, TranslationError, TranslationalSegment, solve_segment,
 };
 use nalgebra::Vector3;
@@ -94,8 +94,8 @@ const SPEED_STENCIL: usize = 5;
 /// path through the centres in the parameter the rotation moves in (with velocity data of
 /// their true size, φ is $ds/dt$ and σ the data's own parameter). The slope is a five-point
 /// stencil on the cumulative σ.
-fn natural_beta(spline: &SphericalSpline, centres: &CentreKeys) -> Vec<f64> {
-    let c = centres.centres();
+fn natural_beta(spline: &SphericalSpline, centres: &CenterKeys) -> Vec<f64> {
+    let c = centres.centers();
     // the σ of each interval: ∫ φ over [0, t₂] and [t₂, 1], exact for the quadratic φ by
     // two-point Gauss–Legendre
     let mut steps = Vec::with_capacity(c.len().saturating_sub(1));
@@ -147,7 +147,7 @@ fn natural_beta(spline: &SphericalSpline, centres: &CentreKeys) -> Vec<f64> {
 /// factorised, and in strict mode [`TranslationError::NonPositiveBeta`] for any β ≤ 0.
 pub fn fit(
     spline: &SphericalSpline,
-    centres: &CentreKeys,
+    centres: &CenterKeys,
     options: &FitOptions,
 ) -> Result<TranslationalPart, TranslationError> {
     let settings = options.settings()?;
@@ -158,7 +158,7 @@ pub fn fit(
             positions,
         });
     }
-    let (c, d) = (centres.centres(), centres.tangents());
+    let (c, d) = (centres.centers(), centres.tangents());
     // each segment's frame: the origin at its middle centre (maths §5, local frames)
     let origins: Vec<Vector3<f64>> = (0..spline.segment_count())
         .map(|k| match options.frame {

@@ -21,7 +21,7 @@ pub struct SegmentInput {
 impl SegmentInput {
     /// The input of a segment from its spherical part and its three centres and tangents
     /// (unit directions, [`Unit`](nalgebra::Unit), or [`Tangent`]s). The centres must be
-    /// finite (as [`CentreKeys`](crate::CentreKeys) ensures).
+    /// finite (as [`CenterKeys`](crate::CenterKeys) ensures).
     pub fn new<T: Into<Tangent>>(
         spherical: &SphericalSegment,
         centres: [Vector3<f64>; 3],
@@ -82,7 +82,7 @@ impl SegmentInput {
     }
 
     /// The centres $C_1, C_2, C_3$.
-    pub fn centres(&self) -> &[Vector3<f64>; 3] {
+    pub fn centers(&self) -> &[Vector3<f64>; 3] {
         &self.centres
     }
 

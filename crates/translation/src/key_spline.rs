@@ -2,7 +2,7 @@
 //! rotation's cubic and $w$ of degree six matching the $C^2$ cubic spline through the
 //! centres to second order at both ends ([maths (K5)](crate::maths#eq-k5)).
 
-use crate::{CentreKeys, REST_STEP, TangentSource};
+use crate::{CenterKeys, REST_STEP, TangentSource};
 use nalgebra::Vector3;
 use rational_motion_poly::{Poly, Poly3, against_every_step, glitch_clamps, spline_slopes_with};
 /// A cubic quaternion curve (the rotation crate's `QuatPoly<4>`).
@@ -13,7 +13,7 @@ use thiserror::Error;
 /// Why the key layout's centre could not be built. Positions are numbered from 0.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
-pub enum CentreSplineError {
+pub enum CenterSplineError {
     /// The centres, the knots, the velocities and the rotation's segments disagree in
     /// number.
     #[error(
@@ -57,13 +57,13 @@ pub enum CentreSplineError {
 /// interpolates the centres and is $C^2$ in the knots' parameter wherever the cubic spline
 /// through the centres is (everywhere but at given velocities and rests, where it is $C^1$).
 #[derive(Debug, Clone, PartialEq)]
-pub struct CentreSpline {
+pub struct CenterSpline {
     w: Vec<Poly3<7>>,
     slopes: Vec<Vector3<f64>>,
     sources: Vec<TangentSource>,
 }
 
-impl CentreSpline {
+impl CenterSpline {
     /// Fits the centre to the `centres` on the `knots`, over the rotation's `segments`
     /// (one cubic per interval): the cubic spline $s$ through the centres (not-a-knot ends;
     /// given `velocities`, per time unit with times, met exactly; given tangent directions
@@ -72,22 +72,22 @@ impl CentreSpline {
     /// $w$ of [(K5)](crate::maths#eq-k5).
     ///
     /// # Errors
-    /// [`CentreSplineError::Count`], and [`CentreSplineError::AgainstThePath`] for a given
+    /// [`CenterSplineError::Count`], and [`CenterSplineError::AgainstThePath`] for a given
     /// velocity more than 120° from the spline's own slope there ([`AGAINST_THE_TURN`]) or
     /// a tangent with no part along it.
     pub fn fit(
-        centres: &CentreKeys,
+        centres: &CenterKeys,
         velocities: &[Option<Vector3<f64>>],
         knots: &Knots,
         segments: &[QuatPoly<4>],
-    ) -> Result<Self, CentreSplineError> {
-        let c = centres.centres();
+    ) -> Result<Self, CenterSplineError> {
+        let c = centres.centers();
         let n = c.len();
         if knots.len() != n
             || (!velocities.is_empty() && velocities.len() != n)
             || segments.len() + 1 != n
         {
-            return Err(CentreSplineError::Count {
+            return Err(CenterSplineError::Count {
                 centres: n,
                 knots: knots.len(),
                 velocities: velocities.len(),
@@ -111,19 +111,19 @@ impl CentreSpline {
         Ok(Self { w, slopes, sources })
     }
 
-    /// The test [`CentreSpline::fit`] applies to given linear velocities and tangents, alone:
+    /// The test [`CenterSpline::fit`] applies to given linear velocities and tangents, alone:
     /// the error naming the first that points against the centres' path, if any (the triple
     /// layout takes given tangents as they are).
     ///
     /// # Errors
-    /// [`CentreSplineError::AgainstThePath`].
+    /// [`CenterSplineError::AgainstThePath`].
     pub fn check_velocities(
-        centres: &CentreKeys,
+        centres: &CenterKeys,
         velocities: &[Option<Vector3<f64>>],
         knots: &Knots,
-    ) -> Result<(), CentreSplineError> {
+    ) -> Result<(), CenterSplineError> {
         match clamps(centres, velocities, knots).1 {
-            Err(e @ CentreSplineError::AgainstThePath { .. }) => Err(e),
+            Err(e @ CenterSplineError::AgainstThePath { .. }) => Err(e),
             _ => Ok(()),
         }
     }
@@ -154,14 +154,14 @@ impl CentreSpline {
     reason = "one clamp and one source per position"
 )]
 fn clamps(
-    centres: &CentreKeys,
+    centres: &CenterKeys,
     velocities: &[Option<Vector3<f64>>],
     knots: &Knots,
 ) -> (
     Vec<Option<Vector3<f64>>>,
-    Result<Vec<TangentSource>, CentreSplineError>,
+    Result<Vec<TangentSource>, CenterSplineError>,
 ) {
-    let c = centres.centres();
+    let c = centres.centers();
     let n = c.len();
     let h = knots.spacing();
     let mut sources = vec![TangentSource::Estimated; n];
@@ -221,11 +221,11 @@ fn clamps(
             if matches!(g, Given::Direction(_)) && m.norm_squared() == 0.0 {
                 return (
                     clamps,
-                    Err(CentreSplineError::TangentAtRest { position: *p }),
+                    Err(CenterSplineError::TangentAtRest { position: *p }),
                 );
             }
             if refuse && m.norm() > 0.0 {
-                let e = CentreSplineError::AgainstThePath {
+                let e = CenterSplineError::AgainstThePath {
                     position: *p,
                     what,
                     angle_degrees: cos.clamp(-1.0, 1.0).acos().to_degrees(),

@@ -1,6 +1,6 @@
 //! Centre keys: the translational part's validated input.
 
-use crate::CentreKeyError;
+use crate::CenterKeyError;
 use nalgebra::{Unit, Vector3};
 use rational_motion_poly::{Coefficient, stretch_slopes};
 
@@ -63,15 +63,15 @@ pub enum TangentSource {
 /// Validated centre data: one finite centre and one tangent per position, given where the
 /// data have one, estimated from the centres elsewhere, a rest where the centre stays put.
 ///
-/// Built only by [`CentreKeys::new`], so the fields are private.
+/// Built only by [`CenterKeys::new`], so the fields are private.
 #[derive(Debug, Clone, PartialEq)]
-pub struct CentreKeys {
+pub struct CenterKeys {
     centres: Vec<Vector3<f64>>,
     tangents: Vec<Tangent>,
     sources: Vec<TangentSource>,
 }
 
-impl CentreKeys {
+impl CenterKeys {
     /// Validates centres $C_\ell$ and tangents $d_\ell$ (any length; they are normalised,
     /// and a zero one is a rest). Tangents may be given at any of the positions; the others
     /// are estimated by chord-length stencils within each stretch where the centre moves,
@@ -79,13 +79,13 @@ impl CentreKeys {
     /// ([maths §7](crate::maths#pose-only)).
     ///
     /// # Errors
-    /// [`CentreKeyError`] naming the first position at fault.
+    /// [`CenterKeyError`] naming the first position at fault.
     pub fn new(
         centres: &[Vector3<f64>],
         tangents: &[Option<Vector3<f64>>],
-    ) -> Result<Self, CentreKeyError> {
+    ) -> Result<Self, CenterKeyError> {
         if tangents.len() > centres.len() {
-            return Err(CentreKeyError::TangentCount {
+            return Err(CenterKeyError::TangentCount {
                 tangents: tangents.len(),
                 centres: centres.len(),
             });
@@ -93,11 +93,11 @@ impl CentreKeys {
         let mut given = vec![None; centres.len()];
         for (position, c) in centres.iter().enumerate() {
             if !c.is_finite() {
-                return Err(CentreKeyError::NonFiniteCentre { position });
+                return Err(CenterKeyError::NonFiniteCenter { position });
             }
             if let Some(Some(d)) = tangents.get(position) {
                 if !d.is_finite() {
-                    return Err(CentreKeyError::NonFiniteTangent { position });
+                    return Err(CenterKeyError::NonFiniteTangent { position });
                 }
                 let len = d.norm();
                 given[position] = Some(if len > 0.0 {
@@ -126,7 +126,7 @@ impl CentreKeys {
     }
 
     /// The centres.
-    pub fn centres(&self) -> &[Vector3<f64>] {
+    pub fn centers(&self) -> &[Vector3<f64>] {
         &self.centres
     }
 
@@ -246,10 +246,10 @@ mod tests {
 mod rests {
     use super::*;
 
-    fn keys(centres: &[[f64; 3]], tangents: &[Option<[f64; 3]>]) -> CentreKeys {
+    fn keys(centres: &[[f64; 3]], tangents: &[Option<[f64; 3]>]) -> CenterKeys {
         let c: Vec<Vector3<f64>> = centres.iter().map(|c| Vector3::from(*c)).collect();
         let t: Vec<Option<Vector3<f64>>> = tangents.iter().map(|t| t.map(Vector3::from)).collect();
-        CentreKeys::new(&c, &t).unwrap()
+        CenterKeys::new(&c, &t).unwrap()
     }
 
     #[test]

@@ -9,7 +9,7 @@
 //! ```
 //! use nalgebra::{Quaternion, Vector3};
 //! use rational_motion_spherical::{Mode, RotationKey, RotationKeys, SphericalSpline, Velocity};
-//! use rational_motion_translation::{CentreKeys, Coupling, FitOptions, Method, fit};
+//! use rational_motion_translation::{CenterKeys, Coupling, FitOptions, Method, fit};
 //!
 //! // Three positions turning about z while the centre moves along a bent path.
 //! let key = |a: f64| RotationKey {
@@ -21,7 +21,7 @@
 //!
 //! let c = [Vector3::new(0.0, 0.0, 0.0), Vector3::new(1.0, 0.5, 0.0), Vector3::new(2.0, 0.0, 0.5)];
 //! let d = [Vector3::new(1.0, 1.0, 0.0), Vector3::new(1.0, 0.0, 0.2), Vector3::new(1.0, -1.0, 0.5)];
-//! let centres = CentreKeys::new(&c, &d.map(Some))?;
+//! let centres = CenterKeys::new(&c, &d.map(Some))?;
 //! let options = FitOptions::DEFAULT.with_method(Method::Degree5(Coupling::Local));
 //! let translation = fit(&spline, &centres, &options)?;
 //!
@@ -110,13 +110,13 @@ pub use dense::SINGULAR_TOLERANCE;
 pub const BETA_FLOOR: f64 = 0.1;
 pub use energy::{Energy, energy};
 pub use error::{
-    CentreKeyError, IntegralError, OptionsError, SegmentError, System, TranslationError,
+    CenterKeyError, IntegralError, OptionsError, SegmentError, System, TranslationError,
 };
 pub use fit::{NonPositiveBeta, TranslationalPart, fit};
 pub use gram::{ACCEPTABLE_RELATIVE_ERROR, FALLBACK_RELATIVE_ERROR};
 pub use input::SegmentInput;
-pub use key_spline::{CentreSpline, CentreSplineError};
-pub use keys::{CentreKeys, REST_STEP, Tangent, TangentSource};
+pub use key_spline::{CenterSpline, CenterSplineError};
+pub use keys::{CenterKeys, REST_STEP, Tangent, TangentSource};
 pub use options::{
     Coupling, FitOptions, Frame, Layout, Method, QUADRATURE_TOLERANCE, SegmentMethod, Settings,
 };

@@ -234,42 +234,49 @@ impl FitOptions {
     };
 
     /// With another layout.
+    #[must_use]
     pub fn with_layout(mut self, layout: Layout) -> Self {
         self.layout = layout;
         self
     }
 
     /// With a body size for the key layout's knots without times.
+    #[must_use]
     pub fn with_body_size(mut self, body_size: f64) -> Self {
         self.body_size = Some(body_size);
         self
     }
 
     /// With another method.
+    #[must_use]
     pub fn with_method(mut self, method: Method) -> Self {
         self.method = method;
         self
     }
 
     /// With another frame.
+    #[must_use]
     pub fn with_frame(mut self, frame: Frame) -> Self {
         self.frame = frame;
         self
     }
 
     /// With another energy weight δ.
+    #[must_use]
     pub fn with_delta(mut self, delta: f64) -> Self {
         self.delta = delta;
         self
     }
 
     /// With another mode.
+    #[must_use]
     pub fn with_mode(mut self, mode: Mode) -> Self {
         self.mode = mode;
         self
     }
 
     /// With another quadrature tolerance.
+    #[must_use]
     pub fn with_tolerance(mut self, tolerance: f64) -> Self {
         self.tolerance = tolerance;
         self

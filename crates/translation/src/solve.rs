@@ -10,6 +10,7 @@ use rational_motion_poly::Poly3;
 /// One segment's translational part: the numerator $w$ of $c = w/r$ and the chosen
 /// tangent lengths.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct TranslationalSegment {
     /// The numerator $w$ (degree ≤ 6; degree 5 for methods (a) and (c), 4 for (b)).
     pub w: Poly3<7>,
@@ -170,7 +171,7 @@ mod tests {
         let spline = SphericalSpline::fit(&keys, Mode::Strict).unwrap();
         SegmentInput::new(
             &spline.segments()[0],
-            d.segment_centres(0),
+            d.segment_centers(0),
             d.segment_tangents(0),
         )
     }

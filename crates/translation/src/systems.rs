@@ -19,7 +19,7 @@ pub(crate) struct LocalSystem<const S: usize> {
 /// vanish, and the row becomes $(\int F_{i+3,i+3})\,\beta_i = 0$, which pins β_i to 0
 /// without changing the scale of the matrix ([maths §5](crate::maths#translational-part)).
 fn d_and_g<const K: usize>(input: &SegmentInput, g: &Gram<K>) -> ([[f64; 3]; 3], [f64; 3]) {
-    let (d, c) = (input.tangents(), input.centres());
+    let (d, c) = (input.tangents(), input.centers());
     let mut dm = [[0.0; 3]; 3];
     let mut rhs = [0.0; 3];
     for i in 0..3 {
@@ -45,7 +45,7 @@ pub(crate) fn degree5(input: &SegmentInput, g: &Gram<6>) -> LocalSystem<3> {
 /// $H = (d_1 \int F_{47}, d_2 \int F_{57}, d_3 \int F_{67})$.
 pub(crate) fn degree6(input: &SegmentInput, g: &Gram<7>) -> LocalSystem<6> {
     let (dm, g5) = d_and_g(input, g);
-    let (tangents, centres) = (input.tangents(), input.centres());
+    let (tangents, centres) = (input.tangents(), input.centers());
     let mut matrix = [[0.0; 6]; 6];
     let mut rhs = [0.0; 6];
     for i in 0..3 {
@@ -75,7 +75,7 @@ pub(crate) fn degree4_beta(input: &SegmentInput) -> Result<Solution<3>, Singular
     let phi = input.phi();
     let (r0, r1) = (|i| input.r0(i), |i| input.r1(i));
     let [d1, d2, d3] = *input.tangents();
-    let [c1, c2, c3] = *input.centres();
+    let [c1, c2, c3] = *input.centers();
     let cols = [
         d1 * (phi[0] * r0(0) * t * s * s * s),
         d2 * (phi[1] * r0(1) * t * s),

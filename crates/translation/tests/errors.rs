@@ -10,15 +10,15 @@ use rational_motion_poly::{Poly, Poly3};
 use rational_motion_spherical::Mode;
 use rational_motion_testkit::{Samples, spec};
 use rational_motion_translation::{
-    CentreKeyError, CentreKeys, Coupling, FitOptions, IntegralError, Method, OptionsError,
+    CenterKeyError, CenterKeys, Coupling, FitOptions, IntegralError, Method, OptionsError,
     SegmentError, Settings, System, TranslationError, energy, fit,
 };
 
-fn centre_err(f: impl FnOnce(&mut Samples)) -> CentreKeyError {
+fn centre_err(f: impl FnOnce(&mut Samples)) -> CenterKeyError {
     let mut d = spec::five_positions();
     f(&mut d);
     let tangents: Vec<_> = d.tangents.iter().map(|t| Some(*t)).collect();
-    CentreKeys::new(&d.centers, &tangents).unwrap_err()
+    CenterKeys::new(&d.centers, &tangents).unwrap_err()
 }
 
 fn fit_err(options: &FitOptions) -> TranslationError {
@@ -30,18 +30,18 @@ fn fit_err(options: &FitOptions) -> TranslationError {
 fn centres_and_tangents_are_checked_once_by_their_keys() {
     assert_eq!(
         centre_err(|d| d.centers[2].y = f64::NAN),
-        CentreKeyError::NonFiniteCentre { position: 2 }
+        CenterKeyError::NonFiniteCenter { position: 2 }
     );
     assert_eq!(
         centre_err(|d| d.tangents[4].z = f64::INFINITY),
-        CentreKeyError::NonFiniteTangent { position: 4 }
+        CenterKeyError::NonFiniteTangent { position: 4 }
     );
     let d = spec::five_positions();
     let tangents: Vec<_> = d.tangents.iter().map(|t| Some(*t)).chain([None]).collect();
-    let e = CentreKeys::new(&d.centers, &tangents).unwrap_err();
+    let e = CenterKeys::new(&d.centers, &tangents).unwrap_err();
     assert_eq!(
         e,
-        CentreKeyError::TangentCount {
+        CenterKeyError::TangentCount {
             tangents: 6,
             centres: 5
         }
@@ -61,7 +61,7 @@ fn rests_of_the_centre_pin_beta_to_zero_for_every_energy_method() {
     let tangents: Vec<_> = (0..5)
         .map(|i| (i != 1 && i != 2).then(|| d.tangents[i]))
         .collect();
-    let keys = CentreKeys::new(&c, &tangents).unwrap();
+    let keys = CenterKeys::new(&c, &tangents).unwrap();
     assert!(keys.tangents()[1].is_rest() && keys.tangents()[2].is_rest());
     let s = spline(&d);
     for method in [
@@ -108,7 +108,7 @@ fn rests_of_the_centre_pin_beta_to_zero_for_every_energy_method() {
         e.to_string(),
         "segment 0 (positions 0–2): the centre rests at the segment's middle position, and method deg4 cannot hold it still there; use deg5 or deg6"
     );
-    let estimated = CentreKeys::new(&d.centers, &[None; 5]).unwrap();
+    let estimated = CenterKeys::new(&d.centers, &[None; 5]).unwrap();
     assert!(estimated.estimated() && !centre_keys(&d).estimated());
 }
 
@@ -123,7 +123,7 @@ fn tangents_of_any_length_are_normalised() {
         .enumerate()
         .map(|(i, t)| Some(t * (1.0 + 10.0 * i as f64)))
         .collect();
-    let keys = CentreKeys::new(&d.centers, &long).unwrap();
+    let keys = CenterKeys::new(&d.centers, &long).unwrap();
     let b = fit(&s, &keys, &FitOptions::DEFAULT).unwrap();
     for (x, y) in a.segments[1].beta.iter().zip(b.segments[1].beta) {
         assert!((x - y).abs() < 1e-13 * x, "{x} vs {y}");

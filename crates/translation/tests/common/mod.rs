@@ -6,7 +6,7 @@ use rational_motion_quat::chi_derivative;
 use rational_motion_spherical::{Mode, RotationKeys, SphericalSpline};
 use rational_motion_testkit::{Samples, SmoothMotion};
 use rational_motion_translation::{
-    CentreKeys, FitOptions, Frame, Method, SegmentInput, Settings, TranslationalPart, fit,
+    CenterKeys, FitOptions, Frame, Method, SegmentInput, Settings, TranslationalPart, fit,
 };
 
 /// The rotation keys of sampled data (with their velocity quaternions).
@@ -15,9 +15,9 @@ pub(crate) fn rotation_keys(d: &Samples) -> RotationKeys {
 }
 
 /// The centre keys of sampled data (with their tangents).
-pub(crate) fn centre_keys(d: &Samples) -> CentreKeys {
+pub(crate) fn centre_keys(d: &Samples) -> CenterKeys {
     let tangents: Vec<Option<Vector3<f64>>> = d.tangents.iter().map(|t| Some(*t)).collect();
-    CentreKeys::new(&d.centers, &tangents).unwrap()
+    CenterKeys::new(&d.centers, &tangents).unwrap()
 }
 
 pub(crate) fn spline(d: &Samples) -> SphericalSpline {
@@ -53,7 +53,7 @@ pub(crate) fn fit_samples(
 pub(crate) fn segment_input(s: &SphericalSpline, d: &Samples, k: usize) -> SegmentInput {
     SegmentInput::new(
         &s.segments()[k],
-        d.segment_centres(2 * k),
+        d.segment_centers(2 * k),
         d.segment_tangents(2 * k),
     )
 }
