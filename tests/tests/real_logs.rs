@@ -73,7 +73,7 @@ fn recorded_log_at_least_as_accurate_as_scipy() {
 }
 
 /// Our numbers on any TUM-format log: `RATMOTION_LOG=path RATMOTION_K=5,10 cargo test
-/// --test real_logs other_log -- --ignored --nocapture`, beside `tests/reference/logs.py`.
+/// --test integration real_logs::other_log -- --ignored --nocapture`, beside `tests/reference/logs.py`.
 #[test]
 #[ignore = "needs a log outside the repository"]
 fn other_log() {

@@ -2,8 +2,10 @@
 
 use std::process::Command;
 
-/// The insta test target (in `rational-motion-tests`).
-const TEST_TARGET: &str = "snapshots";
+/// The test binary of `rational-motion-tests` and the filter that picks its insta tests
+/// (the module `tests/tests/snapshots.rs`).
+const TEST_TARGET: &str = "integration";
+const TEST_FILTER: &str = "snapshots::";
 const DIR: &str = "tests/tests/snapshots";
 
 pub(crate) fn run(args: &[String]) -> Result<(), String> {
@@ -14,7 +16,14 @@ pub(crate) fn run(args: &[String]) -> Result<(), String> {
     cmd.current_dir(&root)
         // `--workspace` rather than `-p`: the same feature set as `cargo test --workspace`,
         // so its build is reused instead of redone (three minutes on a 2-core CI machine)
-        .args(["test", "--quiet", "--workspace", "--test", TEST_TARGET])
+        .args([
+            "test",
+            "--quiet",
+            "--workspace",
+            "--test",
+            TEST_TARGET,
+            TEST_FILTER,
+        ])
         // `no`: compare only, write nothing; `always`: accept every new value
         .env("INSTA_UPDATE", if check { "no" } else { "always" })
         .env("INSTA_FORCE_PASS", "0");

@@ -1,7 +1,7 @@
 //! Approximation order on the worked example's curve (maths §10): the geometric rotation error falls by at
 //! least 32 when the number of segments on [0, 2] doubles from 4 to 8.
 
-mod common;
+use crate::common;
 
 use common::fit;
 use nalgebra::Quaternion;

@@ -1,6 +1,6 @@
 //! Every error variant of the spherical solver, each from an input made to trigger it.
 
-mod common;
+use crate::common;
 
 use common::{Failure, fit};
 use nalgebra::Quaternion;

@@ -1,6 +1,6 @@
 //! Evaluation of the spline: segment lookup, rotation, angular velocity, sign alignment.
 
-mod common;
+use crate::common;
 
 use common::fit;
 use nalgebra::UnitQuaternion;

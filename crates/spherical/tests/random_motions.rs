@@ -1,7 +1,7 @@
 //! Random admissible data from seeded smooth motions: the residuals of (1) at t₁, t₂, t₃
 //! and rotational G¹ at every junction.
 
-mod common;
+use crate::common;
 
 use common::fit;
 use nalgebra::{Matrix4x2, Vector4};

@@ -1,6 +1,6 @@
 //! The source's worked example (maths §10): every α, t₂, λ₂, φ, μ to 1e-10 relative.
 
-mod common;
+use crate::common;
 
 use common::fit;
 use rational_motion_spherical::{Mode, SphericalSpline};

@@ -2,7 +2,7 @@
 //! trigger it. (Singular systems and failing integrals need inputs no valid spline gives;
 //! they are triggered in the crate's unit tests, `src/solve.rs`.)
 
-mod common;
+use crate::common;
 
 use common::{centre_keys, options, spline};
 use nalgebra::Vector3;

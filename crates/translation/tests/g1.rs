@@ -1,7 +1,7 @@
 //! G¹ on the worked example's five positions (s = 0, ½, 1, 3/2, 2), δ = ½: the local method
 //! kinks the paths of body points, the coupled one does not.
 
-mod common;
+use crate::common;
 
 use common::{fit_samples, junction_angles, rel};
 use nalgebra::Vector3;

@@ -1,7 +1,7 @@
 //! c(tᵢ) = Cᵢ and c'(tᵢ) = φᵢβᵢdᵢ to 1e-12 relative on random admissible data, every
 //! method, local and coupled.
 
-mod common;
+use crate::common;
 
 use common::{admissible_samples, centre, fit_samples};
 use rational_motion_poly::Poly;

@@ -1,6 +1,6 @@
 //! Relations between the methods, and the degree-4 method's reports.
 
-mod common;
+use crate::common;
 
 use common::{admissible_samples, centre_keys, fit_samples, options, spline};
 use rational_motion_spherical::Mode;

@@ -1,7 +1,7 @@
 //! The minimisers minimise: random perturbations never lower E, and the gradient at the
 //! solution vanishes (central differences).
 
-mod common;
+use crate::common;
 
 use common::{admissible_samples, fit_samples, segment_input, settings};
 use rand::rngs::StdRng;

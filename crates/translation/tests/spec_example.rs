@@ -1,7 +1,7 @@
 //! The worked example at δ = ½ (maths §10): β and energies of the four methods against the
 //! reference table, and an independent brute-force check of the degree-6 energy.
 
-mod common;
+use crate::common;
 
 use common::{fit_samples, rel};
 use rational_motion_poly::GaussLegendre;

@@ -1,0 +1,10 @@
+//! The integration tests of this crate, one binary: each file beside this one is a module
+//! (one link of the crate and its dependencies instead of one per file). One file's tests:
+//! `cargo test --test integration <file>::`.
+
+mod approximation;
+mod common;
+mod errors;
+mod evaluation;
+mod random_motions;
+mod spec_example;

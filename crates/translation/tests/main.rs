@@ -1,0 +1,11 @@
+//! The integration tests of this crate, one binary: each file beside this one is a module
+//! (one link of the crate and its dependencies instead of one per file). One file's tests:
+//! `cargo test --test integration <file>::`.
+
+mod common;
+mod errors;
+mod g1;
+mod interpolation;
+mod methods;
+mod minimality;
+mod spec_example;
