@@ -121,15 +121,26 @@ proptest! {
         let m = fit(&data, &with(Method::Degree6(Coupling::Local))).unwrap();
         let point = Point3::new(px, py, pz);
         for k in 0..m.segment_count() {
-            let b = m.bezier(k, point).unwrap();
+            // r > 0 does not force positive Bernstein weights (a few random segments have
+            // one below zero): the export splits those, and every piece must match
+            let pieces = m.bezier_pieces(k, point).unwrap();
+            prop_assert_eq!(pieces.len() == 1, m.bezier(k, point).is_ok());
+            prop_assert_eq!(pieces[0].t[0], 0.0);
+            prop_assert_eq!(pieces[pieces.len() - 1].t[1], 1.0);
+            prop_assert!(pieces.windows(2).all(|w| w[0].t[1] == w[1].t[0]), "pieces cover the segment");
             // rounding grows like 1/t₂ or 1/(1 − t₂) on a skewed segment (maths (2))
             let t2 = m.diagnostics()[k].t2;
             let skew = t2.min(1.0 - t2);
-            for j in 0..=8 {
-                let t = j as f64 / 8.0;
-                let exact = m.point(k as f64 + t, point).unwrap();
-                let difference = (b.eval(t) - exact).norm();
-                prop_assert!(difference <= 1e-11 * exact.coords.norm().max(1.0) / skew, "difference {difference} at segment {k}, t = {t}, t₂ = {t2}");
+            for piece in &pieces {
+                let b = piece.curve();
+                let [t0, t1] = piece.t;
+                for j in 0..=8 {
+                    let s = j as f64 / 8.0;
+                    let t = t0 + s * (t1 - t0);
+                    let exact = m.point(k as f64 + t, point).unwrap();
+                    let difference = (b.eval(s) - exact).norm();
+                    prop_assert!(difference <= 1e-11 * exact.coords.norm().max(1.0) / skew, "difference {difference} at segment {k}, t = {t}, t₂ = {t2}");
+                }
             }
         }
     }

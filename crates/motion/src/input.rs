@@ -2,8 +2,9 @@
 
 use crate::Error;
 use nalgebra::{Isometry3, Quaternion, UnitQuaternion, Vector3};
+use rational_motion_quat::{align_signs, angular_velocity_fixed};
 use rational_motion_spherical::{RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, Velocity};
-use rational_motion_translation::{CenterKeys, REST_STEP};
+use rational_motion_translation::{CenterKeys, moving_steps, touches_rest};
 
 /// One position of the body: a centre, a rotation, and optionally the derivative data (a
 /// rotational velocity and a centre tangent). Lengths of the derivative data do not matter
@@ -236,23 +237,16 @@ impl HermiteData {
 /// polynomial through the seven nearest centres on their times ([maths §11](crate::maths#speeds-in-time)),
 /// within each stretch where the centre moves, as the untimed tangents are
 /// ([maths §7](crate::maths#pose-only)): a position next to a step of at most
-/// [`REST_STEP`] times the largest rests (velocity zero), and no stencil reaches across a
+/// [`REST_STEP`](rational_motion_translation::REST_STEP) times the largest rests (velocity zero), and no stencil reaches across a
 /// rest, whose nearly vanishing step would bend the polynomial.
 fn centre_velocities_in_time(centres: &[Vector3<f64>], spacing: &[f64]) -> Vec<Vector3<f64>> {
-    let n = centres.len();
-    let steps: Vec<f64> = centres.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
-    let largest = steps.iter().fold(0.0f64, |m, h| m.max(*h));
-    let moves = |h: f64| h > REST_STEP * largest && h > 0.0;
-    let moving: Vec<bool> = steps.iter().map(|h| moves(*h)).collect();
+    let moving = moving_steps(centres);
     rational_motion_poly::stretch_slopes(centres, spacing, &moving, 7)
         .into_iter()
         .enumerate()
-        .map(|(p, v)| {
-            let rests = (p > 0 && !moving[p - 1]) || (p + 1 < n && !moving[p]);
-            match v {
-                Some(v) if !rests => v,
-                _ => Vector3::zeros(),
-            }
+        .map(|(p, v)| match v {
+            Some(v) if !touches_rest(&moving, p) => v,
+            _ => Vector3::zeros(),
         })
         .collect()
 }
@@ -316,9 +310,7 @@ fn key_times(positions: &[Position]) -> Result<Option<KeyTimes>, Error> {
             p.velocity.map(|v| match v {
                 // the derivative of the unit quaternion: ω = 2 U Q̄ (its part along Q,
                 // which the construction ignores, is the scalar part and drops out)
-                Velocity::Quaternion(u) => {
-                    2.0 * (u * p.rotation.conjugate()).imag().norm() / p.rotation.norm_squared()
-                }
+                Velocity::Quaternion(u) => angular_velocity_fixed(&p.rotation, &u).norm(),
                 Velocity::Fixed(w) | Velocity::Body(w) => w.norm(),
             })
         })
@@ -340,21 +332,17 @@ fn key_times(positions: &[Position]) -> Result<Option<KeyTimes>, Error> {
         .collect();
     // the rotations' speeds in time where no velocity is given: unit quaternions, signs
     // aligned, their slopes on the times, |ω| = 2 |q' q̄|
-    let mut unit: Vec<nalgebra::Quaternion<f64>> = Vec::with_capacity(positions.len());
-    for p in positions {
-        let q = p.rotation / p.rotation.norm();
-        let q = match unit.last() {
-            Some(prev) if prev.coords.dot(&q.coords) < 0.0 => -q,
-            _ => q,
-        };
-        unit.push(q);
-    }
+    let mut unit: Vec<nalgebra::Quaternion<f64>> = positions
+        .iter()
+        .map(|p| p.rotation / p.rotation.norm())
+        .collect();
+    align_signs(&mut unit);
     let slopes = rational_motion_poly::lagrange_slopes(&unit, &spacing, 5);
     let estimated_angular_speeds = positions
         .iter()
         .zip(unit.iter().zip(&slopes))
         .map(|(p, (q, dq))| {
-            let w = 2.0 * (dq * q.conjugate()).imag().norm();
+            let w = angular_velocity_fixed(q, dq).norm();
             (p.velocity.is_none() && w.is_finite()).then_some(w)
         })
         .collect();

@@ -146,6 +146,27 @@ impl CenterKeys {
     }
 }
 
+/// Which steps between consecutive centres move: longer than [`REST_STEP`] times the largest
+/// step ([maths (K4)](crate::maths#eq-k4)). Where the largest step is zero, or infinite
+/// (a difference of coordinates near `f64`'s limits overflows), no step compares above it
+/// and none moves.
+#[must_use]
+pub fn moving_steps(centres: &[Vector3<f64>]) -> Vec<bool> {
+    let steps: Vec<f64> = centres.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
+    let largest = steps.iter().fold(0.0f64, |m, h| m.max(*h));
+    steps
+        .iter()
+        .map(|h| *h > REST_STEP * largest && *h > 0.0)
+        .collect()
+}
+
+/// Whether position `p` touches a resting step of `moving` ([`moving_steps`]): the centre
+/// rests there, whatever the neighbouring stretch's slope.
+#[must_use]
+pub fn touches_rest(moving: &[bool], p: usize) -> bool {
+    (p > 0 && !moving[p - 1]) || moving.get(p).is_some_and(|m| !m)
+}
+
 /// The tangents of the positions without one: chord-length polynomial slopes within each
 /// stretch of moving centres, rests next to a resting step.
 fn complete_tangents(
@@ -168,10 +189,7 @@ fn complete_tangents(
         return (tangents, sources);
     }
     let steps: Vec<f64> = centres.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
-    let largest = steps.iter().fold(0.0f64, |m, h| m.max(*h));
-    // an infinite step (coordinates near f64's limits) moves; a zero largest step rests
-    let moves = |h: f64| h > REST_STEP * largest && h > 0.0;
-    let moving: Vec<bool> = steps.iter().map(|h| moves(*h)).collect();
+    let moving = moving_steps(centres);
     let slopes = stretch_slopes(centres, &steps, &moving, TANGENT_STENCIL);
     for (p, d) in slopes.into_iter().enumerate() {
         let Some(d) = d else { continue };
@@ -189,9 +207,7 @@ fn complete_tangents(
         if given[p].is_some() {
             continue;
         }
-        let rests_left = p > 0 && !moves(steps[p - 1]);
-        let rests_right = p + 1 < n && !moves(steps[p]);
-        if rests_left || rests_right {
+        if touches_rest(&moving, p) {
             tangents[p] = Tangent::Rest;
             sources[p] = TangentSource::Rest;
         }
@@ -250,6 +266,28 @@ mod rests {
         let c: Vec<Vector3<f64>> = centres.iter().map(|c| Vector3::from(*c)).collect();
         let t: Vec<Option<Vector3<f64>>> = tangents.iter().map(|t| t.map(Vector3::from)).collect();
         CenterKeys::new(&c, &t).unwrap()
+    }
+
+    #[test]
+    fn a_repeated_centre_is_a_resting_step_that_both_its_positions_touch() {
+        let c = [0.0, 1.0, 1.0 + 0.5e-6, 2.0].map(|x| Vector3::new(x, 0.0, 0.0));
+        let moving = moving_steps(&c);
+        // 0.5e-6 is under REST_STEP (1e-6) times the largest step, 1
+        assert_eq!(moving, vec![true, false, true]);
+        let touch: Vec<bool> = (0..4).map(|p| touches_rest(&moving, p)).collect();
+        assert_eq!(touch, vec![false, true, true, false]);
+        // a step just over the threshold moves
+        let c = [0.0, 1.0, 1.0 + 2e-6].map(|x| Vector3::new(x, 0.0, 0.0));
+        assert_eq!(moving_steps(&c), vec![true, true]);
+        // an overflowing step leaves nothing above the threshold, and every step of a
+        // constant centre rests
+        let c = [
+            Vector3::zeros(),
+            Vector3::new(f64::MAX, 0.0, 0.0),
+            Vector3::new(-f64::MAX, 0.0, 0.0),
+        ];
+        assert_eq!(moving_steps(&c), vec![false, false]);
+        assert_eq!(moving_steps(&[Vector3::zeros(); 3]), vec![false, false]);
     }
 
     #[test]
