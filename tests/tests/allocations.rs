@@ -93,6 +93,47 @@ fn fits_allocate_a_bounded_number_of_buffers_of_size_linear_in_n() {
 }
 
 #[test]
+fn default_fits_of_poses_allocate_a_bounded_number_of_buffers() {
+    // the default options on pose-only data, untimed and timed: the key layout
+    let poses = |n: usize, timed: bool| -> HermiteData {
+        let d = HelicalMotion::new(1).sample_uniform(0.4, n);
+        let p: Vec<rational_motion::Position> = d
+            .rotations
+            .iter()
+            .zip(&d.centers)
+            .enumerate()
+            .map(|(i, (q, c))| {
+                let p = rational_motion::Position::from_quaternion(*c, *q);
+                if timed { p.at_time(0.4 * i as f64) } else { p }
+            })
+            .collect();
+        HermiteData::new(&p).unwrap()
+    };
+    for timed in [false, true] {
+        let run = |n: usize| {
+            let d = poses(n, timed);
+            measure(|| {
+                std::hint::black_box(fit(&d, &FitOptions::DEFAULT).unwrap());
+            })
+        };
+        let (small, large) = (run(201), run(2001));
+        println!(
+            "default, timed {timed}: N = 200: {} allocations, {} bytes; N = 2000: {} allocations, {} bytes",
+            small.count_total, small.bytes_total, large.count_total, large.bytes_total
+        );
+        assert!(
+            large.count_total <= 100 && large.count_total < small.count_total + 30,
+            "{small:?} {large:?}"
+        );
+        let ratio = large.bytes_total as f64 / small.bytes_total as f64;
+        assert!(
+            (5.0..15.0).contains(&ratio),
+            "bytes grow by {ratio} for 10× the positions"
+        );
+    }
+}
+
+#[test]
 fn evaluation_at_times_allocates_nothing() {
     // a key-layout motion through 2001 timed poses; 10 000 times, into a caller's buffer
     let d = HelicalMotion::new(2).sample_uniform(0.05, 2001);

@@ -302,6 +302,11 @@ proptest! {
             m.warnings().iter().all(|w| matches!(w, rational_motion::Warning::AmbiguousTurn { .. })),
             "{:?}", m.warnings()
         );
+        // the motion file gives back the same motion, bit for bit, timed or not
+        let text = m.to_json().unwrap();
+        let back = RationalMotion::from_json(&text).unwrap();
+        prop_assert_eq!(&back, &m);
+        prop_assert_eq!(back.to_json().unwrap(), text);
         // continuous in the data: a perturbation of 1e-9 moves the motion by about that
         let mut moved = r.keys.clone();
         let last = moved.len() - 1;
