@@ -1,9 +1,9 @@
 //! `ratmotion demo`: the source's worked example, every method at one energy weight.
 
+use rational_motion::example as spec;
 use rational_motion::{
     Coupling, Error, FitOptions, Frame, HermiteData, Method, Position, SegmentDiagnostics, fit,
 };
-use rational_motion_testkit::spec;
 use serde::Serialize;
 
 /// The worked example's positions at the parameters `s`, with velocity quaternions

@@ -78,7 +78,7 @@ fn demo_table_and_json() {
     assert_eq!(original.len(), 3, "{t}");
     for (value, printed) in original
         .iter()
-        .zip(rational_motion_testkit::spec::ORIGINAL_CURVE_ENERGY)
+        .zip(rational_motion::example::ORIGINAL_CURVE_ENERGY)
     {
         assert!((value - printed).abs() < 0.005, "{value} against {printed}");
     }
@@ -199,7 +199,7 @@ fn fit_writes_a_motion_file_that_the_library_reads() {
         rational_motion::Method::Degree6(rational_motion::Coupling::Coupled)
     );
     let total: f64 = m.diagnostics().iter().map(|x| x.energy.total).sum();
-    let reference = rational_motion_testkit::spec::independent::FIVE_COUPLED_DEG6;
+    let reference = rational_motion::example::independent::FIVE_COUPLED_DEG6;
     assert!((total - reference).abs() < 1e-8 * reference);
     // no temporary file is left behind
     let leftovers: Vec<_> = std::fs::read_dir(&d)
@@ -223,8 +223,8 @@ fn fit_with_fixed_beta_and_pose_only_input() {
     let poses: Vec<String> = s
         .iter()
         .map(|s| {
-            let (q, _) = rational_motion_testkit::spec::rotation(*s);
-            let (c, _) = rational_motion_testkit::spec::center(*s);
+            let (q, _) = rational_motion::example::rotation(*s);
+            let (c, _) = rational_motion::example::center(*s);
             format!(
                 "{{\"center\": [{}, {}, {}], \"rotation\": [{}, {}, {}, {}]}}",
                 c.x, c.y, c.z, q.w, q.i, q.j, q.k

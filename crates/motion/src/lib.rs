@@ -72,6 +72,10 @@
 )]
 
 pub use nalgebra;
+/// The source's worked example: its curves and the reference values of every method
+/// (feature `example`).
+#[cfg(feature = "example")]
+pub use rational_motion_example as example;
 pub use rational_motion_poly as poly;
 pub use rational_motion_quat as quat;
 pub use rational_motion_spherical as spherical;
