@@ -1,12 +1,13 @@
-//! `cargo xtask snapshots [--check]`: the insta golden snapshots of `tests/`.
+//! `cargo xtask snapshots [--check]`: the insta golden snapshots of `tests/` (reports and
+//! motion files) and of `crates/cli/tests/` (what a person reads: help, tables, errors).
 
 use std::process::Command;
 
-/// The test binary of `rational-motion-tests` and the filter that picks its insta tests
-/// (the module `tests/tests/snapshots.rs`).
+/// The test binaries (`integration` of every package that has one) and the filters that pick
+/// their insta tests: the modules `tests/tests/snapshots.rs` and `crates/cli/tests/human.rs`.
 const TEST_TARGET: &str = "integration";
-const TEST_FILTER: &str = "snapshots::";
-const DIR: &str = "tests/tests/snapshots";
+const TEST_FILTERS: [&str; 2] = ["snapshots::", "human::"];
+const DIRS: [&str; 2] = ["tests/tests/snapshots", "crates/cli/tests/snapshots"];
 
 pub(crate) fn run(args: &[String]) -> Result<(), String> {
     let check = crate::check_flag(args, "snapshots")?;
@@ -22,24 +23,31 @@ pub(crate) fn run(args: &[String]) -> Result<(), String> {
             "--workspace",
             "--test",
             TEST_TARGET,
-            TEST_FILTER,
+            "--",
         ])
+        .args(TEST_FILTERS)
         // `no`: compare only, write nothing; `always`: accept every new value
         .env("INSTA_UPDATE", if check { "no" } else { "always" })
         .env("INSTA_FORCE_PASS", "0");
     let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
+    let dirs = DIRS.join(" and ");
     if check {
-        let stray: Vec<String> = std::fs::read_dir(root.join(DIR))
-            .map(|rd| {
-                rd.filter_map(Result::ok)
-                    .map(|e| e.file_name().to_string_lossy().into_owned())
-                    .filter(|n| n.ends_with(".snap.new"))
-                    .collect()
+        let stray: Vec<String> = DIRS
+            .iter()
+            .flat_map(|dir| {
+                std::fs::read_dir(root.join(dir))
+                    .map(|rd| {
+                        rd.filter_map(Result::ok)
+                            .map(|e| e.file_name().to_string_lossy().into_owned())
+                            .filter(|n| n.ends_with(".snap.new"))
+                            .collect::<Vec<_>>()
+                    })
+                    .unwrap_or_default()
             })
-            .unwrap_or_default();
+            .collect();
         if !status.success() || !stray.is_empty() {
             return Err(format!(
-                "the snapshots in {DIR} are stale{}: run `cargo xtask snapshots`, review the diff, and commit it",
+                "the snapshots in {dirs} are stale{}: run `cargo xtask snapshots`, review the diff, and commit it",
                 if stray.is_empty() {
                     String::new()
                 } else {
@@ -47,12 +55,12 @@ pub(crate) fn run(args: &[String]) -> Result<(), String> {
                 }
             ));
         }
-        println!("snapshots in {DIR} are up to date");
+        println!("snapshots in {dirs} are up to date");
         return Ok(());
     }
     if !status.success() {
         return Err("the snapshot tests failed while updating (see above)".into());
     }
-    println!("snapshots in {DIR} regenerated; review `git diff {DIR}` and commit");
+    println!("snapshots in {dirs} regenerated; review `git diff` of them and commit");
     Ok(())
 }

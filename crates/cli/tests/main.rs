@@ -3,4 +3,5 @@
 //! `cargo test --test integration <file>::`.
 
 mod cli;
+mod human;
 mod unix;
