@@ -94,9 +94,9 @@ fn nan_or_infinite_coordinates_anywhere() {
             }),
             Error::Rotations(KeyError::NonFiniteVelocity {
                 position: 3,
-                form: "velocity_quaternion",
+                form: "velocity quaternion",
             }),
-            "position 3: the velocity_quaternion is not finite",
+            "position 3: the velocity quaternion is not finite",
         ),
     ];
     for (f, want, message) in cases {

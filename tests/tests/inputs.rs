@@ -119,17 +119,17 @@ fn bad_inputs_name_the_position() {
         (
             1,
             Velocity::Quaternion(Quaternion::new(f64::NAN, 0.0, 0.0, 0.0)),
-            "velocity_quaternion",
+            "velocity quaternion",
         ),
         (
             4,
             Velocity::Fixed(Vector3::new(0.0, f64::NAN, 0.0)),
-            "angular_velocity",
+            "angular velocity",
         ),
         (
             0,
             Velocity::Body(Vector3::new(0.0, 0.0, f64::NEG_INFINITY)),
-            "angular_velocity_body",
+            "body-frame angular velocity",
         ),
     ] {
         let e = err(|p| p[position].velocity = Some(velocity));

@@ -3,7 +3,7 @@
 use crate::check::{CLOSED_FORM, check_report};
 use crate::demo::{DemoMethod, demo};
 use crate::error::{CliError, count, in_file};
-use crate::output::{Output, display, read, write_error, write_to};
+use crate::output::{Output, display, method_words, read, write_error, write_to};
 use crate::progress::Progress;
 use crate::writers::{
     ExportFormat, SampleRows, WriteError, write_export, write_samples, write_samples_with,
@@ -103,7 +103,7 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
                 .map_or_else(|| display(&motion), |n| n.to_string_lossy().into_owned());
             let title = format!(
                 "{name}: {}, {}",
-                m.info().method,
+                method_words(&m.info().method),
                 count(m.segment_count(), "segment")
             );
             let options = crate::plot::PlotOptions {
@@ -368,7 +368,7 @@ fn run_fit(
                 "fitted {} through {} ({}, δ = {delta}, {} frames); total energy {}; wrote {name}",
                 count(motion.segment_count(), "segment"),
                 count(data.position_count(), "position"),
-                info.method,
+                method_words(&info.method),
                 info.frame,
                 num(total),
             )
@@ -577,7 +577,7 @@ fn run_check(path: &Path, json: bool, quiet: bool, b: &[f64; 6]) -> Result<Outco
         "{}: {}, {}, δ = {}, {} frames",
         display(path),
         count(m.segment_count(), "segment"),
-        m.info().method,
+        method_words(&m.info().method),
         m.info().delta,
         m.info().frame
     );

@@ -131,6 +131,27 @@ pub(crate) fn read(path: &Path) -> Result<String, CliError> {
 }
 
 /// A path as messages show it (`-` as "standard input/output").
+/// A method as the command line spells it: `natural`, `fixed`, `deg4`, `deg5`, `deg6`,
+/// `speeds`, with ` --coupled` for a coupled energy minimiser (the `--method` values).
+pub(crate) fn method_words(method: &rational_motion::Method) -> String {
+    use rational_motion::Method;
+    let name = match method {
+        Method::FixedBeta(_) => "fixed",
+        Method::Degree4 => "deg4",
+        Method::Degree5(_) => "deg5",
+        Method::Degree6(_) => "deg6",
+        Method::Natural => "natural",
+        Method::Speeds(_) => "speeds",
+        // a method without a flag yet: its own words
+        _ => return method.to_string(),
+    };
+    if method.coupling() == rational_motion::Coupling::Coupled {
+        format!("{name} --coupled")
+    } else {
+        name.to_string()
+    }
+}
+
 pub(crate) fn display(path: &Path) -> String {
     if path.as_os_str() == STDIO {
         "<standard stream>".to_string()

@@ -500,7 +500,7 @@ pub fn write_export(
 ) -> Result<(), WriteError> {
     let info = m.info();
     let fit = FitRecord {
-        method: info.method.to_string(),
+        method: crate::output::method_words(&info.method),
         delta: info.delta,
         frame: info.frame.to_string(),
         segments: m.segment_count(),

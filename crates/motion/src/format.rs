@@ -403,7 +403,7 @@ struct DiagnosticsFile {
 }
 
 fn given_frame() -> String {
-    "given".to_string()
+    frame_name(Frame::Given).to_string()
 }
 
 fn yes() -> bool {
@@ -538,17 +538,46 @@ impl DiagnosticsFile {
     }
 }
 
+/// The file's name of a method: `natural`, `fixed`, `deg4`, `deg5`, `deg6`, `speeds`. The
+/// one table of these names; reading matches against it. `None` for a method this version
+/// of the format does not know (`Method` is non-exhaustive).
+fn method_name(method: &Method) -> Option<&'static str> {
+    Some(match method {
+        Method::FixedBeta(_) => "fixed",
+        Method::Degree4 => "deg4",
+        Method::Degree5(_) => "deg5",
+        Method::Degree6(_) => "deg6",
+        Method::Natural => "natural",
+        Method::Speeds(_) => "speeds",
+        _ => return None,
+    })
+}
+
+/// The file's name of a coupling: `local` or `coupled`.
+fn coupling_name(coupling: Coupling) -> &'static str {
+    match coupling {
+        Coupling::Local => "local",
+        Coupling::Coupled => "coupled",
+    }
+}
+
+/// The file's name of a frame: `local` or `given`.
+fn frame_name(frame: Frame) -> &'static str {
+    match frame {
+        Frame::Local => "local",
+        Frame::Given => "given",
+    }
+}
+
 /// The method of a file's `method` and `coupling`; the fixed β are the diagnostics'.
 fn method_from_file(
     method: &str,
     coupling: &str,
     diagnostics: &[SegmentDiagnostics],
 ) -> Option<Method> {
-    let coupling = match coupling {
-        "local" => Coupling::Local,
-        "coupled" => Coupling::Coupled,
-        _ => return None,
-    };
+    let coupling = [Coupling::Local, Coupling::Coupled]
+        .into_iter()
+        .find(|c| coupling_name(*c) == coupling)?;
     // one β per position, as the segments' diagnostics hold them
     let betas = || {
         diagnostics
@@ -557,14 +586,20 @@ fn method_from_file(
             .chain(diagnostics.last().map(|d| d.beta[2]))
             .collect()
     };
-    Some(match method {
-        "fixed" => Method::FixedBeta(Some(betas())),
-        "deg4" => Method::Degree4,
-        "deg5" => Method::Degree5(coupling),
-        "deg6" => Method::Degree6(coupling),
-        "natural" => Method::Natural,
-        "speeds" => Method::Speeds(Some(betas())),
-        _ => return None,
+    let named = [
+        Method::FixedBeta(None),
+        Method::Degree4,
+        Method::Degree5(coupling),
+        Method::Degree6(coupling),
+        Method::Natural,
+        Method::Speeds(None),
+    ]
+    .into_iter()
+    .find(|m| method_name(m) == Some(method))?;
+    Some(match named {
+        Method::FixedBeta(_) => Method::FixedBeta(Some(betas())),
+        Method::Speeds(_) => Method::Speeds(Some(betas())),
+        other => other,
     })
 }
 
@@ -642,16 +677,22 @@ impl RationalMotion {
             ),
             (
                 "method",
-                serde_json::to_string(info.method.name()).map_err(json)?,
+                serde_json::to_string(method_name(&info.method).ok_or_else(|| Error::Json {
+                    what: "motion",
+                    message: format!("the motion file has no name for the method {}", info.method),
+                    line: 0,
+                    column: 0,
+                })?)
+                .map_err(json)?,
             ),
             (
                 "coupling",
-                serde_json::to_string(&info.method.coupling().to_string()).map_err(json)?,
+                serde_json::to_string(coupling_name(info.method.coupling())).map_err(json)?,
             ),
             ("delta", serde_json::to_string(&info.delta).map_err(json)?),
             (
                 "frame",
-                serde_json::to_string(&info.frame.to_string()).map_err(json)?,
+                serde_json::to_string(frame_name(info.frame)).map_err(json)?,
             ),
             (
                 "flipped",
@@ -827,15 +868,14 @@ impl RationalMotion {
             }
             segments.push(segment);
         }
-        let frame = match file.frame.as_str() {
-            "local" => Frame::Local,
-            "given" => Frame::Given,
-            _ => {
-                return Err(Error::InvalidMotion {
-                    segment: 0,
-                    reason: "unknown frame (frames: local, given)",
-                });
-            }
+        let Some(frame) = [Frame::Local, Frame::Given]
+            .into_iter()
+            .find(|f| frame_name(*f) == file.frame)
+        else {
+            return Err(Error::InvalidMotion {
+                segment: 0,
+                reason: "unknown frame (frames: local, given)",
+            });
         };
         let method = method_from_file(&file.method, &file.coupling, &diagnostics).ok_or(
             Error::InvalidMotion {

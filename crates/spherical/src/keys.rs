@@ -17,13 +17,14 @@ pub enum Velocity {
 }
 
 impl Velocity {
-    /// The name of the form, as the input format spells it: `velocity_quaternion`,
-    /// `angular_velocity` or `angular_velocity_body`.
+    /// The form in words, as messages name it: `velocity quaternion`, `angular velocity`
+    /// (in the fixed frame) or `body-frame angular velocity` (input formats have their own
+    /// spellings).
     pub fn name(&self) -> &'static str {
         match self {
-            Velocity::Quaternion(_) => "velocity_quaternion",
-            Velocity::Fixed(_) => "angular_velocity",
-            Velocity::Body(_) => "angular_velocity_body",
+            Velocity::Quaternion(_) => "velocity quaternion",
+            Velocity::Fixed(_) => "angular velocity",
+            Velocity::Body(_) => "body-frame angular velocity",
         }
     }
 

@@ -129,12 +129,12 @@ fn non_finite_and_zero_inputs_name_the_position() {
     let err = fit_err(&d.rotations, &v);
     let want = KeyError::NonFiniteVelocity {
         position: 1,
-        form: "velocity_quaternion",
+        form: "velocity quaternion",
     };
     assert_eq!(err, Failure::Keys(want.clone()));
     assert_eq!(
         want.to_string(),
-        "position 1: the velocity_quaternion is not finite"
+        "position 1: the velocity quaternion is not finite"
     );
     let mut z = d.rotations.clone();
     z[4] = q(0.0, 0.0, 0.0, 0.0);

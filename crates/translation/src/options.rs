@@ -67,19 +67,6 @@ pub enum Method {
 }
 
 impl Method {
-    /// The method's name as the command line spells it: `natural`, `fixed`, `deg4`, `deg5`,
-    /// `deg6`, `speeds`.
-    pub fn name(&self) -> &'static str {
-        match self {
-            Method::FixedBeta(_) => "fixed",
-            Method::Degree4 => "deg4",
-            Method::Degree5(_) => "deg5",
-            Method::Degree6(_) => "deg6",
-            Method::Natural => "natural",
-            Method::Speeds(_) => "speeds",
-        }
-    }
-
     /// The coupling: [`Coupling::Coupled`] only for a coupled energy minimiser.
     pub fn coupling(&self) -> Coupling {
         match self {
@@ -92,11 +79,19 @@ impl Method {
 }
 
 impl std::fmt::Display for Method {
-    /// `deg5`, `deg5 --coupled`, … (the command line's spelling).
+    /// The method in words: `natural`, `fixed β`, `degree 4`, `degree 5, coupled`, …
+    /// (the command line and the motion file have their own spellings).
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())?;
+        f.write_str(match self {
+            Method::FixedBeta(_) => "fixed β",
+            Method::Degree4 => "degree 4",
+            Method::Degree5(_) => "degree 5",
+            Method::Degree6(_) => "degree 6",
+            Method::Natural => "natural",
+            Method::Speeds(_) => "speeds",
+        })?;
         if self.coupling() == Coupling::Coupled {
-            f.write_str(" --coupled")?;
+            f.write_str(", coupled")?;
         }
         Ok(())
     }
