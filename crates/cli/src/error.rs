@@ -44,8 +44,13 @@ impl std::fmt::Display for CliError {
             CliError::Motion {
                 path: Some(p),
                 source,
-            } => write!(f, "{}: {source}", crate::output::display(p)),
-            CliError::Motion { path: None, source } => write!(f, "{source}"),
+            } => write!(
+                f,
+                "{}: {source}{}",
+                crate::output::display(p),
+                cli_hint(source)
+            ),
+            CliError::Motion { path: None, source } => write!(f, "{source}{}", cli_hint(source)),
             CliError::Usage(m) => f.write_str(m),
             CliError::BrokenPipe => f.write_str("standard output was closed"),
         }
@@ -55,6 +60,15 @@ impl std::fmt::Display for CliError {
 impl From<rational_motion::Error> for CliError {
     fn from(source: rational_motion::Error) -> Self {
         CliError::Motion { path: None, source }
+    }
+}
+
+/// What the command line adds to a library error: its own command or flag for the advice
+/// the library words in its terms.
+fn cli_hint(e: &rational_motion::Error) -> &'static str {
+    match e {
+        rational_motion::Error::PositionsNotMotion => " (`ratmotion fit FILE -o FILE.motion.json`)",
+        _ => "",
     }
 }
 

@@ -99,7 +99,7 @@ pub enum Error {
     /// A positions file (the input of a fit, with `"positions"` and no `"format"`) where a
     /// motion file was expected.
     #[error(
-        "this is a positions file (the input of a fit), not a motion file: fit it first (`ratmotion fit FILE -o FILE.motion.json`, or `fit` in the library) and use the motion it writes"
+        "this is a positions file (the input of a fit), not a motion file: fit it first and use the motion file the fit writes"
     )]
     PositionsNotMotion,
     /// Writing a file failed.

@@ -69,9 +69,9 @@ pub enum System {
 impl std::fmt::Display for System {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(match self {
-            System::Degree4 => "the system that makes w quartic (method deg4)",
-            System::Degree5 => "the energy system of method deg5",
-            System::Degree6 => "the energy system of method deg6",
+            System::Degree4 => "the system that makes w quartic (method (b), degree 4)",
+            System::Degree5 => "the energy system of method (c), degree 5",
+            System::Degree6 => "the energy system of method (d), degree 6",
         })
     }
 }
@@ -82,7 +82,7 @@ impl std::fmt::Display for System {
 pub enum IntegralError {
     /// The integral did not reach [`ACCEPTABLE_RELATIVE_ERROR`](crate::ACCEPTABLE_RELATIVE_ERROR).
     #[error(
-        "the energy integrals did not converge (error estimate {estimate:.2e}, requested {requested:.2e}): the segment's rotation passes so close to |q| = 0 that its centre swings; fit with the key layout (--layout keys, the default without given velocities), or add positions there"
+        "the energy integrals did not converge (error estimate {estimate:.2e}, requested {requested:.2e}): the segment's rotation passes so close to |q| = 0 that its centre swings; fit with the key layout (the default without given velocities), or add positions there"
     )]
     NotConverged {
         /// The error estimate reached.
@@ -124,7 +124,7 @@ pub enum SegmentError {
     /// Method (b) forces β through (9), which has no solution when the centre rests at a
     /// node (its β drops out of three equations).
     #[error(
-        "the centre rests at the segment's {} position, and method deg4 cannot hold it still there; use deg5 or deg6",
+        "the centre rests at the segment's {} position, and degree 4 (method (b)) cannot hold it still there; use a method of degree 5 or 6",
         node_name(*node)
     )]
     RestForDegree4 {

@@ -200,7 +200,7 @@ mod tests {
         let e = solve_segment(&input, SegmentMethod::Degree5, &settings).unwrap_err();
         assert!(
             e.to_string()
-                .starts_with("the energy system of method deg5 is singular"),
+                .starts_with("the energy system of method (c), degree 5 is singular"),
             "{e}"
         );
     }

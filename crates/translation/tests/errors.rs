@@ -106,7 +106,7 @@ fn rests_of_the_centre_pin_beta_to_zero_for_every_energy_method() {
     );
     assert_eq!(
         e.to_string(),
-        "segment 0 (positions 0–2): the centre rests at the segment's middle position, and method deg4 cannot hold it still there; use deg5 or deg6"
+        "segment 0 (positions 0–2): the centre rests at the segment's middle position, and degree 4 (method (b)) cannot hold it still there; use a method of degree 5 or 6"
     );
     let estimated = CenterKeys::new(&d.centers, &[None; 5]).unwrap();
     assert!(estimated.estimated() && !centre_keys(&d).estimated());
