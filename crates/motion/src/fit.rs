@@ -5,9 +5,9 @@ use crate::{
     Error, FitOptions, HermiteData, KeyDiagnostics, Layout, MotionSegment, RationalMotion,
     SegmentDiagnostics,
 };
-use rational_motion_poly::{Form, MONOTONE_LIMIT, TimeMap};
 use rational_motion_quat::angular_velocity_fixed;
 use rational_motion_spherical::{KeySpline, Knots, Spacing, SphericalSpline, VelocitySource};
+use rational_motion_time::{KeySpeeds, TimeMap, triple_time_map};
 use rational_motion_translation::{CenterKeys, CenterSpline, Frame, Method, TangentSource};
 
 /// How a motion was made: everything needed to reproduce it from its data.
@@ -282,10 +282,6 @@ fn speeds_fit(
     )?)
 }
 
-/// Angular speeds below this (per unit of u, relative to the motion's largest) count as a
-/// rotational rest: the speed ratio at a junction then comes from the centre.
-const REST_SPEED: f64 = 1e-9;
-
 /// The time map of a fitted motion through its key times ([maths §11](crate::maths#time-map)):
 /// at each position the parameter $u_\ell$ ($k$, $k + t_2$), one-sided slopes whose ratio
 /// at a junction is the junction's speed ratio (so velocities are continuous in time),
@@ -323,110 +319,21 @@ fn time_map_from_spline(spline: &SphericalSpline, times: &KeyTimes) -> Result<Ti
     time_map_from(segs.len(), &t2, at, times)
 }
 
-/// The time map of a motion of `n` segments with middle parameters `t2`, whose angular
-/// and centre speeds per unit of u on segment `k` at `t` are `at(k, t)`.
+/// The time crate's [`triple_time_map`] through `times`, its error as the fit's.
 fn time_map_from(
     n: usize,
     t2: &[f64],
     at: impl Fn(usize, f64) -> (f64, f64),
     times: &KeyTimes,
 ) -> Result<TimeMap, Error> {
-    let mut values = Vec::with_capacity(2 * n + 1);
-    for (k, t) in t2.iter().enumerate() {
-        values.push(k as f64);
-        values.push(k as f64 + t);
-    }
-    values.push(n as f64);
-    // per position: the motion's angular and centre speeds per unit of u, from the left
-    // and from the right
-    let speeds = |l: usize| -> [(f64, f64); 2] {
-        let (k, t) = (
-            l / 2,
-            if l.is_multiple_of(2) {
-                0.0
-            } else {
-                values[l] - (l / 2) as f64
-            },
-        );
-        if l % 2 == 1 {
-            let v = at(k, t);
-            [v, v]
-        } else {
-            let left = if k > 0 { at(k - 1, 1.0) } else { at(0, 0.0) };
-            let right = if k < n { at(k, 0.0) } else { at(n - 1, 1.0) };
-            [left, right]
-        }
+    let keys = KeySpeeds {
+        times: &times.times,
+        angular_speeds: &times.angular_speeds,
+        estimated_angular_speeds: &times.estimated_angular_speeds,
     };
-    let all: Vec<[(f64, f64); 2]> = (0..=2 * n).map(speeds).collect();
-    let largest = all
-        .iter()
-        .flat_map(|s| [s[0].0, s[1].0])
-        .fold(0.0f64, f64::max);
-    let mut ratios = vec![1.0; 2 * n + 1];
-    let mut given = vec![None; 2 * n + 1];
-    for (l, [left, right]) in all.iter().enumerate() {
-        // m⁻/m⁺ = |v(u⁺)|/|v(u⁻)|: the rotation's where it turns, else the centre's
-        let rotating = left.0 > REST_SPEED * largest && right.0 > REST_SPEED * largest;
-        let rho = if rotating {
-            right.0 / left.0
-        } else if left.1 > 0.0 && right.1 > 0.0 {
-            right.1 / left.1
-        } else {
-            1.0
-        };
-        ratios[l] = rho;
-        if let Some(speed) = times.angular_speeds[l]
-            && speed > 0.0
-            && left.0 > REST_SPEED * largest
-        {
-            given[l] = Some(speed / left.0);
-        }
-    }
-    let secant = |a: usize| (values[a + 1] - values[a]) / (times.times[a + 1] - times.times[a]);
-    // estimated speeds in time set the slope too (the map then follows the rotation's own
-    // timing to the stencil's order), where they leave the map strictly increasing
-    for (l, [left, _]) in all.iter().enumerate() {
-        if given[l].is_some() || left.0 <= REST_SPEED * largest {
-            continue;
-        }
-        if let Some(speed) = times.estimated_angular_speeds[l] {
-            let m = speed / left.0;
-            let fits = m > 0.0
-                && (l == 0 || m <= MONOTONE_LIMIT * secant(l - 1))
-                && (l == 2 * n || m / ratios[l] <= MONOTONE_LIMIT * secant(l));
-            if fits {
-                given[l] = Some(m);
-            }
-        }
-    }
-    // a given speed must leave room for a strictly increasing map on both sides
-    for (l, m) in given.iter().enumerate() {
-        if let Some(m) = m {
-            let secant =
-                |a: usize| (values[a + 1] - values[a]) / (times.times[a + 1] - times.times[a]);
-            let too_fast = (l > 0 && *m > MONOTONE_LIMIT * secant(l - 1))
-                || (l < 2 * n && m / ratios[l] > MONOTONE_LIMIT * secant(l));
-            if too_fast {
-                return Err(Error::Time {
-                    position: l,
-                    reason: format!(
-                        "its angular speed {} per time unit is too fast for the times of its neighbours (the motion would have to turn back); give a smaller speed or times further apart",
-                        times.angular_speeds[l].unwrap_or_default()
-                    ),
-                });
-            }
-        }
-    }
-    TimeMap::monotone(
-        times.times.clone(),
-        values,
-        &ratios,
-        &given,
-        Form::QuinticSpans,
-    )
-    .map_err(|e| Error::Time {
-        position: 0,
-        reason: format!("no strictly increasing time map through the key times: {e}"),
+    triple_time_map(n, t2, at, keys).map_err(|e| Error::Time {
+        position: e.position,
+        reason: e.reason,
     })
 }
 

@@ -45,9 +45,10 @@ use crate::{
     SegmentDiagnostics, Velocity,
 };
 use nalgebra::{Quaternion, Vector3};
-use rational_motion_poly::{Coefficient, Form, Poly, Poly3, TimeMap};
+use rational_motion_poly::{Coefficient, Poly, Poly3};
 use rational_motion_quat::QuatPoly;
 use rational_motion_spherical::{KnotSource, VelocitySource, check_norm};
+use rational_motion_time::{Form, TimeMap};
 use rational_motion_translation::{Coupling, Energy, Frame, Method, TangentSource};
 use serde::{Deserialize, Serialize};
 

@@ -79,6 +79,7 @@ pub use rational_motion_example as example;
 pub use rational_motion_poly as poly;
 pub use rational_motion_quat as quat;
 pub use rational_motion_spherical as spherical;
+pub use rational_motion_time as time;
 pub use rational_motion_translation as translation;
 
 pub use rational_motion_spherical::{Mode, Velocity};

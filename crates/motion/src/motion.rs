@@ -2,11 +2,12 @@
 
 use crate::{Error, FitInfo, JunctionDiagnostics, KeyDiagnostics, Layout, SegmentDiagnostics};
 use nalgebra::{Isometry3, Matrix3, Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
-use rational_motion_poly::{OutOfRange, Poly, Poly3, Quotient, TimeMap, angle_between, locate};
+use rational_motion_poly::{OutOfRange, Poly, Poly3, Quotient, angle_between, locate};
 use rational_motion_quat::{
     QuatPoly, angular_velocity_body, angular_velocity_fixed, chi_derivative, rotation_angle,
     split_tangent,
 };
+use rational_motion_time::TimeMap;
 
 /// One segment of a rational motion on its local parameter $t \in \[0, 1\]$: the cubic
 /// $q(t)$, the numerator $w(t)$ and the denominator $r(t) = |q(t)|^2$. The rotation is

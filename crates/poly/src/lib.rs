@@ -82,7 +82,6 @@ mod polynomial;
 mod rational;
 mod spline;
 mod stencil;
-mod timemap;
 
 pub use adaptive::{
     MAX_SUBINTERVALS, MIN_RELATIVE_TOLERANCE, Quadrature, QuadratureError, Tolerance,
@@ -102,7 +101,12 @@ pub use polynomial::{Poly, Poly3, Powers};
 pub use rational::{Quotient, RationalCurve};
 pub use spline::{against_every_step, glitch_clamps, hermite_curvatures, spline_slopes_with};
 pub use stencil::{lagrange_slopes, spline_slopes, stretch_slopes};
-pub use timemap::{Form, MONOTONE_LIMIT, TimeMap};
+
+/// Slopes up to this multiple of a piece's secant keep the cubic Hermite piece strictly
+/// increasing: with $\alpha, \beta \in (0, 3)$ for the two end slopes over the secant,
+/// the piece's derivative is positive inside (Fritsch and Carlson's square); 2.9 keeps a
+/// margin from the boundary, where the derivative touches zero.
+pub const MONOTONE_LIMIT: f64 = 2.9;
 
 #[doc = include_str!("../maths.md")]
 pub mod maths {}

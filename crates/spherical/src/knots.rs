@@ -2,8 +2,9 @@
 //! from the sizes of the steps between positions ([maths (K1)](crate::maths#eq-k1)).
 
 use nalgebra::{Quaternion, Vector3};
-use rational_motion_poly::{Form, PolyError, TimeMap};
+use rational_motion_poly::PolyError;
 use rational_motion_quat::rotation_angle;
+use rational_motion_time::{Form, TimeMap};
 use thiserror::Error;
 
 /// Where a motion's knots come from.

@@ -10,13 +10,7 @@
 //! and slopes where that quintic is provably increasing, else its two cubics
 //! ([maths (T5)](crate::maths#eq-t5)).
 
-use crate::PolyError;
-
-/// Slopes up to this multiple of a piece's secant keep the cubic Hermite piece strictly
-/// increasing: with $\alpha, \beta \in (0, 3)$ for the two end slopes over the secant,
-/// the piece's derivative is positive inside (Fritsch and Carlson's square); 2.9 keeps a
-/// margin from the boundary, where the derivative touches zero.
-pub const MONOTONE_LIMIT: f64 = 2.9;
+use rational_motion_poly::{MONOTONE_LIMIT, PolyError};
 
 /// The form of a [`TimeMap`]'s pieces.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -311,8 +305,10 @@ impl TimeMap {
     /// Piece ℓ's $u$ as a polynomial in $\tau - \tau_\ell$ (degree ≤ 5), on $[\tau_\ell,
     /// \tau_{\ell+1}]$, one per piece in order: what a renderer of its own evaluates
     /// (and then keeps within $[u_\ell, u_{\ell+1}]$, as [`TimeMap::eval`] does).
-    pub fn pieces(&self) -> impl ExactSizeIterator<Item = crate::Poly<6>> + '_ {
-        self.pieces.iter().map(|p| crate::Poly::new(p.coeffs))
+    pub fn pieces(&self) -> impl ExactSizeIterator<Item = rational_motion_poly::Poly<6>> + '_ {
+        self.pieces
+            .iter()
+            .map(|p| rational_motion_poly::Poly::new(p.coeffs))
     }
 
     /// The form the map was made in.
@@ -407,7 +403,8 @@ fn quintic_span(t: [f64; 3], u: [f64; 3], m: [f64; 3]) -> Option<[Piece; 2]> {
         let shifted = taylor_shift(&coeffs, s0);
         let derivative: [f64; 5] =
             std::array::from_fn(|k| f64::from(k as i32 + 1) * shifted[k + 1] * w.powi(k as i32));
-        let bernstein = crate::to_bernstein(&crate::Poly::new(derivative));
+        let bernstein =
+            rational_motion_poly::to_bernstein(&rational_motion_poly::Poly::new(derivative));
         bernstein.iter().all(|c| *c > 0.0)
     };
     if !(positive(0.0, s1) && positive(s1, 1.0 - s1)) {
