@@ -53,8 +53,8 @@
 //!   joining of rational Bézier pieces into one curve with the continuity they allow.
 //! - [`angle_between`]: the angle between two vectors, robust for any size.
 //! - [`equal_arc_length`]: parameters at equal arc length along a curve.
-//! - [`TimeMap`]: a strictly increasing piecewise cubic map with one-sided slopes (key
-//!   times to the motion's parameter).
+//! - [`MONOTONE_LIMIT`]: the slope bound that keeps a cubic Hermite piece increasing (shared
+//!   by the time map of `rational-motion-time` and the spherical speed floors).
 //! - [`locate`] and [`map_pieces`]: the unit-knot convention of piecewise curves, and
 //!   per-piece work (in parallel with the `parallel` feature).
 //!
