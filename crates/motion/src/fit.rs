@@ -8,7 +8,9 @@ use crate::{
 use rational_motion_quat::angular_velocity_fixed;
 use rational_motion_spherical::{KeySpline, Knots, Spacing, SphericalSpline, VelocitySource};
 use rational_motion_time::{KeySpeeds, TimeMap, triple_time_map};
-use rational_motion_translation::{CenterKeys, CenterSpline, Frame, Method, TangentSource};
+use rational_motion_translation::{
+    CenterKeys, CenterSpline, Frame, Method, TangentSource, position_betas, speeds_betas,
+};
 
 /// How a motion was made: everything needed to reproduce it from its data.
 #[derive(Debug, Clone, PartialEq)]
@@ -195,13 +197,7 @@ fn triple_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion
     }
     // the β of the fixed and speeds methods, one per position, so that the record is
     // complete
-    let betas = || -> Vec<f64> {
-        diagnostics
-            .iter()
-            .flat_map(|d| [d.beta[0], d.beta[1]])
-            .chain(diagnostics.last().map(|d| d.beta[2]))
-            .collect()
-    };
+    let betas = || -> Vec<f64> { position_betas(diagnostics.iter().map(|d| &d.beta)) };
     let method = match translation.method {
         Method::FixedBeta(_) => Method::FixedBeta(Some(betas())),
         Method::Speeds(_) => Method::Speeds(Some(betas())),
@@ -229,11 +225,9 @@ fn triple_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion
     }
 }
 
-/// β from the speeds, method (e) ([maths (T4)](crate::maths#speeds)): with times, where the
-/// centre's velocity is given or estimated in time, $\beta_\ell = \lvert v_\ell\rvert /
-/// (\varphi_\ell\, m_\ell)$ with the time map's slope $m_\ell$, so that $c'(u)\,u'(\tau) = v_\ell$;
-/// the other positions keep the natural β. The translational part is then fitted with
-/// [`Method::Speeds`] and these β (as (a)).
+/// β from the speeds, method (e) ([maths (T4)](crate::maths#speeds)): the time map of the
+/// spherical part through the key times, the natural β, then translation's
+/// [`speeds_betas`] and a fit with [`Method::Speeds`] and those β (as (a)).
 fn speeds_fit(
     spline: &SphericalSpline,
     data: &HermiteData,
@@ -246,34 +240,7 @@ fn speeds_fit(
         data.centers(),
         &options.clone().with_method(Method::Natural),
     )?;
-    let n = spline.segment_count();
-    let segs = spline.segments();
-    let mut betas: Vec<f64> = natural
-        .segments
-        .iter()
-        .flat_map(|s| [s.beta[0], s.beta[1]])
-        .chain(natural.segments.last().map(|s| s.beta[2]))
-        .collect();
-    for (l, v) in times.linear_velocities.iter().enumerate() {
-        let Some(v) = v else { continue };
-        let speed = v.norm();
-        if !(speed > 0.0) {
-            continue;
-        }
-        // φ and the slope on the side the motion's unit-knot convention evaluates
-        let (phi, m) = if l == 0 {
-            (segs[0].phi()[0], map.slopes()[0][1])
-        } else if l % 2 == 1 {
-            (segs[l / 2].phi()[1], map.slopes()[l][0])
-        } else {
-            (segs[l / 2 - 1].phi()[2], map.slopes()[l][0])
-        };
-        let beta = speed / (phi * m);
-        if beta.is_finite() && beta > 0.0 {
-            betas[l] = beta;
-        }
-    }
-    debug_assert_eq!(betas.len(), 2 * n + 1);
+    let betas = speeds_betas(spline, &natural, &map, &times.linear_velocities);
     let fixed = options.clone().with_method(Method::Speeds(Some(betas)));
     Ok(rational_motion_translation::fit(
         spline,

@@ -49,7 +49,7 @@ use rational_motion_poly::{Coefficient, Poly, Poly3};
 use rational_motion_quat::QuatPoly;
 use rational_motion_spherical::{KnotSource, VelocitySource, check_norm};
 use rational_motion_time::{Form, TimeMap};
-use rational_motion_translation::{Coupling, Energy, Frame, Method, TangentSource};
+use rational_motion_translation::{Coupling, Energy, Frame, Method, TangentSource, position_betas};
 use serde::{Deserialize, Serialize};
 
 /// The `format` tag of motion files.
@@ -580,13 +580,7 @@ fn method_from_file(
         .into_iter()
         .find(|c| coupling_name(*c) == coupling)?;
     // one β per position, as the segments' diagnostics hold them
-    let betas = || {
-        diagnostics
-            .iter()
-            .flat_map(|d| [d.beta[0], d.beta[1]])
-            .chain(diagnostics.last().map(|d| d.beta[2]))
-            .collect()
-    };
+    let betas = || position_betas(diagnostics.iter().map(|d| &d.beta));
     let named = [
         Method::FixedBeta(None),
         Method::Degree4,

@@ -12,6 +12,7 @@ use nalgebra::Vector3;
 use rational_motion_poly::lagrange_slopes;
 use rational_motion_poly::map_pieces;
 use rational_motion_spherical::{Mode, SphericalSpline};
+use rational_motion_time::TimeMap;
 
 /// A β ≤ 0 given by a method ([`Method::Degree4`] forces it; the energy minimisers can
 /// land there on wild data): the centre's tangent is reversed at that position, so the
@@ -60,6 +61,52 @@ impl TranslationalPart {
             .map(|s| s.beta[2]);
         (left, self.segments.get(k).map(|s| s.beta[0]))
     }
+}
+
+/// One β per position of a triple-layout fit, from its segments' $[\beta_0, \beta_1, \beta_2]$
+/// (at the start, the middle and the end): each segment's start and middle, then the last
+/// segment's end. At a junction it is the β of the segment starting there, which a fit with
+/// one β per position shares with the segment ending there.
+pub fn position_betas<'a>(segments: impl Iterator<Item = &'a [f64; 3]> + Clone) -> Vec<f64> {
+    let last = segments.clone().last().map(|b| b[2]);
+    segments.flat_map(|b| [b[0], b[1]]).chain(last).collect()
+}
+
+/// β from the speeds, method (e) ([maths (T4)](crate::maths#speeds)): with key times and a
+/// time map `map` through them, where the centre's velocity per time unit $v_\ell$ is known
+/// (`velocities`, one per position), $\beta_\ell = \lvert v_\ell\rvert / (\varphi_\ell\, m_\ell)$
+/// with the map's slope $m_\ell$, so that $c'(u)\,u'(\tau) = v_\ell$; elsewhere (and where
+/// that β is not a positive number) the natural β of `natural`. φ and the slope are taken on
+/// the side the motion's unit-knot convention evaluates: at a junction, the segment ending
+/// there.
+pub fn speeds_betas(
+    spline: &SphericalSpline,
+    natural: &TranslationalPart,
+    map: &TimeMap,
+    velocities: &[Option<Vector3<f64>>],
+) -> Vec<f64> {
+    let segs = spline.segments();
+    let mut betas = position_betas(natural.segments.iter().map(|s| &s.beta));
+    for (l, v) in velocities.iter().enumerate() {
+        let Some(v) = v else { continue };
+        let speed = v.norm();
+        if !(speed > 0.0) {
+            continue;
+        }
+        let (phi, m) = if l == 0 {
+            (segs[0].phi()[0], map.slopes()[0][1])
+        } else if l % 2 == 1 {
+            (segs[l / 2].phi()[1], map.slopes()[l][0])
+        } else {
+            (segs[l / 2 - 1].phi()[2], map.slopes()[l][0])
+        };
+        let beta = speed / (phi * m);
+        if beta.is_finite() && beta > 0.0 {
+            betas[l] = beta;
+        }
+    }
+    debug_assert_eq!(betas.len(), 2 * spline.segment_count() + 1);
+    betas
 }
 
 /// The fixed β of every position: the given ones, checked, or all 1.
@@ -286,4 +333,24 @@ fn fit_coupled<const K: usize, const S: usize>(
     map_pieces(models.len(), |k| {
         build_member(&inputs[k], &models[k], &x[k], settings).map_err(in_segment(k))
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::position_betas;
+
+    #[test]
+    fn one_beta_per_position_takes_starts_middles_and_the_last_end() {
+        // at the junction (position 2) the segment starting there: 3.5, not 3
+        let segments = [[1.0, 2.0, 3.0], [3.5, 4.0, 5.0]];
+        assert_eq!(
+            position_betas(segments.iter()),
+            vec![1.0, 2.0, 3.5, 4.0, 5.0]
+        );
+        assert_eq!(
+            position_betas([[1.0, 2.0, 3.0]].iter()),
+            vec![1.0, 2.0, 3.0]
+        );
+        assert!(position_betas(std::iter::empty::<&[f64; 3]>()).is_empty());
+    }
 }

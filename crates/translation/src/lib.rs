@@ -112,7 +112,7 @@ pub use energy::{Energy, energy};
 pub use error::{
     CenterKeyError, IntegralError, OptionsError, SegmentError, System, TranslationError,
 };
-pub use fit::{NonPositiveBeta, TranslationalPart, fit};
+pub use fit::{NonPositiveBeta, TranslationalPart, fit, position_betas, speeds_betas};
 pub use gram::{ACCEPTABLE_RELATIVE_ERROR, FALLBACK_RELATIVE_ERROR};
 pub use input::SegmentInput;
 pub use key_spline::{CenterSpline, CenterSplineError};
