@@ -59,6 +59,23 @@ fn single_segment_solves_allocate_nothing() {
     assert_eq!(info.count_total, 0, "{info:?}");
 }
 
+/// A fit at 10× the positions: a few buffers per stage (with the parallel feature rayon's
+/// work splitting adds a few), never one per segment: O(N) memory in O(1) allocations.
+fn assert_buffers_bounded(
+    small: &allocation_counter::AllocationInfo,
+    large: &allocation_counter::AllocationInfo,
+) {
+    assert!(
+        large.count_total <= 100 && large.count_total < small.count_total + 30,
+        "{small:?} {large:?}"
+    );
+    let ratio = large.bytes_total as f64 / small.bytes_total as f64;
+    assert!(
+        (5.0..15.0).contains(&ratio),
+        "bytes grow by {ratio} for 10× the positions"
+    );
+}
+
 #[test]
 fn fits_allocate_a_bounded_number_of_buffers_of_size_linear_in_n() {
     let run = |n: usize, method: &Method| {
@@ -78,17 +95,7 @@ fn fits_allocate_a_bounded_number_of_buffers_of_size_linear_in_n() {
             "{method}: N = 100: {} allocations, {} bytes; N = 1000: {} allocations, {} bytes",
             small.count_total, small.bytes_total, large.count_total, large.bytes_total
         );
-        // a few buffers per stage (with the parallel feature rayon's work splitting adds
-        // a few), never one per segment: O(N) memory in O(1) allocations
-        assert!(
-            large.count_total <= 100 && large.count_total < small.count_total + 30,
-            "{small:?} {large:?}"
-        );
-        let ratio = large.bytes_total as f64 / small.bytes_total as f64;
-        assert!(
-            (5.0..15.0).contains(&ratio),
-            "bytes grow by {ratio} for 10× the segments"
-        );
+        assert_buffers_bounded(&small, &large);
     }
 }
 
@@ -121,15 +128,7 @@ fn default_fits_of_poses_allocate_a_bounded_number_of_buffers() {
             "default, timed {timed}: N = 200: {} allocations, {} bytes; N = 2000: {} allocations, {} bytes",
             small.count_total, small.bytes_total, large.count_total, large.bytes_total
         );
-        assert!(
-            large.count_total <= 100 && large.count_total < small.count_total + 30,
-            "{small:?} {large:?}"
-        );
-        let ratio = large.bytes_total as f64 / small.bytes_total as f64;
-        assert!(
-            (5.0..15.0).contains(&ratio),
-            "bytes grow by {ratio} for 10× the positions"
-        );
+        assert_buffers_bounded(&small, &large);
     }
 }
 

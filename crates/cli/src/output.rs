@@ -131,24 +131,29 @@ pub(crate) fn read(path: &Path) -> Result<String, CliError> {
 }
 
 /// A path as messages show it (`-` as "standard input/output").
-/// A method as the command line spells it: `natural`, `fixed`, `deg4`, `deg5`, `deg6`,
-/// `speeds`, with ` --coupled` for a coupled energy minimiser (the `--method` values).
+/// A method as the command line spells it: its `--method` value (the name clap gives
+/// [`MethodArg`](crate::MethodArg)), with ` --coupled` for a coupled energy minimiser.
 pub(crate) fn method_words(method: &rational_motion::Method) -> String {
+    use crate::MethodArg;
+    use clap::ValueEnum;
     use rational_motion::Method;
-    let name = match method {
-        Method::FixedBeta(_) => "fixed",
-        Method::Degree4 => "deg4",
-        Method::Degree5(_) => "deg5",
-        Method::Degree6(_) => "deg6",
-        Method::Natural => "natural",
-        Method::Speeds(_) => "speeds",
+    let arg = match method {
+        Method::FixedBeta(_) => MethodArg::Fixed,
+        Method::Degree4 => MethodArg::Deg4,
+        Method::Degree5(_) => MethodArg::Deg5,
+        Method::Degree6(_) => MethodArg::Deg6,
+        Method::Natural => MethodArg::Natural,
+        Method::Speeds(_) => MethodArg::Speeds,
         // a method without a flag yet: its own words
         _ => return method.to_string(),
     };
+    let Some(value) = arg.to_possible_value() else {
+        return method.to_string();
+    };
     if method.coupling() == rational_motion::Coupling::Coupled {
-        format!("{name} --coupled")
+        format!("{} --coupled", value.get_name())
     } else {
-        name.to_string()
+        value.get_name().to_string()
     }
 }
 

@@ -42,6 +42,38 @@ fn five() -> Vec<rational_motion::Position> {
     rational_motion_cli::demo::positions(&[0.0, 0.5, 1.0, 1.5, 2.0])
 }
 
+/// `positions` without their velocity data, at `times`, written to `keys.json` in `dir` and
+/// fitted by `ratmotion fit` into `keys.motion.json`: the keys, the motion's path and the
+/// fit's standard error.
+fn timed_pose_only_fit(
+    dir: &Path,
+    positions: Vec<rational_motion::Position>,
+    times: &[f64],
+) -> (Vec<rational_motion::Position>, PathBuf, String) {
+    let keys: Vec<rational_motion::Position> = positions
+        .into_iter()
+        .zip(times)
+        .map(|(p, t)| {
+            rational_motion::Position {
+                velocity: None,
+                tangent: None,
+                ..p
+            }
+            .at_time(*t)
+        })
+        .collect();
+    let input = dir.join("keys.json");
+    std::fs::write(
+        &input,
+        rational_motion::format::positions_to_json(&keys).unwrap(),
+    )
+    .unwrap();
+    let motion = dir.join("keys.motion.json");
+    let o = ratmotion(&["fit", p(&input), "-o", p(&motion)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    (keys, motion, stderr(&o))
+}
+
 fn fitted(dir: &Path, extra: &[&str]) -> PathBuf {
     let input = five_positions_file(dir);
     let out = dir.join("motion.json");
@@ -912,30 +944,7 @@ fn sample_at_equal_arc_length() {
 fn sample_at_given_times_from_a_file_or_standard_input() {
     // a timed pose-only motion; its keys' times and times between, as a list and as a CSV
     let d = scratch("times");
-    let keys: Vec<rational_motion::Position> = five()
-        .into_iter()
-        .zip([0.0, 0.5, 1.25, 2.0, 3.0])
-        .map(|(p, t)| {
-            rational_motion::Position {
-                velocity: None,
-                tangent: None,
-                ..p
-            }
-            .at_time(t)
-        })
-        .collect();
-    let input = d.join("keys.json");
-    std::fs::write(
-        &input,
-        rational_motion::format::positions_to_json(&keys).unwrap(),
-    )
-    .unwrap();
-    let motion = d.join("keys.motion.json");
-    assert!(
-        ratmotion(&["fit", p(&input), "-o", p(&motion)])
-            .status
-            .success()
-    );
+    let (keys, motion, _) = timed_pose_only_fit(&d, five(), &[0.0, 0.5, 1.25, 2.0, 3.0]);
     let list = d.join("times.txt");
     std::fs::write(&list, "# camera frames\n0\n0.3\n1.25\n\n2.9\n").unwrap();
     let o = ratmotion(&["sample", p(&motion), "--times", p(&list)]);
@@ -986,32 +995,14 @@ fn sample_at_given_times_from_a_file_or_standard_input() {
 fn key_layout_motions_export_plot_and_view_with_a_key_at_every_position() {
     // six timed pose-only positions (an even count): the key layout, one segment per interval
     let d = scratch("keys-export");
-    let keys: Vec<rational_motion::Position> =
-        rational_motion_cli::demo::positions(&[0.0, 0.4, 0.8, 1.2, 1.6, 2.0])
-            .into_iter()
-            .zip([0.0, 0.5, 1.25, 2.0, 3.0, 3.5])
-            .map(|(p, t)| {
-                rational_motion::Position {
-                    velocity: None,
-                    tangent: None,
-                    ..p
-                }
-                .at_time(t)
-            })
-            .collect();
-    let input = d.join("keys.json");
-    std::fs::write(
-        &input,
-        rational_motion::format::positions_to_json(&keys).unwrap(),
-    )
-    .unwrap();
-    let motion = d.join("keys.motion.json");
-    let o = ratmotion(&["fit", p(&input), "-o", p(&motion)]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let (keys, motion, summary) = timed_pose_only_fit(
+        &d,
+        rational_motion_cli::demo::positions(&[0.0, 0.4, 0.8, 1.2, 1.6, 2.0]),
+        &[0.0, 0.5, 1.25, 2.0, 3.0, 3.5],
+    );
     assert!(
-        stderr(&o).contains("5 segments through 6 positions (key layout"),
-        "{}",
-        stderr(&o)
+        summary.contains("5 segments through 6 positions (key layout"),
+        "{summary}"
     );
     // the orientations of the export are the six given ones, at u = 0, 1, …, 5
     let o = ratmotion(&["export", p(&motion), "--point", "1,0.5,-0.7"]);
