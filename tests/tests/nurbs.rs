@@ -5,7 +5,7 @@
 use nalgebra::{Point3, UnitQuaternion, Vector3};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
-use rational_motion::poly::nurbs::KnotContinuity;
+use rational_motion::nurbs::KnotContinuity;
 use rational_motion::{
     Coupling, FitOptions, HermiteData, Layout, Method, Position, RationalMotion, fit,
 };

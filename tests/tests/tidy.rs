@@ -125,7 +125,16 @@ fn nothing_refers_to_documents_outside_the_repository() {
 #[test]
 fn every_crate_documents_the_same_maths() {
     let maths = std::fs::read_to_string(root().join("docs/maths.md")).unwrap();
-    for krate in ["poly", "quat", "spherical", "translation", "motion"] {
+    for krate in [
+        "poly",
+        "time",
+        "quat",
+        "spherical",
+        "translation",
+        "nurbs",
+        "motion",
+        "example",
+    ] {
         let copy = root().join("crates").join(krate).join("maths.md");
         assert_eq!(
             std::fs::read_to_string(&copy).unwrap(),
@@ -140,4 +149,46 @@ fn every_crate_documents_the_same_maths() {
             "crates/{krate} does not expose the maths"
         );
     }
+}
+
+/// ARCHITECTURE.md: the facade adds no numerics of its own. What a test can see of that: none
+/// of the kernels that have a home below (binomial tables, de Casteljau's convex
+/// combinations, Estrin's powers, quadrature rules, linear solves, stencils) is written in
+/// the facade's sources, and it does not depend on the linear-algebra crate.
+#[test]
+fn the_facade_writes_no_numerical_kernel() {
+    let dir = root().join("crates/motion/src");
+    let markers = [
+        ("BINOMIAL", "a binomial table (poly's bernstein_product)"),
+        (
+            "(1.0 - t)",
+            "a de Casteljau step (poly's bernstein_point / bernstein_split)",
+        ),
+        ("t2 * t2", "Estrin's powers (poly's Poly::eval_estrin)"),
+        ("GaussLegendre", "a quadrature rule (poly)"),
+        ("integrate_adaptive", "adaptive quadrature (poly)"),
+        ("lagrange", "a derivative stencil (poly)"),
+        ("faer", "a linear solve (translation)"),
+        ("insert_knot", "knot insertion (nurbs)"),
+    ];
+    let mut found = Vec::new();
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "rs") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        for (marker, home) in markers {
+            if text.contains(marker) {
+                found.push(format!("{}: `{marker}`, {home}", path.display()));
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "numerics in the facade:\n{}",
+        found.join("\n")
+    );
+    let manifest = std::fs::read_to_string(root().join("crates/motion/Cargo.toml")).unwrap();
+    assert!(!manifest.contains("faer"), "the facade depends on faer");
 }

@@ -12,7 +12,7 @@ use crate::{Command, ExportFormatArg, FrameArg, LayoutArg, MethodArg, Outcome, U
 use rational_motion::cad::LengthUnit;
 use rational_motion::format::positions_from_json;
 use rational_motion::nalgebra::Point3;
-use rational_motion::poly::nurbs::KnotContinuity;
+use rational_motion::nurbs::KnotContinuity;
 use rational_motion::{
     Coupling, FitOptions, Frame, HermiteData, Layout, Method, Mode, RationalMotion, fit,
 };

@@ -90,7 +90,7 @@ pub fn original_curve(delta: f64, t2: f64) -> DemoOriginal {
         parametrisation: [a, b],
         e1,
         e2,
-        energy: delta * e1 + (1.0 - delta) * e2,
+        energy: rational_motion::Energy::weighted(delta, e1, e2),
     }
 }
 

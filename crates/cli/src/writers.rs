@@ -295,7 +295,7 @@ pub fn write_samples_with(
             let p = point.copied().unwrap_or_else(Point3::origin);
             let speed = |u: f64| m.point_velocity(u, p).map_or(f64::NAN, |v| v.norm());
             // 16 cells per segment: each a 10-point Gauss rule on a smooth speed
-            let us = rational_motion::poly::equal_arc_length(
+            let us = rational_motion::nurbs::equal_arc_length(
                 speed,
                 0.0,
                 m.segment_count() as f64,
@@ -452,8 +452,8 @@ struct OrientationOut {
 }
 
 /// The name of a knot's continuity in the export.
-fn continuity_name(c: rational_motion::poly::nurbs::KnotContinuity) -> &'static str {
-    use rational_motion::poly::nurbs::KnotContinuity;
+fn continuity_name(c: rational_motion::nurbs::KnotContinuity) -> &'static str {
+    use rational_motion::nurbs::KnotContinuity;
     match c {
         KnotContinuity::C1 => "C1",
         KnotContinuity::G1 => "G1",

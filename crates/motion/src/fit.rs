@@ -226,8 +226,8 @@ fn triple_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion
 }
 
 /// β from the speeds, method (e) ([maths (T4)](crate::maths#speeds)): the time map of the
-/// spherical part through the key times, the natural β, then translation's
-/// [`speeds_betas`] and a fit with [`Method::Speeds`] and those β (as (a)).
+/// spherical part through the key times, translation's [`speeds_betas`] (the natural β
+/// where no speed is known) and one fit with [`Method::Speeds`] and those β (as (a)).
 fn speeds_fit(
     spline: &SphericalSpline,
     data: &HermiteData,
@@ -235,12 +235,7 @@ fn speeds_fit(
     options: &FitOptions,
 ) -> Result<rational_motion_translation::TranslationalPart, Error> {
     let map = time_map_from_spline(spline, times)?;
-    let natural = rational_motion_translation::fit(
-        spline,
-        data.centers(),
-        &options.clone().with_method(Method::Natural),
-    )?;
-    let betas = speeds_betas(spline, &natural, &map, &times.linear_velocities);
+    let betas = speeds_betas(spline, data.centers(), &map, &times.linear_velocities)?;
     let fixed = options.clone().with_method(Method::Speeds(Some(betas)));
     Ok(rational_motion_translation::fit(
         spline,

@@ -2,9 +2,11 @@
 
 use crate::Error;
 use nalgebra::{Isometry3, Quaternion, UnitQuaternion, Vector3};
-use rational_motion_quat::{align_signs, angular_velocity_fixed};
-use rational_motion_spherical::{RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, Velocity};
-use rational_motion_translation::{CenterKeys, moving_steps, touches_rest};
+use rational_motion_quat::angular_velocity_fixed;
+use rational_motion_spherical::{
+    RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, Velocity, angular_speeds_in_time,
+};
+use rational_motion_translation::{CenterKeys, velocities_in_time};
 
 /// One position of the body: a centre, a rotation, and optionally the derivative data (a
 /// rotational velocity and a centre tangent). Lengths of the derivative data do not matter
@@ -233,24 +235,6 @@ impl HermiteData {
     }
 }
 
-/// The centre's velocities per time unit estimated from the centres: the slope of the
-/// polynomial through the seven nearest centres on their times ([maths §11](crate::maths#speeds-in-time)),
-/// within each stretch where the centre moves, as the untimed tangents are
-/// ([maths §7](crate::maths#pose-only)): a position next to a step of at most
-/// [`REST_STEP`](rational_motion_translation::REST_STEP) times the largest rests (velocity zero), and no stencil reaches across a
-/// rest, whose nearly vanishing step would bend the polynomial.
-fn centre_velocities_in_time(centres: &[Vector3<f64>], spacing: &[f64]) -> Vec<Vector3<f64>> {
-    let moving = moving_steps(centres);
-    rational_motion_poly::stretch_slopes(centres, spacing, &moving, 7)
-        .into_iter()
-        .enumerate()
-        .map(|(p, v)| match v {
-            Some(v) if !touches_rest(&moving, p) => v,
-            _ => Vector3::zeros(),
-        })
-        .collect()
-}
-
 /// Checks the positions' times: on all or none, finite, strictly increasing; and the given
 /// angular speeds.
 fn key_times(positions: &[Position]) -> Result<Option<KeyTimes>, Error> {
@@ -320,7 +304,7 @@ fn key_times(positions: &[Position]) -> Result<Option<KeyTimes>, Error> {
     // "which estimate": seven points measured ahead of five and of the spline's slopes)
     let centres: Vec<Vector3<f64>> = positions.iter().map(|p| p.center).collect();
     let spacing: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
-    let estimated = centre_velocities_in_time(&centres, &spacing);
+    let estimated = velocities_in_time(&centres, &spacing);
     let linear_velocities = positions
         .iter()
         .zip(estimated)
@@ -330,21 +314,12 @@ fn key_times(positions: &[Position]) -> Result<Option<KeyTimes>, Error> {
             (None, None) => Some(e),
         })
         .collect();
-    // the rotations' speeds in time where no velocity is given: unit quaternions, signs
-    // aligned, their slopes on the times, |ω| = 2 |q' q̄|
-    let mut unit: Vec<nalgebra::Quaternion<f64>> = positions
-        .iter()
-        .map(|p| p.rotation / p.rotation.norm())
-        .collect();
-    align_signs(&mut unit);
-    let slopes = rational_motion_poly::lagrange_slopes(&unit, &spacing, 5);
-    let estimated_angular_speeds = positions
-        .iter()
-        .zip(unit.iter().zip(&slopes))
-        .map(|(p, (q, dq))| {
-            let w = angular_velocity_fixed(q, dq).norm();
-            (p.velocity.is_none() && w.is_finite()).then_some(w)
-        })
+    // the rotations' speeds in time where no velocity is given
+    let rotations: Vec<Quaternion<f64>> = positions.iter().map(|p| p.rotation).collect();
+    let estimated_angular_speeds = angular_speeds_in_time(&rotations, &spacing)
+        .into_iter()
+        .zip(positions)
+        .map(|(w, p)| (p.velocity.is_none() && w.is_finite()).then_some(w))
         .collect();
     Ok(Some(KeyTimes {
         times,

@@ -41,8 +41,9 @@
 //! [`poly`] (polynomials, rational curves, Hermite bases, quadrature, double-double),
 //! [`quat`] (quaternion algebra), [`spherical`] (the cubic quaternion spline,
 //! [maths §4](crate::maths#spherical-part)) and [`translation`] (the energy minimiser,
-//! [maths §5](crate::maths#translational-part)), and [`nalgebra`], whose types the API
-//! takes and returns. On top of them:
+//! [maths §5](crate::maths#translational-part)), with the `cad` feature `nurbs` (body-point
+//! paths as CAD curves: one NURBS per point, the STEP and IGES writers), and [`nalgebra`],
+//! whose types the API takes and returns. On top of them:
 //!
 //! - [`Position`] and [`HermiteData`]: input positions (centre, rotation, optional velocity
 //!   data and tangent), validated once;
@@ -51,7 +52,7 @@
 //! - [`RationalMotion`]: poses ([`RationalMotion::pose`]), body-point paths, velocities,
 //!   batch sampling into a buffer, per-segment [`SegmentDiagnostics`], G¹ diagnostics at
 //!   every junction ([`RationalMotion::junctions`]) and the exact rational Bézier export
-//!   ([`RationalMotion::bezier`]);
+//!   ([`RationalMotion::bezier`]; with `cad` one NURBS per body point, `RationalMotion::nurbs`);
 //! - with the `serde` feature, the JSON input and the versioned motion file
 //!   ([`format`](mod@format)).
 //!
@@ -86,8 +87,6 @@ pub use rational_motion_spherical::{Mode, Velocity};
 pub use rational_motion_translation::{Coupling, Energy, FitOptions, Frame, Layout, Method};
 
 mod bezier;
-#[cfg(feature = "cad")]
-pub mod cad;
 mod diagnostics;
 mod error;
 mod fit;
@@ -95,19 +94,28 @@ mod fit;
 pub mod format;
 mod input;
 mod motion;
-mod nurbs;
+#[cfg(feature = "cad")]
+mod paths;
 mod plausibility;
 
-pub use bezier::{BezierPiece, MAX_SPLIT_DEPTH, RationalBezier};
 pub use diagnostics::{JunctionDiagnostics, KeyDiagnostics, SegmentDiagnostics};
 pub use error::Error;
 pub use fit::{FitInfo, fit};
 pub use input::{HermiteData, KeyTimes, Position};
 pub use motion::{MotionSegment, RationalMotion, State, box_corners};
-pub use nurbs::{NurbsKnot, NurbsPiece, PathNurbs};
 pub use plausibility::{
     AMBIGUOUS_TURN, ENERGY_LIMIT, EXCURSION_LIMIT, KEY_EXCURSION_LIMIT, Warning,
 };
+/// Body-point paths as CAD curves: Bézier pieces with positive weights, one NURBS per body
+/// point, arc-length resampling and the STEP and IGES writers (feature `cad`).
+#[cfg(feature = "cad")]
+pub use rational_motion_nurbs as nurbs;
+/// STEP (ISO 10303-21, AP214) and IGES 5.3 files of body-point paths (feature `cad`).
+#[cfg(feature = "cad")]
+pub use rational_motion_nurbs::cad;
+#[cfg(feature = "cad")]
+pub use rational_motion_nurbs::{BezierPiece, MAX_SPLIT_DEPTH, NurbsKnot, NurbsPiece, PathNurbs};
+pub use rational_motion_poly::RationalBezier;
 
 #[doc = include_str!("../maths.md")]
 pub mod maths {}

@@ -64,13 +64,10 @@ impl MotionSegment {
     /// The pose at local `t`: rotation $q/|q|$ and translation $w/|q|^2$.
     #[inline]
     pub fn pose(&self, t: f64) -> Isometry3<f64> {
-        // Estrin's scheme written out: a pose waits for the depth of the dependency
-        // chain (three multiply-adds), not for the number of operations (six in Horner)
-        let (t2, a, b) = (t * t, &self.q.coeffs, &self.w.coeffs);
-        let q = (a[0] + a[1] * t) + (a[2] + a[3] * t) * t2;
-        let w = (b[0] + b[1] * t)
-            + (b[2] + b[3] * t) * t2
-            + ((b[4] + b[5] * t) + b[6] * t2) * (t2 * t2);
+        // Estrin's scheme: a pose waits for the depth of the dependency chain (three
+        // multiply-adds), not for the number of operations (six in Horner)
+        let q = self.q.eval_estrin(t);
+        let w = self.w.eval_estrin(t);
         // 1/r and √r are independent, so the division and the square root overlap
         // instead of the square root waiting for the division: 1/|q| = √r · (1/r)
         let r = q.norm_squared();

@@ -1,7 +1,10 @@
-//! Conversion between the monomial and the Bernstein basis on $\[0, 1\]$, and degree
-//! elevation (used for the exact rational Bézier form of a motion).
+//! Conversion between the monomial and the Bernstein basis on $\[0, 1\]$, degree
+//! elevation, the product of two Bernstein forms, de Casteljau's algorithm (evaluation and
+//! splitting) and the rational Bézier curve of degree six (used for the exact rational
+//! Bézier form of a motion, [maths §8](crate::maths#bezier)).
 
 use crate::{Coefficient, Poly};
+use nalgebra::{Point3, Vector4};
 
 /// Pascal's triangle up to `BINOMIAL_ROWS − 1`, built at compile time (exact in f64).
 const BINOMIAL_ROWS: usize = 33;
@@ -109,6 +112,114 @@ pub fn elevate_bernstein<const C: usize, const R: usize, T: Coefficient>(b: &[T;
     out
 }
 
+/// The product of two polynomials in Bernstein form, with the coefficients' product given
+/// by `mul`: for $a = \sum_j a_j B^n_j$ and $b = \sum_k b_k B^m_k$ ($n = A - 1$,
+/// $m = B - 1$), $\sum_{j,k} \mathrm{mul}(a_j, b_k)\,
+/// \tfrac{\binom{n}{j}\binom{m}{k}}{\binom{n+m}{j+k}} B^{n+m}_{j+k}$, from
+/// $B^n_j B^m_k = \binom{n}{j}\binom{m}{k}/\binom{n+m}{j+k}\, B^{n+m}_{j+k}$
+/// ([maths §8](crate::maths#bezier)). `C` must be $A + B - 1$ (checked at compile time).
+/// `mul` may be any bilinear map: a dot product, or the kinematic map's polarisation
+/// applied to a point.
+pub fn bernstein_product<const A: usize, const B: usize, const C: usize, S, T, U>(
+    a: &[S; A],
+    b: &[T; B],
+    mul: impl Fn(&S, &T) -> U,
+) -> [U; C]
+where
+    U: Coefficient,
+{
+    const {
+        assert!(
+            A >= 1 && B >= 1 && C == A + B - 1,
+            "the product has degree n + m"
+        )
+    };
+    let (n, m) = (A - 1, B - 1);
+    let mut out = [U::zero(); C];
+    for (j, aj) in a.iter().enumerate() {
+        for (k, bk) in b.iter().enumerate() {
+            let f = binomial(n, j) * binomial(m, k) / binomial(n + m, j + k);
+            out[j + k] = out[j + k] + mul(aj, bk) * f;
+        }
+    }
+    out
+}
+
+/// One level of de Casteljau's algorithm: each point becomes the point at `t` on the
+/// segment to its successor (the last one drops out).
+fn casteljau_level<T: Coefficient>(points: &mut [T], t: f64) {
+    for j in 1..points.len() {
+        points[j - 1] = points[j - 1] * (1.0 - t) + points[j] * t;
+    }
+}
+
+/// The value at `t` of the Bézier curve with control points `b` (de Casteljau's algorithm:
+/// convex combinations only, the numerically stable way a CAD system evaluates it).
+/// Allocation-free.
+pub fn bernstein_point<const N: usize, T: Coefficient>(b: &[T; N], t: f64) -> T {
+    let mut work = *b;
+    for len in (2..=N).rev() {
+        casteljau_level(&mut work[..len], t);
+    }
+    work.first().copied().unwrap_or_else(T::zero)
+}
+
+/// Splits the Bézier curve with control points `b` at `t` (de Casteljau's algorithm): the
+/// control points of its pieces on $\[0, t\]$ and $\[t, 1\]$, each reparametrised to
+/// $\[0, 1\]$. On homogeneous points it splits a rational curve.
+pub fn bernstein_split<T: Coefficient>(b: &[T], t: f64) -> (Vec<T>, Vec<T>) {
+    let n = b.len();
+    let mut work = b.to_vec();
+    let mut left = Vec::with_capacity(n);
+    let mut right = vec![T::zero(); n];
+    for level in 0..n {
+        left.push(work[0]);
+        right[n - 1 - level] = work[n - 1 - level];
+        casteljau_level(&mut work[..n - level], t);
+    }
+    (left, right)
+}
+
+/// A rational Bézier curve of degree six on $\[0, 1\]$:
+/// $p(t) = \dfrac{\sum_j \omega_j P_j B_j^6(t)}{\sum_j \omega_j B_j^6(t)}$.
+/// As a NURBS it is one span with the knot vector $(0^7, 1^7)$. The path of a body point
+/// over one segment of a rational motion is one, its weights the Bernstein coefficients of
+/// $r = |q|^2$ ([maths §8](crate::maths#bezier)).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RationalBezier {
+    /// Control points $P_0, \dots, P_6$.
+    pub control_points: [Point3<f64>; 7],
+    /// Weights $\omega_0, \dots, \omega_6$ (positive for a curve a CAD system takes).
+    pub weights: [f64; 7],
+}
+
+impl RationalBezier {
+    /// The curve with these homogeneous control points $(\omega_j P_j, \omega_j)$.
+    pub fn from_homogeneous(h: &[Vector4<f64>; 7]) -> Self {
+        Self {
+            control_points: std::array::from_fn(|j| {
+                Point3::new(h[j].x / h[j].w, h[j].y / h[j].w, h[j].z / h[j].w)
+            }),
+            weights: std::array::from_fn(|j| h[j].w),
+        }
+    }
+
+    /// The homogeneous control points $(\omega_j P_j, \omega_j)$.
+    pub fn homogeneous(&self) -> [Vector4<f64>; 7] {
+        std::array::from_fn(|j| {
+            let p = self.control_points[j].coords * self.weights[j];
+            Vector4::new(p.x, p.y, p.z, self.weights[j])
+        })
+    }
+
+    /// Evaluates the curve by the rational de Casteljau algorithm (on homogeneous
+    /// coordinates, [`bernstein_point`]), the numerically stable way a CAD system would.
+    pub fn eval(&self, t: f64) -> Point3<f64> {
+        let h = bernstein_point(&self.homogeneous(), t);
+        Point3::new(h.x / h.w, h.y / h.w, h.z / h.w)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -172,5 +283,46 @@ mod tests {
         let v = Poly::new([Vector3::new(1.0, 0.0, 2.0), Vector3::new(0.0, 1.0, -1.0)]);
         let ev: [Vector3<f64>; 3] = elevate_bernstein(&to_bernstein(&v));
         assert!((ev[1] - Vector3::new(1.0, 0.5, 1.5)).norm() < 1e-15);
+    }
+
+    #[test]
+    fn products_splits_and_points_agree_with_the_monomial_form() {
+        let a = Poly::new([0.5, -1.0, 2.0, 0.25]);
+        let b = Poly::new([1.0, 0.3, -0.7, 0.0]);
+        let ab: [f64; 7] = bernstein_product(&to_bernstein(&a), &to_bernstein(&b), |x, y| x * y);
+        let split_at = 0.3;
+        let (left, right) = bernstein_split(&ab, split_at);
+        for t in [0.0, 0.2, 0.5, 0.91, 1.0] {
+            let exact = a.eval(t) * b.eval(t);
+            assert!((bernstein_eval(&ab, t) - exact).abs() < 1e-14, "t = {t}");
+            assert!((bernstein_point(&ab, t) - exact).abs() < 1e-14, "t = {t}");
+            // the halves are the same polynomial on [0, 0.3] and [0.3, 1]
+            let l: [f64; 7] = left.clone().try_into().unwrap();
+            let r: [f64; 7] = right.clone().try_into().unwrap();
+            let on_left = a.eval(split_at * t) * b.eval(split_at * t);
+            let s = split_at + (1.0 - split_at) * t;
+            let on_right = a.eval(s) * b.eval(s);
+            assert!((bernstein_point(&l, t) - on_left).abs() < 1e-14, "t = {t}");
+            assert!((bernstein_point(&r, t) - on_right).abs() < 1e-14, "t = {t}");
+        }
+        assert_eq!(left[6], right[0]);
+    }
+
+    #[test]
+    fn a_rational_bezier_with_equal_weights_is_its_polynomial_curve() {
+        let control_points: [Point3<f64>; 7] =
+            std::array::from_fn(|j| Point3::new(j as f64, (j * j) as f64, 1.0 - j as f64));
+        let flat = RationalBezier {
+            control_points,
+            weights: [2.0; 7],
+        };
+        // x(t) = Σ j B_j^6 = 6t, y = Σ j² B_j^6 = 6t + 30t², z = 1 − 6t
+        for t in [0.0, 0.4, 1.0] {
+            let p = flat.eval(t);
+            let expected = Point3::new(6.0 * t, 6.0 * t + 30.0 * t * t, 1.0 - 6.0 * t);
+            assert!((p - expected).norm() < 1e-13, "t = {t}: {p}");
+        }
+        let round_trip = RationalBezier::from_homogeneous(&flat.homogeneous());
+        assert_eq!(round_trip, flat);
     }
 }

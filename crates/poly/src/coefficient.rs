@@ -1,14 +1,15 @@
 //! What a polynomial's coefficients may be: scalars, vectors of ℝ³, quaternions.
 
-use nalgebra::{Quaternion, Vector3};
+use nalgebra::{Quaternion, Vector3, Vector4};
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// What a polynomial coefficient must support: a real vector space with a zero, and a
 /// finiteness test.
 ///
-/// Implemented for `f64`, [`Vector3<f64>`] (curves in ℝ³) and [`Quaternion<f64>`]
-/// (quaternion curves), so one [`Poly`](crate::Poly) type, one set of Bernstein
-/// conversions and one stencil serve all three.
+/// Implemented for `f64`, [`Vector3<f64>`] (curves in ℝ³), [`Quaternion<f64>`]
+/// (quaternion curves) and [`Vector4<f64>`] (the homogeneous points $(\omega P, \omega)$ of
+/// rational curves), so one [`Poly`](crate::Poly) type, one set of Bernstein conversions,
+/// one de Casteljau algorithm and one stencil serve all of them.
 pub trait Coefficient:
     Copy
     + std::fmt::Debug
@@ -98,6 +99,17 @@ impl InnerProduct for Quaternion<f64> {
     #[inline]
     fn norm_squared(&self) -> f64 {
         Quaternion::norm_squared(self)
+    }
+}
+
+impl Coefficient for Vector4<f64> {
+    #[inline]
+    fn zero() -> Self {
+        Vector4::zeros()
+    }
+    #[inline]
+    fn is_finite(&self) -> bool {
+        self.iter().all(|x| x.is_finite())
     }
 }
 

@@ -36,8 +36,12 @@
 //!   `C` is a type parameter, so polynomials live on the stack. Evaluation by Horner's
 //!   scheme (value and two derivatives in one pass), derivative, sum, product, scaling,
 //!   exact integral over $\[0, 1\]$, the squared norm $|p|^2$ of a vector or quaternion
-//!   curve, the cubic Hermite interpolant, conversion to and from the Bernstein basis and
-//!   degree elevation ([`to_bernstein`], [`from_bernstein`], [`elevate_bernstein`]).
+//!   curve, the cubic Hermite interpolant, conversion to and from the Bernstein basis,
+//!   degree elevation and the product of Bernstein forms ([`to_bernstein`],
+//!   [`from_bernstein`], [`elevate_bernstein`], [`bernstein_product`]), and de Casteljau's
+//!   algorithm ([`bernstein_point`], [`bernstein_split`]).
+//! - [`RationalBezier`]: the rational Bézier curve of degree six, the exact form of a body
+//!   point's path over one segment.
 //! - [`RationalCurve`] and [`Quotient`]: $c = w/r$ and the quotient rule for $c'$, $c''$.
 //! - [`HermiteBasis5`] and [`HermiteBasis6`]: the quintic and sextic Hermite bases on the
 //!   nodes $(0, \tau, 1)$ ([maths §5](crate::maths#translational-part)).
@@ -49,10 +53,7 @@
 //! - [`DoubleDouble`]: double-double arithmetic (sums, products, quotients, $2\times2$
 //!   determinants) for the computations that need more than f64.
 //! - [`lagrange_slopes`]: derivative estimates from samples.
-//! - [`nurbs`]: clamped rational B-spline curves (evaluation, knot insertion) and the
-//!   joining of rational Bézier pieces into one curve with the continuity they allow.
 //! - [`angle_between`]: the angle between two vectors, robust for any size.
-//! - [`equal_arc_length`]: parameters at equal arc length along a curve.
 //! - [`MONOTONE_LIMIT`]: the slope bound that keeps a cubic Hermite piece increasing (shared
 //!   by the time map of `rational-motion-time` and the spherical speed floors).
 //! - [`locate`] and [`map_pieces`]: the unit-knot convention of piecewise curves, and
@@ -67,7 +68,6 @@
 
 mod adaptive;
 mod angle;
-mod arclength;
 mod bernstein;
 mod coefficient;
 mod double_double;
@@ -76,7 +76,6 @@ mod gauss;
 mod hermite;
 mod kronrod;
 mod kronrod_tables;
-pub mod nurbs;
 mod piecewise;
 mod polynomial;
 mod rational;
@@ -88,8 +87,10 @@ pub use adaptive::{
     integrate_adaptive, integrate_adaptive_with,
 };
 pub use angle::angle_between;
-pub use arclength::equal_arc_length;
-pub use bernstein::{elevate_bernstein, from_bernstein, to_bernstein};
+pub use bernstein::{
+    RationalBezier, bernstein_point, bernstein_product, bernstein_split, elevate_bernstein,
+    from_bernstein, to_bernstein,
+};
 pub use coefficient::{Coefficient, InnerProduct, all_finite};
 pub use double_double::{DoubleDouble, PreSplit};
 pub use error::PolyError;

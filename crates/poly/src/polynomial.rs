@@ -62,6 +62,34 @@ impl<const C: usize, T: Coefficient> Poly<C, T> {
         acc
     }
 
+    /// $p(t)$ by Estrin's scheme: the coefficients in pairs $c_{2i} + c_{2i+1} t$, those in
+    /// pairs by $t^2$, and so on by $t^4$, … (an odd one out carried up a level as it is).
+    /// The dependency chain is $\lceil\log_2 C\rceil$ multiply-adds deep instead of
+    /// Horner's $C - 1$, so an evaluation waits for about half as long when nothing else
+    /// overlaps it (a pose, a time map lookup); the operations are as many and the result
+    /// agrees with [`Poly::eval`] to rounding. For $C = 7$ it is
+    /// $(c_0 + c_1t) + (c_2 + c_3t)\,t^2 + \bigl((c_4 + c_5t) + c_6t^2\bigr)\,t^4$ with
+    /// $t^4 = t^2\cdot t^2$. Allocation-free; the loops unroll for a fixed `C`.
+    #[inline]
+    pub fn eval_estrin(&self, t: f64) -> T {
+        let mut v = self.coeffs;
+        let (mut n, mut x) = (C, t);
+        while n > 1 {
+            let half = n / 2;
+            for i in 0..half {
+                v[i] = v[2 * i] + v[2 * i + 1] * x;
+            }
+            if n % 2 == 1 {
+                v[half] = v[n - 1];
+                n = half + 1;
+            } else {
+                n = half;
+            }
+            x = x * x;
+        }
+        v.first().copied().unwrap_or_else(T::zero)
+    }
+
     /// $\[p(t), p'(t), p''(t)\]$ in one Horner pass.
     #[inline]
     pub fn eval_with_derivatives(&self, t: f64) -> [T; 3] {

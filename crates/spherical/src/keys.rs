@@ -1,8 +1,10 @@
 //! Rotation keys: the spherical solver's validated input.
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
-use rational_motion_poly::{Coefficient, stretch_slopes};
-use rational_motion_quat::{align_signs, rotation_angle, velocity_from_body, velocity_from_fixed};
+use rational_motion_poly::{Coefficient, lagrange_slopes, stretch_slopes};
+use rational_motion_quat::{
+    align_signs, angular_velocity_fixed, rotation_angle, velocity_from_body, velocity_from_fixed,
+};
 use thiserror::Error;
 
 /// Rotational derivative data of a position, in any of three forms.
@@ -117,6 +119,22 @@ pub const VELOCITY_STENCIL: usize = 5;
 /// The points of a velocity estimate of timed keys ([`RotationKeys::with_stencil`]): seven,
 /// error $O(h^6)$, the motion's own order ([maths §11](crate::maths#speeds-in-time)).
 pub const TIMED_VELOCITY_STENCIL: usize = 7;
+
+/// The angular speeds $\lvert\omega\rvert$ per time unit estimated from the rotations and the
+/// durations `spacing` of their intervals ([maths §11](crate::maths#speeds-in-time)): the unit
+/// quaternions, signs aligned, their slopes on the times by the polynomial through the
+/// [`VELOCITY_STENCIL`] nearest ([`lagrange_slopes`]), and $\lvert\omega\rvert = 2\lvert q'\bar q\rvert$. Not
+/// finite where a rotation is zero or not finite (the caller validates them first).
+#[must_use]
+pub fn angular_speeds_in_time(rotations: &[Quaternion<f64>], spacing: &[f64]) -> Vec<f64> {
+    let mut unit: Vec<Quaternion<f64>> = rotations.iter().map(|q| q / q.norm()).collect();
+    align_signs(&mut unit);
+    let slopes = lagrange_slopes(&unit, spacing, VELOCITY_STENCIL);
+    unit.iter()
+        .zip(&slopes)
+        .map(|(q, dq)| angular_velocity_fixed(q, dq).norm())
+        .collect()
+}
 
 /// Two consecutive rotations closer than this (radians) mean the body rests between them:
 /// a knot next to such a gap is a rest when its velocity is not given

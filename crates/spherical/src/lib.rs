@@ -121,10 +121,10 @@ pub use alphas::{
 pub use key_spline::{AGAINST_THE_TURN, GIVEN_SPEED_FLOOR, KeySpline, KeySplineError};
 pub use keys::{
     KeyError, REST_ANGLE, RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, VELOCITY_STENCIL,
-    Velocity,
+    Velocity, angular_speeds_in_time,
 };
 pub use knots::{GLITCH_DURATION_RATIO, GLITCH_SPEED_RATIO, KnotError, KnotSource, Knots};
-pub use segment::{NORM_TOLERANCE, SegmentError, SphericalSegment, check_norm};
+pub use segment::{NORM_TOLERANCE, SegmentError, SphericalSegment, check_norm, node_name};
 pub use spacing::{ANGLE_FLOOR, RELATIVE_FLOOR, Spacing};
 pub use spline::{
     Construction, Mode, SphericalError, SphericalSpline, TRUST_ESTIMATES_ABOVE, TRUST_SHAPE_ABOVE,

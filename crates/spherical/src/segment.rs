@@ -92,7 +92,7 @@ pub enum SegmentError {
     /// moves forwards along it ([maths §4b](crate::maths#speed-floor)).
     #[error(
         "no cubic through the rotations moves forwards along the given velocity at the segment's {} position (it would need the speed factor φ = {phi:.3e}; a velocity pointing against the turn the rotations make does that); drop that velocity (it is then chosen) or check its sign and frame",
-        NODE_NAMES[*node]
+        node_name(*node)
     )]
     GivenVelocityBackwards {
         /// The segment's position, 0 to 2.
@@ -115,8 +115,15 @@ pub enum SegmentError {
     Unsolvable,
 }
 
-/// The names of a segment's three positions in messages.
-const NODE_NAMES: [&str; 3] = ["first", "middle", "last"];
+/// The name of a segment's position 0, 1 or 2 in messages ("first", "middle", "last"): the
+/// one table of these words, shared by the translational errors.
+pub fn node_name(node: usize) -> &'static str {
+    match node {
+        0 => "first",
+        1 => "middle",
+        _ => "last",
+    }
+}
 
 /// One solved segment: the unknowns of [(1)](crate::maths#eq-1) and the cubic $q$ on the
 /// local parameter $t \in \[0, 1\]$.
@@ -380,11 +387,17 @@ fn closed_form(a: &Alphas) -> Result<ClosedForm, SegmentError> {
 /// convex hull). Near 1 for a cubic that keeps its length; small for one that swings
 /// towards the origin of ℍ.
 pub(crate) fn norm_ratio_bound(q: &QuatPoly<4>) -> f64 {
-    let r: Poly<7> = q.norm_squared();
-    let bern = to_bernstein(&r);
+    let (min, max) = bernstein_range(&q.norm_squared());
+    if max > 0.0 { min / max } else { 0.0 }
+}
+
+/// The smallest and the largest Bernstein coefficient of $r$ on $\[0, 1\]$ (the largest
+/// at least 0): $r$ lies between them there (the convex hull property).
+fn bernstein_range(r: &Poly<7>) -> (f64, f64) {
+    let bern = to_bernstein(r);
     let max = bern.iter().fold(0.0f64, |m, b| m.max(*b));
     let min = bern.iter().fold(f64::INFINITY, |m, b| m.min(*b));
-    if max > 0.0 { min / max } else { 0.0 }
+    (min, max)
 }
 
 /// Refuses cubics whose squared norm nearly vanishes on $\[0, 1\]$ ([`NORM_TOLERANCE`];
@@ -395,13 +408,8 @@ pub(crate) fn norm_ratio_bound(q: &QuatPoly<4>) -> f64 {
 /// # Errors
 /// [`SegmentError::VanishingNorm`].
 pub fn check_norm(q: &QuatPoly<4>) -> Result<(), SegmentError> {
-    let [a0, a1, a2, a3] = q.coeffs;
-    let b = [
-        a0,
-        a0 + a1 / 3.0,
-        a0 + a1 * (2.0 / 3.0) + a2 / 3.0,
-        a0 + a1 + a2 + a3,
-    ];
+    // the Bézier control quaternions of the cubic
+    let b = to_bernstein(q);
     let m = b[0] + b[1] + b[2] + b[3];
     let m2 = m.norm_squared();
     if m2 > 0.0 {
@@ -412,9 +420,7 @@ pub fn check_norm(q: &QuatPoly<4>) -> Result<(), SegmentError> {
         }
     }
     let r: Poly<7> = q.norm_squared();
-    let bern = to_bernstein(&r);
-    let max = bern.iter().fold(0.0f64, |m, b| m.max(*b));
-    let min_bern = bern.iter().fold(f64::INFINITY, |m, b| m.min(*b));
+    let (min_bern, max) = bernstein_range(&r);
     if min_bern > NORM_TOLERANCE * max {
         return Ok(());
     }

@@ -62,9 +62,7 @@ impl Piece {
     /// + (c_4 + c_5 d)\,d^4$ waits for about three multiply-adds, Horner's for five.
     #[inline]
     fn raw(&self, d: f64) -> f64 {
-        let c = &self.coeffs;
-        let d2 = d * d;
-        (c[0] + c[1] * d) + (c[2] + c[3] * d) * d2 + (c[4] + c[5] * d) * (d2 * d2)
+        rational_motion_poly::Poly::new(self.coeffs).eval_estrin(d)
     }
 
     /// $du/d\tau$ at $d$.

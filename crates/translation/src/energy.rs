@@ -22,6 +22,13 @@ pub struct Energy {
 }
 
 impl Energy {
+    /// The energy (8), $E = \delta E_1 + (1-\delta)E_2$, from its two parts and the weight
+    /// ([maths (8)](crate::maths#eq-8)): the one place the weighting is written.
+    #[must_use]
+    pub fn weighted(delta: f64, e1: f64, e2: f64) -> f64 {
+        delta * e1 + (1.0 - delta) * e2
+    }
+
     /// The energies of several segments added up (their errors too); `None` for none.
     pub fn sum<'a>(parts: impl IntoIterator<Item = &'a Energy>) -> Option<Energy> {
         let mut it = parts.into_iter();
@@ -59,7 +66,7 @@ pub fn energy(w: &Poly3<7>, r: &Poly<7>, settings: &Settings) -> Result<Energy, 
         e1,
         e2,
         delta,
-        total: delta * e1 + (1.0 - delta) * e2,
+        total: Energy::weighted(delta, e1, e2),
         error: q.error,
     })
 }

@@ -1,6 +1,7 @@
 //! The translational part's errors: of the centre keys, of the options, of one segment,
 //! and of a whole fit.
 
+use rational_motion_spherical::node_name;
 use thiserror::Error;
 
 /// Why centre keys were refused ([`CenterKeys::new`](crate::CenterKeys::new)). Positions
@@ -131,15 +132,6 @@ pub enum SegmentError {
         /// The node (0, 1, 2) where the centre rests.
         node: usize,
     },
-}
-
-/// The name of a segment's node 0, 1 or 2.
-fn node_name(node: usize) -> &'static str {
-    match node {
-        0 => "first",
-        1 => "middle",
-        _ => "last",
-    }
 }
 
 /// Errors of a translational fit. Positions and segments are numbered from 0; segment `k`

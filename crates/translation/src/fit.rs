@@ -76,17 +76,28 @@ pub fn position_betas<'a>(segments: impl Iterator<Item = &'a [f64; 3]> + Clone) 
 /// time map `map` through them, where the centre's velocity per time unit $v_\ell$ is known
 /// (`velocities`, one per position), $\beta_\ell = \lvert v_\ell\rvert / (\varphi_\ell\, m_\ell)$
 /// with the map's slope $m_\ell$, so that $c'(u)\,u'(\tau) = v_\ell$; elsewhere (and where
-/// that β is not a positive number) the natural β of `natural`. φ and the slope are taken on
+/// that β is not a positive number) the natural β ([maths §5](crate::maths#natural-beta)) of
+/// `centres` on `spline`, so that one fit with these β is the whole method. φ and the slope are taken on
 /// the side the motion's unit-knot convention evaluates: at a junction, the segment ending
 /// there.
+///
+/// # Errors
+/// [`TranslationError::LengthMismatch`] if `centres` are not the spline's positions.
 pub fn speeds_betas(
     spline: &SphericalSpline,
-    natural: &TranslationalPart,
+    centres: &CenterKeys,
     map: &TimeMap,
     velocities: &[Option<Vector3<f64>>],
-) -> Vec<f64> {
+) -> Result<Vec<f64>, TranslationError> {
+    let positions = 2 * spline.segment_count() + 1;
+    if centres.len() != positions {
+        return Err(TranslationError::LengthMismatch {
+            centres: centres.len(),
+            positions,
+        });
+    }
     let segs = spline.segments();
-    let mut betas = position_betas(natural.segments.iter().map(|s| &s.beta));
+    let mut betas = natural_beta(spline, centres);
     for (l, v) in velocities.iter().enumerate() {
         let Some(v) = v else { continue };
         let speed = v.norm();
@@ -105,8 +116,8 @@ pub fn speeds_betas(
             betas[l] = beta;
         }
     }
-    debug_assert_eq!(betas.len(), 2 * spline.segment_count() + 1);
-    betas
+    debug_assert_eq!(betas.len(), positions);
+    Ok(betas)
 }
 
 /// The fixed β of every position: the given ones, checked, or all 1.

@@ -146,6 +146,26 @@ impl CenterKeys {
     }
 }
 
+/// The centre's velocities per time unit estimated from the centres and the durations
+/// `spacing` of their intervals: the slope of the
+/// polynomial through the seven nearest centres on their times ([maths §11](crate::maths#speeds-in-time)),
+/// within each stretch where the centre moves, as the untimed tangents are
+/// ([maths §7](crate::maths#pose-only)): a position next to a step of at most
+/// [`REST_STEP`] times the largest rests (velocity zero), and no stencil reaches across a
+/// rest, whose nearly vanishing step would bend the polynomial.
+#[must_use]
+pub fn velocities_in_time(centres: &[Vector3<f64>], spacing: &[f64]) -> Vec<Vector3<f64>> {
+    let moving = moving_steps(centres);
+    stretch_slopes(centres, spacing, &moving, 7)
+        .into_iter()
+        .enumerate()
+        .map(|(p, v)| match v {
+            Some(v) if !touches_rest(&moving, p) => v,
+            _ => Vector3::zeros(),
+        })
+        .collect()
+}
+
 /// Which steps between consecutive centres move: longer than [`REST_STEP`] times the largest
 /// step ([maths (K4)](crate::maths#eq-k4)). Where the largest step is zero, or infinite
 /// (a difference of coordinates near `f64`'s limits overflows), no step compares above it

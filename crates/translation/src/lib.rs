@@ -116,7 +116,9 @@ pub use fit::{NonPositiveBeta, TranslationalPart, fit, position_betas, speeds_be
 pub use gram::{ACCEPTABLE_RELATIVE_ERROR, FALLBACK_RELATIVE_ERROR};
 pub use input::SegmentInput;
 pub use key_spline::{CenterSpline, CenterSplineError};
-pub use keys::{CenterKeys, REST_STEP, Tangent, TangentSource, moving_steps, touches_rest};
+pub use keys::{
+    CenterKeys, REST_STEP, Tangent, TangentSource, moving_steps, touches_rest, velocities_in_time,
+};
 pub use options::{
     Coupling, FitOptions, Frame, Layout, Method, QUADRATURE_TOLERANCE, SegmentMethod, Settings,
 };

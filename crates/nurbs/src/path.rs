@@ -4,16 +4,14 @@
 //!
 //! Each segment's path is a rational Bézier curve whose weights are the Bernstein
 //! coefficients of $r = |q|^2$; segments whose coefficients are not all positive are
-//! halved until they are ([`RationalMotion::bezier_pieces`]). The pieces are joined by
+//! halved until they are ([`positive_pieces`](crate::positive_pieces)). The pieces are joined by
 //! [`join_beziers`]: where the path is $G^1$, a Möbius reparametrisation, a weight scale
 //! and the knot spacing make the homogeneous curve $C^1$ when that is possible, and the
 //! knot then has multiplicity five, which CAD systems read as $C^1$.
 
-use crate::{Error, RationalMotion};
+use crate::{BezierPiece, JoinedKnot, KnotContinuity, PieceMap, RationalBSpline, join_beziers};
 use nalgebra::Point3;
-use rational_motion_poly::nurbs::{
-    JoinedKnot, KnotContinuity, PieceMap, RationalBSpline, join_beziers,
-};
+use rational_motion_poly::PolyError;
 
 /// A body point's path as one rational B-spline, with where each motion segment sits in
 /// it and how it continues at each knot.
@@ -125,48 +123,17 @@ impl PathNurbs {
     }
 }
 
-impl RationalMotion {
-    /// The path of the body point `p` as one rational B-spline of degree six
-    /// ([maths §8b](crate::maths#nurbs-export)).
-    ///
-    /// ```
-    /// # use rational_motion::{FitOptions, HermiteData, Position, fit};
-    /// # use rational_motion::nalgebra::{Point3, UnitQuaternion, Vector3};
-    /// # let keys: Vec<Position> = (0..5).map(|i| {
-    /// #     let s = i as f64 * 0.4;
-    /// #     Position::new(Vector3::new(s.cos(), s.sin(), 0.2 * s),
-    /// #         UnitQuaternion::from_euler_angles(0.3 * s, 0.2 * s * s, s))
-    /// # }).collect();
-    /// let motion = fit(&HermiteData::new(&keys)?, &FitOptions::DEFAULT)?;
-    /// let path = motion.nurbs([0.5, 0.0, 0.2])?;
-    /// assert_eq!(path.curve().degree(), 6);
-    /// // the default fit is G¹ for every body point: C¹ as a NURBS at the junction
-    /// assert_eq!(path.worst_junction(), Some(rational_motion::poly::nurbs::KnotContinuity::C1));
-    /// let u = 1.3;
-    /// let on_curve = path.curve().eval(path.curve_parameter(u));
-    /// let on_motion = motion.pose(u)?.transform_point(&Point3::new(0.5, 0.0, 0.2));
-    /// assert!((on_curve - on_motion).norm() < 1e-12);
-    /// # Ok::<(), rational_motion::Error>(())
-    /// ```
+impl PathNurbs {
+    /// The path of the body point `point` from its rational Bézier pieces with positive
+    /// weights, in the order of the motion ([`positive_pieces`](crate::positive_pieces) of
+    /// each segment, one after the other), joined by [`join_beziers`].
     ///
     /// # Errors
-    /// [`Error::NonPositiveWeight`] if a segment's weights cannot be made positive by
-    /// splitting (see [`RationalMotion::bezier_pieces`]); [`Error::NotExportable`] if the
-    /// point's path is not finite (a point too far out).
-    pub fn nurbs(&self, p: impl Into<Point3<f64>>) -> Result<PathNurbs, Error> {
-        let p = p.into();
-        let mut beziers = Vec::new();
-        for k in 0..self.segment_count() {
-            beziers.extend(self.bezier_pieces(k, p)?);
-        }
+    /// [`PolyError::InvalidSpline`] if the pieces do not form a curve (none given, or
+    /// control points that are not finite once joined: a point too far out).
+    pub fn join(point: Point3<f64>, beziers: &[BezierPiece]) -> Result<Self, PolyError> {
         let homogeneous: Vec<_> = beziers.iter().map(|b| b.homogeneous.clone()).collect();
-        let (curve, joined, maps) =
-            join_beziers(&homogeneous).map_err(|e| Error::NotExportable {
-                point: [p.x, p.y, p.z],
-                reason: format!(
-                    "{e} (for a point this far out the coordinates overflow: give one within about 1e150 of the body's origin)"
-                ),
-            })?;
+        let (curve, joined, maps) = join_beziers(&homogeneous)?;
         let pieces: Vec<NurbsPiece> = beziers
             .iter()
             .zip(&maps)
@@ -187,8 +154,8 @@ impl RationalMotion {
                 tangent_angle: j.tangent_angle,
             })
             .collect();
-        Ok(PathNurbs {
-            point: p,
+        Ok(Self {
+            point,
             curve,
             joints,
             pieces,

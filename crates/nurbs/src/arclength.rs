@@ -1,7 +1,7 @@
 //! Parameters at equal arc length along a curve given by its speed
 //! ([maths §11](crate::maths#arc-length)).
 
-use crate::{GaussLegendre, PolyError};
+use rational_motion_poly::{GaussLegendre, PolyError};
 
 /// Gauss–Legendre points per cell of the arc-length table: exact for polynomials of
 /// degree 19; on a cell of a smooth rational curve's speed, far below 1e-12 relative.

@@ -1,27 +1,26 @@
 //! CAD files of body-point paths: STEP (ISO 10303-21, AP214) and IGES 5.3 (entity 126),
 //! one rational B-spline curve per point, every number with 17 significant digits (it
-//! reads back to the same `f64`). Feature `cad`.
+//! reads back to the same `f64`).
 //!
 //! ```
-//! # use rational_motion::{FitOptions, HermiteData, Position, fit};
-//! # use rational_motion::nalgebra::{UnitQuaternion, Vector3};
-//! use rational_motion::cad::{CadOptions, LengthUnit, step};
-//! # let keys: Vec<Position> = (0..5).map(|i| {
-//! #     let s = i as f64 * 0.4;
-//! #     Position::new(Vector3::new(s.cos(), s.sin(), 0.2 * s),
-//! #         UnitQuaternion::from_euler_angles(0.3 * s, 0.2 * s * s, s))
-//! # }).collect();
-//! let motion = fit(&HermiteData::new(&keys)?, &FitOptions::DEFAULT)?;
-//! let paths = [motion.nurbs([0.0, 0.0, 0.0])?, motion.nurbs([0.5, 0.0, 0.2])?];
-//! let text = step(&paths, &CadOptions::DEFAULT.with_unit(LengthUnit::Metre));
+//! use rational_motion_nurbs::cad::{CadOptions, LengthUnit, step};
+//! use rational_motion_nurbs::nalgebra::{Point3, Vector4};
+//! use rational_motion_nurbs::{PathNurbs, positive_pieces};
+//!
+//! // a quarter circle's worth of homogeneous control points (ωP, ω), all weights positive
+//! let h: [Vector4<f64>; 7] = std::array::from_fn(|j| {
+//!     let a = j as f64 / 6.0 * std::f64::consts::FRAC_PI_2;
+//!     Vector4::new(a.cos(), a.sin(), 0.0, 1.0)
+//! });
+//! let path = PathNurbs::join(Point3::origin(), &positive_pieces(0, &h).unwrap())?;
+//! let text = step(&[path], &CadOptions::DEFAULT.with_unit(LengthUnit::Metre));
 //! assert!(text.starts_with("ISO-10303-21;"));
-//! assert_eq!(text.matches("RATIONAL_B_SPLINE_CURVE(").count(), 2);
+//! assert_eq!(text.matches("RATIONAL_B_SPLINE_CURVE(").count(), 1);
 //! assert!(text.contains("SI_UNIT($,.METRE.)"));
-//! # Ok::<(), rational_motion::Error>(())
+//! # Ok::<(), rational_motion_nurbs::poly::PolyError>(())
 //! ```
 
-use crate::PathNurbs;
-use rational_motion_poly::nurbs::RationalBSpline;
+use crate::{PathNurbs, RationalBSpline};
 use std::fmt::Write as _;
 
 /// The length unit the coordinates are in (the motion file has none: the user says).

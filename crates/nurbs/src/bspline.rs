@@ -10,8 +10,8 @@
 //! (end knots of multiplicity $p + 1$) and interior knots have multiplicity at most $p$.
 //! Evaluation (de Boor) and knot insertion (Boehm) work on the homogeneous poles.
 
-use crate::PolyError;
 use nalgebra::{Point3, Vector4};
+use rational_motion_poly::PolyError;
 
 /// A clamped rational B-spline curve in $\mathbb{R}^3$.
 ///
@@ -254,23 +254,6 @@ fn invalid(reason: String) -> PolyError {
     PolyError::InvalidSpline { reason }
 }
 
-/// Splits a rational Bézier curve given by homogeneous control points at `t` (de
-/// Casteljau on the homogeneous points): the pieces on $[0, t]$ and $[t, 1]$.
-pub fn split_bezier(h: &[Vector4<f64>], t: f64) -> (Vec<Vector4<f64>>, Vec<Vector4<f64>>) {
-    let n = h.len();
-    let mut work = h.to_vec();
-    let mut left = Vec::with_capacity(n);
-    let mut right = vec![Vector4::zeros(); n];
-    for level in 0..n {
-        left.push(work[0]);
-        right[n - 1 - level] = work[n - 1 - level];
-        for j in 0..n - 1 - level {
-            work[j] = work[j] * (1.0 - t) + work[j + 1] * t;
-        }
-    }
-    (left, right)
-}
-
 /// How a joined curve continues at one interior knot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[non_exhaustive]
@@ -434,7 +417,7 @@ fn join_forward(pieces: &[Vec<Vector4<f64>>]) -> Result<Joined, PolyError> {
             let db = point(&piece[1]) - point(&piece[0]);
             let moving = da.norm() > 0.0 && db.norm() > 0.0;
             let angle = if moving {
-                crate::angle_between(&da, &db)
+                rational_motion_poly::angle_between(&da, &db)
             } else {
                 0.0
             };
@@ -551,6 +534,7 @@ impl PieceMap {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rational_motion_poly::bernstein_split as split_bezier;
 
     /// A degree-6 rational Bézier with varied positive weights, homogeneous.
     fn piece(seed: f64) -> Vec<Vector4<f64>> {
