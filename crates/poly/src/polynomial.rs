@@ -69,25 +69,44 @@ impl<const C: usize, T: Coefficient> Poly<C, T> {
     /// overlaps it (a pose, a time map lookup); the operations are as many and the result
     /// agrees with [`Poly::eval`] to rounding. For $C = 7$ it is
     /// $(c_0 + c_1t) + (c_2 + c_3t)\,t^2 + \bigl((c_4 + c_5t) + c_6t^2\bigr)\,t^4$ with
-    /// $t^4 = t^2\cdot t^2$. Allocation-free; the loops unroll for a fixed `C`.
+    /// $t^4 = t^2\cdot t^2$. Allocation-free; written out up to $C = 7$, a loop beyond.
     #[inline]
     pub fn eval_estrin(&self, t: f64) -> T {
-        let mut v = self.coeffs;
-        let (mut n, mut x) = (C, t);
-        while n > 1 {
-            let half = n / 2;
-            for i in 0..half {
-                v[i] = v[2 * i] + v[2 * i + 1] * x;
+        let c = &self.coeffs;
+        let t2 = t * t;
+        // written out for the capacities the motions use (C is a constant: one arm is
+        // compiled per polynomial type, the others vanish), the general loop beyond
+        match C {
+            0 => T::zero(),
+            1 => c[0],
+            2 => c[0] + c[1] * t,
+            3 => (c[0] + c[1] * t) + c[2] * t2,
+            4 => (c[0] + c[1] * t) + (c[2] + c[3] * t) * t2,
+            5 => ((c[0] + c[1] * t) + (c[2] + c[3] * t) * t2) + c[4] * (t2 * t2),
+            6 => ((c[0] + c[1] * t) + (c[2] + c[3] * t) * t2) + (c[4] + c[5] * t) * (t2 * t2),
+            7 => {
+                ((c[0] + c[1] * t) + (c[2] + c[3] * t) * t2)
+                    + ((c[4] + c[5] * t) + c[6] * t2) * (t2 * t2)
             }
-            if n % 2 == 1 {
-                v[half] = v[n - 1];
-                n = half + 1;
-            } else {
-                n = half;
+            _ => {
+                let mut v = self.coeffs;
+                let (mut n, mut x) = (C, t);
+                while n > 1 {
+                    let half = n / 2;
+                    for i in 0..half {
+                        v[i] = v[2 * i] + v[2 * i + 1] * x;
+                    }
+                    if n % 2 == 1 {
+                        v[half] = v[n - 1];
+                        n = half + 1;
+                    } else {
+                        n = half;
+                    }
+                    x = x * x;
+                }
+                v[0]
             }
-            x = x * x;
         }
-        v.first().copied().unwrap_or_else(T::zero)
     }
 
     /// $\[p(t), p'(t), p''(t)\]$ in one Horner pass.
@@ -306,6 +325,36 @@ impl<const C: usize> Poly<C, f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn estrin_matches_horner<const C: usize>() {
+        let p = Poly::<C>::new(std::array::from_fn(|i| (i as f64 * 0.7).sin() + 0.1));
+        for t in [-1.3, -0.5, 0.0, 0.25, 0.5, 0.9, 1.0, 2.0] {
+            let (a, b) = (p.eval_estrin(t), p.eval(t));
+            let scale = p.coeffs.iter().map(|c| c.abs()).sum::<f64>() * 2f64.powi(C as i32);
+            assert!(
+                (a - b).abs() <= 4.0 * f64::EPSILON * scale,
+                "C = {C}, t = {t}: {a} {b}"
+            );
+        }
+    }
+
+    #[test]
+    fn estrin_agrees_with_horner_at_every_capacity() {
+        estrin_matches_horner::<1>();
+        estrin_matches_horner::<2>();
+        estrin_matches_horner::<3>();
+        estrin_matches_horner::<4>();
+        estrin_matches_horner::<5>();
+        estrin_matches_horner::<6>();
+        estrin_matches_horner::<7>();
+        estrin_matches_horner::<8>();
+        estrin_matches_horner::<9>();
+        estrin_matches_horner::<12>();
+        assert_eq!(Poly::<0>::new([]).eval_estrin(0.3), 0.0);
+        // exact on a case without rounding: 1 + 2t + 3t² + … + 9t⁸ at t = 2
+        let p = Poly::new(std::array::from_fn::<f64, 9, _>(|i| (i + 1) as f64));
+        assert_eq!(p.eval_estrin(2.0), p.eval(2.0));
+    }
     use rand::rngs::StdRng;
     use rand::{RngExt, SeedableRng};
 
