@@ -210,158 +210,11 @@ impl SphericalSpline {
             })
             .collect();
         // 1. the closed form where the velocities allow it
-        let closed = map_pieces(n, |k| {
-            let p = 2 * k;
-            let [Some(a), Some(b), Some(c)] = [p, p + 1, p + 2].map(|i| known[i].for_closed_form())
-            else {
-                return Ok(None);
-            };
-            let velocities = [a, b, c];
-            let all_given = velocities.iter().all(|(_, given)| *given);
-            let u = [velocities[0].0, velocities[1].0, velocities[2].0];
-            let q = [rotations[p], rotations[p + 1], rotations[p + 2]];
-            let in_segment = |error| SphericalError { segment: k, error };
-            let solved = match SphericalSegment::solve(&q, &u) {
-                // exact data sampled densely: determinants below the general tolerance,
-                // far above the data's rounding; the closed form where it is usable there,
-                // else the minimal-energy construction as for vanishing ones
-                Err(SegmentError::VanishingDeterminant { .. }) if all_given => {
-                    match SphericalSegment::solve_with(&q, &u, DENSE_DETERMINANT_TOLERANCE) {
-                        Ok(seg) if seg.is_admissible() => Ok(seg),
-                        _ => return Ok(None),
-                    }
-                }
-                other => other,
-            };
-            match solved {
-                Ok(seg) if all_given => {
-                    if mode == Mode::Strict
-                        && let Some((condition, value)) =
-                            seg.admissibility().and_then(|a| a.failures().next())
-                    {
-                        return Err(in_segment(SegmentError::Inadmissible { condition, value }));
-                    }
-                    Ok(Some(seg))
-                }
-                Ok(seg) => {
-                    let trusted = normalised_determinant(&seg, &q) >= TRUST_ESTIMATES_ABOVE;
-                    let shapely = norm_ratio_bound(seg.q()) >= TRUST_SHAPE_ABOVE;
-                    // a given velocity the estimates would make slower than its floor: the
-                    // minimal-energy construction holds it there instead
-                    // with times, a given velocity the estimates would make too slow for
-                    // the time map to follow: the minimal-energy construction holds it at
-                    // its floor instead (without times the closed form's factor stands, and
-                    // so does one pointing against the turn, which that construction would
-                    // refuse)
-                    let t2 = seg.t2();
-                    let brisk = keys.durations().is_none()
-                        || (0..3).all(|node| {
-                            !velocities[node].1
-                                || u[node].dot(&node_turn(rotations, p, node)) < 0.0
-                                || seg.phi()[node]
-                                    >= speed_floor(
-                                        keys,
-                                        u[node],
-                                        0.0,
-                                        (p, node, t2),
-                                        MONOTONE_LIMIT,
-                                    )
-                        });
-                    Ok((trusted && shapely && brisk && seg.is_admissible()).then_some(seg))
-                }
-                // degenerate data (a rotation about one axis, repeated rotations): the
-                // cubic is not determined, and the minimal-energy construction chooses
-                Err(SegmentError::VanishingDeterminant { .. }) => Ok(None),
-                // given velocities determine the cubic uniquely, and it is unusable
-                Err(error) if all_given => Err(in_segment(error)),
-                Err(_) => Ok(None),
-            }
-        })?;
-        let mut closed: Vec<Option<SphericalSegment>> = closed;
-        // 2. the minimal-energy construction on the rest, in runs of consecutive segments;
-        //    a run that cannot follow a direction it shares with a closed-form neighbour
-        //    takes that neighbour in, and only the runs that changed are solved again
-        let mut chosen: Vec<Option<SphericalSegment>> = vec![None; n];
-        loop {
-            let mut demoted = Vec::new();
-            let mut k = 0;
-            while k < n {
-                if closed[k].is_some() || chosen[k].is_some() {
-                    k += 1;
-                    continue;
-                }
-                // a run ends at a knot whose direction is not chosen (given, or a rest): the
-                // segments on its two sides share no unknown there and are solved apart
-                let first = k;
-                while k < n && closed[k].is_none() {
-                    k += 1;
-                    if matches!(known[2 * k], Known::Given(_) | Known::Rest) {
-                        break;
-                    }
-                }
-                let last = k - 1;
-                match solve_run(keys, spacing, &known, &closed, first, last) {
-                    Ok(segments) => {
-                        for (s, seg) in segments.into_iter().enumerate() {
-                            chosen[first + s] = Some(seg);
-                        }
-                    }
-                    Err(RunError::Demote(neighbours)) => demoted.extend(neighbours),
-                    Err(RunError::Fail(e)) => return Err(e),
-                }
-            }
-            if demoted.is_empty() {
-                break;
-            }
-            for &j in &demoted {
-                closed[j] = None;
-            }
-            // the runs next to a demoted segment are solved again
-            for &j in &demoted {
-                let mut lo = j;
-                while lo > 0 && closed[lo - 1].is_none() {
-                    lo -= 1;
-                }
-                let mut hi = j;
-                while hi + 1 < n && closed[hi + 1].is_none() {
-                    hi += 1;
-                }
-                for c in &mut chosen[lo..=hi] {
-                    *c = None;
-                }
-            }
-        }
-        let segments: Vec<SphericalSegment> = closed
-            .into_iter()
-            .zip(chosen)
-            .filter_map(|(a, b)| a.or(b))
-            .collect();
-        // the velocity each position ended with, and where it came from
-        let mut velocities = vec![Quaternion::new(0.0, 0.0, 0.0, 0.0); rotations.len()];
-        let mut sources = vec![VelocitySource::Chosen; rotations.len()];
-        for (k, seg) in segments.iter().enumerate() {
-            for (i, u) in seg.velocities().into_iter().enumerate() {
-                let p = 2 * k + i;
-                velocities[p] = u;
-                sources[p] = match known[p] {
-                    Known::Given(_) => VelocitySource::Given,
-                    Known::Rest => VelocitySource::Rest,
-                    Known::Estimated(_) if seg.is_closed_form() => VelocitySource::Estimated,
-                    _ if u.norm_squared() == 0.0 => VelocitySource::Rest,
-                    _ => VelocitySource::Chosen,
-                };
-            }
-        }
-        // a knot shared by a closed-form and a chosen segment keeps the estimate
-        for k in 1..segments.len() {
-            let p = 2 * k;
-            if (segments[k - 1].is_closed_form() || segments[k].is_closed_form())
-                && let Known::Estimated(u) = known[p]
-            {
-                velocities[p] = u;
-                sources[p] = VelocitySource::Estimated;
-            }
-        }
+        let closed = map_pieces(n, |k| closed_form_segment(keys, &known, mode, k))?;
+        // 2. the minimal-energy construction on the rest
+        let segments = choose_the_rest(keys, spacing, &known, closed)?;
+        // 3. the velocity each position ended with, and where it came from
+        let (velocities, sources) = velocity_record(&segments, &known);
         Ok(Self {
             segments,
             rotations: rotations.to_vec(),
@@ -510,6 +363,181 @@ const TIMED_SLOPE: f64 = 2.0;
 /// fitting the data; at zero or below the cubic would reach $-Q_2$.
 const LAMBDA_FLOOR: f64 = 0.5;
 
+/// Step 1 of [`SphericalSpline::fit_with_construction`]: segment `k` by the closed form,
+/// where the velocities at its three positions allow it and the result is trustworthy
+/// (given velocities, or estimates whose determinant, shape and speed floors pass);
+/// `None` where the minimal-energy construction is to choose.
+fn closed_form_segment(
+    keys: &RotationKeys,
+    known: &[Known],
+    mode: Mode,
+    k: usize,
+) -> Result<Option<SphericalSegment>, SphericalError> {
+    let rotations = keys.rotations();
+    let p = 2 * k;
+    let [Some(a), Some(b), Some(c)] = [p, p + 1, p + 2].map(|i| known[i].for_closed_form()) else {
+        return Ok(None);
+    };
+    let velocities = [a, b, c];
+    let all_given = velocities.iter().all(|(_, given)| *given);
+    let u = [velocities[0].0, velocities[1].0, velocities[2].0];
+    let q = [rotations[p], rotations[p + 1], rotations[p + 2]];
+    let in_segment = |error| SphericalError { segment: k, error };
+    let solved = match SphericalSegment::solve(&q, &u) {
+        // exact data sampled densely: determinants below the general tolerance,
+        // far above the data's rounding; the closed form where it is usable there,
+        // else the minimal-energy construction as for vanishing ones
+        Err(SegmentError::VanishingDeterminant { .. }) if all_given => {
+            match SphericalSegment::solve_with(&q, &u, DENSE_DETERMINANT_TOLERANCE) {
+                Ok(seg) if seg.is_admissible() => Ok(seg),
+                _ => return Ok(None),
+            }
+        }
+        other => other,
+    };
+    match solved {
+        Ok(seg) if all_given => {
+            if mode == Mode::Strict
+                && let Some((condition, value)) =
+                    seg.admissibility().and_then(|a| a.failures().next())
+            {
+                return Err(in_segment(SegmentError::Inadmissible { condition, value }));
+            }
+            Ok(Some(seg))
+        }
+        Ok(seg) => {
+            let trusted = normalised_determinant(&seg, &q) >= TRUST_ESTIMATES_ABOVE;
+            let shapely = norm_ratio_bound(seg.q()) >= TRUST_SHAPE_ABOVE;
+            // a given velocity the estimates would make slower than its floor: the
+            // minimal-energy construction holds it there instead
+            // with times, a given velocity the estimates would make too slow for
+            // the time map to follow: the minimal-energy construction holds it at
+            // its floor instead (without times the closed form's factor stands, and
+            // so does one pointing against the turn, which that construction would
+            // refuse)
+            let t2 = seg.t2();
+            let brisk = keys.durations().is_none()
+                || (0..3).all(|node| {
+                    !velocities[node].1
+                        || u[node].dot(&node_turn(rotations, p, node)) < 0.0
+                        || seg.phi()[node]
+                            >= speed_floor(keys, u[node], 0.0, (p, node, t2), MONOTONE_LIMIT)
+                });
+            Ok((trusted && shapely && brisk && seg.is_admissible()).then_some(seg))
+        }
+        // degenerate data (a rotation about one axis, repeated rotations): the
+        // cubic is not determined, and the minimal-energy construction chooses
+        Err(SegmentError::VanishingDeterminant { .. }) => Ok(None),
+        // given velocities determine the cubic uniquely, and it is unusable
+        Err(error) if all_given => Err(in_segment(error)),
+        Err(_) => Ok(None),
+    }
+}
+
+/// Step 2 of [`SphericalSpline::fit_with_construction`]: the minimal-energy construction on
+/// the segments the closed form left, in runs of consecutive segments; a run that cannot
+/// follow a direction it shares with a closed-form neighbour takes that neighbour in, and
+/// only the runs that changed are solved again. The segments in order.
+fn choose_the_rest(
+    keys: &RotationKeys,
+    spacing: &Spacing,
+    known: &[Known],
+    mut closed: Vec<Option<SphericalSegment>>,
+) -> Result<Vec<SphericalSegment>, SphericalError> {
+    let n = closed.len();
+    let mut chosen: Vec<Option<SphericalSegment>> = vec![None; n];
+    loop {
+        let mut demoted = Vec::new();
+        let mut k = 0;
+        while k < n {
+            if closed[k].is_some() || chosen[k].is_some() {
+                k += 1;
+                continue;
+            }
+            // a run ends at a knot whose direction is not chosen (given, or a rest): the
+            // segments on its two sides share no unknown there and are solved apart
+            let first = k;
+            while k < n && closed[k].is_none() {
+                k += 1;
+                if matches!(known[2 * k], Known::Given(_) | Known::Rest) {
+                    break;
+                }
+            }
+            let last = k - 1;
+            match solve_run(keys, spacing, known, &closed, first, last) {
+                Ok(segments) => {
+                    for (s, seg) in segments.into_iter().enumerate() {
+                        chosen[first + s] = Some(seg);
+                    }
+                }
+                Err(RunError::Demote(neighbours)) => demoted.extend(neighbours),
+                Err(RunError::Fail(e)) => return Err(e),
+            }
+        }
+        if demoted.is_empty() {
+            break;
+        }
+        for &j in &demoted {
+            closed[j] = None;
+        }
+        // the runs next to a demoted segment are solved again
+        for &j in &demoted {
+            let mut lo = j;
+            while lo > 0 && closed[lo - 1].is_none() {
+                lo -= 1;
+            }
+            let mut hi = j;
+            while hi + 1 < n && closed[hi + 1].is_none() {
+                hi += 1;
+            }
+            for c in &mut chosen[lo..=hi] {
+                *c = None;
+            }
+        }
+    }
+    Ok(closed
+        .into_iter()
+        .zip(chosen)
+        .filter_map(|(a, b)| a.or(b))
+        .collect())
+}
+
+/// Step 3 of [`SphericalSpline::fit_with_construction`]: the velocity each position ended
+/// with and where it came from; a knot shared by a closed-form and a chosen segment keeps
+/// the estimate.
+fn velocity_record(
+    segments: &[SphericalSegment],
+    known: &[Known],
+) -> (Vec<Quaternion<f64>>, Vec<VelocitySource>) {
+    let count = known.len();
+    let mut velocities = vec![Quaternion::new(0.0, 0.0, 0.0, 0.0); count];
+    let mut sources = vec![VelocitySource::Chosen; count];
+    for (k, seg) in segments.iter().enumerate() {
+        for (i, u) in seg.velocities().into_iter().enumerate() {
+            let p = 2 * k + i;
+            velocities[p] = u;
+            sources[p] = match known[p] {
+                Known::Given(_) => VelocitySource::Given,
+                Known::Rest => VelocitySource::Rest,
+                Known::Estimated(_) if seg.is_closed_form() => VelocitySource::Estimated,
+                _ if u.norm_squared() == 0.0 => VelocitySource::Rest,
+                _ => VelocitySource::Chosen,
+            };
+        }
+    }
+    // a knot shared by a closed-form and a chosen segment keeps the estimate
+    for k in 1..segments.len() {
+        let p = 2 * k;
+        if (segments[k - 1].is_closed_form() || segments[k].is_closed_form())
+            && let Known::Estimated(u) = known[p]
+        {
+            velocities[p] = u;
+            sources[p] = VelocitySource::Estimated;
+        }
+    }
+    (velocities, sources)
+}
+
 /// Why a run was not built.
 enum RunError {
     /// These closed-form segments share estimated directions the run cannot follow: they
@@ -541,23 +569,8 @@ fn solve_run(
             _ => None,
         }
     };
-    let knots: Vec<Knot> = (first..=last + 1)
-        .enumerate()
-        .map(|(knot, j)| match known[2 * j] {
-            Known::Given(u) => Knot::Fixed(u),
-            Known::Rest => Knot::Rest,
-            Known::Estimated(u) if neighbour(knot).is_some() => Knot::Fixed(u),
-            Known::Estimated(_) | Known::Unknown => Knot::Free,
-        })
-        .collect();
+    let (knots, middles) = run_kinds(known, first, last, &neighbour);
     let shared = |knot: usize| matches!(known[2 * (first + knot)], Known::Estimated(_));
-    let middles: Vec<Middle> = (first..=last)
-        .map(|k| match known[2 * k + 1] {
-            Known::Given(u) => Middle::Fixed(u),
-            Known::Rest => Middle::Rest,
-            _ => Middle::Free,
-        })
-        .collect();
     let (t2, sizes): (Vec<f64>, Vec<f64>) = (first..=last).map(|k| spacing.segment(k)).unzip();
     let fail = |segment: usize, error| RunError::Fail(SphericalError { segment, error });
     let rotations = keys.rotations();
@@ -614,29 +627,11 @@ fn solve_run(
     };
     let solved = 'solve: loop {
         let outcome = energy::solve(&run);
-        if let Ok(solved) = &outcome {
-            // given directions followed below their floors: hold them there and solve again
-            let mut held = false;
-            for (s, seg) in solved.iter().enumerate() {
-                for node in 0..3 {
-                    let pin = pin_of(&mut run, s, node);
-                    if let (Some(u), None) = (given_at(2 * (first + s) + node), *pin) {
-                        let f = floor(u, s, node);
-                        if seg.phi[node] < f {
-                            *pin = Some(f);
-                            held = true;
-                        }
-                    }
-                }
-                if seg.lambda2 < LAMBDA_FLOOR && run.lambda_pins[s].is_none() {
-                    run.lambda_pins[s] = Some(LAMBDA_FLOOR);
-                    held = true;
-                }
-            }
-            if held {
-                unpinned = Some(solved.clone());
-                continue;
-            }
+        if let Ok(solved) = &outcome
+            && hold_at_floors(&mut run, solved, &given_at, &floor)
+        {
+            unpinned = Some(solved.clone());
+            continue;
         }
         let pinned = unpinned.is_some() || first_error.is_some();
         match outcome {
@@ -751,7 +746,79 @@ fn solve_run(
             Err(Infeasible::Singular) => return Err(fail(first, SegmentError::Unsolvable)),
         }
     };
-    // shared estimates followed only at a speed far from the natural one (the segment's size)
+    let rejected = speed_mismatches(&solved, &knots, &sizes, &shared);
+    if rejected.is_empty() {
+        build_chosen(&solved, &t2, first, &fail)
+    } else {
+        Err(demote(rejected, &neighbour))
+    }
+}
+
+/// The kinds of a run's knots (a given direction or a closed-form neighbour's estimate is
+/// fixed, a rest is a rest, the rest free) and of its middles, for segments `first..=last`;
+/// `neighbour(knot)` is the closed-form segment sharing the run's knot, if any.
+fn run_kinds(
+    known: &[Known],
+    first: usize,
+    last: usize,
+    neighbour: &impl Fn(usize) -> Option<usize>,
+) -> (Vec<Knot>, Vec<Middle>) {
+    let knots: Vec<Knot> = (first..=last + 1)
+        .enumerate()
+        .map(|(knot, j)| match known[2 * j] {
+            Known::Given(u) => Knot::Fixed(u),
+            Known::Rest => Knot::Rest,
+            Known::Estimated(u) if neighbour(knot).is_some() => Knot::Fixed(u),
+            Known::Estimated(_) | Known::Unknown => Knot::Free,
+        })
+        .collect();
+    let middles: Vec<Middle> = (first..=last)
+        .map(|k| match known[2 * k + 1] {
+            Known::Given(u) => Middle::Fixed(u),
+            Known::Rest => Middle::Rest,
+            _ => Middle::Free,
+        })
+        .collect();
+    (knots, middles)
+}
+
+/// Given directions a solution follows below their floors, and scales below
+/// [`LAMBDA_FLOOR`]: held there (pinned) for the next solve. Whether any was held.
+fn hold_at_floors(
+    run: &mut Run,
+    solved: &[energy::Solved],
+    given_at: &impl Fn(usize) -> Option<Quaternion<f64>>,
+    floor: &impl Fn(Quaternion<f64>, usize, usize) -> f64,
+) -> bool {
+    let first = run.first;
+    let mut held = false;
+    for (s, seg) in solved.iter().enumerate() {
+        for node in 0..3 {
+            let pin = pin_of(run, s, node);
+            if let (Some(u), None) = (given_at(2 * (first + s) + node), *pin) {
+                let f = floor(u, s, node);
+                if seg.phi[node] < f {
+                    *pin = Some(f);
+                    held = true;
+                }
+            }
+        }
+        if seg.lambda2 < LAMBDA_FLOOR && run.lambda_pins[s].is_none() {
+            run.lambda_pins[s] = Some(LAMBDA_FLOOR);
+            held = true;
+        }
+    }
+    held
+}
+
+/// The run's knots whose shared estimate a solution follows only at a speed factor far
+/// from the natural one, the segment's size (beyond [`SPEED_MISMATCH`] either way).
+fn speed_mismatches(
+    solved: &[energy::Solved],
+    knots: &[Knot],
+    sizes: &[f64],
+    shared: &impl Fn(usize) -> bool,
+) -> Vec<usize> {
     let mut rejected = Vec::new();
     for (s, seg) in solved.iter().enumerate() {
         for (node, knot) in [(0, s), (2, s + 1)] {
@@ -762,11 +829,7 @@ fn solve_run(
             }
         }
     }
-    if rejected.is_empty() {
-        build_chosen(&solved, &t2, first, &fail)
-    } else {
-        Err(demote(rejected, &neighbour))
-    }
+    rejected
 }
 
 /// The floor of a given velocity's speed factor ([maths §4b](crate::maths#speed-floor)):
