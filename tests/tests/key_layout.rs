@@ -314,3 +314,166 @@ fn a_gantry_slides_stops_and_turns_without_a_swing_a_warning_or_a_kink() {
     assert!(ce < 5e-3 && re < 5e-3, "{ce:e} {re:e}");
     assert!(lo > -5e-3 && hi < 1.0 + 5e-3, "{lo} {hi}");
 }
+
+/// A property-test case (tests/proptest-regressions): a recorded-like motion that rests
+/// between keys 7 and 8 (a repeated pose) and then darts on, 0.062 s to key 9 and 0.294 s to
+/// the last. The centre's last run is closed by the rest's clamp two knots from the end;
+/// not-a-knot made it one cubic from the rest, which swung 1.52 times the neighbours' box
+/// past key 9. A short clamped run takes the secant at its free end (maths (K3)): the path
+/// stays by its data, with no warning, and `check` passes.
+#[test]
+fn a_dart_after_a_rest_at_the_end_of_a_log_does_not_swing() {
+    let data: [([f64; 3], [f64; 4], f64); 11] = [
+        (
+            [-0.9247550383910361, -2.8191967690600848, 2.232046410942706],
+            [
+                0.11720026577593363,
+                -0.30271770935228737,
+                -0.9374706751397085,
+                -0.12559784791012168,
+            ],
+            0.0,
+        ),
+        (
+            [-0.7914532870536228, -3.0742561877759957, 2.535683841165348],
+            [
+                0.10213268560349677,
+                -0.30672232470439625,
+                -0.9372629155380078,
+                -0.13049351407844487,
+            ],
+            0.1980592074740427,
+        ),
+        (
+            [-0.6401441264252743, -3.2816114579536273, 2.833240605514983],
+            [
+                0.08655598145352282,
+                -0.31131544737277916,
+                -0.9365104757647611,
+                -0.13615756712193636,
+            ],
+            0.4033086171989707,
+        ),
+        (
+            [-0.49667715302660803, -3.414507486146047, 3.0742505425499598],
+            [
+                0.07309649573764555,
+                -0.31565810944490147,
+                -0.9354066443804941,
+                -0.14153186885422941,
+            ],
+            0.5825905342471402,
+        ),
+        (
+            [-0.3027726187458326, -3.517651109000229, 3.3444695107523525],
+            [
+                0.05664973086479845,
+                -0.3214568944028817,
+                -0.9334589623837589,
+                -0.14869646458217023,
+            ],
+            0.806289275014172,
+        ),
+        (
+            [-0.1116039446317959, -3.552819532465324, 3.5566432809459148],
+            [
+                0.042121664373844604,
+                -0.32706759632611276,
+                -0.9311547640475076,
+                -0.15557428519992172,
+            ],
+            1.0104424324952026,
+        ),
+        (
+            [0.1667501995162115, -3.5167441886507995, 3.783900566211068],
+            [
+                0.023485620057467918,
+                -0.3350329575197188,
+                -0.9273194483573874,
+                -0.16516653330580325,
+            ],
+            1.2858626476776465,
+        ),
+        (
+            [0.3943989836870547, -3.430478170264558, 3.9082723992772004],
+            [
+                0.010127221558685505,
+                -0.3413731659836337,
+                -0.9238908834381093,
+                -0.17259037177595285,
+            ],
+            1.496665956931206,
+        ),
+        (
+            [0.3943989836870547, -3.430478170264558, 3.9082723992772004],
+            [
+                0.010127221558685505,
+                -0.3413731659836337,
+                -0.9238908834381093,
+                -0.17259037177595285,
+            ],
+            1.6208483011226307,
+        ),
+        (
+            [0.6048248676605357, -3.3174136602234947, 3.980790831919584],
+            [
+                -0.0009273041323472052,
+                -0.3471059110387805,
+                -0.9205669184895524,
+                -0.1790898523413158,
+            ],
+            1.682877646917675,
+        ),
+        (
+            [0.9525407807508346, -3.0807754199053776, 4.023274707175396],
+            [
+                -0.016846746280458014,
+                -0.3563422711308508,
+                -0.9148810114661611,
+                -0.18902144799922338,
+            ],
+            1.9773698002329643,
+        ),
+    ];
+    let keys: Vec<Position> = data
+        .iter()
+        .map(|(c, q, t)| {
+            let q = nalgebra::Quaternion::new(q[0], q[1], q[2], q[3]);
+            Position::from_quaternion(Vector3::from(*c), q).at_time(*t)
+        })
+        .collect();
+    let m = fitted(&keys);
+    assert!(m.warnings().is_empty(), "{:?}", m.warnings());
+    let report = check_report(
+        &m,
+        Point3::new(-0.5, -0.5, -0.5),
+        Point3::new(0.5, 0.5, 0.5),
+    );
+    assert!(report.ok, "{:?}", report.problems);
+    // segment 9 stays within the box of positions 7 to 10, give or take a tenth of its size
+    let (lo, hi) = keys[7..].iter().fold(
+        (
+            Vector3::repeat(f64::INFINITY),
+            Vector3::repeat(f64::NEG_INFINITY),
+        ),
+        |(lo, hi), k| (lo.inf(&k.center), hi.sup(&k.center)),
+    );
+    let size = (hi - lo).norm();
+    for j in 0..=50 {
+        let c = m.pose(9.0 + j as f64 / 50.0).unwrap().translation.vector;
+        let outside = (c - hi).sup(&Vector3::zeros()) + (lo - c).sup(&Vector3::zeros());
+        assert!(
+            outside.norm() <= 0.1 * size,
+            "u = 9 + {j}/50: {:.3} of the box",
+            outside.norm() / size
+        );
+    }
+    // the construction: the free end's velocity in time is the last interval's secant
+    let (t9, t10) = (data[9].2, data[10].2);
+    let secant = (keys[10].center - keys[9].center) / (t10 - t9);
+    let end = m.state_at_time(t10).unwrap().linear_velocity;
+    assert!(
+        (end - secant).norm() <= 1e-9 * secant.norm(),
+        "{end} against {secant}"
+    );
+}

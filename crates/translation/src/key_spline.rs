@@ -101,10 +101,10 @@ impl CenterSpline {
         let glitches = knots.timing_glitches();
         if glitches.iter().any(|w| *w > 0.0) {
             // slopes across timing glitches (K6), from the spline without them
-            let free = spline_slopes_with(c, h, clamps, [0.0, 0.0]);
+            let free = spline_slopes_with(c, h, clamps, clamped_short_ends(clamps));
             glitch_clamps(c, h, clamps, &free, glitches);
         }
-        let slopes = spline_slopes_with(c, h, clamps, [0.0, 0.0]);
+        let slopes = spline_slopes_with(c, h, clamps, clamped_short_ends(clamps));
         let w = (0..n - 1)
             .map(|k| centre_numerator(c[k], slopes[k], c[k + 1], slopes[k + 1], h[k], &segments[k]))
             .collect();
@@ -204,7 +204,7 @@ fn clamps(
         }
     }
     if !given.is_empty() {
-        let free = spline_slopes_with(c, h, &clamps, [0.0, 0.0]);
+        let free = spline_slopes_with(c, h, &clamps, clamped_short_ends(&clamps));
         for (p, g) in &given {
             let m = free[*p];
             let (d, what) = match g {
@@ -287,6 +287,29 @@ fn quintic_hermite(at0: [Vector3<f64>; 3], at1: [Vector3<f64>; 3]) -> Poly3<6> {
     let c4 = e0 * -15.0 + e1 * 7.0 - e2;
     let c5 = e0 * 6.0 - e1 * 3.0 + e2 * 0.5;
     Poly::new([p0, v0, a0 * 0.5, c3, c4, c5])
+}
+
+/// Free knots an end run needs for not-a-knot when a clamp closes it: five, as the
+/// rotation's ends need to compare third differences ([maths (K3)](crate::maths#eq-k3)).
+const CLAMPED_RUN_MIN_FREE: usize = 5;
+
+/// The centre's secant weights at its two ends ([maths (K3)](crate::maths#eq-k3)): 0
+/// (not-a-knot, SciPy's `CubicSpline`) except at an end whose run a clamp (a rest, a given
+/// velocity or tangent) closes within fewer than [`CLAMPED_RUN_MIN_FREE`] free knots, which
+/// takes the secant (1): there not-a-knot makes the run one cubic from the clamp's slope,
+/// which over uneven intervals carries it past the data (measured: 1.52 times the
+/// neighbours' box after a rest followed by a short interval), while the secant stays
+/// between the last two centres.
+fn clamped_short_ends(clamps: &[Option<Vector3<f64>>]) -> [f64; 2] {
+    let n = clamps.len();
+    let short = |order: &mut dyn Iterator<Item = usize>| {
+        order
+            .take(CLAMPED_RUN_MIN_FREE + 1)
+            .position(|i| clamps[i].is_some())
+            .is_some_and(|free| (1..CLAMPED_RUN_MIN_FREE).contains(&free))
+    };
+    let weight = |s: bool| if s { 1.0 } else { 0.0 };
+    [weight(short(&mut (0..n))), weight(short(&mut (0..n).rev()))]
 }
 
 #[cfg(test)]
