@@ -11,22 +11,22 @@ use thiserror::Error;
 /// A centre path that leaves its data by more than this many times their spread is
 /// implausible. Smooth fits stay within about 1× (measured ≤ 0.6 on the random smooth
 /// suites); the 180° flip of the tests reaches 60×.
-pub const EXCURSION_LIMIT: f64 = 10.0;
+pub(crate) const EXCURSION_LIMIT: f64 = 10.0;
 
 /// In the key layout, a segment whose centre leaves the box around its neighbouring
 /// positions (the two it joins and one on either side) by more than this many times the
 /// box's size is implausible: the data's own scale there. A cubic spline through data stays
 /// within a fraction of it (measured ≤ 0.3 on the real logs of the README, noise included).
-pub const KEY_EXCURSION_LIMIT: f64 = 1.0;
+pub(crate) const KEY_EXCURSION_LIMIT: f64 = 1.0;
 
 /// In the key layout, a rotation step of more than this (radians, 170°) between consecutive
 /// positions is ambiguous: a turn of 180° one way is the same pair of rotations as one of
 /// 180° the other, so near it the data (and their noise) decide the direction by a hair.
-pub const AMBIGUOUS_TURN: f64 = 170.0 * std::f64::consts::PI / 180.0;
+pub(crate) const AMBIGUOUS_TURN: f64 = 170.0 * std::f64::consts::PI / 180.0;
 
 /// A segment whose energy is more than this many times that of each neighbour is
 /// implausible (smooth data vary by a few times between neighbours; the 180° flip by 10⁵).
-pub const ENERGY_LIMIT: f64 = 1e3;
+pub(crate) const ENERGY_LIMIT: f64 = 1e3;
 
 /// Samples per segment of the excursion check.
 const SAMPLES: usize = 64;
@@ -63,7 +63,7 @@ pub enum Warning {
         /// The distance outside the box over the box's diagonal.
         ratio: f64,
     },
-    /// The key layout's rotation turns by nearly 180° (more than [`AMBIGUOUS_TURN`])
+    /// The key layout's rotation turns by nearly 180° (more than `AMBIGUOUS_TURN`)
     /// between the segment's two positions.
     #[error(
         "segment {segment} (positions {}–{}): the rotation turns by {:.1}° between these positions, so which way it turns is decided by a hair (180° one way is 180° the other); add positions between them",
@@ -106,8 +106,8 @@ impl Warning {
 
 impl RationalMotion {
     /// The implausible segments ([`Warning`]): centre excursions beyond
-    /// [`EXCURSION_LIMIT`] times the spread of the segment's positions, and energies beyond
-    /// [`ENERGY_LIMIT`] times the neighbours'. Computed from the motion alone, so a motion
+    /// `EXCURSION_LIMIT` times the spread of the segment's positions, and energies beyond
+    /// `ENERGY_LIMIT` times the neighbours'. Computed from the motion alone, so a motion
     /// read from a file is judged as the fit judged it.
     pub fn warnings(&self) -> Vec<Warning> {
         if self.layout() == Layout::Keys {
@@ -172,7 +172,7 @@ impl RationalMotion {
     }
 
     /// The key layout's warnings: centres that leave the box around their neighbouring
-    /// positions by more than [`KEY_EXCURSION_LIMIT`] times its size.
+    /// positions by more than `KEY_EXCURSION_LIMIT` times its size.
     fn key_warnings(&self) -> Vec<Warning> {
         let segs = self.segments();
         let n = segs.len();

@@ -282,7 +282,7 @@ pub struct JoinedKnot {
 /// Tangent directions closer than this (radians) count as continuous when joining
 /// pieces; larger angles are kinks. It is well above the rounding of a $G^1$ motion's
 /// junction (≈ 1e-15) and well below any visible kink.
-pub const JOIN_ANGLE_TOLERANCE: f64 = 1e-8;
+pub(crate) const JOIN_ANGLE_TOLERANCE: f64 = 1e-8;
 
 /// A knot is made $C^1$ only when the factor $\gamma = \omega_1 c/\omega_0$ of maths [(N3)](crate::maths#eq-n3)
 /// and the new knot span (relative to the unit span a chain of $C^1$ knots starts with)
@@ -291,7 +291,7 @@ pub const JOIN_ANGLE_TOLERANCE: f64 = 1e-8;
 /// knot), and the weights by up to $\gamma^6$; beyond the range the knot is left $G^1$
 /// and the next piece starts a new chain, in standard form on a unit span, so that all
 /// spans of the curve stay within a factor $10^4$ of each other.
-pub const GAMMA_RANGE: f64 = 100.0;
+pub(crate) const GAMMA_RANGE: f64 = 100.0;
 
 /// A knot is left $G^1$ rather than made $C^1$ when the Möbius factor would take the
 /// weights outside $[10^{-100}, 10^{100}]$: the factors multiply along a chain of $C^1$
@@ -328,7 +328,8 @@ pub fn join_beziers(pieces: &[Vec<Vector4<f64>>]) -> Result<Joined, PolyError> {
         .collect();
     let backward = reverse(join_forward(&reversed)?)?;
     let c1 = |j: &Joined| {
-        j.1.iter()
+        j.knots
+            .iter()
             .filter(|k| k.continuity == KnotContinuity::C1)
             .count()
     };
@@ -339,13 +340,21 @@ pub fn join_beziers(pieces: &[Vec<Vector4<f64>>]) -> Result<Joined, PolyError> {
     })
 }
 
-/// A joined curve: the curve, its interior knots with their continuity, and per piece its
-/// span and Möbius factor.
-pub type Joined = (RationalBSpline, Vec<JoinedKnot>, Vec<PieceMap>);
+/// A joined curve ([`join_beziers`]): the curve, its interior knots with their continuity,
+/// and per piece its span and Möbius factor.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Joined {
+    /// The rational B-spline through every piece.
+    pub curve: RationalBSpline,
+    /// Its interior knots, one between each two consecutive pieces, in order.
+    pub knots: Vec<JoinedKnot>,
+    /// Per piece, where it lies in the curve's parameter.
+    pub maps: Vec<PieceMap>,
+}
 
 /// The joined curve of the reversed pieces, turned back: poles and knots reversed
 /// ($u \mapsto L - u$), each Möbius factor inverted (maths §8b).
-fn reverse((curve, knots, maps): Joined) -> Result<Joined, PolyError> {
+fn reverse(Joined { curve, knots, maps }: Joined) -> Result<Joined, PolyError> {
     let (_, end) = curve.domain();
     let mut k: Vec<f64> = curve.knots.iter().rev().map(|u| end - u).collect();
     // exact ends (end − end is 0, but keep it explicit)
@@ -369,7 +378,7 @@ fn reverse((curve, knots, maps): Joined) -> Result<Joined, PolyError> {
             mobius: 1.0 / m.mobius,
         })
         .collect();
-    Ok((curve, knots, maps))
+    Ok(Joined { curve, knots, maps })
 }
 
 fn join_forward(pieces: &[Vec<Vector4<f64>>]) -> Result<Joined, PolyError> {
@@ -501,7 +510,11 @@ fn join_forward(pieces: &[Vec<Vector4<f64>>]) -> Result<Joined, PolyError> {
     }
     knots.extend(std::iter::repeat_n(pieces.len() as f64, n + 1));
     let curve = RationalBSpline::from_homogeneous(n, knots, poles)?;
-    Ok((curve, joints, maps))
+    Ok(Joined {
+        curve,
+        knots: joints,
+        maps,
+    })
 }
 
 /// The Möbius factor that puts a rational Bézier piece in standard form (equal end
@@ -604,7 +617,11 @@ mod tests {
         let h = piece(0.1);
         let (a, rest) = split_bezier(&h, 0.3);
         let (b, c) = split_bezier(&rest, (0.7 - 0.3) / 0.7);
-        let (curve, joints, maps) = join_beziers(&[a.clone(), b.clone(), c.clone()]).unwrap();
+        let Joined {
+            curve,
+            knots: joints,
+            maps,
+        } = join_beziers(&[a.clone(), b.clone(), c.clone()]).unwrap();
         assert_eq!(joints.len(), 2);
         assert!(
             joints.iter().all(|j| j.continuity == KnotContinuity::C1),
@@ -630,7 +647,11 @@ mod tests {
             .enumerate()
             .map(|(i, x)| x * (3.0 * 1.4f64.powi(i as i32)))
             .collect();
-        let (curve, joints, maps) = join_beziers(&[a.clone(), b2.clone()]).unwrap();
+        let Joined {
+            curve,
+            knots: joints,
+            maps,
+        } = join_beziers(&[a.clone(), b2.clone()]).unwrap();
         assert_eq!(joints[0].continuity, KnotContinuity::C1);
         for t in [0.0, 0.4, 1.0] {
             let d = (curve.eval(maps[1].curve_parameter(t)) - bezier_eval(&b2, t)).norm();
@@ -647,7 +668,7 @@ mod tests {
         for x in turned.iter_mut().skip(1) {
             x.z += 0.5 * x.w;
         }
-        let (_, joints, _) = join_beziers(&[a, turned]).unwrap();
+        let joints = join_beziers(&[a, turned]).unwrap().knots;
         assert_eq!(joints[0].continuity, KnotContinuity::C0);
         assert!(joints[0].tangent_angle > 0.01);
     }

@@ -55,10 +55,7 @@ mod path;
 mod pieces;
 
 pub use arclength::equal_arc_length;
-pub use bspline::{
-    GAMMA_RANGE, JOIN_ANGLE_TOLERANCE, Joined, JoinedKnot, KnotContinuity, PieceMap,
-    RationalBSpline, join_beziers,
-};
+pub use bspline::{Joined, JoinedKnot, KnotContinuity, PieceMap, RationalBSpline, join_beziers};
 pub use path::{NurbsKnot, NurbsPiece, PathNurbs};
 pub use pieces::{BezierPiece, MAX_SPLIT_DEPTH, WeightsNotPositive, positive_pieces};
 

@@ -9,7 +9,9 @@
 //! and the knot spacing make the homogeneous curve $C^1$ when that is possible, and the
 //! knot then has multiplicity five, which CAD systems read as $C^1$.
 
-use crate::{BezierPiece, JoinedKnot, KnotContinuity, PieceMap, RationalBSpline, join_beziers};
+use crate::{
+    BezierPiece, Joined, JoinedKnot, KnotContinuity, PieceMap, RationalBSpline, join_beziers,
+};
 use nalgebra::Point3;
 use rational_motion_poly::PolyError;
 
@@ -133,7 +135,11 @@ impl PathNurbs {
     /// control points that are not finite once joined: a point too far out).
     pub fn join(point: Point3<f64>, beziers: &[BezierPiece]) -> Result<Self, PolyError> {
         let homogeneous: Vec<_> = beziers.iter().map(|b| b.homogeneous.clone()).collect();
-        let (curve, joined, maps) = join_beziers(&homogeneous)?;
+        let Joined {
+            curve,
+            knots: joined,
+            maps,
+        } = join_beziers(&homogeneous)?;
         let pieces: Vec<NurbsPiece> = beziers
             .iter()
             .zip(&maps)

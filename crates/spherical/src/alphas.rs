@@ -7,7 +7,7 @@ use rational_motion_quat::{Accurate, ColumnMinors, Fast, MinorArithmetic};
 /// existence determinants is taken as zero: [`SegmentError::VanishingDeterminant`].
 ///
 /// The α's are computed to a few ulps (in double-double when needed, see
-/// [`ACCURATE_BELOW`]), so this threshold is about the *data*: rounding the inputs to f64
+/// `ACCURATE_BELOW`), so this threshold is about the *data*: rounding the inputs to f64
 /// moves a determinant by up to about $4\varepsilon \approx 10^{-15}$ of the product of
 /// its column norms. At $10^{-13}$ that is a 1 % change, so $t_2$, $\varphi$ and $\mu$
 /// would be set by the rounding of the inputs rather than by the motion. On smooth data
@@ -15,12 +15,12 @@ use rational_motion_quat::{Accurate, ColumnMinors, Fast, MinorArithmetic};
 /// positions (radians), so positions closer than a few milliradians trip it.
 ///
 /// [`SegmentError::VanishingDeterminant`]: crate::SegmentError::VanishingDeterminant
-pub const DETERMINANT_TOLERANCE: f64 = 1e-13;
+pub(crate) const DETERMINANT_TOLERANCE: f64 = 1e-13;
 
 /// Where every velocity of a segment is given, its determinants may fall to this fraction of
 /// their column norms before the closed form gives way ([maths §9](crate::maths#determinants)):
 /// exact data of a smooth motion sampled densely have determinants below
-/// [`DETERMINANT_TOLERANCE`] from about 1 200 keys on (they shrink like the spacing's sixth
+/// `DETERMINANT_TOLERANCE` from about 1 200 keys on (they shrink like the spacing's sixth
 /// power), and the closed form in double-double still meets every condition and is exact to
 /// the data's rounding there (measured: 1.2e-14 rad and 1.1e-14 in the centre at 1 217 keys of
 /// a tumbling body). Where it is not usable (t₂ outside (0, 1), λ₂ ≤ 0: the data's rounding
@@ -31,7 +31,7 @@ pub const DENSE_DETERMINANT_TOLERANCE: f64 = 1e-18;
 /// segment are recomputed in double-double arithmetic. Above it, plain f64 keeps the
 /// closed form's residuals at the rounding level (about $10^{-15}$); below, f64 loses
 /// about $\log_{10}(10^{-3}/\text{ratio})$ further digits.
-pub const ACCURATE_BELOW: f64 = 1e-3;
+pub(crate) const ACCURATE_BELOW: f64 = 1e-3;
 
 /// One of the four determinants of the [existence theorem](crate::maths#existence). Each
 /// is one of the α's, and each is a denominator of [(3)–(5)](crate::maths#eq-3).
@@ -95,7 +95,7 @@ pub struct Alphas {
     /// The four existence determinants divided by the products of their column norms, in
     /// the order of [`ExistenceDeterminant::ALL`] (Hadamard: in [−1, 1]).
     pub(crate) relative: [f64; 4],
-    /// Whether double-double arithmetic was used ([`ACCURATE_BELOW`]).
+    /// Whether double-double arithmetic was used (`ACCURATE_BELOW`).
     pub(crate) accurate: bool,
 }
 
@@ -178,7 +178,7 @@ impl Alphas {
     /// The α's of the segment with rotations `q` and velocity quaternions `u`.
     ///
     /// The determinants are formed from the $2\times2$ minors in f64. When the smallest
-    /// existence determinant is below [`ACCURATE_BELOW`] of its column norms, or a column
+    /// existence determinant is below `ACCURATE_BELOW` of its column norms, or a column
     /// is extremely large or small, each column is scaled by a power of two (exactly) so
     /// that its largest component lies in [1, 2), the minors are formed again (in
     /// double-double if the determinant is still small), and the scales multiplied back in.
@@ -218,7 +218,7 @@ impl Alphas {
     }
 
     /// The α's in f64 arithmetic, or `None` when an existence determinant is below
-    /// [`ACCURATE_BELOW`] of its column norms and double-double is needed.
+    /// `ACCURATE_BELOW` of its column norms and double-double is needed.
     #[inline(always)]
     fn in_f64(cols: &[Quaternion<f64>; 6], norms: &[f64; 6], scale: &[f64; 6]) -> Option<Self> {
         let (values, relative) = determinants(&ColumnMinors::<6, Fast>::new(cols), norms, scale);
@@ -269,7 +269,7 @@ impl Alphas {
         smallest(&self.relative)
     }
 
-    /// Whether the α's were computed in double-double arithmetic ([`ACCURATE_BELOW`]).
+    /// Whether the α's were computed in double-double arithmetic (`ACCURATE_BELOW`).
     pub fn accurate(&self) -> bool {
         self.accurate
     }

@@ -97,7 +97,7 @@ impl KeySpline {
     /// Fits the rotation to `keys` on `knots`:
     ///
     /// 1. a rest where a zero angular velocity is given, and at both ends of every step
-    ///    of at most [`REST_ANGLE`] (a repeated rotation, which the body holds);
+    ///    of at most `REST_ANGLE` (a repeated rotation, which the body holds);
     /// 2. the spline with only those clamps, whose slopes at the given velocities test them
     ///    ([`AGAINST_THE_TURN`]) and, without times, give their speed factors
     ///    $\varphi = m\cdot U/|U|^2$;

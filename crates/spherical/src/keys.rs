@@ -114,7 +114,7 @@ pub enum KeyError {
 /// The points of a velocity estimate: five where the rotation moves through five
 /// consecutive positions (error $O(h^4)$; [maths §7](crate::maths#pose-only)), fewer where it
 /// moves through fewer.
-pub const VELOCITY_STENCIL: usize = 5;
+pub(crate) const VELOCITY_STENCIL: usize = 5;
 
 /// The points of a velocity estimate of timed keys ([`RotationKeys::with_stencil`]): seven,
 /// error $O(h^6)$, the motion's own order ([maths §11](crate::maths#speeds-in-time)).
@@ -123,7 +123,7 @@ pub const TIMED_VELOCITY_STENCIL: usize = 7;
 /// The angular speeds $\lvert\omega\rvert$ per time unit estimated from the rotations and the
 /// durations `spacing` of their intervals ([maths §11](crate::maths#speeds-in-time)): the unit
 /// quaternions, signs aligned, their slopes on the times by the polynomial through the
-/// [`VELOCITY_STENCIL`] nearest ([`lagrange_slopes`]), and $\lvert\omega\rvert = 2\lvert q'\bar q\rvert$. Not
+/// `VELOCITY_STENCIL` nearest ([`lagrange_slopes`]), and $\lvert\omega\rvert = 2\lvert q'\bar q\rvert$. Not
 /// finite where a rotation is zero or not finite (the caller validates them first).
 #[must_use]
 pub fn angular_speeds_in_time(rotations: &[Quaternion<f64>], spacing: &[f64]) -> Vec<f64> {
@@ -140,7 +140,7 @@ pub fn angular_speeds_in_time(rotations: &[Quaternion<f64>], spacing: &[f64]) ->
 /// a knot next to such a gap is a rest when its velocity is not given
 /// ([maths §4b](crate::maths#spherical-energy)). Far above the rounding of float32 data
 /// (about $10^{-7}$), far below any turn a motion means to make between keys.
-pub const REST_ANGLE: f64 = 1e-6;
+pub(crate) const REST_ANGLE: f64 = 1e-6;
 
 /// Validated rotation data of two or more positions: unit quaternions with consecutive dot
 /// products $\ge 0$, the velocity quaternions given (at some, all or none of the positions),
@@ -178,7 +178,7 @@ impl RotationKeys {
     }
 
     /// [`RotationKeys::new`] with velocity estimates through `stencil` consecutive
-    /// positions (at least 2; [`VELOCITY_STENCIL`] for [`RotationKeys::new`]). The facade
+    /// positions (at least 2; `VELOCITY_STENCIL` for [`RotationKeys::new`]). The facade
     /// takes [`TIMED_VELOCITY_STENCIL`] for keys with times, whose estimates it measured
     /// better that way, and keeps the five points without times, whose fits stay as they
     /// were.
@@ -321,7 +321,7 @@ impl RotationKeys {
     }
 
     /// Whether the body rests next to `position`: a neighbouring rotation is within
-    /// [`REST_ANGLE`] of its own.
+    /// `REST_ANGLE` of its own.
     pub fn rests_next_to(&self, position: usize) -> bool {
         let q = &self.rotations[position];
         let near = |j: usize| rotation_angle(q, &self.rotations[j]) <= REST_ANGLE;
@@ -333,7 +333,7 @@ impl RotationKeys {
 /// Velocity quaternions of the positions without given velocity data: polynomial slopes in
 /// ℝ⁴ with the rotation angle as spacing, projected orthogonally to each $Q_\ell$
 /// ([maths §7](crate::maths#pose-only)), within each stretch where consecutive rotations
-/// are more than [`REST_ANGLE`] apart (a stencil across a rest would divide by its
+/// are more than `REST_ANGLE` apart (a stencil across a rest would divide by its
 /// nearly vanishing gap). Positions in a stretch of one get none. `rotations` are unit and
 /// sign aligned.
 fn estimate_velocities(

@@ -78,11 +78,11 @@ pub struct Knots {
 /// An interval whose implied speed (step size over duration) is more than this many times
 /// both neighbours' starts to count as a timing glitch ([maths (K6)](crate::maths#eq-k6));
 /// at twice this it counts fully.
-pub const GLITCH_SPEED_RATIO: f64 = 3.0;
+pub(crate) const GLITCH_SPEED_RATIO: f64 = 3.0;
 
 /// … and whose duration is below this fraction of its shorter neighbour's (fully below half
 /// of it): a timestamp squeezed against its neighbour's, as a frame delivered late gets.
-pub const GLITCH_DURATION_RATIO: f64 = 0.5;
+pub(crate) const GLITCH_DURATION_RATIO: f64 = 0.5;
 
 impl Knots {
     /// The key times as knots.
@@ -247,8 +247,8 @@ impl Knots {
     /// Per interval, the weight $\lambda \in [0, 1]$ with which its time is out of step with
     /// its poses ([maths (K6)](crate::maths#eq-k6)): 0 for every interval of knots from sizes
     /// and of [`Knots::from_times`]; from [`Knots::from_times_and_poses`], rising from 0 to 1
-    /// as the interval's speed passes [`GLITCH_SPEED_RATIO`] to twice it (against the faster
-    /// neighbour) and its duration falls from [`GLITCH_DURATION_RATIO`] to half of it (against
+    /// as the interval's speed passes `GLITCH_SPEED_RATIO` to twice it (against the faster
+    /// neighbour) and its duration falls from `GLITCH_DURATION_RATIO` to half of it (against
     /// the shorter one). The splines then take their slopes at its two knots from across it.
     pub fn timing_glitches(&self) -> &[f64] {
         &self.glitches

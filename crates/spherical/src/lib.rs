@@ -52,10 +52,10 @@
 //! # Every input
 //!
 //! Velocities may be given at all, some or none of the positions; a zero angular velocity,
-//! or (where none is given) two consecutive rotations within [`REST_ANGLE`], is a rest.
+//! or (where none is given) two consecutive rotations within `REST_ANGLE`, is a rest.
 //! [`SphericalSpline::fit_with`] uses the closed form where the given velocities determine
-//! the cubic, or where estimated ones make a trustworthy one ([`TRUST_ESTIMATES_ABOVE`],
-//! [`TRUST_SHAPE_ABOVE`]); on every other segment it chooses the cubic of least
+//! the cubic, or where estimated ones make a trustworthy one (`TRUST_ESTIMATES_ABOVE`,
+//! `TRUST_SHAPE_ABOVE`); on every other segment it chooses the cubic of least
 //! $\sum_k L_k^{-3}\int|q_k''|^2$ that interpolates the rotations, honours every given
 //! velocity and rest, and keeps $G^1$ at the knots, for middle parameters from the rotation
 //! angles ([`Spacing`]). Constant orientations stay exactly constant, rotations about one
@@ -93,9 +93,9 @@
 //! Numerics ([maths §9](crate::maths#determinants)). The determinants are tiny differences
 //! of large terms when positions are close; they are evaluated by a Laplace expansion over
 //! $2\times2$ minors, in double-double arithmetic when the smallest is below
-//! [`ACCURATE_BELOW`] of its column norms. Determinants below [`DETERMINANT_TOLERANCE`] of
+//! `ACCURATE_BELOW` of its column norms. Determinants below `DETERMINANT_TOLERANCE` of
 //! their column norms are refused as vanishing, and so are cubics whose $|q|^2$ falls
-//! below [`NORM_TOLERANCE`] of its maximum.
+//! below `NORM_TOLERANCE` of its maximum.
 
 #![cfg_attr(
     not(test),
@@ -114,22 +114,20 @@ mod spacing;
 mod spline;
 
 pub use admissibility::{Admissibility, AdmissibilityCondition};
-pub use alphas::{
-    ACCURATE_BELOW, Alphas, DENSE_DETERMINANT_TOLERANCE, DETERMINANT_TOLERANCE,
-    ExistenceDeterminant,
-};
+pub use alphas::{Alphas, DENSE_DETERMINANT_TOLERANCE, ExistenceDeterminant};
 pub use key_spline::{AGAINST_THE_TURN, GIVEN_SPEED_FLOOR, KeySpline, KeySplineError};
 pub use keys::{
-    KeyError, REST_ANGLE, RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, VELOCITY_STENCIL,
-    Velocity, angular_speeds_in_time,
+    KeyError, RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, Velocity, angular_speeds_in_time,
 };
-pub use knots::{GLITCH_DURATION_RATIO, GLITCH_SPEED_RATIO, KnotError, KnotSource, Knots};
-pub use segment::{NORM_TOLERANCE, SegmentError, SphericalSegment, check_norm, node_name};
-pub use spacing::{ANGLE_FLOOR, RELATIVE_FLOOR, Spacing};
-pub use spline::{
-    Construction, Mode, SphericalError, SphericalSpline, TRUST_ESTIMATES_ABOVE, TRUST_SHAPE_ABOVE,
-    VelocitySource,
-};
+pub use knots::{KnotError, KnotSource, Knots};
+pub use segment::{SegmentError, SphericalSegment, check_norm, node_name};
+pub use spacing::Spacing;
+pub use spline::{Construction, Mode, SphericalError, SphericalSpline, VelocitySource};
+
+// Tuning constants: named and documented where they are defined, cited by the maths,
+// and not public API (a change of one is not a semver break).
+pub(crate) use alphas::DETERMINANT_TOLERANCE;
+pub(crate) use keys::REST_ANGLE;
 
 #[doc = include_str!("../maths.md")]
 pub mod maths {}

@@ -12,7 +12,7 @@ use thiserror::Error;
 /// [`SegmentError::VanishingNorm`]. At $10^{-8}$ the cubic passes within $10^{-4}$ of
 /// the origin of ℍ relative to its size, and $c = w/r$ would amplify rounding by $10^8$
 /// ([maths §9](crate::maths#norm-check)).
-pub const NORM_TOLERANCE: f64 = 1e-8;
+pub(crate) const NORM_TOLERANCE: f64 = 1e-8;
 
 /// Why one segment's cubic cannot be built. The loop over segments adds the segment
 /// index ([`SphericalError`](crate::SphericalError)); the positions here are the
@@ -58,7 +58,7 @@ pub enum SegmentError {
         lambda2: f64,
     },
     /// The cubic comes close to the origin of ℍ on its segment, so $r = |q|^2$ nearly
-    /// vanishes and $c = w/r$ would blow up ([`NORM_TOLERANCE`]).
+    /// vanishes and $c = w/r$ would blow up (`NORM_TOLERANCE`).
     #[error(
         "|q(t)|² falls to {relative:.2e} of its maximum at t = {t:.6} (threshold {threshold:.0e}), so the centre would blow up; drop the velocity data of this segment's positions, or add positions between them",
         threshold = NORM_TOLERANCE
@@ -162,7 +162,7 @@ impl SphericalSegment {
     ///
     /// # Errors
     /// [`SegmentError::VanishingDeterminant`] when an existence determinant is below
-    /// [`DETERMINANT_TOLERANCE`] of its column norms, [`SegmentError::T2OutOfRange`],
+    /// `DETERMINANT_TOLERANCE` of its column norms, [`SegmentError::T2OutOfRange`],
     /// [`SegmentError::NonPositiveLambda2`], and [`SegmentError::VanishingNorm`] when
     /// $|q|^2$ nearly vanishes on the segment.
     pub fn solve(q: &[Quaternion<f64>; 3], u: &[Quaternion<f64>; 3]) -> Result<Self, SegmentError> {
@@ -170,7 +170,7 @@ impl SphericalSegment {
     }
 
     /// [`SphericalSegment::solve`] with determinants counted as vanishing at or below
-    /// `tolerance` of their column norms instead of [`DETERMINANT_TOLERANCE`] (the spline
+    /// `tolerance` of their column norms instead of `DETERMINANT_TOLERANCE` (the spline
     /// takes [`DENSE_DETERMINANT_TOLERANCE`](crate::DENSE_DETERMINANT_TOLERANCE) for segments
     /// whose velocities are all given).
     ///
@@ -400,7 +400,7 @@ fn bernstein_range(r: &Poly<7>) -> (f64, f64) {
     (min, max)
 }
 
-/// Refuses cubics whose squared norm nearly vanishes on $\[0, 1\]$ ([`NORM_TOLERANCE`];
+/// Refuses cubics whose squared norm nearly vanishes on $\[0, 1\]$ (`NORM_TOLERANCE`;
 /// the three tests of [maths §9](crate::maths#norm-check), cheapest first).
 ///
 /// Public so that cubics from elsewhere (a motion file) are held to the same standard.

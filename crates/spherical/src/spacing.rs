@@ -7,15 +7,15 @@ use rational_motion_quat::rotation_angle;
 /// Below this rotation per interval (radians) the intervals' sizes follow the centres (or
 /// are equal when nothing else is known): an angle of a few float32 roundings must not set
 /// a parametrisation ([maths §4b](crate::maths#spherical-energy)).
-pub const ANGLE_FLOOR: f64 = 1e-3;
+pub(crate) const ANGLE_FLOOR: f64 = 1e-3;
 
 /// The smallest interval size relative to the mean size ([`Spacing`]).
-pub const RELATIVE_FLOOR: f64 = 1e-3;
+pub(crate) const RELATIVE_FLOOR: f64 = 1e-3;
 
 /// One positive size per interval between consecutive positions (2N of them):
 /// $\ell_i = \sqrt{\theta_i^2 + (\theta_f\,c_i)^2}$ with the rotation angle $\theta_i$, the
-/// floor $\theta_f$ = [`ANGLE_FLOOR`] and the centre step $c_i$ relative to the mean
-/// (1 when the centres are not known or do not move), and at least [`RELATIVE_FLOOR`] times
+/// floor $\theta_f$ = `ANGLE_FLOOR` and the centre step $c_i$ relative to the mean
+/// (1 when the centres are not known or do not move), and at least `RELATIVE_FLOOR` times
 /// the mean size. A minimal-energy segment over
 /// intervals $a, b$ puts its middle position at $t_2 = \ell_a/(\ell_a + \ell_b)$ and has size
 /// $L = \ell_a + \ell_b$.

@@ -29,7 +29,7 @@ pub enum Mode {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Construction {
     /// The closed form where the given velocities determine the cubic, or where estimated
-    /// ones are trustworthy ([`TRUST_ESTIMATES_ABOVE`]); the minimal-energy construction
+    /// ones are trustworthy (`TRUST_ESTIMATES_ABOVE`); the minimal-energy construction
     /// elsewhere. The most accurate: the closed form converges at order ≈ 5 with estimated
     /// velocities ([maths §4b](crate::maths#spherical-energy)).
     #[default]
@@ -87,9 +87,9 @@ pub struct SphericalError {
 /// decided by the estimates' errors and the data's rounding, and the minimal-energy
 /// construction, which depends continuously on the data, takes over
 /// ([maths §4b](crate::maths#spherical-energy)).
-pub const TRUST_ESTIMATES_ABOVE: f64 = 1e-6;
+pub(crate) const TRUST_ESTIMATES_ABOVE: f64 = 1e-6;
 
-/// The determinant measure [`TRUST_ESTIMATES_ABOVE`] bounds.
+/// The determinant measure `TRUST_ESTIMATES_ABOVE` bounds.
 fn normalised_determinant(seg: &SphericalSegment, q: &[Quaternion<f64>; 3]) -> f64 {
     let theta = rotation_angle(&q[0], &q[1]) + rotation_angle(&q[1], &q[2]);
     // estimates exist only where consecutive rotations are more than REST_ANGLE apart, so
@@ -104,7 +104,7 @@ fn normalised_determinant(seg: &SphericalSegment, q: &[Quaternion<f64>; 3]) -> f
 /// of ℍ (measured down to 0.03 on large pose-only steps, where the estimates are poor)
 /// makes the centre $c = w/|q|^2$ hard to integrate and to trust; smooth data give bounds
 /// near 1.
-pub const TRUST_SHAPE_ABOVE: f64 = 0.1;
+pub(crate) const TRUST_SHAPE_ABOVE: f64 = 0.1;
 
 /// The $G^1$ cubic quaternion spline $q_S : \[0, N\] \to \mathbb H$ with integer knots through
 /// $2N + 1$ rotations ([maths §3–§4](crate::maths#problem)). Segment $k$ (0-based) lives on
@@ -163,7 +163,7 @@ impl SphericalSpline {
 
     /// Fits every segment ([maths §4b](crate::maths#spherical-energy)): by the closed form
     /// where the velocities are given, or estimated and consistent with a cubic (admissible,
-    /// and the determinants above [`TRUST_ESTIMATES_ABOVE`]); by the minimal-energy
+    /// and the determinants above `TRUST_ESTIMATES_ABOVE`); by the minimal-energy
     /// construction on the other segments, which honours every given velocity and chooses
     /// the others, with middle parameters and speeds from `spacing` (one size per interval).
     ///
@@ -408,8 +408,6 @@ fn closed_form_segment(
         Ok(seg) => {
             let trusted = normalised_determinant(&seg, &q) >= TRUST_ESTIMATES_ABOVE;
             let shapely = norm_ratio_bound(seg.q()) >= TRUST_SHAPE_ABOVE;
-            // a given velocity the estimates would make slower than its floor: the
-            // minimal-energy construction holds it there instead
             // with times, a given velocity the estimates would make too slow for
             // the time map to follow: the minimal-energy construction holds it at
             // its floor instead (without times the closed form's factor stands, and

@@ -30,7 +30,7 @@ mod timemap;
 mod triples;
 
 pub use timemap::{Form, TimeMap};
-pub use triples::{KeySpeeds, REST_SPEED, TimingError, triple_time_map};
+pub use triples::{KeySpeeds, TimingError, triple_time_map};
 
 #[doc = include_str!("../maths.md")]
 pub mod maths {}

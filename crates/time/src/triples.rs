@@ -6,7 +6,7 @@ use rational_motion_poly::MONOTONE_LIMIT;
 
 /// Angular speeds below this (per unit of u, relative to the motion's largest) count as a
 /// rotational rest: the speed ratio at a junction then comes from the centre.
-pub const REST_SPEED: f64 = 1e-9;
+pub(crate) const REST_SPEED: f64 = 1e-9;
 
 /// The key times of a triple-layout motion and what is known of its speed in time there.
 #[derive(Debug, Clone, Copy)]

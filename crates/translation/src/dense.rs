@@ -33,7 +33,7 @@ pub(crate) struct Solution<const N: usize> {
     pub(crate) rcond: f64,
 }
 
-/// A system at or below [`SINGULAR_TOLERANCE`]: its reciprocal condition estimate (0 for a
+/// A system at or below `SINGULAR_TOLERANCE`: its reciprocal condition estimate (0 for a
 /// failed factorisation).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Singular {
@@ -63,7 +63,7 @@ pub const SINGULAR_TOLERANCE: f64 = 1e-13;
 /// Solves the symmetric positive definite system $A x = b$ (`a` holds the columns).
 /// Returns the solution and the reciprocal condition estimate (the smallest squared pivot
 /// of the equilibrated Cholesky factor), or [`Singular`] when it is at or below
-/// [`SINGULAR_TOLERANCE`].
+/// `SINGULAR_TOLERANCE`.
 pub(crate) fn solve_spd<const N: usize>(
     a: &[[f64; N]; N],
     b: &[f64; N],
@@ -125,7 +125,7 @@ pub(crate) fn solve_spd<const N: usize>(
 
 /// Solves the general square system $A x = b$ (`a` holds the columns) by LU with partial
 /// pivoting after row equilibration. Returns the solution and the ratio of the smallest to
-/// the largest pivot, or [`Singular`] when that ratio is at or below [`SINGULAR_TOLERANCE`].
+/// the largest pivot, or [`Singular`] when that ratio is at or below `SINGULAR_TOLERANCE`.
 pub(crate) fn solve_general<const N: usize>(
     a: &[[f64; N]; N],
     b: &[f64; N],

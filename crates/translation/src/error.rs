@@ -81,7 +81,7 @@ impl std::fmt::Display for System {
 #[derive(Debug, Clone, Copy, PartialEq, Error)]
 #[non_exhaustive]
 pub enum IntegralError {
-    /// The integral did not reach [`ACCEPTABLE_RELATIVE_ERROR`](crate::ACCEPTABLE_RELATIVE_ERROR).
+    /// The integral did not reach `ACCEPTABLE_RELATIVE_ERROR`.
     #[error(
         "the energy integrals did not converge (error estimate {estimate:.2e}, requested {requested:.2e}): the segment's rotation passes so close to |q| = 0 that its centre swings; fit with the key layout (the default without given velocities), or add positions there"
     )]

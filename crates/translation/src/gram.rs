@@ -77,15 +77,15 @@ pub(crate) fn gram<const K: usize, const M: usize>(
 /// more the integrands are only evaluated to about $10^{-10}$ (cancellation in $c''$),
 /// so a $10^{-12}$ request cannot be met there, while $10^{-8}$ still gives β and the
 /// energy to far better than any use needs.
-pub const ACCEPTABLE_RELATIVE_ERROR: f64 = 1e-8;
+pub(crate) const ACCEPTABLE_RELATIVE_ERROR: f64 = 1e-8;
 
-/// Where the adaptive rule cannot reach [`ACCEPTABLE_RELATIVE_ERROR`] on $[0, 1]$ (a
+/// Where the adaptive rule cannot reach `ACCEPTABLE_RELATIVE_ERROR` on $[0, 1]$ (a
 /// segment whose $r = |q|^2$ dips so far that the integrand is a spike its 64 subintervals
 /// cannot resolve), $[0, 1]$ is split into this many equal pieces, each integrated
 /// adaptively, and then into this many again ([maths §9](crate::maths#energy-integrals)).
 const SPLIT: usize = 16;
 
-/// Where even the split integration leaves an error above [`ACCEPTABLE_RELATIVE_ERROR`],
+/// Where even the split integration leaves an error above `ACCEPTABLE_RELATIVE_ERROR`,
 /// its result is still used up to this relative error, and its error estimate is recorded
 /// in the segment's diagnostics: β and the energy then carry that many digits (a swinging
 /// segment's energy is a measure of the swing, not a number anyone needs to 8 digits).
@@ -93,7 +93,7 @@ const SPLIT: usize = 16;
 pub const FALLBACK_RELATIVE_ERROR: f64 = 1e-4;
 
 /// The integrals of `f` over $[0, 1]$ to `tol`: adaptive Gauss–Kronrod on the whole
-/// interval; where that cannot reach [`ACCEPTABLE_RELATIVE_ERROR`], on [`SPLIT`] and then
+/// interval; where that cannot reach `ACCEPTABLE_RELATIVE_ERROR`, on [`SPLIT`] and then
 /// [`SPLIT`]² equal pieces (the values and error estimates summed), accepted up to
 /// [`FALLBACK_RELATIVE_ERROR`]. Allocation free, like the rule itself.
 pub(crate) fn integrate_robust<const M: usize, F: FnMut(f64, &mut [f64; M])>(
@@ -156,7 +156,7 @@ pub(crate) fn integrate_robust<const M: usize, F: FnMut(f64, &mut [f64; M])>(
 }
 
 /// The quadrature's result, or — when the tolerance was not met but the estimate is
-/// within [`ACCEPTABLE_RELATIVE_ERROR`] of the value — its best estimate.
+/// within `ACCEPTABLE_RELATIVE_ERROR` of the value — its best estimate.
 pub(crate) fn accept<const M: usize>(
     result: Result<Quadrature<M>, QuadratureError<M>>,
 ) -> Result<Quadrature<M>, IntegralError> {

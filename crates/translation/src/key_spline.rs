@@ -68,7 +68,7 @@ impl CenterSpline {
     /// (one cubic per interval): the cubic spline $s$ through the centres (not-a-knot ends;
     /// given `velocities`, per time unit with times, met exactly; given tangent directions
     /// met with the spline's own speed along them; a rest at a zero tangent and at both ends
-    /// of every step of at most [`REST_STEP`] times the largest), then on each segment the
+    /// of every step of at most `REST_STEP` times the largest), then on each segment the
     /// $w$ of [(K5)](crate::maths#eq-k5).
     ///
     /// # Errors

@@ -12,7 +12,7 @@ const TANGENT_STENCIL: usize = 5;
 /// stays put between those two positions ([maths §7](crate::maths#pose-only)). Far above
 /// the rounding of float32 data (a relative $6\cdot10^{-8}$ of the coordinates), far below
 /// any step a motion means to make.
-pub const REST_STEP: f64 = 1e-6;
+pub(crate) const REST_STEP: f64 = 1e-6;
 
 /// An estimated tangent (chord-length slope, of unit size where the centre moves steadily)
 /// shorter than this is a turning point of the centre's path: the centre reverses there,
@@ -75,7 +75,7 @@ impl CenterKeys {
     /// Validates centres $C_\ell$ and tangents $d_\ell$ (any length; they are normalised,
     /// and a zero one is a rest). Tangents may be given at any of the positions; the others
     /// are estimated by chord-length stencils within each stretch where the centre moves,
-    /// and are rests next to a step of at most [`REST_STEP`] times the largest
+    /// and are rests next to a step of at most `REST_STEP` times the largest
     /// ([maths §7](crate::maths#pose-only)).
     ///
     /// # Errors
@@ -151,7 +151,7 @@ impl CenterKeys {
 /// polynomial through the seven nearest centres on their times ([maths §11](crate::maths#speeds-in-time)),
 /// within each stretch where the centre moves, as the untimed tangents are
 /// ([maths §7](crate::maths#pose-only)): a position next to a step of at most
-/// [`REST_STEP`] times the largest rests (velocity zero), and no stencil reaches across a
+/// `REST_STEP` times the largest rests (velocity zero), and no stencil reaches across a
 /// rest, whose nearly vanishing step would bend the polynomial.
 #[must_use]
 pub fn velocities_in_time(centres: &[Vector3<f64>], spacing: &[f64]) -> Vec<Vector3<f64>> {
@@ -166,7 +166,7 @@ pub fn velocities_in_time(centres: &[Vector3<f64>], spacing: &[f64]) -> Vec<Vect
         .collect()
 }
 
-/// Which steps between consecutive centres move: longer than [`REST_STEP`] times the largest
+/// Which steps between consecutive centres move: longer than `REST_STEP` times the largest
 /// step ([maths (K4)](crate::maths#eq-k4)). Where the largest step is zero, or infinite
 /// (a difference of coordinates near `f64`'s limits overflows), no step compares above it
 /// and none moves.

@@ -74,7 +74,7 @@
 //! Gauss–Kronrod rule to relative tolerance [`QUADRATURE_TOLERANCE`], and the estimate is
 //! kept ([`TranslationalSegment::quadrature_error`]); where rounding in the integrands
 //! keeps the estimate above the tolerance, the best estimate is used up to
-//! [`ACCEPTABLE_RELATIVE_ERROR`] ([maths §9](crate::maths#energy-integrals)). The small
+//! `ACCEPTABLE_RELATIVE_ERROR` ([maths §9](crate::maths#energy-integrals)). The small
 //! systems are equilibrated and solved with faer (Cholesky for (10), (11); LU for (9)); an
 //! equilibrated reciprocal condition estimate at or below [`SINGULAR_TOLERANCE`] is a
 //! typed error. The coupled system is assembled sparse and solved by faer's sparse
@@ -100,29 +100,32 @@ mod options;
 mod solve;
 mod systems;
 
-pub use dense::SINGULAR_TOLERANCE;
-
 /// The energy minimisers (c), (d) hold every β at least at this fraction of the segment's
 /// chord over its speed factor, $\beta_i \ge 0.1\,\ell/\varphi_i$ ([`SegmentInput::beta_floors`],
 /// [maths, β floors](crate::maths#beta-floor)): below it the centre would nearly stop at the
 /// position, or turn back (β ≤ 0 is not G¹). Measured without it: 30 of 120 random smooth
 /// pose-only coupled degree-5 fits ended with β ≤ 0 somewhere.
 pub const BETA_FLOOR: f64 = 0.1;
+pub use dense::SINGULAR_TOLERANCE;
 pub use energy::{Energy, energy};
 pub use error::{
     CenterKeyError, IntegralError, OptionsError, SegmentError, System, TranslationError,
 };
 pub use fit::{NonPositiveBeta, TranslationalPart, fit, position_betas, speeds_betas};
-pub use gram::{ACCEPTABLE_RELATIVE_ERROR, FALLBACK_RELATIVE_ERROR};
+pub use gram::FALLBACK_RELATIVE_ERROR;
 pub use input::SegmentInput;
 pub use key_spline::{CenterSpline, CenterSplineError};
 pub use keys::{
-    CenterKeys, REST_STEP, Tangent, TangentSource, moving_steps, touches_rest, velocities_in_time,
+    CenterKeys, Tangent, TangentSource, moving_steps, touches_rest, velocities_in_time,
 };
 pub use options::{
     Coupling, FitOptions, Frame, Layout, Method, QUADRATURE_TOLERANCE, SegmentMethod, Settings,
 };
 pub use solve::{TranslationalSegment, solve_segment};
+
+// Tuning constants: named and documented where they are defined, cited by the maths,
+// and not public API (a change of one is not a semver break).
+pub(crate) use keys::REST_STEP;
 
 #[doc = include_str!("../maths.md")]
 pub mod maths {}
