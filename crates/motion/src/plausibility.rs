@@ -36,7 +36,8 @@ const SAMPLES: usize = 64;
 #[derive(Debug, Clone, Copy, PartialEq, Error)]
 #[non_exhaustive]
 pub enum Warning {
-    /// The centre leaves the segment's positions by `ratio` times their spread.
+    /// The centre leaves the segment's positions by `ratio` times their spread (reported
+    /// above 10, `EXCURSION_LIMIT`).
     #[error(
         "segment {segment} (positions {}–{}): the centre path leaves its positions by {ratio:.0}× their spread; check the rotations there (a turn of nearly 180° between two keys makes the path swing), or add positions",
         positions.0, positions.1
@@ -50,7 +51,7 @@ pub enum Warning {
         ratio: f64,
     },
     /// The key layout's centre leaves the box around its neighbouring positions by
-    /// `ratio` times the box's size.
+    /// `ratio` times the box's size (reported above 1, `KEY_EXCURSION_LIMIT`).
     #[error(
         "segment {segment} (positions {}–{}): the centre path leaves the box around its neighbouring positions by {ratio:.2}× the box's size; check the positions there (a glitch, or times out of step with the poses), or add positions",
         positions.0, positions.1
@@ -63,7 +64,7 @@ pub enum Warning {
         /// The distance outside the box over the box's diagonal.
         ratio: f64,
     },
-    /// The key layout's rotation turns by nearly 180° (more than `AMBIGUOUS_TURN`)
+    /// The key layout's rotation turns by nearly 180° (more than 170°, `AMBIGUOUS_TURN`)
     /// between the segment's two positions.
     #[error(
         "segment {segment} (positions {}–{}): the rotation turns by {:.1}° between these positions, so which way it turns is decided by a hair (180° one way is 180° the other); add positions between them",
@@ -77,7 +78,8 @@ pub enum Warning {
         /// The rotation angle between them (radians).
         angle: f64,
     },
-    /// The segment's energy is `ratio` times the larger of its neighbours'.
+    /// The segment's energy is `ratio` times the larger of its neighbours' (reported above
+    /// 10³, `ENERGY_LIMIT`).
     #[error(
         "segment {segment} (positions {}–{}): its energy is {ratio:.0}× its neighbours'; check the positions there, or add positions",
         positions.0, positions.1
