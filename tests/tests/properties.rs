@@ -163,11 +163,27 @@ fn wild() -> impl Strategy<Value = f64> {
 }
 
 fn garbage_position() -> impl Strategy<Value = Position> {
+    position_of(wild)
+}
+
+/// Poses of any numbers in [−10, 10], without velocity data: random, but fittable (random
+/// velocity data point against their keys in most cases, and are refused).
+fn tame_position() -> impl Strategy<Value = Position> {
+    position_of(|| -10.0f64..10.0).prop_map(|p| Position {
+        velocity: None,
+        tangent: None,
+        ..p
+    })
+}
+
+fn position_of<S: Strategy<Value = f64>>(
+    number: impl Fn() -> S,
+) -> impl Strategy<Value = Position> {
     (
-        [wild(), wild(), wild()],
-        [wild(), wild(), wild(), wild()],
-        proptest::option::of([wild(), wild(), wild()]),
-        proptest::option::of((0usize..3, [wild(), wild(), wild(), wild()])),
+        [number(), number(), number()],
+        [number(), number(), number(), number()],
+        proptest::option::of([number(), number(), number()]),
+        proptest::option::of((0usize..3, [number(), number(), number(), number()])),
     )
         .prop_map(|(c, q, t, v)| Position {
             center: Vector3::from(c),
@@ -185,21 +201,6 @@ fn garbage_position() -> impl Strategy<Value = Position> {
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
-
-    #[test]
-    fn garbage_never_panics(p in proptest::collection::vec(garbage_position(), 0..12), method in 0usize..4, coupled in any::<bool>(), strict in any::<bool>(), delta in wild()) {
-        let mode = if strict { Mode::Strict } else { Mode::Lenient };
-        if let Ok(data) = HermiteData::new(&p)
-            && let Ok(m) = fit(&data, &with(method_of(method, coupled)).with_mode(mode).with_delta(delta)) {
-                for u in m.uniform_parameters(3) {
-                    let pose = m.pose(u).unwrap();
-                    prop_assert!(pose.translation.vector.iter().all(|x| x.is_finite()));
-                    prop_assert!(pose.rotation.coords.iter().all(|x| x.is_finite()));
-                }
-                prop_assert!(m.junctions(&unit_cube()).iter().all(|j| j.worst_corner_angle.is_finite()));
-                let _ = RationalMotion::from_json(&m.to_json().unwrap()).unwrap();
-            }
-    }
 
     #[test]
     fn garbage_json_never_panics(text in "\\PC{0,200}") {
@@ -317,4 +318,68 @@ proptest! {
             prop_assert!((a.translation.vector - b.translation.vector).norm() < 1e-8 * scale.max(1.0), "{u}");
         }
     }
+}
+
+/// Garbage positions (NaN, infinities, zero quaternions, huge and tiny coordinates, any
+/// count) with any method, mode and δ never panic, and where a fit succeeds its poses,
+/// junctions and file are finite. The checks run only on the fits that succeed, so the
+/// test counts them: a generator that stopped producing fittable input would make it vacuous.
+#[test]
+fn garbage_never_panics() {
+    use proptest::test_runner::{Config, TestRunner};
+    use std::cell::Cell;
+    let mut runner = TestRunner::new(Config {
+        cases: 256,
+        ..Config::default()
+    });
+    let fitted = Cell::new(0usize);
+    // half the cases wild throughout (almost all refused), half random but tame numbers
+    // with a δ in [0, 1] (many fit, some are refused for what the numbers say)
+    let strategy = prop_oneof![
+        (
+            proptest::collection::vec(garbage_position(), 0..12),
+            0usize..4,
+            any::<bool>(),
+            any::<bool>(),
+            wild(),
+        ),
+        (
+            proptest::collection::vec(tame_position(), 2..12),
+            0usize..4,
+            any::<bool>(),
+            any::<bool>(),
+            0.0f64..=1.0,
+        ),
+    ];
+    runner
+        .run(&strategy, |(p, method, coupled, strict, delta)| {
+            let mode = if strict { Mode::Strict } else { Mode::Lenient };
+            let options = with(method_of(method, coupled))
+                .with_mode(mode)
+                .with_delta(delta);
+            if let Ok(data) = HermiteData::new(&p)
+                && let Ok(m) = fit(&data, &options)
+            {
+                fitted.set(fitted.get() + 1);
+                for u in m.uniform_parameters(3) {
+                    let pose = m.pose(u).unwrap();
+                    prop_assert!(pose.translation.vector.iter().all(|x| x.is_finite()));
+                    prop_assert!(pose.rotation.coords.iter().all(|x| x.is_finite()));
+                }
+                prop_assert!(
+                    m.junctions(&unit_cube())
+                        .iter()
+                        .all(|j| j.worst_corner_angle.is_finite())
+                );
+                let _ = RationalMotion::from_json(&m.to_json().unwrap()).unwrap();
+            }
+            Ok(())
+        })
+        .unwrap();
+    println!("garbage: {} of 256 cases fitted", fitted.get());
+    assert!(
+        fitted.get() >= 16,
+        "only {} of 256 garbage cases fitted: the checks barely ran",
+        fitted.get()
+    );
 }
