@@ -295,13 +295,13 @@ pub fn write_samples_with(
             let p = point.copied().unwrap_or_else(Point3::origin);
             let speed = |u: f64| m.point_velocity(u, p).map_or(f64::NAN, |v| v.norm());
             // 16 cells per segment: each a 10-point Gauss rule on a smooth speed
+            let steps = rational_motion::nurbs::ArcLengthSteps::new(step)
+                .with_cells_per_unit(16)
+                .with_max_samples(MAX_ARC_LENGTH_ROWS);
             let us = rational_motion::nurbs::equal_arc_length(
                 speed,
-                0.0,
-                m.segment_count() as f64,
-                step,
-                16,
-                MAX_ARC_LENGTH_ROWS,
+                [0.0, m.segment_count() as f64],
+                &steps,
             )
             .map_err(|e| WriteError::ArcLength(e.to_string()))?;
             Box::new(us.into_iter().map(|(s, u)| (None, Some(s), u)))

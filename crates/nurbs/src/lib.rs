@@ -54,7 +54,7 @@ pub mod cad;
 mod path;
 mod pieces;
 
-pub use arclength::equal_arc_length;
+pub use arclength::{ArcLengthError, ArcLengthSteps, equal_arc_length};
 pub use bspline::{Joined, JoinedKnot, KnotContinuity, PieceMap, RationalBSpline, join_beziers};
 pub use path::{NurbsKnot, NurbsPiece, PathNurbs};
 pub use pieces::{BezierPiece, MAX_SPLIT_DEPTH, WeightsNotPositive, positive_pieces};
