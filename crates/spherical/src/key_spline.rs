@@ -24,8 +24,8 @@ pub const AGAINST_THE_TURN: f64 = -0.5;
 /// ([maths (K4)](crate::maths#eq-k4)). The speed is continuous in the data.
 pub const GIVEN_SPEED_FLOOR: f64 = 0.1;
 
-/// The fewest free knots at an end whose third differences decide its end condition:
-/// five points give two windows of four, the least that can show whether a cubic
+/// The fewest knots at an end (up to and including the first clamp) whose third
+/// differences decide its end condition: five points give two windows of four, the least that can show whether a cubic
 /// continues ([maths (K3)](crate::maths#eq-k3)). With fewer, the end takes the secant.
 const END_WINDOW_MIN: usize = 5;
 

@@ -289,8 +289,9 @@ fn quintic_hermite(at0: [Vector3<f64>; 3], at1: [Vector3<f64>; 3]) -> Poly3<6> {
     Poly::new([p0, v0, a0 * 0.5, c3, c4, c5])
 }
 
-/// Free knots an end run needs for not-a-knot when a clamp closes it: five, as the
-/// rotation's ends need to compare third differences ([maths (K3)](crate::maths#eq-k3)).
+/// Free knots (the closing clamp's not counted) an end run needs for not-a-knot when a clamp
+/// closes it: five ([maths (K3)](crate::maths#eq-k3)). The rotation's ends count their window
+/// with the clamp's knot, so the centre's secant reaches one free knot further.
 const CLAMPED_RUN_MIN_FREE: usize = 5;
 
 /// The centre's secant weights at its two ends ([maths (K3)](crate::maths#eq-k3)): 0
