@@ -2,7 +2,7 @@
 //! control quaternions of the cubic ([maths §8](crate::maths#bezier)).
 
 use crate::{Error, MotionSegment, RationalMotion};
-use nalgebra::{Point3, Quaternion, Vector3, Vector4};
+use nalgebra::{Point3, Quaternion, Vector4};
 #[cfg(feature = "cad")]
 use rational_motion_nurbs::{BezierPiece, WeightsNotPositive, positive_pieces};
 use rational_motion_poly::{RationalBezier, bernstein_product, to_bernstein};
@@ -46,18 +46,15 @@ impl RationalMotion {
         // control quaternions b_j (well conditioned where q is small against its
         // coefficients); w converted to the Bernstein basis (maths §8)
         let b = to_bernstein(seg.q());
-        let rotational: [Vector3<f64>; 7] =
-            bernstein_product(&b, &b, |bj, bk| chi_bilinear(bj, bk) * p.coords);
-        let weights: [f64; 7] = bernstein_product(&b, &b, |bj, bk| bj.coords.dot(&bk.coords));
+        // one product for the rotational part and the weight: (M(b_j, b_k) p̂, b_j·b_k)
+        let rotational_and_weights: [Vector4<f64>; 7] = bernstein_product(&b, &b, |bj, bk| {
+            let m = chi_bilinear(bj, bk) * p.coords;
+            Vector4::new(m.x, m.y, m.z, bj.coords.dot(&bk.coords))
+        });
         let w = to_bernstein(seg.w());
-        let homogeneous: [Vector3<f64>; 7] = std::array::from_fn(|i| w[i] + rotational[i]);
         Ok(std::array::from_fn(|j| {
-            Vector4::new(
-                homogeneous[j].x,
-                homogeneous[j].y,
-                homogeneous[j].z,
-                weights[j],
-            )
+            let h = rotational_and_weights[j];
+            Vector4::new(w[j].x + h.x, w[j].y + h.y, w[j].z + h.z, h.w)
         }))
     }
 
