@@ -3,6 +3,7 @@
 use crate::CenterKeyError;
 use nalgebra::{Unit, Vector3};
 use rational_motion_poly::{Coefficient, stretch_slopes};
+use rational_motion_spherical::TIMED_VELOCITY_STENCIL;
 
 /// The points of a tangent estimate: five when the centre moves through five consecutive
 /// positions, fewer where it moves through fewer ([maths §7](crate::maths#pose-only)).
@@ -148,7 +149,8 @@ impl CenterKeys {
 
 /// The centre's velocities per time unit estimated from the centres and the durations
 /// `spacing` of their intervals: the slope of the
-/// polynomial through the seven nearest centres on their times ([maths §11](crate::maths#speeds-in-time)),
+/// polynomial through the seven nearest centres ([`TIMED_VELOCITY_STENCIL`], as the timed
+/// rotation's) on their times ([maths §11](crate::maths#speeds-in-time)),
 /// within each stretch where the centre moves, as the untimed tangents are
 /// ([maths §7](crate::maths#pose-only)): a position next to a step of at most
 /// `REST_STEP` times the largest rests (velocity zero), and no stencil reaches across a
@@ -156,7 +158,7 @@ impl CenterKeys {
 #[must_use]
 pub fn velocities_in_time(centres: &[Vector3<f64>], spacing: &[f64]) -> Vec<Vector3<f64>> {
     let moving = moving_steps(centres);
-    stretch_slopes(centres, spacing, &moving, 7)
+    stretch_slopes(centres, spacing, &moving, TIMED_VELOCITY_STENCIL)
         .into_iter()
         .enumerate()
         .map(|(p, v)| match v {
