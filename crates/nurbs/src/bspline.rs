@@ -547,22 +547,19 @@ impl PieceMap {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rational_motion_poly::bernstein_split as split_bezier;
+    use rational_motion_poly::{bernstein_point, bernstein_split as split_bezier};
 
     /// A degree-6 rational Bézier with varied positive weights, homogeneous.
-    fn piece(seed: f64) -> Vec<Vector4<f64>> {
-        (0..7)
-            .map(|i| {
-                let t = i as f64 + seed;
-                let w = 1.0 + 0.3 * (1.7 * t).sin().abs();
-                Vector4::new(t.cos() * w, (0.7 * t).sin() * w, 0.1 * t * t * w, w)
-            })
-            .collect()
+    fn piece(seed: f64) -> [Vector4<f64>; 7] {
+        std::array::from_fn(|i| {
+            let t = i as f64 + seed;
+            let w = 1.0 + 0.3 * (1.7 * t).sin().abs();
+            Vector4::new(t.cos() * w, (0.7 * t).sin() * w, 0.1 * t * t * w, w)
+        })
     }
 
-    fn bezier_eval(h: &[Vector4<f64>], t: f64) -> Point3<f64> {
-        let (left, _) = split_bezier(h, t);
-        let e = left[left.len() - 1];
+    fn bezier_eval(h: &[Vector4<f64>; 7], t: f64) -> Point3<f64> {
+        let e = bernstein_point(h, t);
         Point3::new(e.x / e.w, e.y / e.w, e.z / e.w)
     }
 
@@ -571,7 +568,7 @@ mod tests {
         let h = piece(0.3);
         let mut knots = vec![0.0; 7];
         knots.extend([1.0; 7]);
-        let mut s = RationalBSpline::from_homogeneous(6, knots, h.clone()).unwrap();
+        let mut s = RationalBSpline::from_homogeneous(6, knots, h.to_vec()).unwrap();
         let ts = [0.0, 0.1, 0.37, 0.5, 0.9, 1.0];
         for t in ts {
             assert!((s.eval(t) - bezier_eval(&h, t)).norm() < 1e-14, "t = {t}");
@@ -598,16 +595,16 @@ mod tests {
     #[test]
     fn invalid_splines_are_refused_with_the_reason() {
         let h = piece(0.0);
-        let e = RationalBSpline::from_homogeneous(6, vec![0.0; 13], h.clone()).unwrap_err();
+        let e = RationalBSpline::from_homogeneous(6, vec![0.0; 13], h.to_vec()).unwrap_err();
         assert!(e.to_string().contains("need 14 knots, got 13"), "{e}");
-        let mut bad = h.clone();
+        let mut bad = h;
         bad[3].w = -1.0;
         let mut knots = vec![0.0; 7];
         knots.extend([1.0; 7]);
-        let e = RationalBSpline::from_homogeneous(6, knots.clone(), bad).unwrap_err();
+        let e = RationalBSpline::from_homogeneous(6, knots.clone(), bad.to_vec()).unwrap_err();
         assert!(e.to_string().contains("pole 3"), "{e}");
         knots[7] = 0.5;
-        let e = RationalBSpline::from_homogeneous(6, knots, h).unwrap_err();
+        let e = RationalBSpline::from_homogeneous(6, knots, h.to_vec()).unwrap_err();
         assert!(e.to_string().contains("multiplicity 7"), "{e}");
     }
 
@@ -621,7 +618,7 @@ mod tests {
             curve,
             knots: joints,
             maps,
-        } = join_beziers(&[a.clone(), b.clone(), c.clone()]).unwrap();
+        } = join_beziers(&[a.to_vec(), b.to_vec(), c.to_vec()]).unwrap();
         assert_eq!(joints.len(), 2);
         assert!(
             joints.iter().all(|j| j.continuity == KnotContinuity::C1),
@@ -642,16 +639,12 @@ mod tests {
         let (a, b) = split_bezier(&h, 0.5);
         // a Möbius reparametrisation and a weight scale of the second piece: still the
         // same curve, and the join must undo both to be C¹
-        let b2: Vec<Vector4<f64>> = b
-            .iter()
-            .enumerate()
-            .map(|(i, x)| x * (3.0 * 1.4f64.powi(i as i32)))
-            .collect();
+        let b2: [Vector4<f64>; 7] = std::array::from_fn(|i| b[i] * (3.0 * 1.4f64.powi(i as i32)));
         let Joined {
             curve,
             knots: joints,
             maps,
-        } = join_beziers(&[a.clone(), b2.clone()]).unwrap();
+        } = join_beziers(&[a.to_vec(), b2.to_vec()]).unwrap();
         assert_eq!(joints[0].continuity, KnotContinuity::C1);
         for t in [0.0, 0.4, 1.0] {
             let d = (curve.eval(maps[1].curve_parameter(t)) - bezier_eval(&b2, t)).norm();
@@ -664,11 +657,11 @@ mod tests {
         let right = (curve.eval_homogeneous(u + eps) - curve.eval_homogeneous(u)) / eps;
         assert!((left - right).norm() < 1e-4 * left.norm(), "{left} {right}");
         // a kink: the second piece turned
-        let mut turned = b.clone();
+        let mut turned = b;
         for x in turned.iter_mut().skip(1) {
             x.z += 0.5 * x.w;
         }
-        let joints = join_beziers(&[a, turned]).unwrap().knots;
+        let joints = join_beziers(&[a.to_vec(), turned.to_vec()]).unwrap().knots;
         assert_eq!(joints[0].continuity, KnotContinuity::C0);
         assert!(joints[0].tangent_angle > 0.01);
     }

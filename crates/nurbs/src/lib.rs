@@ -19,8 +19,8 @@
 //!     Vector4::new(t.cos() * w, t.sin() * w, 0.2 * t * w, w)
 //! });
 //! let (left, right) = bernstein_split(&h, 0.4);
-//! let mut pieces = positive_pieces(0, &left.try_into().unwrap()).unwrap();
-//! pieces.extend(positive_pieces(1, &right.try_into().unwrap()).unwrap());
+//! let mut pieces = positive_pieces(0, &left).unwrap();
+//! pieces.extend(positive_pieces(1, &right).unwrap());
 //! let path = PathNurbs::join(Point3::origin(), &pieces)?;
 //! assert_eq!(path.curve().degree(), 6);
 //! assert_eq!(path.worst_junction(), Some(KnotContinuity::C1));

@@ -24,15 +24,13 @@ pub struct BezierPiece {
     /// own parameter $s \in [0, 1]$ is $t = t_0 + s\,(t_1 - t_0)$).
     pub t: [f64; 2],
     /// The homogeneous control points $(\omega_j P_j, \omega_j)$, $\omega_j > 0$.
-    pub homogeneous: Vec<Vector4<f64>>,
+    pub homogeneous: [Vector4<f64>; 7],
 }
 
 impl BezierPiece {
     /// The piece as a rational Bézier curve (control points and weights).
     pub fn curve(&self) -> RationalBezier {
-        let h: [Vector4<f64>; 7] =
-            std::array::from_fn(|j| self.homogeneous.get(j).copied().unwrap_or_default());
-        RationalBezier::from_homogeneous(&h)
+        RationalBezier::from_homogeneous(&self.homogeneous)
     }
 }
 
@@ -58,7 +56,7 @@ pub fn positive_pieces(
     h: &[Vector4<f64>; 7],
 ) -> Result<Vec<BezierPiece>, WeightsNotPositive> {
     let mut out = Vec::new();
-    let mut stack = vec![(h.to_vec(), 0.0, 1.0, 0usize)];
+    let mut stack = vec![(*h, 0.0, 1.0, 0usize)];
     while let Some((piece, t0, t1, depth)) = stack.pop() {
         let worst = piece
             .iter()

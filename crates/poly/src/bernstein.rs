@@ -166,16 +166,15 @@ pub fn bernstein_point<const N: usize, T: Coefficient>(b: &[T; N], t: f64) -> T 
 
 /// Splits the Bézier curve with control points `b` at `t` (de Casteljau's algorithm): the
 /// control points of its pieces on $\[0, t\]$ and $\[t, 1\]$, each reparametrised to
-/// $\[0, 1\]$. On homogeneous points it splits a rational curve.
-pub fn bernstein_split<T: Coefficient>(b: &[T], t: f64) -> (Vec<T>, Vec<T>) {
-    let n = b.len();
-    let mut work = b.to_vec();
-    let mut left = Vec::with_capacity(n);
-    let mut right = vec![T::zero(); n];
-    for level in 0..n {
-        left.push(work[0]);
-        right[n - 1 - level] = work[n - 1 - level];
-        casteljau_level(&mut work[..n - level], t);
+/// $\[0, 1\]$. On homogeneous points it splits a rational curve. Allocation-free.
+pub fn bernstein_split<const N: usize, T: Coefficient>(b: &[T; N], t: f64) -> ([T; N], [T; N]) {
+    let mut work = *b;
+    let mut left = [T::zero(); N];
+    let mut right = [T::zero(); N];
+    for level in 0..N {
+        left[level] = work[0];
+        right[N - 1 - level] = work[N - 1 - level];
+        casteljau_level(&mut work[..N - level], t);
     }
     (left, right)
 }
@@ -297,8 +296,7 @@ mod tests {
             assert!((bernstein_eval(&ab, t) - exact).abs() < 1e-14, "t = {t}");
             assert!((bernstein_point(&ab, t) - exact).abs() < 1e-14, "t = {t}");
             // the halves are the same polynomial on [0, 0.3] and [0.3, 1]
-            let l: [f64; 7] = left.clone().try_into().unwrap();
-            let r: [f64; 7] = right.clone().try_into().unwrap();
+            let (l, r) = (left, right);
             let on_left = a.eval(split_at * t) * b.eval(split_at * t);
             let s = split_at + (1.0 - split_at) * t;
             let on_right = a.eval(s) * b.eval(s);
