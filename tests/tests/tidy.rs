@@ -172,11 +172,16 @@ fn the_facade_writes_no_numerical_kernel() {
         ("insert_knot", "knot insertion (nurbs)"),
     ];
     let mut found = Vec::new();
-    for entry in std::fs::read_dir(&dir).unwrap() {
-        let path = entry.unwrap().path();
-        if path.extension().is_none_or(|e| e != "rs") {
-            continue;
-        }
+    let sources: Vec<PathBuf> = text_files()
+        .into_iter()
+        .filter(|p| p.starts_with(&dir) && p.extension().is_some_and(|e| e == "rs"))
+        .collect();
+    assert!(
+        sources.len() >= 5,
+        "the facade's sources not found under {}",
+        dir.display()
+    );
+    for path in sources {
         let text = std::fs::read_to_string(&path).unwrap();
         for (marker, home) in markers {
             if text.contains(marker) {
