@@ -294,9 +294,8 @@ pub fn write_samples_with(
         SampleRows::ArcLength { step } => {
             let p = point.copied().unwrap_or_else(Point3::origin);
             let speed = |u: f64| m.point_velocity(u, p).map_or(f64::NAN, |v| v.norm());
-            // 16 cells per segment: each a 10-point Gauss rule on a smooth speed
+            // the default 16 cells per segment: each a 10-point Gauss rule on a smooth speed
             let steps = rational_motion::nurbs::ArcLengthSteps::new(step)
-                .with_cells_per_unit(16)
                 .with_max_samples(MAX_ARC_LENGTH_ROWS);
             let us = rational_motion::nurbs::equal_arc_length(
                 speed,
