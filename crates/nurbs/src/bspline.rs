@@ -317,14 +317,17 @@ const WEIGHT_RANGE: f64 = 1e100;
 /// # Errors
 /// [`PolyError::InvalidSpline`] for no pieces, pieces of different degrees, or a weight
 /// that is not positive.
-pub fn join_beziers(pieces: &[Vec<Vector4<f64>>]) -> Result<Joined, PolyError> {
+///
+/// Each piece is anything that reads as a slice of homogeneous points (a `Vec`, an array,
+/// or a [`BezierPiece`](crate::BezierPiece)), so a caller's pieces are read in place.
+pub fn join_beziers<P: AsRef<[Vector4<f64>]>>(pieces: &[P]) -> Result<Joined, PolyError> {
     let forward = join_forward(pieces)?;
     // the chain's recursion for the Möbius factors can be unstable in one direction and
     // stable in the other (maths §8b): join both ways, keep the one with more C¹ knots
     let reversed: Vec<Vec<Vector4<f64>>> = pieces
         .iter()
         .rev()
-        .map(|p| p.iter().rev().copied().collect())
+        .map(|p| p.as_ref().iter().rev().copied().collect())
         .collect();
     let backward = reverse(join_forward(&reversed)?)?;
     let c1 = |j: &Joined| {
@@ -381,18 +384,19 @@ fn reverse(Joined { curve, knots, maps }: Joined) -> Result<Joined, PolyError> {
     Ok(Joined { curve, knots, maps })
 }
 
-fn join_forward(pieces: &[Vec<Vector4<f64>>]) -> Result<Joined, PolyError> {
-    let Some(first) = pieces.first() else {
+fn join_forward<P: AsRef<[Vector4<f64>]>>(pieces: &[P]) -> Result<Joined, PolyError> {
+    let Some(first) = pieces.first().map(AsRef::as_ref) else {
         return Err(invalid("there is nothing to join".into()));
     };
     let n = first.len().saturating_sub(1);
-    if n == 0 || pieces.iter().any(|p| p.len() != n + 1) {
+    if n == 0 || pieces.iter().any(|p| p.as_ref().len() != n + 1) {
         return Err(invalid(
             "the pieces must all have one degree of at least 1".into(),
         ));
     }
     if let Some((k, _)) = pieces.iter().enumerate().find(|(_, p)| {
-        p.iter()
+        p.as_ref()
+            .iter()
             .any(|h| !(h.w > 0.0) || h.iter().any(|x| !x.is_finite()))
     }) {
         return Err(invalid(format!(
@@ -418,7 +422,7 @@ fn join_forward(pieces: &[Vec<Vector4<f64>>]) -> Result<Joined, PolyError> {
     let mut scaled: Vec<Vec<Vector4<f64>>> = Vec::with_capacity(pieces.len());
     let mut joints: Vec<JoinedKnot> = Vec::with_capacity(pieces.len() - 1);
     let (mut u, mut h) = (0.0, 1.0);
-    for piece in pieces {
+    for piece in pieces.iter().map(AsRef::as_ref) {
         let (mut c, mut rho) = (standard_form(piece), 1.0);
         if let Some(prev) = scaled.last() {
             let (end, before) = (prev[n], prev[n - 1]);

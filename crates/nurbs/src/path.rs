@@ -134,12 +134,11 @@ impl PathNurbs {
     /// [`PolyError::InvalidSpline`] if the pieces do not form a curve (none given, or
     /// control points that are not finite once joined: a point too far out).
     pub fn join(point: Point3<f64>, beziers: &[BezierPiece]) -> Result<Self, PolyError> {
-        let homogeneous: Vec<_> = beziers.iter().map(|b| b.homogeneous.to_vec()).collect();
         let Joined {
             curve,
             knots: joined,
             maps,
-        } = join_beziers(&homogeneous)?;
+        } = join_beziers(beziers)?;
         let pieces: Vec<NurbsPiece> = beziers
             .iter()
             .zip(&maps)

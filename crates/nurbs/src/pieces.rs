@@ -27,6 +27,13 @@ pub struct BezierPiece {
     pub homogeneous: [Vector4<f64>; 7],
 }
 
+/// The homogeneous control points, as [`join_beziers`](crate::join_beziers) reads them.
+impl AsRef<[Vector4<f64>]> for BezierPiece {
+    fn as_ref(&self) -> &[Vector4<f64>] {
+        &self.homogeneous
+    }
+}
+
 impl BezierPiece {
     /// The piece as a rational Bézier curve (control points and weights).
     pub fn curve(&self) -> RationalBezier {
