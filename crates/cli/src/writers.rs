@@ -268,7 +268,6 @@ pub fn write_samples_with(
         header += ",vx,vy,vz,wx,wy,wz";
     }
     header.push('\n');
-    out.write_all(header.as_bytes())?;
     // rows are produced lazily (memory does not grow with the count): (time, u) pairs,
     // the time only when sampling by time
     let params: Box<dyn Iterator<Item = (Option<f64>, Option<f64>, f64)>> = match rows {
@@ -306,6 +305,9 @@ pub fn write_samples_with(
             Box::new(us.into_iter().map(|(s, u)| (None, Some(s), u)))
         }
     };
+    // the header only once the rows can be made: a refused `--arc-length` or `--dt` on a
+    // motion without times writes nothing, not a header without rows
+    out.write_all(header.as_bytes())?;
     let mut numbers = zmij::Buffer::new();
     let mut text = Vec::with_capacity(CHUNK_ROWS * 200);
     for (time, arc, x) in params {

@@ -938,6 +938,12 @@ fn sample_at_equal_arc_length() {
     let o = ratmotion(&["sample", p(&m), "--arc-length", "1e-12"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("--arc-length"), "{}", stderr(&o));
+    // a refused step writes no CSV at all, not a header without rows
+    assert!(
+        o.stdout.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
 }
 
 #[test]
