@@ -18,23 +18,36 @@ const FILES: [&str; 4] = [
     "convergence.svg",
 ];
 
+/// The variable naming a `ratmotion` binary to draw with instead of `cargo run`'s: `.ci/run`
+/// sets it to the one its test stage built, since `cargo run -p rational-motion-cli`
+/// resolves the dependencies' features for that package alone and would rebuild them.
+const RATMOTION_VAR: &str = "RATMOTION_BIN";
+
 fn ratmotion(root: &Path, args: &[&str]) -> Result<(), String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
-    // the dev profile (optimised; the one CI builds), so that --check compares like with like
-    let status = Command::new(cargo)
+    let mut command = match std::env::var_os(RATMOTION_VAR) {
+        Some(binary) => Command::new(binary),
+        None => {
+            let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
+            // the dev profile (optimised; the one CI builds), so that --check compares
+            // like with like
+            let mut c = Command::new(cargo);
+            c.args([
+                "run",
+                "--quiet",
+                "-p",
+                "rational-motion-cli",
+                "--bin",
+                "ratmotion",
+                "--",
+            ]);
+            c
+        }
+    };
+    let status = command
         .current_dir(root)
-        .args([
-            "run",
-            "--quiet",
-            "-p",
-            "rational-motion-cli",
-            "--bin",
-            "ratmotion",
-            "--",
-        ])
         .args(args)
         .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
+        .map_err(|e| format!("cannot run ratmotion (cargo, or ${RATMOTION_VAR}): {e}"))?;
     if status.success() {
         Ok(())
     } else {

@@ -145,6 +145,7 @@ pub struct JunctionDiagnostics {
     /// The largest angle between one-sided velocities over the body points checked.
     pub worst_corner_angle: f64,
     /// The body point attaining it.
+    #[cfg_attr(feature = "serde", serde(serialize_with = "point_array"))]
     pub worst_corner: Point3<f64>,
     /// β of the segment ending and of the segment starting here (triple layout only).
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
@@ -161,6 +162,14 @@ pub struct JunctionDiagnostics {
     /// kink. (Reported only when true.)
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "is_false"))]
     pub rests: bool,
+}
+
+/// A point as `[x, y, z]`, written here rather than by nalgebra's `serde-serialize`
+/// feature: that feature turns on num-complex's serde, on which the whole linear-algebra
+/// stack below depends, so a build with `serde` and one without compiled that stack twice.
+#[cfg(feature = "serde")]
+fn point_array<S: serde::Serializer>(p: &Point3<f64>, s: S) -> Result<S::Ok, S::Error> {
+    serde::Serialize::serialize(&[p.x, p.y, p.z], s)
 }
 
 #[cfg(feature = "serde")]
