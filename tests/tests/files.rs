@@ -27,6 +27,40 @@ fn input_round_trip_and_velocity_variants() {
 }
 
 #[test]
+fn a_rotation_is_given_scalar_first_or_scalar_last_once() {
+    // the same rotation (a quarter turn about z) in both spellings
+    let first = positions_from_json(
+        r#"{"positions": [{"center": [0,0,0], "rotation": [0.7071067811865476, 0, 0, 0.7071067811865476]}]}"#,
+    )
+    .unwrap();
+    let last = positions_from_json(
+        r#"{"positions": [{"center": [0,0,0], "rotation_xyzw": [0, 0, 0.7071067811865476, 0.7071067811865476]}]}"#,
+    )
+    .unwrap();
+    assert_eq!(first[0].rotation, last[0].rotation);
+    let scalar_last = positions_from_json(
+        r#"{"positions": [{"center": [0,0,0], "rotation_xyzw": [0.1, 0.2, 0.3, 0.9]}]}"#,
+    )
+    .unwrap();
+    assert_eq!(scalar_last[0].rotation.w, 0.9);
+    assert_eq!(scalar_last[0].rotation.i, 0.1);
+    for (text, both) in [
+        (
+            r#"{"positions": [{"center": [0,0,0], "rotation": [1,0,0,0]}, {"center": [1,0,0], "rotation": [1,0,0,0], "rotation_xyzw": [0,0,0,1]}]}"#,
+            true,
+        ),
+        (
+            r#"{"positions": [{"center": [0,0,0], "rotation": [1,0,0,0]}, {"center": [1,0,0]}]}"#,
+            false,
+        ),
+    ] {
+        let e = positions_from_json(text).unwrap_err();
+        assert_eq!(e, Error::RotationSpelling { position: 1, both });
+        assert!(e.to_string().contains("rotation_xyzw"), "{e}");
+    }
+}
+
+#[test]
 fn input_errors() {
     let e = positions_from_json(r#"{"positions": [{"center": [0,0,0], "rotation": [1,0,0,0], "velocity_quaternion": [0,0,0,1], "angular_velocity": [0,0,1]}]}"#).unwrap_err();
     assert_eq!(e, Error::ConflictingVelocity { position: 0 });

@@ -82,6 +82,17 @@ pub enum Error {
         /// The position.
         position: usize,
     },
+    /// A position of an input file with neither or both of `rotation` and `rotation_xyzw`.
+    #[error(
+        "position {position}: give its rotation once, as \"rotation\": [w, x, y, z] (scalar first) or as \"rotation_xyzw\": [x, y, z, w] (scalar last, SciPy's and ROS's order){}",
+        if *both { ", not both" } else { "" }
+    )]
+    RotationSpelling {
+        /// The position.
+        position: usize,
+        /// Whether both were given (else neither).
+        both: bool,
+    },
     /// A motion file of another format or version.
     #[error(
         "motion file: format {found:?} version {version} is not supported (this build reads {expected:?} versions 1 to {supported})"

@@ -13,7 +13,9 @@
 //! ]}
 //! ```
 //!
-//! Quaternions are scalar first `[w, x, y, z]` and need not be unit. Per position, give
+//! Quaternions are scalar first `[w, x, y, z]` and need not be unit; a position may give
+//! its rotation scalar last instead, as `"rotation_xyzw": [x, y, z, w]` (SciPy's and ROS's
+//! order; one of the two on each position, never both). Per position, give
 //! at most one of `velocity_quaternion`, `angular_velocity` (fixed frame) and
 //! `angular_velocity_body`; the velocity data and the tangent may each be given at all,
 //! some or none of the positions (the missing ones are estimated or chosen, and a zero
@@ -138,8 +140,20 @@ struct InputFile {
 struct InputPosition {
     #[serde(deserialize_with = "exact::array")]
     center: [f64; 3],
-    #[serde(deserialize_with = "exact::array")]
-    rotation: [f64; 4],
+    /// Scalar first, `[w, x, y, z]`.
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "exact::option"
+    )]
+    rotation: Option<[f64; 4]>,
+    /// Scalar last, `[x, y, z, w]` (SciPy's and ROS's order), instead of `rotation`.
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "exact::option"
+    )]
+    rotation_xyzw: Option<[f64; 4]>,
     #[serde(
         default,
         skip_serializing_if = "Option::is_none",
@@ -188,7 +202,9 @@ fn quat_array(q: &Quaternion<f64>) -> [f64; 4] {
 ///
 /// # Errors
 /// [`Error::Json`] (with line and column) for malformed JSON, wrong shapes and unknown
-/// fields; [`Error::ConflictingVelocity`] for several velocity fields on one position.
+/// fields; [`Error::ConflictingVelocity`] for several velocity fields on one position;
+/// [`Error::RotationSpelling`] for a position with neither or both of `rotation` and
+/// `rotation_xyzw`.
 pub fn positions_from_json(text: &str) -> Result<Vec<Position>, Error> {
     // a UTF-8 byte-order mark, as some editors write, is not part of the JSON
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
@@ -208,9 +224,19 @@ pub fn positions_from_json(text: &str) -> Result<Vec<Position>, Error> {
                 (None, None, Some(w)) => Some(Velocity::Body(Vector3::from(w))),
                 _ => return Err(Error::ConflictingVelocity { position }),
             };
+            let rotation = match (p.rotation, p.rotation_xyzw) {
+                (Some(q), None) => quat(q),
+                (None, Some([x, y, z, w])) => Quaternion::new(w, x, y, z),
+                (given, _) => {
+                    return Err(Error::RotationSpelling {
+                        position,
+                        both: given.is_some(),
+                    });
+                }
+            };
             Ok(Position {
                 center: Vector3::from(p.center),
-                rotation: quat(p.rotation),
+                rotation,
                 velocity,
                 tangent: p.tangent.map(Vector3::from),
                 time: p.time,
@@ -238,7 +264,8 @@ pub fn positions_to_json(positions: &[Position]) -> Result<String, Error> {
                 }
                 InputPosition {
                     center: [p.center.x, p.center.y, p.center.z],
-                    rotation: quat_array(&p.rotation),
+                    rotation: Some(quat_array(&p.rotation)),
+                    rotation_xyzw: None,
                     tangent: p.tangent.map(|t| [t.x, t.y, t.z]),
                     time: p.time,
                     linear_velocity: p.linear_velocity.map(|v| [v.x, v.y, v.z]),
