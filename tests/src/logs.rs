@@ -18,24 +18,21 @@ pub struct Pose {
 }
 
 /// Reads a TUM-format trajectory (`timestamp tx ty tz qx qy qz qw` per line, `#` comments;
-/// the quaternion scalar last).
+/// the quaternion scalar last) with the reader `ratmotion fit` uses
+/// ([`rational_motion_cli::logs`]).
 ///
 /// # Panics
-/// On a malformed line (this is test data).
+/// On a log that does not read (this is test data).
 pub fn read_tum(text: &str) -> Vec<Pose> {
-    text.lines()
-        .filter(|l| !l.trim_start().starts_with('#') && !l.trim().is_empty())
-        .map(|l| {
-            let v: Vec<f64> = l
-                .split_whitespace()
-                .map(|x| x.parse().expect("a number"))
-                .collect();
-            assert_eq!(v.len(), 8, "a TUM line has 8 numbers: {l}");
-            Pose {
-                time: v[0],
-                center: Vector3::new(v[1], v[2], v[3]),
-                rotation: Quaternion::new(v[7], v[4], v[5], v[6]),
-            }
+    use rational_motion_cli::logs::{InputFormat, LogOptions, read_log};
+    let log =
+        read_log(text, &LogOptions::DEFAULT.with_format(InputFormat::Tum)).expect("a TUM log");
+    log.positions
+        .into_iter()
+        .map(|p| Pose {
+            time: p.time.expect("TUM lines have times"),
+            center: p.center,
+            rotation: p.rotation,
         })
         .collect()
 }

@@ -3,14 +3,18 @@
 use crate::check::{CLOSED_FORM, check_report};
 use crate::demo::{DemoMethod, demo};
 use crate::error::{CliError, count, in_file};
+use crate::logs::{InputFormat, LogOptions, read_log, read_times};
 use crate::output::{Output, display, method_words, read, write_error, write_to};
 use crate::progress::Progress;
 use crate::writers::{
-    ExportFormat, SampleRows, WriteError, write_export, write_samples, write_samples_with,
+    ExportFormat, SampleFormat, SampleRows, WriteError, write_export, write_samples,
+    write_samples_as,
 };
-use crate::{Command, ExportFormatArg, FrameArg, LayoutArg, MethodArg, Outcome, UnitArg};
+use crate::{
+    Command, ExportFormatArg, FrameArg, InputFormatArg, LayoutArg, MethodArg, Outcome, ReadArgs,
+    SampleFormatArg, UnitArg,
+};
 use rational_motion::cad::LengthUnit;
-use rational_motion::format::positions_from_json;
 use rational_motion::nalgebra::Point3;
 use rational_motion::nurbs::KnotContinuity;
 use rational_motion::{
@@ -26,6 +30,7 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
         Command::Demo { delta, json, svg } => run_demo(delta, json, svg.as_deref()),
         Command::Fit {
             input,
+            read,
             method,
             beta,
             delta,
@@ -37,6 +42,7 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
             output,
         } => run_fit(
             &input,
+            &read,
             method,
             beta,
             delta,
@@ -54,13 +60,14 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
             arc_length,
             point,
             velocities,
+            format,
             output,
         } => run_sample(
             &motion,
             (per_segment, dt, times.as_deref()),
             arc_length,
             point,
-            velocities,
+            (velocities, format),
             output.as_deref(),
         ),
         Command::Check {
@@ -273,12 +280,41 @@ fn run_demo(delta: Option<f64>, json: bool, svg: Option<&Path>) -> Result<Outcom
     Ok(Outcome::Done)
 }
 
+/// The reading options of `fit`: the format, and times for a log without them.
+fn log_options(a: &ReadArgs) -> Result<LogOptions, CliError> {
+    let mut options = LogOptions::DEFAULT.with_drop_repeated_times(a.drop_repeated_times);
+    let format = match a.input_format {
+        InputFormatArg::Auto => None,
+        InputFormatArg::Json => Some(InputFormat::Json),
+        InputFormatArg::Csv => Some(InputFormat::Csv),
+        InputFormatArg::Tum => Some(InputFormat::Tum),
+        InputFormatArg::Kitti => Some(InputFormat::Kitti),
+        InputFormatArg::Euroc => Some(InputFormat::Euroc),
+    };
+    if let Some(f) = format {
+        options = options.with_format(f);
+    }
+    if let Some(e) = a.euler {
+        options = options.with_euler(e, a.degrees);
+    }
+    if let Some(file) = &a.times {
+        let list = read_times(&read(file)?)
+            .map_err(|e| CliError::Usage(format!("--times {}: {e}", display(file))))?;
+        options = options.with_times(list.into_iter().map(|(_, t)| t).collect());
+    }
+    if let Some(dt) = a.dt {
+        options = options.with_time_step(dt);
+    }
+    Ok(options)
+}
+
 #[expect(
     clippy::too_many_arguments,
     reason = "one per command-line option of `fit`"
 )]
 fn run_fit(
     input: &Path,
+    read_args: &ReadArgs,
     m: MethodArg,
     beta: Option<Vec<f64>>,
     delta: f64,
@@ -296,8 +332,14 @@ fn run_fit(
             "--body-size {b}: give a positive length"
         )));
     }
+    let options = log_options(read_args)?;
     let progress = Progress::start("reading the positions");
-    let positions = positions_from_json(&read(input)?).map_err(in_file(input))?;
+    let log = read_log(&read(input)?, &options).map_err(|source| CliError::Log {
+        path: input.to_path_buf(),
+        source,
+    })?;
+    let positions = log.positions;
+    let dropped = log.dropped_repeats;
     let data = HermiteData::new(&positions).map_err(in_file(input))?;
     // the validated copy is all the fit needs: at a million positions this is 100+ MB
     drop(positions);
@@ -387,6 +429,13 @@ fn run_fit(
             count(motion.segment_count(), "segment")
         );
     }
+    if dropped > 0 {
+        let _ = write!(
+            summary,
+            "\nnote: dropped {} whose time repeated the previous pose's (--drop-repeated-times)",
+            count(dropped, "pose")
+        );
+    }
     if !info.flipped.is_empty() {
         let _ = write!(
             summary,
@@ -424,7 +473,7 @@ fn run_sample(
     (per_segment, dt, times): (Option<u32>, Option<f64>, Option<&Path>),
     arc_length: Option<f64>,
     point: Option<[f64; 3]>,
-    velocities: bool,
+    (velocities, format): (bool, SampleFormatArg),
     output: Option<&Path>,
 ) -> Result<Outcome, CliError> {
     let m = load(path)?;
@@ -478,59 +527,20 @@ fn run_sample(
     let mut out = Output::open(output, &[path])?;
     let shown = output.map_or_else(|| Path::new("-").to_path_buf(), Path::to_path_buf);
     let p = point.map(Point3::from);
+    let format = match format {
+        SampleFormatArg::Csv => SampleFormat::Csv,
+        SampleFormatArg::Npy => SampleFormat::Npy,
+        SampleFormatArg::Tum => SampleFormat::Tum,
+    };
     match rows {
-        SampleRows::PerSegment(k) if !velocities => write_samples(&m, k, p.as_ref(), &mut out),
-        rows => write_samples_with(&m, rows, p.as_ref(), velocities, &mut out),
+        SampleRows::PerSegment(k) if !velocities && format == SampleFormat::Csv => {
+            write_samples(&m, k, p.as_ref(), &mut out)
+        }
+        rows => write_samples_as(&m, rows, p.as_ref(), velocities, format, &mut out).map(|_| ()),
     }
     .map_err(|e| writer_error(e, &shown, path))?;
     out.finish()?;
     Ok(Outcome::Done)
-}
-
-/// The times of a `--times` file, each with its line number (from 1): one number a line
-/// (the first field of a comma, tab or space separated line), or a CSV whose first line is a
-/// header naming its columns, whose `time` column is read (`t` or `timestamp` too, else the
-/// first). Empty lines and lines starting with `#` are skipped.
-fn read_times(text: &str) -> Result<Vec<(usize, f64)>, String> {
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let split = |line: &str| -> Vec<String> {
-        line.split([',', '\t', ' '])
-            .filter(|f| !f.is_empty())
-            .map(|f| f.trim().to_string())
-            .collect()
-    };
-    let mut column = 0;
-    let mut out = Vec::new();
-    let mut first = true;
-    for (i, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let fields = split(line);
-        if first {
-            first = false;
-            if fields.first().is_some_and(|f| f.parse::<f64>().is_err()) {
-                // a header: the time column by name
-                column = fields
-                    .iter()
-                    .position(|f| matches!(f.to_lowercase().as_str(), "time" | "t" | "timestamp"))
-                    .unwrap_or(0);
-                continue;
-            }
-        }
-        let field = fields
-            .get(column)
-            .ok_or_else(|| format!("line {}: no column {} here", i + 1, column + 1))?;
-        let t: f64 = field
-            .parse()
-            .map_err(|_| format!("line {}: {field:?} is not a number", i + 1))?;
-        out.push((i + 1, t));
-    }
-    if out.is_empty() {
-        return Err("no times in it".into());
-    }
-    Ok(out)
 }
 
 fn run_check(path: &Path, json: bool, quiet: bool, b: &[f64; 6]) -> Result<Outcome, CliError> {

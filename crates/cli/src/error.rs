@@ -29,6 +29,11 @@ pub(crate) enum CliError {
     },
     /// The arguments do not fit together, or an output would not be finite.
     Usage(String),
+    /// A log that did not read (`fit`'s input; the message names the line).
+    Log {
+        path: PathBuf,
+        source: crate::logs::LogError,
+    },
     /// Standard output was closed by its reader: the command stops quietly.
     BrokenPipe,
 }
@@ -52,6 +57,9 @@ impl std::fmt::Display for CliError {
             ),
             CliError::Motion { path: None, source } => write!(f, "{source}{}", cli_hint(source)),
             CliError::Usage(m) => f.write_str(m),
+            CliError::Log { path, source } => {
+                write!(f, "{}: {source}", crate::output::display(path))
+            }
             CliError::BrokenPipe => f.write_str("standard output was closed"),
         }
     }

@@ -21,6 +21,7 @@ pub mod check;
 mod commands;
 pub mod demo;
 mod error;
+pub mod logs;
 mod output;
 mod plot;
 mod progress;
@@ -28,7 +29,7 @@ mod svg;
 mod view;
 pub mod writers;
 
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -63,6 +64,46 @@ enum MethodArg {
     Speeds,
 }
 
+/// `--input-format` of `fit`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum InputFormatArg {
+    /// Recognised from the content where it says its format (JSON, a CSV header, TUM's header comment, KITTI's twelve numbers); never guessed
+    Auto,
+    /// The JSON positions file
+    Json,
+    /// CSV whose first line names its columns: time, x,y,z, qw,qx,qy,qz (any order) or r00…r22 or e1,e2,e3 (with --euler), and optionally wx,wy,wz, vx,vy,vz, dx,dy,dz
+    Csv,
+    /// TUM RGB-D: `timestamp tx ty tz qx qy qz qw` (scalar last), space separated
+    Tum,
+    /// KITTI odometry: the 3×4 matrix [R|t] row by row, 12 numbers a line; times from --times or --dt
+    Kitti,
+    /// EuRoC MAV ground truth CSV (`#timestamp [ns],p_RS_R_x [m],…,q_RS_w [],…`)
+    Euroc,
+}
+
+/// The options of `fit` that say how to read its input.
+#[derive(Debug, Args)]
+struct ReadArgs {
+    /// The format of INPUT
+    #[arg(long, value_enum, default_value_t = InputFormatArg::Auto)]
+    input_format: InputFormatArg,
+    /// Times for a log without them (KITTI's times.txt, a CSV without a time column): one a line, as many as poses
+    #[arg(long, value_name = "FILE", conflicts_with = "dt")]
+    times: Option<PathBuf>,
+    /// Times for a log without them: 0, DT, 2·DT, …
+    #[arg(long, value_name = "DT")]
+    dt: Option<f64>,
+    /// The convention of a CSV's Euler-angle columns e1,e2,e3, as SciPy names it: xyz (about the fixed axes), ZYX (about the moving ones), …
+    #[arg(long, value_name = "SEQ", value_parser = logs::EulerSequence::parse)]
+    euler: Option<logs::EulerSequence>,
+    /// The Euler angles are in degrees (else radians)
+    #[arg(long, requires = "euler")]
+    degrees: bool,
+    /// Drop a pose whose time repeats the previous pose's, keeping the first (else a repeated time is an error naming both lines)
+    #[arg(long)]
+    drop_repeated_times: bool,
+}
+
 /// `--layout` of `fit`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum LayoutArg {
@@ -85,6 +126,17 @@ pub(crate) enum ExportFormatArg {
     Step,
     /// IGES 5.3, entity 126
     Iges,
+}
+
+/// `--format` of `sample`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub(crate) enum SampleFormatArg {
+    /// CSV with a header naming the columns
+    Csv,
+    /// NumPy .npy: one little-endian f64 array, the CSV's columns in order
+    Npy,
+    /// TUM trajectory: timestamp tx ty tz qx qy qz qw
+    Tum,
 }
 
 /// `--units` of `export`.
@@ -119,10 +171,13 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         svg: Option<PathBuf>,
     },
-    /// Fit a motion to the positions of INPUT.json and write the motion file
+    /// Fit a motion to the positions of INPUT (JSON, CSV, TUM, KITTI or EuRoC) and write the motion file
     Fit {
-        /// Input positions as JSON: `{"positions": [{"center": [x,y,z], "rotation": [w,x,y,z], ...}]}` (`-` reads standard input)
+        /// The positions: a JSON positions file `{"positions": [{"center": [x,y,z], "rotation": [w,x,y,z], ...}]}`, a CSV whose header names its columns, or a TUM, KITTI or EuRoC log (`-` reads standard input)
         input: PathBuf,
+        /// How to read INPUT.
+        #[command(flatten)]
+        read: ReadArgs,
         /// Translational method
         #[arg(long, value_enum, default_value_t = MethodArg::Natural)]
         method: MethodArg,
@@ -151,7 +206,7 @@ enum Command {
         #[arg(short, long, value_name = "MOTION.json")]
         output: PathBuf,
     },
-    /// Sample a motion into CSV: u,cx,cy,cz,qw,qx,qy,qz (and px,py,pz with --point)
+    /// Sample a motion into CSV: u,cx,cy,cz,qw,qx,qy,qz (and px,py,pz with --point); or as NumPy .npy, or TUM lines
     Sample {
         /// A motion file written by `ratmotion fit` (`-` reads standard input)
         motion: PathBuf,
@@ -173,7 +228,10 @@ enum Command {
         /// Add vx,vy,vz (the point's, or the centre's, linear velocity) and wx,wy,wz (the angular velocity in the fixed frame): per time unit with --dt, else per unit of u
         #[arg(long)]
         velocities: bool,
-        /// Write the CSV here (`-` for standard output, the default; a file is replaced atomically)
+        /// The output's format: csv (a header naming the columns), npy (NumPy's .npy, one f64 array of the same columns; `numpy.load` reads it) or tum (`timestamp tx ty tz qx qy qz qw`; with --dt or --times)
+        #[arg(long, value_enum, default_value_t = SampleFormatArg::Csv)]
+        format: SampleFormatArg,
+        /// Write the samples here (`-` for standard output, the default; a file is replaced atomically)
         #[arg(short, long, value_name = "OUT.csv")]
         output: Option<PathBuf>,
     },

@@ -42,6 +42,9 @@ pub enum WriteError {
     /// `--arc-length`: the step is not positive, gives too many rows, or the path's speed is
     /// not finite.
     ArcLength(String),
+    /// The output format cannot hold these rows (`--format tum` without times, or with a
+    /// point or velocities).
+    Format(String),
     /// The output could not be written.
     Io(std::io::Error),
     /// The motion refused an evaluation (a corrupt segment).
@@ -63,6 +66,7 @@ impl std::fmt::Display for WriteError {
                 f,
                 "--arc-length: {reason}; give a larger step (at most {MAX_ARC_LENGTH_ROWS} rows)"
             ),
+            Self::Format(reason) => f.write_str(reason),
             Self::Io(e) => write!(f, "{e}"),
             Self::Motion(e) => write!(f, "{e}"),
         }
@@ -237,10 +241,50 @@ pub enum SampleRows {
 /// The most rows `--arc-length` writes (its parameters are computed first: 8 bytes each).
 pub const MAX_ARC_LENGTH_ROWS: usize = 10_000_000;
 
-/// Writes samples with optional velocity columns and sampling by time: the CSV
-/// `[time,]u,cx,cy,cz,qw,qx,qy,qz[,px,py,pz][,vx,vy,vz,wx,wy,wz]`. The velocities are the
-/// point's (or the centre's) linear velocity and the fixed-frame angular velocity, per time
-/// unit when sampling by time, else per unit of u.
+/// The file format of `ratmotion sample`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum SampleFormat {
+    /// CSV with a header naming the columns.
+    Csv,
+    /// NumPy's `.npy` (version 1.0): one little-endian f64 array of shape (rows, columns),
+    /// the columns of the CSV in their order (`numpy.load` reads it).
+    Npy,
+    /// TUM's trajectory format, `timestamp tx ty tz qx qy qz qw` a line (the centre and the
+    /// rotation scalar last): sampling by time only, no point or velocity columns.
+    Tum,
+}
+
+/// The columns of [`write_samples_with`]'s rows, in order.
+pub fn sample_columns(rows: &SampleRows, point: bool, velocities: bool) -> Vec<&'static str> {
+    let mut columns = Vec::new();
+    if rows.timed() {
+        columns.push("time");
+    }
+    if matches!(rows, SampleRows::ArcLength { .. }) {
+        columns.push("s");
+    }
+    columns.extend(["u", "cx", "cy", "cz", "qw", "qx", "qy", "qz"]);
+    if point {
+        columns.extend(["px", "py", "pz"]);
+    }
+    if velocities {
+        columns.extend(["vx", "vy", "vz", "wx", "wy", "wz"]);
+    }
+    columns
+}
+
+impl SampleRows {
+    /// Whether the rows are at times (and have a `time` column).
+    pub fn timed(&self) -> bool {
+        matches!(self, SampleRows::Time { .. } | SampleRows::Times(_))
+    }
+}
+
+/// Writes samples with optional velocity columns and sampling by time as CSV:
+/// `[time,]u,cx,cy,cz,qw,qx,qy,qz[,px,py,pz][,vx,vy,vz,wx,wy,wz]` ([`sample_columns`]).
+/// The velocities are the point's (or the centre's) linear velocity and the fixed-frame
+/// angular velocity, per time unit when sampling by time, else per unit of u.
 ///
 /// # Errors
 /// [`WriteError::PointTooFar`] for a non-finite value, [`WriteError::Motion`] for a motion
@@ -252,42 +296,71 @@ pub fn write_samples_with(
     velocities: bool,
     out: &mut impl Write,
 ) -> Result<(), WriteError> {
-    let timed = matches!(rows, SampleRows::Time { .. } | SampleRows::Times(_));
-    let mut header = String::new();
-    if timed {
-        header += "time,";
-    }
-    if matches!(rows, SampleRows::ArcLength { .. }) {
-        header += "s,";
-    }
-    header += "u,cx,cy,cz,qw,qx,qy,qz";
-    if point.is_some() {
-        header += ",px,py,pz";
-    }
-    if velocities {
-        header += ",vx,vy,vz,wx,wy,wz";
-    }
-    header.push('\n');
-    // rows are produced lazily (memory does not grow with the count): (time, u) pairs,
-    // the time only when sampling by time
-    let params: Box<dyn Iterator<Item = (Option<f64>, Option<f64>, f64)>> = match rows {
-        SampleRows::PerSegment(k) => {
-            Box::new(m.uniform_parameters(k.max(1)).map(|u| (None, None, u)))
+    write_samples_as(m, rows, point, velocities, SampleFormat::Csv, out).map(|_| ())
+}
+
+/// [`write_samples_with`] in any [`SampleFormat`]; returns the number of rows written.
+///
+/// # Errors
+/// As [`write_samples_with`]; [`WriteError::Format`] for TUM with rows not at times, a
+/// point or velocities.
+pub fn write_samples_as(
+    m: &RationalMotion,
+    rows: SampleRows,
+    point: Option<&Point3<f64>>,
+    velocities: bool,
+    format: SampleFormat,
+    out: &mut impl Write,
+) -> Result<usize, WriteError> {
+    let columns = sample_columns(&rows, point.is_some(), velocities);
+    if format == SampleFormat::Tum {
+        if !rows.timed() {
+            return Err(WriteError::Format(
+                "--format tum writes a time a line: sample with --dt or --times".into(),
+            ));
         }
-        SampleRows::Times(times) => Box::new(times.into_iter().map(|t| (Some(t), None, t))),
+        if point.is_some() || velocities {
+            return Err(WriteError::Format(
+                "--format tum holds the pose only (timestamp tx ty tz qx qy qz qw): leave out --point and --velocities, or write csv or npy".into(),
+            ));
+        }
+    }
+    // rows are produced lazily (memory does not grow with the count): (time, s, u), the
+    // time only when sampling by time, the arc length only along it; and their count,
+    // which the .npy header states before them
+    let (count, params): (usize, Box<Params<'_>>) = match rows {
+        SampleRows::PerSegment(k) => {
+            let k = k.max(1);
+            let count = m
+                .segment_count()
+                .checked_mul(k)
+                .and_then(|r| r.checked_add(1))
+                .ok_or(WriteError::TooManyRows { per_segment: k })?;
+            (
+                count,
+                Box::new(m.uniform_parameters(k).map(|u| (None, None, u))),
+            )
+        }
+        SampleRows::Times(times) => (
+            times.len(),
+            Box::new(times.into_iter().map(|t| (Some(t), None, t))),
+        ),
         SampleRows::Time { dt } => {
             let (a, b) = m.time_range().ok_or_else(|| {
                 WriteError::Motion(rational_motion::Error::NoTime(
                     "the motion has no times".into(),
                 ))
             })?;
-            let count = ((b - a) / dt).floor() as usize;
-            let last = (a + count as f64 * dt < b).then_some(b);
-            Box::new(
-                (0..=count)
-                    .map(move |j| (a + j as f64 * dt).min(b))
-                    .chain(last)
-                    .map(|t| (Some(t), None, t)),
+            let steps = ((b - a) / dt).floor() as usize;
+            let last = (a + steps as f64 * dt < b).then_some(b);
+            (
+                steps + 1 + usize::from(last.is_some()),
+                Box::new(
+                    (0..=steps)
+                        .map(move |j| (a + j as f64 * dt).min(b))
+                        .chain(last)
+                        .map(|t| (Some(t), None, t)),
+                ),
             )
         }
         SampleRows::ArcLength { step } => {
@@ -302,14 +375,22 @@ pub fn write_samples_with(
                 &steps,
             )
             .map_err(|e| WriteError::ArcLength(e.to_string()))?;
-            Box::new(us.into_iter().map(|(s, u)| (None, Some(s), u)))
+            (
+                us.len(),
+                Box::new(us.into_iter().map(|(s, u)| (None, Some(s), u))),
+            )
         }
     };
     // the header only once the rows can be made: a refused `--arc-length` or `--dt` on a
     // motion without times writes nothing, not a header without rows
-    out.write_all(header.as_bytes())?;
+    match format {
+        SampleFormat::Csv => out.write_all(format!("{}\n", columns.join(",")).as_bytes())?,
+        SampleFormat::Npy => out.write_all(&npy_header(count, columns.len()))?,
+        SampleFormat::Tum => out.write_all(b"# timestamp tx ty tz qx qy qz qw\n")?,
+    }
     let mut numbers = zmij::Buffer::new();
     let mut text = Vec::with_capacity(CHUNK_ROWS * 200);
+    let mut written = 0;
     for (time, arc, x) in params {
         let (u, du) = match time {
             Some(t) => m.parameter_at_time(t)?,
@@ -351,20 +432,62 @@ pub fn write_samples_with(
                 at: format!("u = {u}"),
             });
         }
-        for (i, v) in values.iter().enumerate() {
-            if i > 0 {
-                text.push(b',');
+        match format {
+            SampleFormat::Csv => {
+                for (i, v) in values.iter().enumerate() {
+                    if i > 0 {
+                        text.push(b',');
+                    }
+                    text.extend_from_slice(numbers.format_finite(*v).as_bytes());
+                }
+                text.push(b'\n');
             }
-            text.extend_from_slice(numbers.format_finite(*v).as_bytes());
+            SampleFormat::Npy => {
+                for v in values {
+                    text.extend_from_slice(&v.to_le_bytes());
+                }
+            }
+            SampleFormat::Tum => {
+                // time, u, cx, cy, cz, qw, qx, qy, qz: TUM's order puts the scalar last
+                for (i, k) in [0, 2, 3, 4, 6, 7, 8, 5].into_iter().enumerate() {
+                    if i > 0 {
+                        text.push(b' ');
+                    }
+                    text.extend_from_slice(numbers.format_finite(values[k]).as_bytes());
+                }
+                text.push(b'\n');
+            }
         }
-        text.push(b'\n');
+        written += 1;
         if text.len() > CHUNK_ROWS * 120 {
             out.write_all(&text)?;
             text.clear();
         }
     }
     out.write_all(&text)?;
-    Ok(())
+    Ok(written)
+}
+
+/// The rows of a sampling: (time, arc length, u or the time), each where it applies.
+type Params<'a> = dyn Iterator<Item = (Option<f64>, Option<f64>, f64)> + 'a;
+
+/// The header of a version 1.0 `.npy` file holding a C-ordered little-endian f64 array of
+/// shape (rows, columns): the magic string, the version, the header's length, and the
+/// dictionary padded with spaces to a multiple of 64 bytes, as NumPy's format requires.
+pub fn npy_header(rows: usize, columns: usize) -> Vec<u8> {
+    let dict =
+        format!("{{'descr': '<f8', 'fortran_order': False, 'shape': ({rows}, {columns}), }}");
+    // magic (6) + version (2) + length (2) + dictionary + padding + newline
+    let unpadded = 10 + dict.len() + 1;
+    let padding = (64 - unpadded % 64) % 64;
+    let length = dict.len() + padding + 1;
+    let mut out = Vec::with_capacity(10 + length);
+    out.extend_from_slice(b"\x93NUMPY\x01\x00");
+    out.extend_from_slice(&u16::try_from(length).unwrap_or(u16::MAX).to_le_bytes());
+    out.extend_from_slice(dict.as_bytes());
+    out.extend(std::iter::repeat_n(b' ', padding));
+    out.push(b'\n');
+    out
 }
 
 /// What `ratmotion export` writes.

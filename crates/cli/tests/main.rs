@@ -4,4 +4,5 @@
 
 mod cli;
 mod human;
+mod logs;
 mod unix;

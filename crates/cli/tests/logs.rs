@@ -1,0 +1,517 @@
+//! Recorded logs as `fit`'s input: each format read, fitted, sampled and read back; the
+//! quaternion order never guessed; repeated times; the messages.
+
+use crate::cli::{p, ratmotion, scratch, stderr};
+use rational_motion::Position;
+use rational_motion::nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use rational_motion_cli::logs::{
+    EulerSequence, InputFormat, LogError, LogOptions, read_log, recognise,
+};
+use std::path::Path;
+
+/// Seven timed poses of a smooth motion at uneven times: a helix and a turning rotation.
+fn keys() -> Vec<(f64, Vector3<f64>, UnitQuaternion<f64>)> {
+    [0.0, 0.4, 1.0, 1.3, 2.1, 2.6, 3.0]
+        .into_iter()
+        .map(|t: f64| {
+            let c = Vector3::new(t.cos(), t.sin(), 0.3 * t);
+            let q = UnitQuaternion::from_scaled_axis(Vector3::new(0.4 * t, 0.2 - 0.1 * t, 0.7 * t));
+            (t, c, q)
+        })
+        .collect()
+}
+
+/// The largest distance of the positions' centres and (sign-free) unit quaternions from
+/// the keys', and of their times.
+fn distance(keys: &[(f64, Vector3<f64>, UnitQuaternion<f64>)], got: &[Position]) -> f64 {
+    assert_eq!(keys.len(), got.len());
+    keys.iter()
+        .zip(got)
+        .map(|((t, c, q), p)| {
+            let r = p.rotation / p.rotation.norm();
+            let dq = (r - q.into_inner()).norm().min((r + q.into_inner()).norm());
+            let dt = p.time.map_or(0.0, |s| (s - t).abs());
+            (p.center - c).norm().max(dq).max(dt)
+        })
+        .fold(0.0, f64::max)
+}
+
+fn tum(keys: &[(f64, Vector3<f64>, UnitQuaternion<f64>)]) -> String {
+    let mut s = String::from("# ground truth trajectory\n# timestamp tx ty tz qx qy qz qw\n");
+    for (t, c, q) in keys {
+        s += &format!(
+            "{t:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?}\n",
+            c.x, c.y, c.z, q.i, q.j, q.k, q.w
+        );
+    }
+    s
+}
+
+/// The keys through `ratmotion fit` (the format recognised from the content), sampled at
+/// their times by `ratmotion sample --times`, and the sample read back as a CSV log.
+fn fit_sample_read_back(dir: &Path, file: &str, text: &str, extra: &[&str]) -> Vec<Position> {
+    let input = dir.join(file);
+    std::fs::write(&input, text).unwrap();
+    let motion = dir.join(format!("{file}.motion.json"));
+    let mut args = vec!["fit", p(&input), "-o", p(&motion)];
+    args.extend_from_slice(extra);
+    let o = ratmotion(&args);
+    assert!(o.status.success(), "{file}: {}", stderr(&o));
+    let times = dir.join("times.txt");
+    let list: String = keys().iter().map(|(t, _, _)| format!("{t:?}\n")).collect();
+    std::fs::write(&times, list).unwrap();
+    let sampled = dir.join(format!("{file}.csv"));
+    let o = ratmotion(&[
+        "sample",
+        p(&motion),
+        "--times",
+        p(&times),
+        "-o",
+        p(&sampled),
+    ]);
+    assert!(o.status.success(), "{file}: {}", stderr(&o));
+    let csv = std::fs::read_to_string(&sampled).unwrap();
+    assert_eq!(recognise(&csv).unwrap(), InputFormat::Csv);
+    read_log(&csv, &LogOptions::DEFAULT).unwrap().positions
+}
+
+#[test]
+fn each_format_reads_fits_samples_and_reads_back_to_the_keys() {
+    let d = scratch("round-trips");
+    let keys = keys();
+    // TUM, recognised by its header comment
+    let text = tum(&keys);
+    let read = read_log(&text, &LogOptions::DEFAULT).unwrap();
+    assert_eq!(read.format, InputFormat::Tum);
+    assert!(distance(&keys, &read.positions) < 1e-15);
+    let back = fit_sample_read_back(&d, "keys.tum", &text, &[]);
+    assert!(distance(&keys, &back) < 1e-12, "{}", distance(&keys, &back));
+    // CSV, columns in an order of its own and the quaternion scalar last
+    let mut csv = String::from("qx,qy,qz,qw,time,x,y,z\n");
+    for (t, c, q) in &keys {
+        csv += &format!(
+            "{:?},{:?},{:?},{:?},{t:?},{:?},{:?},{:?}\n",
+            q.i, q.j, q.k, q.w, c.x, c.y, c.z
+        );
+    }
+    let back = fit_sample_read_back(&d, "keys.csv", &csv, &[]);
+    assert!(distance(&keys, &back) < 1e-12, "{}", distance(&keys, &back));
+    // KITTI: the rotation matrices, times from a file
+    let mut kitti = String::new();
+    for (_, c, q) in &keys {
+        let m = q.to_rotation_matrix().into_inner();
+        for i in 0..3 {
+            kitti += &format!("{:?} {:?} {:?} {:?}", m[(i, 0)], m[(i, 1)], m[(i, 2)], c[i]);
+            kitti += if i < 2 { " " } else { "\n" };
+        }
+    }
+    let kitti_times = d.join("kitti-times.txt");
+    let list: String = keys.iter().map(|(t, _, _)| format!("{t:?}\n")).collect();
+    std::fs::write(&kitti_times, list).unwrap();
+    let back = fit_sample_read_back(&d, "keys.kitti", &kitti, &["--times", p(&kitti_times)]);
+    assert!(distance(&keys, &back) < 1e-12, "{}", distance(&keys, &back));
+    // the JSON positions file with scalar-last rotations
+    let json = format!(
+        "{{\"positions\": [{}]}}",
+        keys.iter()
+            .map(|(t, c, q)| format!(
+                "{{\"time\": {t:?}, \"center\": [{:?}, {:?}, {:?}], \"rotation_xyzw\": [{:?}, {:?}, {:?}, {:?}]}}",
+                c.x, c.y, c.z, q.i, q.j, q.k, q.w
+            ))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let back = fit_sample_read_back(&d, "keys.json", &json, &[]);
+    assert!(distance(&keys, &back) < 1e-12, "{}", distance(&keys, &back));
+}
+
+#[test]
+fn euroc_ground_truth_reads_nanoseconds_as_seconds_and_skips_the_estimates() {
+    let header = "#timestamp [ns],p_RS_R_x [m],p_RS_R_y [m],p_RS_R_z [m],q_RS_w [],q_RS_x [],q_RS_y [],q_RS_z [],v_RS_R_x [m s^-1],v_RS_R_y [m s^-1],v_RS_R_z [m s^-1],b_w_RS_S_x [rad s^-1],b_w_RS_S_y [rad s^-1],b_w_RS_S_z [rad s^-1],b_a_RS_S_x [m s^-2],b_a_RS_S_y [m s^-2],b_a_RS_S_z [m s^-2]\n";
+    let keys = keys();
+    let mut text = String::from(header);
+    for (t, c, q) in &keys {
+        // 19 digits, beyond f64's 16: the reader splits seconds and nanoseconds
+        let ns = 1_403_636_579_758_555_392u64 + (t * 1e9).round() as u64;
+        text += &format!(
+            "{ns},{:?},{:?},{:?},{:?},{:?},{:?},{:?},9,9,9,0,0,0,0,0,0\n",
+            c.x, c.y, c.z, q.w, q.i, q.j, q.k
+        );
+    }
+    assert_eq!(recognise(&text).unwrap(), InputFormat::Euroc);
+    let log = read_log(&text, &LogOptions::DEFAULT).unwrap();
+    // the estimator's velocity columns (9, 9, 9) are not read
+    assert!(log.positions.iter().all(|p| p.linear_velocity.is_none()));
+    // 1 403 636 579.758 555 392 s, to f64's 2.4e-7 s at this size
+    let base = log.positions[0].time.unwrap();
+    assert!((base - 1_403_636_579.758_555).abs() < 1e-6, "{base}");
+    for ((t, c, _), p) in keys.iter().zip(&log.positions) {
+        let s = p.time.unwrap() - base;
+        assert!((s - t).abs() < 5e-7, "{s} against {t}");
+        assert_eq!(p.center, *c);
+    }
+    let shifted: Vec<_> = keys
+        .iter()
+        .zip(&log.positions)
+        .map(|(&(_, c, q), p)| (p.time.unwrap(), c, q))
+        .collect();
+    assert!(distance(&shifted, &log.positions) < 1e-15);
+    // and it fits as a whole
+    let d = scratch("euroc");
+    let input = d.join("data.csv");
+    std::fs::write(&input, &text).unwrap();
+    let o = ratmotion(&["fit", p(&input), "-o", p(&d.join("m.json"))]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn eight_numbers_without_a_header_are_refused_not_read_in_one_order() {
+    // the same numbers are two different rotations in the two orders
+    let keys = keys();
+    let text: String = tum(&keys)
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let e = recognise(&text).unwrap_err();
+    assert_eq!(e, LogError::AmbiguousOrder { line: 1 });
+    let message = e.to_string();
+    assert!(message.contains("--input-format tum"), "{message}");
+    assert!(message.contains("time,x,y,z,qw,qx,qy,qz"), "{message}");
+    // named, each order reads as what it is
+    let tum = read_log(&text, &LogOptions::DEFAULT.with_format(InputFormat::Tum)).unwrap();
+    assert!(distance(&keys, &tum.positions) < 1e-15);
+    let swapped = format!("time,x,y,z,qw,qx,qy,qz\n{}", text.replace(' ', ","));
+    let wrong = read_log(&swapped, &LogOptions::DEFAULT).unwrap();
+    assert!(distance(&keys, &wrong.positions) > 0.1);
+    // and the command says it too, changing nothing
+    let d = scratch("ambiguous");
+    let input = d.join("log.txt");
+    std::fs::write(&input, &text).unwrap();
+    let motion = d.join("m.json");
+    let o = ratmotion(&["fit", p(&input), "-o", p(&motion)]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("log.txt: line 1: eight numbers"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!motion.exists());
+    let o = ratmotion(&["fit", p(&input), "--input-format", "tum", "-o", p(&motion)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn repeated_times_name_both_lines_or_are_dropped_on_request() {
+    let keys = keys();
+    let mut text = tum(&keys);
+    // line 5 (the third pose) written twice, the repeat a little off
+    let third: Vec<&str> = text.lines().collect();
+    let repeat = third[4].replacen(' ', " 9", 2);
+    text = text.replacen(third[4], &format!("{}\n{repeat}", third[4]), 1);
+    let e = read_log(&text, &LogOptions::DEFAULT).unwrap_err();
+    assert_eq!(
+        e,
+        LogError::RepeatedTime {
+            first: 5,
+            second: 6,
+            time: 1.0
+        }
+    );
+    assert!(e.to_string().contains("--drop-repeated-times"));
+    let log = read_log(&text, &LogOptions::DEFAULT.with_drop_repeated_times(true)).unwrap();
+    assert_eq!(log.dropped_repeats, 1);
+    assert!(distance(&keys, &log.positions) < 1e-15);
+    // a time going back
+    let back = text.replacen("\n1.3 ", "\n0.9 ", 1);
+    let e = read_log(&back, &LogOptions::DEFAULT.with_drop_repeated_times(true)).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            LogError::TimeBackwards {
+                first: 5,
+                second: 7,
+                ..
+            }
+        ),
+        "{e}"
+    );
+    // the command: the note counts the dropped poses
+    let d = scratch("repeats");
+    let input = d.join("log.tum");
+    std::fs::write(&input, &text).unwrap();
+    let o = ratmotion(&["fit", p(&input), "-o", p(&d.join("m.json"))]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("lines 5 and 6 both have time 1"),
+        "{}",
+        stderr(&o)
+    );
+    let o = ratmotion(&[
+        "fit",
+        p(&input),
+        "--drop-repeated-times",
+        "-o",
+        p(&d.join("m.json")),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("dropped 1 pose whose time repeated"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn matrices_and_euler_angles_read_as_scipy_reads_them() {
+    // SciPy 1.17: Rotation.from_euler('xyz', [10, 20, 30], degrees=True).as_quat() (x, y, z, w)
+    // and from_euler('zxz', [0.3, -1.2, 2.5])
+    let reference = [
+        (
+            "xyz",
+            [10.0, 20.0, 30.0],
+            true,
+            [
+                0.9515485246437885,
+                0.03813457647485015,
+                0.18930785741199999,
+                0.2392983377447303,
+            ],
+        ),
+        (
+            "ZYX",
+            [30.0, 20.0, 10.0],
+            true,
+            [
+                0.9515485246437885,
+                0.03813457647485015,
+                0.18930785741199999,
+                0.2392983377447303,
+            ],
+        ),
+        (
+            "XYZ",
+            [10.0, 20.0, 30.0],
+            true,
+            [
+                0.943714364147489,
+                0.12767944069578063,
+                0.14487812541736914,
+                0.2685358227515692,
+            ],
+        ),
+        (
+            "zxz",
+            [0.3, -1.2, 2.5],
+            false,
+            [
+                0.14027993640001152,
+                -0.25611963592413284,
+                -0.5032135280929486,
+                0.8133267588626022,
+            ],
+        ),
+    ];
+    for (seq, angles, degrees, [w, x, y, z]) in reference {
+        let text = format!(
+            "time,x,y,z,e1,e2,e3\n0,0,0,0,{},{},{}\n1,1,0,0,0,0,0\n",
+            angles[0], angles[1], angles[2]
+        );
+        let options = LogOptions::DEFAULT.with_euler(EulerSequence::parse(seq).unwrap(), degrees);
+        let q = read_log(&text, &options).unwrap().positions[0].rotation;
+        let scipy = Quaternion::new(w, x, y, z);
+        assert!(
+            (q - scipy).norm().min((q + scipy).norm()) < 1e-15,
+            "{seq}: {q:?}"
+        );
+        // without --euler the angles are refused, saying how to choose
+        let e = read_log(&text, &LogOptions::DEFAULT).unwrap_err();
+        assert!(e.to_string().contains("--euler"), "{e}");
+    }
+    for bad in ["xy", "xxy", "xYz", "abc"] {
+        assert!(EulerSequence::parse(bad).is_err(), "{bad}");
+    }
+    // a matrix, row by row; a reflection is refused naming its line
+    let q = UnitQuaternion::from_scaled_axis(Vector3::new(0.3, -2.0, 1.1));
+    let m = q.to_rotation_matrix().into_inner();
+    let mut text = String::from("t,x,y,z,r00,r01,r02,r10,r11,r12,r20,r21,r22\n0,1,2,3");
+    for i in 0..3 {
+        for j in 0..3 {
+            text += &format!(",{:?}", m[(i, j)]);
+        }
+    }
+    text += "\n1,1,2,4,1,0,0,0,1,0,0,0,-1\n";
+    let e = read_log(&text, &LogOptions::DEFAULT).unwrap_err();
+    assert!(matches!(e, LogError::Line { line: 3, .. }), "{e}");
+    assert!(e.to_string().contains("not a rotation"), "{e}");
+    let fixed = text.replace(",0,0,-1\n", ",0,0,1\n");
+    let r = read_log(&fixed, &LogOptions::DEFAULT).unwrap().positions[0].rotation;
+    assert!((r - q.into_inner()).norm().min((r + q.into_inner()).norm()) < 1e-14);
+}
+
+#[test]
+fn csv_headers_that_do_not_say_one_pose_are_refused_naming_the_column() {
+    let cases = [
+        (
+            "time,x,y,z,qw,qx,qy,qz,px\n0,0,0,0,1,0,0,0,1\n",
+            "column \"px\" is not known",
+        ),
+        (
+            "time,x,y,qw,qx,qy,qz\n0,0,0,1,0,0,0\n",
+            "the centre lacks column z",
+        ),
+        (
+            "time,x,y,z,qw,qx,qy\n0,0,0,0,1,0,0\n",
+            "the quaternion lacks column qz",
+        ),
+        ("time,x,y,z\n0,0,0,0\n", "no rotation columns"),
+        (
+            "time,x,y,z,qw,qx,qy,qz,e1,e2,e3\n0,0,0,0,1,0,0,0,0,0,0\n",
+            "several rotations",
+        ),
+        (
+            "time,x,y,z,qw,qx,qy,qz,x\n0,0,0,0,1,0,0,0,0\n",
+            "named twice",
+        ),
+        (
+            "time,x,y,z,qw,qx,qy,qz\n0,0,0,0,1,0,0,0\n1,0,0,zero,1,0,0,0\n",
+            "line 3: z: \"zero\" is not a number",
+        ),
+        (
+            "time,x,y,z,qw,qx,qy,qz\n0,0,0,0,1,0,0,0\n1,0,0,1,0,0\n",
+            "line 3: 6 fields where the header names 8",
+        ),
+        (
+            "time [fortnights],x,y,z,qw,qx,qy,qz\n0,0,0,0,1,0,0,0\n",
+            "time unit [fortnights] not known",
+        ),
+        ("1 2 3 4 5\n", "line 1 has 5 numbers"),
+        ("hello world\n", "neither numbers nor a CSV header"),
+        ("", "no data line"),
+    ];
+    for (text, expected) in cases {
+        let e = read_log(text, &LogOptions::DEFAULT)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(expected), "{text:?}: {e}");
+    }
+    // a KITTI log with its own times refused, and the wrong number of times
+    let kitti = "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 1 0 1 0 0 0 0 1 0\n";
+    let e = read_log(kitti, &LogOptions::DEFAULT.with_times(vec![0.0])).unwrap_err();
+    assert!(e.to_string().contains("1 times for 2 poses"), "{e}");
+    let log = read_log(kitti, &LogOptions::DEFAULT.with_time_step(0.1)).unwrap();
+    assert_eq!(log.positions[1].time, Some(0.1));
+    let e = read_log(&tum(&keys()), &LogOptions::DEFAULT.with_time_step(0.1)).unwrap_err();
+    assert!(e.to_string().contains("has its own"), "{e}");
+}
+
+#[test]
+fn the_tum_benchmark_log_reads_as_it_is_written() {
+    // freiburg1_xyz's ground truth, as the TUM benchmark distributes it (three comment lines)
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/tum-fr1-xyz-groundtruth.txt");
+    let text = std::fs::read_to_string(path).unwrap();
+    assert_eq!(recognise(&text).unwrap(), InputFormat::Tum);
+    let log = read_log(&text, &LogOptions::DEFAULT).unwrap();
+    assert_eq!(log.positions.len(), 3000);
+    assert_eq!(log.dropped_repeats, 0);
+    // the first data line: 1305031098.6659 1.3563 0.6305 1.6380 0.6132 0.5962 -0.3311 -0.3986
+    let first = &log.positions[0];
+    assert_eq!(first.time, Some(1_305_031_098.665_9));
+    assert_eq!(first.center, Vector3::new(1.3563, 0.6305, 1.6380));
+    assert_eq!(
+        first.rotation,
+        Quaternion::new(-0.3986, 0.6132, 0.5962, -0.3311)
+    );
+    let times: Vec<f64> = log.positions.iter().map(|p| p.time.unwrap()).collect();
+    assert!(times.windows(2).all(|w| w[1] > w[0]));
+}
+
+#[test]
+fn sample_writes_npy_and_tum_and_refuses_what_they_cannot_hold() {
+    let d = scratch("npy");
+    let input = d.join("keys.tum");
+    std::fs::write(&input, tum(&keys())).unwrap();
+    let motion = d.join("m.json");
+    assert!(
+        ratmotion(&["fit", p(&input), "-o", p(&motion)])
+            .status
+            .success()
+    );
+    let csv = ratmotion(&["sample", p(&motion), "--dt", "0.25", "--velocities"]);
+    let npy = ratmotion(&[
+        "sample",
+        p(&motion),
+        "--dt",
+        "0.25",
+        "--velocities",
+        "--format",
+        "npy",
+    ]);
+    assert!(
+        csv.status.success() && npy.status.success(),
+        "{}",
+        stderr(&npy)
+    );
+    let text = String::from_utf8(csv.stdout).unwrap();
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    // NumPy's format 1.0: magic, version, header length; the header padded to 64 bytes
+    let bytes = npy.stdout;
+    assert_eq!(&bytes[..8], b"\x93NUMPY\x01\x00");
+    let length = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
+    assert_eq!((10 + length) % 64, 0);
+    let header = std::str::from_utf8(&bytes[10..10 + length]).unwrap();
+    assert!(
+        header.starts_with("{'descr': '<f8', 'fortran_order': False, 'shape': (13, 15), }"),
+        "{header}"
+    );
+    assert!(header.ends_with('\n'));
+    assert_eq!(rows.len(), 13);
+    let data: Vec<f64> = bytes[10 + length..]
+        .chunks_exact(8)
+        .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
+        .collect();
+    assert_eq!(data, rows.concat());
+    // TUM lines: the pose at each time, scalar last, read back as TUM
+    let times = d.join("times.txt");
+    let list: String = keys().iter().map(|(t, _, _)| format!("{t:?}\n")).collect();
+    std::fs::write(&times, list).unwrap();
+    let out = ratmotion(&[
+        "sample",
+        p(&motion),
+        "--times",
+        p(&times),
+        "--format",
+        "tum",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let back = read_log(
+        &String::from_utf8(out.stdout).unwrap(),
+        &LogOptions::DEFAULT,
+    )
+    .unwrap();
+    assert_eq!(back.format, InputFormat::Tum);
+    assert!(distance(&keys(), &back.positions) < 1e-12);
+    for (args, message) in [
+        (
+            vec!["--per-segment", "4"],
+            "--format tum writes a time a line",
+        ),
+        (
+            vec!["--dt", "0.1", "--point", "1,0,0"],
+            "holds the pose only",
+        ),
+        (vec!["--dt", "0.1", "--velocities"], "holds the pose only"),
+    ] {
+        let mut all = vec!["sample", p(&motion), "--format", "tum"];
+        all.extend(args);
+        let o = ratmotion(&all);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(stderr(&o).contains(message), "{}", stderr(&o));
+        assert!(o.stdout.is_empty());
+    }
+}
