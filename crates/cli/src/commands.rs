@@ -3,11 +3,11 @@
 use crate::check::{CLOSED_FORM, check_report};
 use crate::demo::{DemoMethod, demo};
 use crate::error::{CliError, count, in_file};
-use crate::logs::{InputFormat, LogOptions, read_log, read_times};
+use crate::logs::{InputFormat, LogError, LogOptions, read_log, read_times};
 use crate::output::{Output, display, method_words, read, write_error, write_to};
 use crate::progress::Progress;
 use crate::writers::{
-    ExportFormat, SampleFormat, SampleRows, WriteError, write_export, write_samples,
+    EXPORT_FORMAT, ExportFormat, SampleFormat, SampleRows, WriteError, write_export, write_samples,
     write_samples_as,
 };
 use crate::{
@@ -169,9 +169,47 @@ pub(crate) fn to_json<T: Serialize>(value: &T) -> Result<String, CliError> {
         .map_err(|e| CliError::Usage(format!("cannot format the result as JSON: {e}")))
 }
 
-/// Reads a motion file (or standard input for `-`).
+/// Reads a motion file (or standard input for `-`). A file of another kind (an export, a
+/// log or positions file) is named as what it is, with the command that takes it.
 fn load(path: &Path) -> Result<RationalMotion, CliError> {
-    RationalMotion::from_json(&read(path)?).map_err(in_file(path))
+    let text = read(path)?;
+    RationalMotion::from_json(&text).map_err(|e| {
+        let shown = display(path);
+        let kind = |what: String| CliError::Usage(format!("{shown}: {what}"));
+        match &e {
+            rational_motion::Error::Format { found, .. } if found == EXPORT_FORMAT => kind(
+                "this is an export of body-point paths (`ratmotion export` wrote it), not a motion file: give the motion file it was exported from".into(),
+            ),
+            rational_motion::Error::Json { .. } if !text.trim_start().starts_with('{') => {
+                match crate::logs::recognise(&text) {
+                    Ok(format) => kind(format!(
+                        "this is a {} log of positions, not a motion file: fit it first (`ratmotion fit {shown} -o MOTION.json`)",
+                        format.label()
+                    )),
+                    Err(crate::logs::LogError::AmbiguousOrder { .. }) => kind(format!(
+                        "this looks like a log of positions (eight numbers a line), not a motion file: fit it first (`ratmotion fit {shown} --input-format tum -o MOTION.json` if it is TUM)"
+                    )),
+                    Err(_) => in_file(path)(e),
+                }
+            }
+            _ => in_file(path)(e),
+        }
+    })
+}
+
+/// What a JSON file that is not a positions file is, by its `format` tag, for `fit`'s
+/// message: a motion file or an export.
+fn json_kind(text: &str) -> Option<&'static str> {
+    let value: serde_json::Value = serde_json::from_str(text).ok()?;
+    match value.get("format")?.as_str()? {
+        rational_motion::format::MOTION_FORMAT => Some(
+            "this is a motion file (`ratmotion fit` wrote it), not positions: sample, check, export, view or plot it",
+        ),
+        EXPORT_FORMAT => Some(
+            "this is an export of body-point paths (`ratmotion export` wrote it), not positions: fit the positions it came from",
+        ),
+        _ => None,
+    }
 }
 
 fn fmt3(v: &[f64; 3]) -> String {
@@ -195,9 +233,17 @@ fn run_demo(delta: Option<f64>, json: bool, svg: Option<&Path>) -> Result<Outcom
         ));
     }
     let delta = delta.unwrap_or(0.5);
+    // `--svg -`: standard output holds the figure alone (an SVG with a table before it is
+    // neither), so the table is left out and `--json` has nowhere to go
+    let svg_to_stdout = svg.is_some_and(|p| p == Path::new("-"));
+    if svg_to_stdout && json {
+        return Err(CliError::Usage(
+            "--json and --svg - would both write to standard output: give --svg a file".into(),
+        ));
+    }
     if json {
         write_to(None, &[], to_json(&demo(delta)?)?.as_bytes())?;
-    } else {
+    } else if !svg_to_stdout {
         let mut out = String::new();
         let reports = [
             ("1/3", demo(1.0 / 3.0)?),
@@ -275,7 +321,9 @@ fn run_demo(delta: Option<f64>, json: bool, svg: Option<&Path>) -> Result<Outcom
     if let Some(path) = svg {
         let svg = crate::demo::figure(delta)?;
         write_to(Some(path), &[], svg.as_bytes())?;
-        let _ = writeln!(std::io::stderr(), "wrote {}", display(path));
+        if !svg_to_stdout {
+            let _ = writeln!(std::io::stderr(), "wrote {}", display(path));
+        }
     }
     Ok(Outcome::Done)
 }
@@ -334,10 +382,15 @@ fn run_fit(
     }
     let options = log_options(read_args)?;
     let progress = Progress::start("reading the positions");
-    let log = read_log(&read(input)?, &options).map_err(|source| CliError::Log {
-        path: input.to_path_buf(),
-        source,
+    let text = read(input)?;
+    let log = read_log(&text, &options).map_err(|source| match (&source, json_kind(&text)) {
+        (LogError::Json(_), Some(what)) => CliError::Usage(format!("{}: {what}", display(input))),
+        _ => CliError::Log {
+            path: input.to_path_buf(),
+            source,
+        },
     })?;
+    drop(text);
     let positions = log.positions;
     let dropped = log.dropped_repeats;
     let data = HermiteData::new(&positions).map_err(in_file(input))?;

@@ -51,6 +51,17 @@ pub enum InputFormat {
 }
 
 impl InputFormat {
+    /// The format's name in a message: `CSV`, `TUM`, `KITTI`, `EuRoC`, `JSON`.
+    pub fn label(self) -> &'static str {
+        match self {
+            InputFormat::Json => "JSON",
+            InputFormat::Csv => "CSV",
+            InputFormat::Tum => "TUM",
+            InputFormat::Kitti => "KITTI",
+            InputFormat::Euroc => "EuRoC",
+        }
+    }
+
     /// The name `--input-format` takes.
     pub fn name(self) -> &'static str {
         match self {

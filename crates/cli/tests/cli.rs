@@ -159,6 +159,14 @@ fn demo_svg() {
         "the panels show each method's energy"
     );
     svg_is_sub_pixel_and_labels_are_inside(&svg);
+    // to standard output: the figure alone, byte for byte the file's
+    let o = ratmotion(&["demo", "--svg", "-"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), svg);
+    assert!(stderr(&o).is_empty(), "{}", stderr(&o));
+    let o = ratmotion(&["demo", "--json", "--svg", "-"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("give --svg a file"), "{}", stderr(&o));
 }
 
 /// The attribute `name` of an SVG element's text.

@@ -515,3 +515,43 @@ fn sample_writes_npy_and_tum_and_refuses_what_they_cannot_hold() {
         assert!(o.stdout.is_empty());
     }
 }
+
+#[test]
+fn a_file_of_the_wrong_kind_is_named_with_the_command_that_takes_it() {
+    let d = scratch("kinds");
+    let log = d.join("keys.tum");
+    std::fs::write(&log, tum(&keys())).unwrap();
+    let bare = d.join("bare.txt");
+    let text: String = tum(&keys())
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    std::fs::write(&bare, text).unwrap();
+    let motion = d.join("m.json");
+    assert!(
+        ratmotion(&["fit", p(&log), "-o", p(&motion)])
+            .status
+            .success()
+    );
+    let export = d.join("paths.json");
+    assert!(
+        ratmotion(&["export", p(&motion), "--point", "0,0,0", "-o", p(&export)])
+            .status
+            .success()
+    );
+    let (x, v) = (d.join("x.json"), d.join("v.html"));
+    let cases: Vec<(Vec<&str>, String)> = vec![
+        (vec!["fit", p(&motion), "-o", p(&x)], "this is a motion file (`ratmotion fit` wrote it), not positions: sample, check".into()),
+        (vec!["fit", p(&export), "-o", p(&x)], "this is an export of body-point paths (`ratmotion export` wrote it), not positions".into()),
+        (vec!["sample", p(&export), "--per-segment", "2"], "this is an export of body-point paths (`ratmotion export` wrote it), not a motion file".into()),
+        (vec!["check", p(&log)], format!("this is a TUM log of positions, not a motion file: fit it first (`ratmotion fit {} -o MOTION.json`)", p(&log))),
+        (vec!["view", p(&bare), "-o", p(&v)], "--input-format tum".into()),
+    ];
+    for (args, message) in cases {
+        let o = ratmotion(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(stderr(&o).contains(&message), "{args:?}: {}", stderr(&o));
+    }
+    assert!(!x.exists() && !v.exists());
+}
