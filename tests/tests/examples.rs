@@ -63,3 +63,40 @@ fn the_readmes_input_example_fits_and_passes_check() {
         assert!(w.dot(&given) > 0.0 && sine < 1e-12, "{u}: {sine:e}");
     }
 }
+
+/// The README's "Input format" example fits as printed: it is the worked example at
+/// s = 0, 1, 2 rounded to four decimals, so the motion passes each position and its
+/// rotational velocity agrees with the exact one's direction to the rounding.
+#[test]
+fn the_readmes_input_example_fits_as_printed() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md")).unwrap();
+    let start = readme
+        .find("### Input format")
+        .expect("the README's Input format section");
+    let block = &readme[start..];
+    let json = &block[block.find("```json\n").unwrap() + 8..];
+    let json = &json[..json.find("```").unwrap()];
+    let positions = positions_from_json(json).unwrap();
+    assert_eq!(positions.len(), 3);
+    let m = rational_motion::fit(
+        &rational_motion::HermiteData::new(&positions).unwrap(),
+        &rational_motion::FitOptions::DEFAULT,
+    )
+    .unwrap();
+    assert!(m.warnings().is_empty(), "{:?}", m.warnings());
+    let report = check_report(&m, Point3::origin(), Point3::new(1.0, 1.0, 1.0));
+    assert!(report.ok, "{report:?}");
+    // the printed positions against the worked example's exact ones
+    let exact = demo::positions(&[0.0, 1.0, 2.0]);
+    for (printed, exact) in positions.iter().zip(&exact) {
+        assert!((printed.center - exact.center).norm() < 1e-4);
+        let (a, b) = (printed.rotation.normalize(), exact.rotation.normalize());
+        assert!((a - b).norm().min((a + b).norm()) < 1e-4);
+    }
+    // one segment over the three (the source's layout): its ends are the first and last
+    for (u, k) in [(0.0, 0), (1.0, 2)] {
+        let c = m.pose(u).unwrap().translation.vector;
+        assert!((c - positions[k].center).norm() < 1e-12, "{c} at u = {u}");
+    }
+}
