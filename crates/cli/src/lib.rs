@@ -225,7 +225,7 @@ enum Command {
         /// Also output the path of this body point
         #[arg(long, value_name = "x,y,z", value_parser = output::parse_point, allow_hyphen_values = true)]
         point: Option<[f64; 3]>,
-        /// Add vx,vy,vz (the point's, or the centre's, linear velocity) and wx,wy,wz (the angular velocity in the fixed frame): per time unit with --dt, else per unit of u
+        /// Add vx,vy,vz (the point's, or the centre's, linear velocity) and wx,wy,wz (the angular velocity in the fixed frame) per time unit with --dt or --times; else per unit of u, as vx_du,…,wz_du
         #[arg(long)]
         velocities: bool,
         /// The output's format: csv (a header naming the columns), npy (NumPy's .npy, one f64 array of the same columns; `numpy.load` reads it) or tum (`timestamp tx ty tz qx qy qz qw`; with --dt or --times)

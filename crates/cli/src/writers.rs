@@ -268,8 +268,12 @@ pub fn sample_columns(rows: &SampleRows, point: bool, velocities: bool) -> Vec<&
     if point {
         columns.extend(["px", "py", "pz"]);
     }
-    if velocities {
+    // the header says the velocities' unit: per time unit only beside a time column, else
+    // per unit of the motion's parameter u (`_du`), never per-u values under per-time names
+    if velocities && rows.timed() {
         columns.extend(["vx", "vy", "vz", "wx", "wy", "wz"]);
+    } else if velocities {
+        columns.extend(["vx_du", "vy_du", "vz_du", "wx_du", "wy_du", "wz_du"]);
     }
     columns
 }
@@ -284,7 +288,8 @@ impl SampleRows {
 /// Writes samples with optional velocity columns and sampling by time as CSV:
 /// `[time,]u,cx,cy,cz,qw,qx,qy,qz[,px,py,pz][,vx,vy,vz,wx,wy,wz]` ([`sample_columns`]).
 /// The velocities are the point's (or the centre's) linear velocity and the fixed-frame
-/// angular velocity, per time unit when sampling by time, else per unit of u.
+/// angular velocity, per time unit when sampling by time (`vx` … `wz`), else per unit of u
+/// (`vx_du` … `wz_du`).
 ///
 /// # Errors
 /// [`WriteError::PointTooFar`] for a non-finite value, [`WriteError::Motion`] for a motion

@@ -852,7 +852,15 @@ fn sample_by_time_with_velocities() {
     // --velocities without times: per unit of u
     let o = ratmotion(&["sample", p(&untimed), "--per-segment", "2", "--velocities"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(stdout(&o).starts_with("u,cx,cy,cz,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz\n"));
+    assert!(stdout(&o).starts_with("u,cx,cy,cz,qw,qx,qy,qz,vx_du,vy_du,vz_du,wx_du,wy_du,wz_du\n"));
+    // and a timed motion sampled per segment: per u too, no time column, so no per-time names
+    let o = ratmotion(&["sample", p(&motion), "--per-segment", "2", "--velocities"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stdout(&o).starts_with("u,cx,cy,cz,qw,qx,qy,qz,vx_du,vy_du,vz_du,wx_du,wy_du,wz_du\n"),
+        "{}",
+        stdout(&o)
+    );
     // --method speeds: recorded by name with its β; without times, refused with the reason
     let speeds = d.join("speeds.motion.json");
     let o = ratmotion(&["fit", p(&input), "-o", p(&speeds), "--method", "speeds"]);
