@@ -73,9 +73,8 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
         Command::Check {
             motion,
             json,
-            quiet,
             body_box,
-        } => run_check(&motion, json, quiet, &body_box),
+        } => run_check(&motion, json, crate::output::quiet(), &body_box),
         Command::Export {
             motion,
             point,
@@ -92,7 +91,7 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
             let m = load(&motion)?;
             let html = crate::view::render(&m, body_box, &point, &display(&motion))?;
             write_to(Some(&output), &[&motion], html.as_bytes())?;
-            let _ = writeln!(std::io::stderr(), "wrote {}", display(&output));
+            crate::output::note(&format!("wrote {}", display(&output)));
             Ok(Outcome::Done)
         }
         Command::Plot {
@@ -124,7 +123,7 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
             };
             let svg = crate::plot::render(&m, &title, &options)?;
             write_to(Some(&output), &[&motion], svg.as_bytes())?;
-            let _ = writeln!(std::io::stderr(), "wrote {}", display(&output));
+            crate::output::note(&format!("wrote {}", display(&output)));
             Ok(Outcome::Done)
         }
     }
@@ -322,10 +321,24 @@ fn run_demo(delta: Option<f64>, json: bool, svg: Option<&Path>) -> Result<Outcom
         let svg = crate::demo::figure(delta)?;
         write_to(Some(path), &[], svg.as_bytes())?;
         if !svg_to_stdout {
-            let _ = writeln!(std::io::stderr(), "wrote {}", display(path));
+            crate::output::note(&format!("wrote {}", display(path)));
         }
     }
     Ok(Outcome::Done)
+}
+
+/// How many of a fit's warnings its summary prints in full before counting the rest.
+const WARNINGS_SHOWN: usize = 5;
+
+/// A warning's kind, for the count of those not shown.
+fn warning_kind(w: &rational_motion::Warning) -> &'static str {
+    match w {
+        rational_motion::Warning::Excursion { .. } => "excursion",
+        rational_motion::Warning::LocalExcursion { .. } => "local excursion",
+        rational_motion::Warning::AmbiguousTurn { .. } => "ambiguous turn",
+        rational_motion::Warning::Energy { .. } => "energy outlier",
+        _ => "other warning",
+    }
 }
 
 /// The reading options of `fit`: the format, and times for a log without them.
@@ -418,6 +431,18 @@ fn run_fit(
         count(data.position_count(), "position")
     ));
     let motion = fit(&data, &options).map_err(in_file(input))?;
+    if strict && let Some(w) = motion.warnings().first() {
+        return Err(CliError::Usage(format!(
+            "{}: --strict: {} (`ratmotion check` fails on {}), so no motion file was written: {w}",
+            display(input),
+            count(motion.warnings().len(), "warning"),
+            if motion.warnings().len() == 1 {
+                "it"
+            } else {
+                "them"
+            }
+        )));
+    }
     progress.stage("writing the motion file");
     let mut out = Output::open(Some(output), &[input])?;
     let name = out.name();
@@ -496,28 +521,71 @@ fn run_fit(
             info.flipped
         );
     }
-    for w in motion.warnings() {
-        let _ = write!(summary, "\nwarning: {w}");
-    }
+    // the warnings: the first few in full, then a count by kind (a log of 2 000 poses can
+    // have a hundred; `ratmotion check` lists them all)
+    let mut warnings: Vec<(&'static str, String)> = motion
+        .warnings()
+        .iter()
+        .map(|w| (warning_kind(w), w.to_string()))
+        .collect();
     for (k, d) in motion.diagnostics().iter().enumerate() {
         if !d.admissible {
-            let _ = write!(
-                summary,
-                "\nwarning: segment {k} is not admissible (the rotation turns backwards through a position); run `ratmotion check`"
-            );
+            warnings.push((
+                "inadmissible segment",
+                format!(
+                    "segment {k} is not admissible (the rotation turns backwards through a position); run `ratmotion check`"
+                ),
+            ));
         }
         for (i, flag) in d.nonpositive_beta.iter().enumerate() {
             if *flag {
-                let _ = write!(
-                    summary,
-                    "\nwarning: position {}: β = {} ≤ 0, the centre's tangent is reversed there (not G¹); refit with --method natural or deg6",
-                    2 * k + i,
-                    num(d.beta[i])
-                );
+                warnings.push((
+                    "reversed tangent",
+                    format!(
+                        "position {}: β = {} ≤ 0, the centre's tangent is reversed there (not G¹); refit with --method natural or deg6",
+                        2 * k + i,
+                        num(d.beta[i])
+                    ),
+                ));
             }
         }
     }
-    let _ = writeln!(std::io::stderr(), "{summary}");
+    if crate::output::quiet() {
+        summary.clear();
+    }
+    let shown = if crate::output::quiet() {
+        0
+    } else {
+        WARNINGS_SHOWN
+    };
+    for (_, w) in warnings.iter().take(shown) {
+        let _ = write!(summary, "\nwarning: {w}");
+    }
+    if warnings.len() > shown {
+        let mut kinds: Vec<(&str, usize)> = Vec::new();
+        for (kind, _) in &warnings[shown..] {
+            match kinds.iter_mut().find(|(k, _)| k == kind) {
+                Some((_, n)) => *n += 1,
+                None => kinds.push((kind, 1)),
+            }
+        }
+        let by_kind: Vec<String> = kinds.iter().map(|(k, n)| count(*n, k)).collect();
+        let rest = warnings.len() - shown;
+        let lead = if shown == 0 {
+            count(rest, "warning")
+        } else {
+            format!("and {rest} more")
+        };
+        let _ = write!(
+            summary,
+            "\nwarning: {lead} ({}); `ratmotion check` lists them all",
+            by_kind.join(", ")
+        );
+    }
+    let summary = summary.trim_start();
+    if !summary.is_empty() {
+        let _ = writeln!(std::io::stderr(), "{summary}");
+    }
     Ok(Outcome::Done)
 }
 
@@ -769,7 +837,7 @@ fn run_export(
                 );
             }
         }
-        let _ = writeln!(std::io::stderr(), "{summary}");
+        crate::output::note(&summary);
     }
     Ok(Outcome::Done)
 }

@@ -45,6 +45,10 @@ struct Cli {
     /// What to do.
     #[command(subcommand)]
     command: Command,
+    /// Print no summary or note on standard error, only errors, a count of the warnings,
+    /// and for `check` the problems and the verdict
+    #[arg(long, short, global = true)]
+    quiet: bool,
 }
 
 /// The translational method.
@@ -190,7 +194,7 @@ enum Command {
         /// Share one β per position across junctions, so every body point moves G¹ (deg5, deg6)
         #[arg(long)]
         coupled: bool,
-        /// Refuse rotations that turn backwards somewhere (inadmissible data) and any reversed tangent (β ≤ 0) instead of reporting them
+        /// Refuse rotations that turn backwards somewhere (inadmissible data), any reversed tangent (β ≤ 0), and a fit with any warning `ratmotion check` fails on (a swing, a turn of nearly 180°), instead of reporting them; nothing is written
         #[arg(long)]
         strict: bool,
         /// The frame each segment is fitted in: `local` (origin at its middle centre: the fit does not depend on the world's origin or axes) or `given` (the coordinates as they are: the source's formulation)
@@ -242,9 +246,6 @@ enum Command {
         /// Print the report as JSON
         #[arg(long)]
         json: bool,
-        /// Print only the problems and the verdict
-        #[arg(long, short)]
-        quiet: bool,
         /// Body box whose corners are tested for G¹ paths
         #[arg(long = "box", value_name = "x0,y0,z0,x1,y1,z1", value_parser = output::parse_box, allow_hyphen_values = true, default_value = "0,0,0,1,1,1")]
         body_box: [f64; 6],
@@ -317,6 +318,7 @@ pub fn main() -> ExitCode {
             return ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(EXIT_ERROR));
         }
     };
+    output::set_quiet(cli.quiet);
     match commands::run(cli.command) {
         Ok(Outcome::Done) => ExitCode::SUCCESS,
         Ok(Outcome::CheckFailed) => ExitCode::from(EXIT_CHECK_FAILED),

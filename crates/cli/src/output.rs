@@ -17,6 +17,7 @@ use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Inputs larger than this are refused (about 6 million input positions, or motion files
 /// of about 2 million segments). The environment variable `RATMOTION_MAX_INPUT` (bytes)
@@ -154,6 +155,26 @@ pub(crate) fn method_words(method: &rational_motion::Method) -> String {
         format!("{} --coupled", value.get_name())
     } else {
         value.get_name().to_string()
+    }
+}
+
+/// `--quiet`: the summaries and notes on standard error are left out (errors never are).
+static QUIET: AtomicBool = AtomicBool::new(false);
+
+/// Sets `--quiet` for the process (once, before the command runs).
+pub(crate) fn set_quiet(quiet: bool) {
+    QUIET.store(quiet, Ordering::Relaxed);
+}
+
+/// Whether `--quiet` was given.
+pub(crate) fn quiet() -> bool {
+    QUIET.load(Ordering::Relaxed)
+}
+
+/// A summary or note on standard error, unless `--quiet`.
+pub(crate) fn note(text: &str) {
+    if !quiet() {
+        let _ = writeln!(std::io::stderr(), "{text}");
     }
 }
 

@@ -20,7 +20,7 @@ pub(crate) struct Progress {
 impl Progress {
     /// Starts reporting (on a terminal) with the first stage.
     pub(crate) fn start(stage: &str) -> Self {
-        if !std::io::stderr().is_terminal() {
+        if !std::io::stderr().is_terminal() || crate::output::quiet() {
             return Self { tx: None };
         }
         let (tx, rx) = channel();

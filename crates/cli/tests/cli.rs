@@ -1063,3 +1063,79 @@ fn key_layout_motions_export_plot_and_view_with_a_key_at_every_position() {
     assert!(o.status.success(), "{}", stderr(&o));
     svg_is_sub_pixel_and_labels_are_inside(&std::fs::read_to_string(&svg).unwrap());
 }
+
+#[test]
+fn warnings_are_summarised_quiet_leaves_the_notes_out_and_strict_refuses_them() {
+    // twelve positions turning 175° about z from each to the next: every segment's turn is
+    // ambiguous (the direction is decided by a hair), eleven warnings
+    let d = scratch("warnings");
+    let positions: Vec<String> = (0..12)
+        .map(|k| {
+            let a = (175.0 * f64::from(k)).to_radians();
+            format!(
+                "{{\"center\": [{}, 0, 0], \"rotation\": [{:?}, 0, 0, {:?}]}}",
+                0.1 * f64::from(k),
+                (a / 2.0).cos(),
+                (a / 2.0).sin()
+            )
+        })
+        .collect();
+    let input = d.join("turns.json");
+    std::fs::write(
+        &input,
+        format!("{{\"positions\": [{}]}}", positions.join(", ")),
+    )
+    .unwrap();
+    let motion = d.join("turns.motion.json");
+    let o = ratmotion(&["fit", p(&input), "-o", p(&motion)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert_eq!(
+        err.matches("the rotation turns by 175.0°").count(),
+        5,
+        "{err}"
+    );
+    assert!(
+        err.contains("warning: and 6 more (6 ambiguous turns); `ratmotion check` lists them all"),
+        "{err}"
+    );
+    // --quiet: the count alone, no summary or note
+    let o = ratmotion(&["fit", p(&input), "-o", p(&motion), "--quiet"]);
+    assert!(o.status.success());
+    assert_eq!(
+        stderr(&o),
+        "warning: 11 warnings (11 ambiguous turns); `ratmotion check` lists them all\n"
+    );
+    for args in [
+        vec![
+            "export",
+            p(&motion),
+            "--point",
+            "0,0,0",
+            "-o",
+            p(&d.join("e.json")),
+            "-q",
+        ],
+        vec!["plot", p(&motion), "-o", p(&d.join("f.svg")), "--quiet"],
+        vec!["view", p(&motion), "-o", p(&d.join("v.html")), "--quiet"],
+    ] {
+        let o = ratmotion(&args);
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).is_empty(), "{args:?}: {}", stderr(&o));
+    }
+    // check fails on them, --quiet or not; --strict refuses the fit and writes nothing
+    let o = ratmotion(&["check", p(&motion), "-q"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stdout(&o).contains("FAILS: 11 problems"), "{}", stdout(&o));
+    let strict = d.join("strict.motion.json");
+    let o = ratmotion(&["fit", p(&input), "-o", p(&strict), "--strict"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains(
+            "--strict: 11 warnings (`ratmotion check` fails on them), so no motion file was written"
+        ),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!strict.exists());
+}
