@@ -263,6 +263,13 @@ impl RationalMotion {
         self.time_map.as_ref().map(TimeMap::range)
     }
 
+    /// The time $\tau(u)$ at which the motion is at the parameter `u` (clamped to its
+    /// range), when it has times: the key time at a key's parameter, and between keys the
+    /// inverse of the time map to rounding ([`TimeMap::time_of`]).
+    pub fn time_at_parameter(&self, u: f64) -> Option<f64> {
+        self.time_map.as_ref().map(|map| map.time_of(u))
+    }
+
     /// The motion's parameter $u(\tau)$ and $du/d\tau$ at the time `tau`.
     ///
     /// # Errors

@@ -336,6 +336,37 @@ impl TimeMap {
         self.pieces[l].value(d)
     }
 
+    /// The time $\tau(u)$ at which the map reaches `u` (clamped to the map's values): the
+    /// inverse, exact at the points ($\tau_\ell$ at $u_\ell$) and between them found by
+    /// bisection on the piece that holds `u`, which is strictly increasing: 64 halvings
+    /// shrink the piece's interval by $2^{-64} \approx 5\cdot10^{-20}$, below f64's resolution
+    /// of its times, and the loop stops sooner once the midpoint no longer moves.
+    pub fn time_of(&self, u: f64) -> f64 {
+        let n = self.times.len();
+        let u = within(u, self.values[0], self.values[n - 1]);
+        // the piece: the last point whose value is at most u
+        let l = self.values.partition_point(|v| *v <= u).clamp(1, n - 1) - 1;
+        if self.values[l] == u {
+            return self.times[l];
+        }
+        if self.values[l + 1] == u {
+            return self.times[l + 1];
+        }
+        let (mut lo, mut hi) = (self.times[l], self.times[l + 1]);
+        for _ in 0..64 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            if self.pieces[l].value(mid - self.times[l]) < u {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+
     /// The piece $\ell$ holding `tau` (on $[\tau_\ell, \tau_{\ell+1}]$, by the convention of
     /// [`TimeMap::eval`]) and $u(\tau)$, for a caller that keeps something per piece and has
     /// checked that `tau` lies within [`TimeMap::range`]: the fast path of
@@ -562,6 +593,31 @@ impl Lookup {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn time_of_inverts_the_map_exactly_at_the_points_and_to_rounding_between() {
+        for form in [Form::Cubic, Form::QuinticSpans] {
+            let map = TimeMap::monotone(
+                vec![0.0, 0.4, 1.0, 2.5, 2.6],
+                vec![0.0, 1.0, 2.0, 3.0, 4.0],
+                &[1.0; 5],
+                &[None; 5],
+                form,
+            )
+            .unwrap();
+            for (t, u) in map.times().iter().zip(map.values()) {
+                assert_eq!(map.time_of(*u), *t);
+            }
+            for j in 0..=400 {
+                let tau = 2.6 * f64::from(j) / 400.0;
+                let back = map.time_of(map.value(tau));
+                assert!((back - tau).abs() < 1e-13, "{form:?}: {tau} -> {back}");
+            }
+            // clamped to the values
+            assert_eq!(map.time_of(-1.0), 0.0);
+            assert_eq!(map.time_of(9.0), 2.6);
+        }
+    }
 
     #[test]
     fn the_map_passes_its_points_with_its_slopes_and_increases() {
