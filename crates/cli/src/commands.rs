@@ -7,14 +7,14 @@ use crate::logs::{InputFormat, LogError, LogOptions, read_log, read_times};
 use crate::output::{Output, display, method_words, read, write_error, write_to};
 use crate::progress::Progress;
 use crate::writers::{
-    EXPORT_FORMAT, ExportFormat, SampleFormat, SampleRows, WriteError, write_export, write_samples,
-    write_samples_as,
+    EXPORT_FORMAT, ExportFormat, SampleFormat, SampleRows, WriteError, write_export_with,
+    write_samples, write_samples_as,
 };
 use crate::{
     Command, ExportFormatArg, FrameArg, InputFormatArg, LayoutArg, MethodArg, Outcome, ReadArgs,
     SampleFormatArg, UnitArg,
 };
-use rational_motion::cad::LengthUnit;
+use rational_motion::cad::{CadOptions, LengthUnit, Timestamp};
 use rational_motion::nalgebra::Point3;
 use rational_motion::nurbs::KnotContinuity;
 use rational_motion::{
@@ -772,6 +772,19 @@ fn run_check(path: &Path, json: bool, quiet: bool, b: &[f64; 6]) -> Result<Outco
     Ok(outcome)
 }
 
+/// Seconds since the Unix epoch at which an export is written: `SOURCE_DATE_EPOCH` when it is
+/// set to a number (so that builds and tests can write byte-identical files), else now.
+fn write_time() -> u64 {
+    std::env::var("SOURCE_DATE_EPOCH")
+        .ok()
+        .and_then(|s| s.trim().parse().ok())
+        .unwrap_or_else(|| {
+            std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(0, |d| d.as_secs())
+        })
+}
+
 fn run_export(
     path: &Path,
     points: &[[f64; 3]],
@@ -793,12 +806,32 @@ fn run_export(
         UnitArg::Mm => LengthUnit::Millimetre,
         UnitArg::M => LengthUnit::Metre,
     };
-    write_export(&m, &points, format, units, &mut out)
+    // the header records the file's own name and the time it is written (or
+    // SOURCE_DATE_EPOCH, the reproducible-builds convention, for byte-identical files)
+    let name = output
+        .and_then(Path::file_name)
+        .map_or_else(|| "paths".to_string(), |n| n.to_string_lossy().into_owned());
+    let options = CadOptions::DEFAULT
+        .with_unit(units)
+        .with_file_name(name)
+        .with_timestamp(Timestamp::from_unix(write_time()));
+    write_export_with(&m, &points, format, &options, &mut out)
         .map_err(|e| writer_error(e, &shown, path))?;
     out.finish()?;
     // what a CAD user must know: splits and kinks, on standard error
     if output.is_some() {
         let mut summary = format!("wrote {}", display(&shown));
+        if m.time_range().is_some() && matches!(format, ExportFormat::Step | ExportFormat::Iges) {
+            let _ = write!(
+                summary,
+                "\nnote: {} has no time: the curves are the paths' shapes; the motion's times are in the motion file and in `--format nurbs` or `json` (each knot's and piece's time)",
+                if format == ExportFormat::Step {
+                    "STEP"
+                } else {
+                    "IGES"
+                }
+            );
+        }
         for p in &points {
             if let Ok(path) = m.nurbs(*p) {
                 let (split, _) = path.splits();

@@ -541,6 +541,9 @@ struct BezierPieceOut {
     segment: usize,
     u: [f64; 2],
     t: [f64; 2],
+    /// The times at the piece's ends (timed motions only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    time: Option<[f64; 2]>,
     control_points: Vec<[f64; 3]>,
     weights: Vec<f64>,
 }
@@ -549,6 +552,9 @@ struct BezierPieceOut {
 struct KnotOut {
     knot: f64,
     u: f64,
+    /// The time the motion reaches the knot (timed motions only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    time: Option<f64>,
     junction: bool,
     continuity: &'static str,
     tangent_angle: f64,
@@ -577,6 +583,9 @@ struct MotionSegmentOut {
 struct OrientationOut {
     position: usize,
     u: f64,
+    /// The position's time (timed motions only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    time: Option<f64>,
     quaternion: [f64; 4],
 }
 
@@ -627,6 +636,23 @@ pub fn write_export(
     unit: LengthUnit,
     out: &mut impl Write,
 ) -> Result<(), WriteError> {
+    let options = rational_motion::cad::CadOptions::DEFAULT.with_unit(unit);
+    write_export_with(m, points, format, &options, out)
+}
+
+/// [`write_export`] with every CAD option: the unit, and for STEP and IGES the tolerance,
+/// the file name and the time their headers record.
+///
+/// # Errors
+/// As [`write_export`].
+pub fn write_export_with(
+    m: &RationalMotion,
+    points: &[Point3<f64>],
+    format: ExportFormat,
+    options: &rational_motion::cad::CadOptions,
+    out: &mut impl Write,
+) -> Result<(), WriteError> {
+    let unit = options.unit;
     let info = m.info();
     let fit = FitRecord {
         method: crate::output::method_words(&info.method),
@@ -640,11 +666,10 @@ pub fn write_export(
             for p in points {
                 paths.push(nurbs_of(m, p)?);
             }
-            let options = rational_motion::cad::CadOptions::DEFAULT.with_unit(unit);
             let text = if format == ExportFormat::Step {
-                rational_motion::cad::step(&paths, &options)
+                rational_motion::cad::step(&paths, options)
             } else {
-                rational_motion::cad::iges(&paths, &options)
+                rational_motion::cad::iges(&paths, options)
             };
             out.write_all(text.as_bytes())?;
             Ok(())
@@ -686,9 +711,9 @@ pub fn write_export(
     }
 }
 
-const BEZIER_NOTE: &str = "per point, its path as rational Bézier pieces of degree 6: piece k covers the motion's u in [u0, u1] (segment t in [t0, t1]); weights are the Bernstein coefficients of |q|^2 (all positive: segments whose coefficients are not are split)";
+const BEZIER_NOTE: &str = "per point, its path as rational Bézier pieces of degree 6: piece k covers the motion's u in [u0, u1] (segment t in [t0, t1]; for a motion with times, the times [time0, time1]); weights are the Bernstein coefficients of |q|^2 (all positive: segments whose coefficients are not are split)";
 
-const NURBS_NOTE: &str = "per point, one clamped rational B-spline of degree 6 (full knot vector, poles, positive weights) and the continuity at each interior knot: C1 (homogeneous form C1, knot multiplicity 5), G1 (tangent continuous, multiplicity 6) or C0 (a kink); u is the motion's parameter at the knot";
+const NURBS_NOTE: &str = "per point, one clamped rational B-spline of degree 6 (full knot vector, poles, positive weights) and the continuity at each interior knot: C1 (homogeneous form C1, knot multiplicity 5), G1 (tangent continuous, multiplicity 6) or C0 (a kink); u is the motion's parameter at the knot and time (for a motion with times) the time it is reached";
 
 /// One point's path as rational Bézier pieces: `{"point": …, "pieces": [one per line]}`.
 fn write_bezier_path(
@@ -712,10 +737,15 @@ fn write_bezier_path(
                 .chain(b.weights);
             finite_or_far(p, || format!("segment {k}"), numbers)?;
             let u0 = k as f64;
+            let u = [u0 + piece.t[0], u0 + piece.t[1]];
             let item = BezierPieceOut {
                 segment: k,
-                u: [u0 + piece.t[0], u0 + piece.t[1]],
+                u,
                 t: piece.t,
+                time: m
+                    .time_at_parameter(u[0])
+                    .zip(m.time_at_parameter(u[1]))
+                    .map(|(a, b)| [a, b]),
                 control_points: b.control_points.iter().map(|c| [c.x, c.y, c.z]).collect(),
                 weights: b.weights.to_vec(),
             };
@@ -748,6 +778,7 @@ fn nurbs_path(m: &RationalMotion, p: &Point3<f64>) -> Result<NurbsOut, WriteErro
             .map(|k| KnotOut {
                 knot: k.knot,
                 u: k.motion_u,
+                time: m.time_at_parameter(k.motion_u),
                 junction: k.junction,
                 continuity: continuity_name(k.continuity),
                 tangent_angle: k.tangent_angle,
@@ -810,6 +841,7 @@ fn write_motion(m: &RationalMotion, out: &mut impl Write) -> Result<(), WriteErr
         let item = OrientationOut {
             position: *position,
             u: *u,
+            time: m.time_at_parameter(*u),
             quaternion: [q.w, q.i, q.j, q.k],
         };
         text.clear();
@@ -819,6 +851,28 @@ fn write_motion(m: &RationalMotion, out: &mut impl Write) -> Result<(), WriteErr
         json_line(&item, &mut text)?;
         out.write_all(&text)?;
     }
-    out.write_all(b"\n]}")?;
+    out.write_all(b"\n]")?;
+    // a motion with times: its time map's points (each position's time and parameter); the
+    // motion file holds the map whole
+    if let Some(map) = m.time_map() {
+        #[derive(Serialize)]
+        struct TimeMapOut<'a> {
+            note: &'static str,
+            times: &'a [f64],
+            u: &'a [f64],
+        }
+        text.clear();
+        text.extend_from_slice(b",\"time_map\":");
+        json_line(
+            &TimeMapOut {
+                note: "the motion passes u[i] at times[i]; between them u(time) is the motion file's time map (monotone, C1)",
+                times: map.times(),
+                u: map.values(),
+            },
+            &mut text,
+        )?;
+        out.write_all(&text)?;
+    }
+    out.write_all(b"}")?;
     Ok(())
 }

@@ -8,6 +8,7 @@ use rational_motion_cli::logs::{
     EulerSequence, InputFormat, LogError, LogOptions, read_log, recognise,
 };
 use std::path::Path;
+use std::process::Command;
 
 /// Seven timed poses of a smooth motion at uneven times: a helix and a turning rotation.
 fn keys() -> Vec<(f64, Vector3<f64>, UnitQuaternion<f64>)> {
@@ -554,4 +555,126 @@ fn a_file_of_the_wrong_kind_is_named_with_the_command_that_takes_it() {
         assert!(stderr(&o).contains(&message), "{args:?}: {}", stderr(&o));
     }
     assert!(!x.exists() && !v.exists());
+}
+
+#[test]
+fn exports_of_a_timed_motion_keep_its_times_and_cad_headers_their_own_name_and_date() {
+    let d = scratch("timed-export");
+    let input = d.join("keys.tum");
+    std::fs::write(&input, tum(&keys())).unwrap();
+    let motion = d.join("m.json");
+    assert!(
+        ratmotion(&["fit", p(&input), "-o", p(&motion)])
+            .status
+            .success()
+    );
+    // NURBS: each junction knot at its key's time, the orientations and the map's points
+    let nurbs = d.join("paths.nurbs.json");
+    let o = ratmotion(&[
+        "export",
+        p(&motion),
+        "--point",
+        "0,0,0",
+        "--format",
+        "nurbs",
+        "-o",
+        p(&nurbs),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&nurbs).unwrap()).unwrap();
+    let times: Vec<f64> = keys().iter().map(|(t, _, _)| *t).collect();
+    for k in v["paths"][0]["knot_continuity"].as_array().unwrap() {
+        if k["junction"].as_bool().unwrap() {
+            let u = k["u"].as_f64().unwrap();
+            assert_eq!(k["time"].as_f64().unwrap(), times[u as usize], "{k}");
+        }
+    }
+    for o in v["motion"]["orientations"].as_array().unwrap() {
+        let i = o["position"].as_u64().unwrap() as usize;
+        assert_eq!(o["time"].as_f64().unwrap(), times[i]);
+    }
+    let map_times: Vec<f64> = v["motion"]["time_map"]["times"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t.as_f64().unwrap())
+        .collect();
+    assert_eq!(map_times, times);
+    // Bézier pieces: the times at their ends, consistent with sampling the motion there
+    let json = d.join("paths.json");
+    assert!(
+        ratmotion(&["export", p(&motion), "--point", "0,0,0", "-o", p(&json)])
+            .status
+            .success()
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let m = rational_motion::RationalMotion::from_json(&std::fs::read_to_string(&motion).unwrap())
+        .unwrap();
+    for piece in v["paths"][0]["pieces"].as_array().unwrap() {
+        for end in 0..2 {
+            let (u, t) = (
+                piece["u"][end].as_f64().unwrap(),
+                piece["time"][end].as_f64().unwrap(),
+            );
+            assert!(
+                (m.parameter_at_time(t).unwrap().0 - u).abs() < 1e-12,
+                "{piece}"
+            );
+        }
+    }
+    // STEP and IGES: no time, said in the summary; the header names the file and its date
+    let step = d.join("gripper paths.step");
+    let o = Command::new(env!("CARGO_BIN_EXE_ratmotion"))
+        .args([
+            "export",
+            p(&motion),
+            "--point",
+            "0,0,0",
+            "--format",
+            "step",
+            "-o",
+            p(&step),
+        ])
+        .env("SOURCE_DATE_EPOCH", "1766000000")
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    assert!(
+        stderr(&o).contains("note: STEP has no time"),
+        "{}",
+        stderr(&o)
+    );
+    let text = std::fs::read_to_string(&step).unwrap();
+    assert!(
+        text.contains("FILE_NAME('gripper paths.step','2025-12-17T19:33:20',"),
+        "{}",
+        &text[..400]
+    );
+    let iges = d.join("part.igs");
+    let o = Command::new(env!("CARGO_BIN_EXE_ratmotion"))
+        .args([
+            "export",
+            p(&motion),
+            "--point",
+            "0,0,0",
+            "--format",
+            "iges",
+            "-o",
+            p(&iges),
+        ])
+        .env("SOURCE_DATE_EPOCH", "1766000000")
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    assert!(stderr(&o).contains("note: IGES has no time"));
+    let global: String = std::fs::read_to_string(&iges)
+        .unwrap()
+        .lines()
+        .filter(|l| l.get(72..73) == Some("G"))
+        .map(|l| &l[..72])
+        .collect();
+    assert!(global.contains(",8Hpart.igs,"), "{global}");
+    assert_eq!(global.matches("15H20251217.193320").count(), 2, "{global}");
 }

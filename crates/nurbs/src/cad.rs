@@ -44,8 +44,77 @@ impl LengthUnit {
     }
 }
 
+/// A moment in UTC, to the second: when a CAD file was written (STEP's `time_stamp`, IGES's
+/// dates of the file and of its last change).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Timestamp {
+    year: u32,
+    month: u32,
+    day: u32,
+    seconds_of_day: u32,
+}
+
+impl Timestamp {
+    /// 1970-01-01 00:00:00 UTC.
+    pub const UNIX_EPOCH: Self = Self {
+        year: 1970,
+        month: 1,
+        day: 1,
+        seconds_of_day: 0,
+    };
+
+    /// The moment `seconds` after the Unix epoch (what `SystemTime` and
+    /// `SOURCE_DATE_EPOCH` count), in the proleptic Gregorian calendar.
+    #[must_use]
+    pub const fn from_unix(seconds: u64) -> Self {
+        // days to a civil date: Howard Hinnant's `civil_from_days`, on eras of 400 years
+        // (146 097 days) counted from 0000-03-01, so that the leap day ends a year
+        let days = seconds / 86_400;
+        let z = days + 719_468;
+        let era = z / 146_097;
+        let doe = z - era * 146_097;
+        let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+        let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+        let mp = (5 * doy + 2) / 153;
+        let day = doy - (153 * mp + 2) / 5 + 1;
+        let month = if mp < 10 { mp + 3 } else { mp - 9 };
+        let year = yoe + era * 400 + if month <= 2 { 1 } else { 0 };
+        Self {
+            year: year as u32,
+            month: month as u32,
+            day: day as u32,
+            seconds_of_day: (seconds % 86_400) as u32,
+        }
+    }
+
+    /// ISO 8601, as STEP writes it: `2026-12-17T18:10:00`.
+    #[must_use]
+    pub fn iso8601(&self) -> String {
+        let (h, m, s) = self.clock();
+        format!(
+            "{:04}-{:02}-{:02}T{h:02}:{m:02}:{s:02}",
+            self.year, self.month, self.day
+        )
+    }
+
+    /// As IGES writes it: `20261217.181000`.
+    #[must_use]
+    pub fn iges(&self) -> String {
+        let (h, m, s) = self.clock();
+        format!(
+            "{:04}{:02}{:02}.{h:02}{m:02}{s:02}",
+            self.year, self.month, self.day
+        )
+    }
+
+    fn clock(&self) -> (u32, u32, u32) {
+        let t = self.seconds_of_day;
+        (t / 3600, t / 60 % 60, t % 60)
+    }
+}
+
 /// Options of the CAD writers.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub struct CadOptions {
     /// The unit of the coordinates.
@@ -57,25 +126,52 @@ pub struct CadOptions {
     ///
     /// Default value: `1e-7`.
     pub tolerance: f64,
+    /// The file's name as its header records it (STEP's `FILE_NAME`, IGES's global
+    /// section): the name it is written to.
+    ///
+    /// Default value: `"paths"`.
+    pub file_name: std::borrow::Cow<'static, str>,
+    /// When the file was written.
+    ///
+    /// Default value: [`Timestamp::UNIX_EPOCH`] (a constant, so that the default output
+    /// is reproducible; `ratmotion export` gives the time it writes, or
+    /// `SOURCE_DATE_EPOCH`).
+    pub timestamp: Timestamp,
 }
 
 impl CadOptions {
-    /// The defaults: millimetres, tolerance 1e-7.
+    /// The defaults: millimetres, tolerance 1e-7, named `paths`, written at the Unix epoch.
     pub const DEFAULT: Self = Self {
         unit: LengthUnit::Millimetre,
         tolerance: 1e-7,
+        file_name: std::borrow::Cow::Borrowed("paths"),
+        timestamp: Timestamp::UNIX_EPOCH,
     };
+
+    /// With the name the file is written to.
+    #[must_use]
+    pub fn with_file_name(mut self, name: impl Into<String>) -> Self {
+        self.file_name = std::borrow::Cow::Owned(name.into());
+        self
+    }
+
+    /// With the time the file is written.
+    #[must_use]
+    pub const fn with_timestamp(mut self, timestamp: Timestamp) -> Self {
+        self.timestamp = timestamp;
+        self
+    }
 
     /// With this unit.
     #[must_use]
-    pub const fn with_unit(mut self, unit: LengthUnit) -> Self {
+    pub fn with_unit(mut self, unit: LengthUnit) -> Self {
         self.unit = unit;
         self
     }
 
     /// With this tolerance.
     #[must_use]
-    pub const fn with_tolerance(mut self, tolerance: f64) -> Self {
+    pub fn with_tolerance(mut self, tolerance: f64) -> Self {
         self.tolerance = tolerance;
         self
     }
@@ -85,6 +181,37 @@ impl Default for CadOptions {
     fn default() -> Self {
         Self::DEFAULT
     }
+}
+
+/// A STEP string's contents: `'` doubled, `\` written `\\`, and anything outside printable
+/// ASCII replaced by `_` (ISO 10303-21 §6.3.3 has escapes for it; a file name needs none).
+fn step_string(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if c == ' ' || c.is_ascii_graphic() {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect::<String>()
+        .replace('\\', "\\\\")
+        .replace('\'', "''")
+}
+
+/// An IGES Hollerith string, `nHtext`, of printable ASCII (others replaced by `_`).
+fn hollerith(text: &str) -> String {
+    let text: String = text
+        .chars()
+        .map(|c| {
+            if c == ' ' || c.is_ascii_graphic() {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    format!("{}H{text}", text.len())
 }
 
 /// A real with 17 significant digits, in the form both STEP and IGES read
@@ -110,7 +237,9 @@ pub fn step(paths: &[PathNurbs], options: &CadOptions) -> String {
     );
     let _ = writeln!(
         out,
-        "FILE_NAME('paths','',(''),(''),'rational-motion {}','rational-motion','');",
+        "FILE_NAME('{}','{}',(''),(''),'rational-motion {}','rational-motion','');",
+        step_string(&options.file_name),
+        options.timestamp.iso8601(),
         env!("CARGO_PKG_VERSION")
     );
     out.push_str("FILE_SCHEMA(('AUTOMOTIVE_DESIGN { 1 0 10303 214 1 1 1 1 }'));\nENDSEC;\nDATA;\n");
@@ -233,7 +362,7 @@ pub fn iges(paths: &[PathNurbs], options: &CadOptions) -> String {
         "1H,".to_string(),
         "1H;".to_string(),
         "5Hpaths".to_string(),
-        "9Hpaths.igs".to_string(),
+        hollerith(&options.file_name),
         "15Hrational-motion".to_string(),
         format!(
             "{}H{}",
@@ -251,14 +380,14 @@ pub fn iges(paths: &[PathNurbs], options: &CadOptions) -> String {
         unit_name.to_string(),
         "1".to_string(),
         "0.0".to_string(),
-        "15H20261213.000000".to_string(),
+        hollerith(&options.timestamp.iges()),
         real(options.tolerance),
         real(max_coord.max(1.0)),
         "0H".to_string(),
         "0H".to_string(),
         "11".to_string(),
         "0".to_string(),
-        "15H20261213.000000".to_string(),
+        hollerith(&options.timestamp.iges()),
     ];
     let global_text = global.join(",") + ";";
     let mut seq_g = 0;
@@ -354,4 +483,33 @@ fn split_records(text: &str, width: usize) -> Vec<String> {
         out.push(line);
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn timestamps_are_the_civil_dates_of_unix_seconds() {
+        // values of `date -u -d @SECONDS`: the epoch, a leap day, the turn of a century
+        // that is a leap year, and the end of a year
+        for (seconds, iso, iges) in [
+            (0, "1970-01-01T00:00:00", "19700101.000000"),
+            (951_782_400, "2000-02-29T00:00:00", "20000229.000000"),
+            (1_709_251_199, "2024-02-29T23:59:59", "20240229.235959"),
+            (1_767_225_599, "2025-12-31T23:59:59", "20251231.235959"),
+            (4_107_542_400, "2100-03-01T00:00:00", "21000301.000000"),
+        ] {
+            let t = Timestamp::from_unix(seconds);
+            assert_eq!(t.iso8601(), iso);
+            assert_eq!(t.iges(), iges);
+        }
+    }
+
+    #[test]
+    fn names_are_quoted_for_step_and_counted_for_iges() {
+        assert_eq!(step_string("it's a\\b\u{e9}"), "it''s a\\\\b_");
+        assert_eq!(hollerith("part 1.igs"), "10Hpart 1.igs");
+        assert_eq!(hollerith("d\u{e9}j\u{e0}"), "4Hd_j_");
+    }
 }
