@@ -8,7 +8,7 @@ use crate::output::{Output, display, method_words, read, write_error, write_to};
 use crate::progress::Progress;
 use crate::writers::{
     EXPORT_FORMAT, ExportFormat, SampleFormat, SampleRows, WriteError, write_export_with,
-    write_samples, write_samples_as,
+    write_samples, write_samples_as, write_samples_npy,
 };
 use crate::{
     Command, ExportFormatArg, FrameArg, InputFormatArg, LayoutArg, MethodArg, Outcome, ReadArgs,
@@ -656,6 +656,9 @@ fn run_sample(
     match rows {
         SampleRows::PerSegment(k) if !velocities && format == SampleFormat::Csv => {
             write_samples(&m, k, p.as_ref(), &mut out)
+        }
+        SampleRows::PerSegment(k) if !velocities && format == SampleFormat::Npy => {
+            write_samples_npy(&m, k, p.as_ref(), &mut out)
         }
         rows => write_samples_as(&m, rows, p.as_ref(), velocities, format, &mut out).map(|_| ()),
     }

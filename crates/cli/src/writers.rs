@@ -150,6 +150,65 @@ pub fn write_samples(
     Ok(())
 }
 
+/// Writes [`write_samples`]'s rows as NumPy's `.npy` ([`SampleFormat::Npy`]): the header,
+/// then each row's numbers as little-endian f64, in chunks of [`CHUNK_ROWS`] rows. The fast
+/// path of `sample --format npy --per-segment K`: a pose and a quaternion per row, no text.
+///
+/// # Errors
+/// As [`write_samples`].
+pub fn write_samples_npy(
+    m: &RationalMotion,
+    per_segment: usize,
+    point: Option<&Point3<f64>>,
+    out: &mut impl Write,
+) -> Result<(), WriteError> {
+    let k = per_segment.max(1);
+    let total = m
+        .segment_count()
+        .checked_mul(k)
+        .and_then(|r| r.checked_add(1))
+        .ok_or(WriteError::TooManyRows { per_segment })?;
+    let width = if point.is_some() { 11 } else { 8 };
+    out.write_all(&npy_header(total, width))?;
+    let last = m.segment_count() * k;
+    let mut buf: Vec<u8> = Vec::with_capacity(CHUNK_ROWS * width * 8);
+    let mut start = 0;
+    while start < total {
+        let end = (start + CHUNK_ROWS).min(total);
+        buf.clear();
+        for j in start..end {
+            let u = if j == last {
+                m.segment_count() as f64
+            } else {
+                (j / k) as f64 + (j % k) as f64 / k as f64
+            };
+            let (seg, t) = m.locate(u)?;
+            let s = &m.segments()[seg];
+            let pose = s.pose(t);
+            let q = s.q().eval(t);
+            let q = q / q.norm();
+            let c = pose.translation.vector;
+            let mut values = [u, c.x, c.y, c.z, q.w, q.i, q.j, q.k, 0.0, 0.0, 0.0];
+            if let Some(p) = point {
+                let x = pose.transform_point(p);
+                values[8..11].copy_from_slice(&[x.x, x.y, x.z]);
+            }
+            if values[..width].iter().any(|v| !v.is_finite()) {
+                return Err(WriteError::PointTooFar {
+                    point: point.map_or([0.0; 3], |p| [p.x, p.y, p.z]),
+                    at: format!("u = {u}"),
+                });
+            }
+            for v in &values[..width] {
+                buf.extend_from_slice(&v.to_le_bytes());
+            }
+        }
+        out.write_all(&buf)?;
+        start = end;
+    }
+    Ok(())
+}
+
 /// Rows formatted per chunk: about 1 MB of text, so that a pipe gets data at once and
 /// memory stays bounded.
 pub const CHUNK_ROWS: usize = 8192;

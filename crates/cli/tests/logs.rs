@@ -477,6 +477,50 @@ fn sample_writes_npy_and_tum_and_refuses_what_they_cannot_hold() {
         .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
         .collect();
     assert_eq!(data, rows.concat());
+    // the fast path (--per-segment, no velocities), with a point: the CSV's numbers bit
+    // for bit
+    let csv = ratmotion(&[
+        "sample",
+        p(&motion),
+        "--per-segment",
+        "7",
+        "--point",
+        "1,-2,0.5",
+    ]);
+    let npy = ratmotion(&[
+        "sample",
+        p(&motion),
+        "--per-segment",
+        "7",
+        "--point",
+        "1,-2,0.5",
+        "--format",
+        "npy",
+    ]);
+    assert!(
+        csv.status.success() && npy.status.success(),
+        "{}",
+        stderr(&npy)
+    );
+    let rows: Vec<f64> = String::from_utf8(csv.stdout)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .flat_map(|l| {
+            l.split(',')
+                .map(|x| x.parse::<f64>().unwrap())
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    let bytes = npy.stdout;
+    let length = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
+    let header = std::str::from_utf8(&bytes[10..10 + length]).unwrap();
+    assert!(header.contains("'shape': (43, 11)"), "{header}");
+    let data: Vec<f64> = bytes[10 + length..]
+        .chunks_exact(8)
+        .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
+        .collect();
+    assert_eq!(data, rows);
     // TUM lines: the pose at each time, scalar last, read back as TUM
     let times = d.join("times.txt");
     let list: String = keys().iter().map(|(t, _, _)| format!("{t:?}\n")).collect();
