@@ -40,7 +40,7 @@ pub use output::MAX_INPUT_BYTES;
 /// Exact rational rigid-body motions through given positions (G¹ Hermite interpolation
 /// by rational spline motions of degree six).
 #[derive(Debug, Parser)]
-#[command(name = "ratmotion", version, about, long_about = None)]
+#[command(name = "ratmotion", version = env!("RATMOTION_VERSION"), about, long_about = None)]
 struct Cli {
     /// What to do.
     #[command(subcommand)]

@@ -635,6 +635,31 @@ fn every_subcommand_has_help() {
 }
 
 #[test]
+fn version_names_the_commit_of_a_checkout() {
+    let o = ratmotion(&["--version"]);
+    assert!(o.status.success());
+    let version = stdout(&o);
+    assert!(
+        version.starts_with(&format!("ratmotion {}", env!("CARGO_PKG_VERSION"))),
+        "{version}"
+    );
+    // built in a git checkout (as tests are): the commit it was built at
+    let head = Command::new("git")
+        .args(["rev-parse", "HEAD"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output();
+    if let Ok(head) = head
+        && head.status.success()
+    {
+        let head = String::from_utf8_lossy(&head.stdout);
+        assert!(
+            version.contains(&format!("(commit {}", &head[..12])),
+            "{version} against {head}"
+        );
+    }
+}
+
+#[test]
 fn pose_only_turntable_fits_and_check_reports_the_construction() {
     // a box sliding while it turns a quarter turn about z: poses only; in the triple layout
     // the rotation's determinants vanish (one axis), so every segment is chosen by minimal
