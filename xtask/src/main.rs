@@ -9,6 +9,8 @@
 //!   convergence study among them); `--check` fails, naming the command, if any is stale.
 //! - `doc`: build the documentation as docs.rs does, with the KaTeX header that renders
 //!   the maths, warnings as errors.
+//! - `man [DIR]`: the man pages and shell completions of `ratmotion`, from the CLI's own
+//!   definition (default DIR `target/assets`).
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -17,6 +19,7 @@ mod codegen;
 mod doc;
 mod figures;
 mod kronrod;
+mod man;
 mod snapshots;
 
 const USAGE: &str = "usage: cargo xtask <task>
@@ -28,7 +31,10 @@ tasks:
                        values); --check fails if they are stale
   figures [--check]    redraw the figures in docs/figures (--check: fail if they are stale)
   doc                  build the documentation with the maths rendered (KaTeX),
-                       warnings as errors";
+                       warnings as errors
+  man [DIR]            write the man pages (ratmotion.1, ratmotion-fit.1, ...) and the
+                       shell completions (bash, zsh, fish, PowerShell, elvish) into DIR
+                       (default target/assets)";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -37,6 +43,7 @@ fn main() -> ExitCode {
         Some("snapshots") => snapshots::run(&args[1..]),
         Some("figures") => figures::run(&args[1..]),
         Some("doc") => doc::run(&args[1..]),
+        Some("man") => man::run(&args[1..]),
         Some("-h" | "--help") | None => {
             println!("{USAGE}");
             Ok(())

@@ -303,6 +303,12 @@ enum Command {
     },
 }
 
+/// The command line's definition (every command, option and help text), for tools that
+/// render it: `cargo xtask man` writes the man page and the shell completions from it.
+pub fn command() -> clap::Command {
+    <Cli as clap::CommandFactory>::command()
+}
+
 /// Runs `ratmotion` with the process's arguments: what the binary's `main` does. Never
 /// panics on a closed or full standard stream: a closed standard output ends the command
 /// with [`EXIT_BROKEN_PIPE`], a standard error that cannot be written loses its message but
