@@ -473,11 +473,31 @@ fn run_fit(
                 .iter()
                 .filter(|s| **s == rational_motion::spherical::VelocitySource::Estimated)
                 .count();
-            if estimated > 0 || info.estimated_tangents {
+            let centre_estimated = keys
+                .center_sources
+                .iter()
+                .filter(|s| **s == rational_motion::translation::TangentSource::Estimated)
+                .count();
+            if estimated > 0 || centre_estimated > 0 {
+                // each part's count: a log with angular velocities but centre velocities at
+                // its ends only has 0 of one and n − 2 of the other
+                let mut parts = Vec::new();
+                if estimated > 0 {
+                    parts.push(format!(
+                        "the rotation's at {}",
+                        count(estimated, "position")
+                    ));
+                }
+                if centre_estimated > 0 {
+                    parts.push(format!(
+                        "the centre's at {}",
+                        count(centre_estimated, "position")
+                    ));
+                }
                 let _ = write!(
                     text,
-                    "\nnote: derivative data not given everywhere: estimated at {} (the C² splines' own slopes; see `ratmotion check`)",
-                    count(estimated, "position")
+                    "\nnote: derivative data not given everywhere: estimated {} (the C² splines' own slopes; see `ratmotion check`)",
+                    parts.join(" and ")
                 );
             }
             text

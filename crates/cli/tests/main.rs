@@ -5,4 +5,5 @@
 mod cli;
 mod human;
 mod logs;
+mod readme;
 mod unix;
