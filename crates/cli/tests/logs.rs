@@ -722,3 +722,37 @@ fn exports_of_a_timed_motion_keep_its_times_and_cad_headers_their_own_name_and_d
     assert!(global.contains(",8Hpart.igs,"), "{global}");
     assert_eq!(global.matches("15H20251217.193320").count(), 2, "{global}");
 }
+
+#[test]
+fn check_reports_no_false_kinks_far_from_the_origin() {
+    // the keys moved 1e8 and 1e9 away: their coordinates keep 7–8 digits of the motion, and
+    // the junction angles check resolves shrink with them, so rounding is not a kink
+    let d = scratch("offsets");
+    for offset in [1e8, 1e9] {
+        let moved: Vec<_> = keys()
+            .into_iter()
+            .map(|(t, c, q)| (t, c + Vector3::new(offset, -0.5 * offset, 0.25 * offset), q))
+            .collect();
+        let input = d.join(format!("far-{offset:e}.tum"));
+        std::fs::write(&input, tum(&moved)).unwrap();
+        let motion = d.join(format!("far-{offset:e}.motion.json"));
+        let o = ratmotion(&["fit", p(&input), "-o", p(&motion)]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(!stderr(&o).contains("warning"), "{}", stderr(&o));
+        let b = format!(
+            "{},{},{},{},{},{}",
+            offset - 1.0,
+            -0.5 * offset - 1.0,
+            0.25 * offset - 1.0,
+            offset + 1.0,
+            -0.5 * offset + 1.0,
+            0.25 * offset + 1.0
+        );
+        let o = ratmotion(&["check", p(&motion), "--box", &b]);
+        assert!(
+            o.status.success(),
+            "offset {offset:e}: {}",
+            String::from_utf8_lossy(&o.stdout)
+        );
+    }
+}
