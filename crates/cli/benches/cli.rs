@@ -1,6 +1,7 @@
 //! The binary end to end: `ratmotion sample` of the 2001-key benchmark motion at 100 001
-//! rows (loading the motion file, evaluating, formatting the CSV, writing it to a pipe
-//! that discards it), and `ratmotion fit` of its 2001 positions.
+//! rows (loading the motion file, evaluating, formatting the CSV or the .npy, writing it to
+//! a sink that discards it; and at 1 001 rows, the start-up and loading alone), and
+//! `ratmotion fit` of its 2001 positions.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use rational_motion::{FitOptions, HermiteData, fit};
@@ -49,6 +50,42 @@ fn end_to_end(c: &mut Criterion) {
         b.iter(|| {
             let s = bin()
                 .args(["sample", motion.to_str().unwrap(), "--per-segment", "100"])
+                .stdout(Stdio::null())
+                .status()
+                .unwrap();
+            assert!(s.success());
+        })
+    });
+    // the same rows as NumPy's .npy: the fast path, bytes without text
+    g.bench_function(BenchmarkId::new("sample_npy", 100_001), |b| {
+        b.iter(|| {
+            let s = bin()
+                .args([
+                    "sample",
+                    motion.to_str().unwrap(),
+                    "--per-segment",
+                    "100",
+                    "--format",
+                    "npy",
+                ])
+                .stdout(Stdio::null())
+                .status()
+                .unwrap();
+            assert!(s.success());
+        })
+    });
+    // start-up and loading alone: one row per segment (1 001 rows)
+    g.bench_function(BenchmarkId::new("sample_npy", 1_001), |b| {
+        b.iter(|| {
+            let s = bin()
+                .args([
+                    "sample",
+                    motion.to_str().unwrap(),
+                    "--per-segment",
+                    "1",
+                    "--format",
+                    "npy",
+                ])
                 .stdout(Stdio::null())
                 .status()
                 .unwrap();
