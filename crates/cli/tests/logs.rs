@@ -51,6 +51,17 @@ fn tum(keys: &[(f64, Vector3<f64>, UnitQuaternion<f64>)]) -> String {
 /// The keys through `ratmotion fit` (the format recognised from the content), sampled at
 /// their times by `ratmotion sample --times`, and the sample read back as a CSV log.
 fn fit_sample_read_back(dir: &Path, file: &str, text: &str, extra: &[&str]) -> Vec<Position> {
+    fit_sample_read_back_at(dir, file, text, extra, &keys())
+}
+
+/// [`fit_sample_read_back`] sampled at the times of `keys`.
+fn fit_sample_read_back_at(
+    dir: &Path,
+    file: &str,
+    text: &str,
+    extra: &[&str],
+    keys: &[(f64, Vector3<f64>, UnitQuaternion<f64>)],
+) -> Vec<Position> {
     let input = dir.join(file);
     std::fs::write(&input, text).unwrap();
     let motion = dir.join(format!("{file}.motion.json"));
@@ -59,7 +70,7 @@ fn fit_sample_read_back(dir: &Path, file: &str, text: &str, extra: &[&str]) -> V
     let o = ratmotion(&args);
     assert!(o.status.success(), "{file}: {}", stderr(&o));
     let times = dir.join("times.txt");
-    let list: String = keys().iter().map(|(t, _, _)| format!("{t:?}\n")).collect();
+    let list: String = keys.iter().map(|(t, _, _)| format!("{t:?}\n")).collect();
     std::fs::write(&times, list).unwrap();
     let sampled = dir.join(format!("{file}.csv"));
     let o = ratmotion(&[
@@ -157,12 +168,14 @@ fn euroc_ground_truth_reads_nanoseconds_as_seconds_and_skips_the_estimates() {
         .map(|(&(_, c, q), p)| (p.time.unwrap(), c, q))
         .collect();
     assert!(distance(&shifted, &log.positions) < 1e-15);
-    // and it fits as a whole
+    // fitted, sampled at its own times and read back: the poses it was given
     let d = scratch("euroc");
-    let input = d.join("data.csv");
-    std::fs::write(&input, &text).unwrap();
-    let o = ratmotion(&["fit", p(&input), "-o", p(&d.join("m.json"))]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let back = fit_sample_read_back_at(&d, "data.csv", &text, &[], &shifted);
+    assert!(
+        distance(&shifted, &back) < 1e-9,
+        "{}",
+        distance(&shifted, &back)
+    );
 }
 
 #[test]
