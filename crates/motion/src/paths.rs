@@ -11,6 +11,10 @@ impl RationalMotion {
     /// The path of the body point `p` as one rational B-spline of degree six
     /// ([maths §8b](crate::maths#nurbs-export)). Feature `cad`.
     ///
+    /// Each knot records the motion's parameter $u$ there (`motion_u`); for a motion with
+    /// times, [`RationalMotion::time_at_parameter`] of it is the time the body point passes
+    /// the knot (a junction's is its key's time), as `ratmotion export` writes it.
+    ///
     /// ```
     /// # use rational_motion::{FitOptions, HermiteData, Position, fit};
     /// # use rational_motion::nalgebra::{Point3, UnitQuaternion, Vector3};
@@ -28,6 +32,13 @@ impl RationalMotion {
     /// let on_curve = path.curve().eval(path.curve_parameter(u));
     /// let on_motion = motion.pose(u)?.transform_point(&Point3::new(0.5, 0.0, 0.2));
     /// assert!((on_curve - on_motion).norm() < 1e-12);
+    /// // fitted with times, the junction knot is passed at the middle key's time
+    /// let timed: Vec<Position> = keys.iter().zip([0.0, 0.5, 1.5, 1.75, 3.0]).map(|(k, t)| k.at_time(t)).collect();
+    /// let motion = fit(&HermiteData::new(&timed)?, &FitOptions::DEFAULT)?;
+    /// let path = motion.nurbs([0.5, 0.0, 0.2])?;
+    /// let junctions: Vec<f64> = path.knots().iter().filter(|k| k.junction)
+    ///     .map(|k| motion.time_at_parameter(k.motion_u).unwrap()).collect();
+    /// assert_eq!(junctions, [0.5, 1.5, 1.75]);
     /// # Ok::<(), rational_motion::Error>(())
     /// ```
     ///
