@@ -26,7 +26,8 @@
 //! radians, or degrees with `--degrees`) — and optionally the angular velocity in the fixed
 //! frame `wx,wy,wz`, the centre's velocity per time unit `vx,vy,vz` and its tangent per unit
 //! of parameter `dx,dy,dz`. The columns `u` and `s` of `ratmotion sample` are read over, so a
-//! sampled CSV fits again; any other name is refused, naming the ones known.
+//! sampled CSV fits again, and so is a first column without a name (the index pandas'
+//! `to_csv` writes); any other name is refused, naming the ones known.
 //!
 //! Times must increase: a repeated time (a recorder writing one frame twice is common) is
 //! an error naming both lines, or, with [`LogOptions::drop_repeated_times`], the later line
@@ -344,7 +345,11 @@ fn csv_header(text: &str) -> Option<(usize, Vec<String>)> {
         }
         let body = line.strip_prefix('#').unwrap_or(line);
         let fields = by_comma(body);
-        if fields.len() >= 4 && fields.iter().all(|f| !f.is_empty() && !is_number(f)) {
+        // names, not numbers; the first may be empty (the unnamed index column pandas'
+        // `to_csv` writes), and the others name at least one letter
+        let names = |f: &&str| !is_number(f) && f.chars().any(char::is_alphabetic);
+        let (first, rest) = fields.split_first()?;
+        if fields.len() >= 4 && (first.is_empty() || names(first)) && rest.iter().all(names) {
             return Some((i + 1, fields.iter().map(|f| (*f).to_string()).collect()));
         }
         if !line.starts_with('#') {
@@ -713,6 +718,10 @@ fn layout(
     let mut tangent = [None; 3];
     for (i, field) in names.iter().enumerate() {
         let (name, unit) = column_name(field);
+        // pandas' index column: unnamed when written, `Unnamed: 0` once read and written again
+        if i == 0 && (name.is_empty() || name == "unnamed: 0") {
+            continue;
+        }
         let c = column(&name, euroc).ok_or_else(|| {
             header(format!(
                 "column {:?} is not known; the columns read are {KNOWN_COLUMNS}",

@@ -364,6 +364,30 @@ fn matrices_and_euler_angles_read_as_scipy_reads_them() {
 }
 
 #[test]
+fn a_csv_written_by_pandas_reads_with_its_index_column() {
+    // DataFrame.to_csv() writes an unnamed index column first; read back and written again
+    // it is `Unnamed: 0`
+    for index in ["", "Unnamed: 0"] {
+        let mut text = format!("{index},time,x,y,z,qw,qx,qy,qz\n");
+        for (k, (t, c, q)) in keys().iter().enumerate() {
+            text += &format!(
+                "{k},{t:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?}\n",
+                c.x, c.y, c.z, q.w, q.i, q.j, q.k
+            );
+        }
+        assert_eq!(recognise(&text).unwrap(), InputFormat::Csv, "{index:?}");
+        let log = read_log(&text, &LogOptions::DEFAULT).unwrap();
+        assert!(distance(&keys(), &log.positions) < 1e-15, "{index:?}");
+    }
+    // an unnamed column elsewhere is refused
+    let e = read_log(
+        "time,,x,y,z,qw,qx,qy,qz\n0,0,0,0,0,1,0,0,0\n",
+        &LogOptions::DEFAULT,
+    );
+    assert!(e.is_err());
+}
+
+#[test]
 fn csv_headers_that_do_not_say_one_pose_are_refused_naming_the_column() {
     let cases = [
         (
