@@ -111,15 +111,8 @@ pub fn write_samples(
     }
     header.push('\n');
     out.write_all(header.as_bytes())?;
-    let total = m
-        .segment_count()
-        .checked_mul(k)
-        .and_then(|r| r.checked_add(1))
-        .ok_or(WriteError::TooManyRows { per_segment })?;
-    let too_far = |u: f64| WriteError::PointTooFar {
-        point: point.map_or([0.0; 3], |p| [p.x, p.y, p.z]),
-        at: format!("u = {u}"),
-    };
+    let total = uniform_row_count(m, per_segment)?;
+    let too_far = |u: f64| too_far(point, u);
     // two chunks at a time, the second formatted on a helper thread: on the 2-vCPU CI
     // machine (hyperthreads of one core) this gains about 15 %, on real cores about 2x
     let mut first = Vec::with_capacity(CHUNK_ROWS * 120);
@@ -163,42 +156,16 @@ pub fn write_samples_npy(
     out: &mut impl Write,
 ) -> Result<(), WriteError> {
     let k = per_segment.max(1);
-    let total = m
-        .segment_count()
-        .checked_mul(k)
-        .and_then(|r| r.checked_add(1))
-        .ok_or(WriteError::TooManyRows { per_segment })?;
+    let total = uniform_row_count(m, per_segment)?;
     let width = if point.is_some() { 11 } else { 8 };
     out.write_all(&npy_header(total, width))?;
-    let last = m.segment_count() * k;
     let mut buf: Vec<u8> = Vec::with_capacity(CHUNK_ROWS * width * 8);
     let mut start = 0;
     while start < total {
         let end = (start + CHUNK_ROWS).min(total);
         buf.clear();
         for j in start..end {
-            let u = if j == last {
-                m.segment_count() as f64
-            } else {
-                (j / k) as f64 + (j % k) as f64 / k as f64
-            };
-            let (seg, t) = m.locate(u)?;
-            let s = &m.segments()[seg];
-            let pose = s.pose(t);
-            let q = s.q().eval(t);
-            let q = q / q.norm();
-            let c = pose.translation.vector;
-            let mut values = [u, c.x, c.y, c.z, q.w, q.i, q.j, q.k, 0.0, 0.0, 0.0];
-            if let Some(p) = point {
-                let x = pose.transform_point(p);
-                values[8..11].copy_from_slice(&[x.x, x.y, x.z]);
-            }
-            if values[..width].iter().any(|v| !v.is_finite()) {
-                return Err(WriteError::PointTooFar {
-                    point: point.map_or([0.0; 3], |p| [p.x, p.y, p.z]),
-                    at: format!("u = {u}"),
-                });
-            }
+            let values = uniform_row(m, k, point, j).map_err(|u| too_far(point, u))?;
             for v in &values[..width] {
                 buf.extend_from_slice(&v.to_le_bytes());
             }
@@ -213,6 +180,60 @@ pub fn write_samples_npy(
 /// memory stays bounded.
 pub const CHUNK_ROWS: usize = 8192;
 
+/// The error of a row that is not finite at u: the point (or the centre) too far out.
+fn too_far(point: Option<&Point3<f64>>, u: f64) -> WriteError {
+    WriteError::PointTooFar {
+        point: point.map_or([0.0; 3], |p| [p.x, p.y, p.z]),
+        at: format!("u = {u}"),
+    }
+}
+
+/// The number of rows of a uniform sampling with `per_segment` rows per segment (0 taken as
+/// 1): N·K + 1.
+fn uniform_row_count(m: &RationalMotion, per_segment: usize) -> Result<usize, WriteError> {
+    m.segment_count()
+        .checked_mul(per_segment.max(1))
+        .and_then(|r| r.checked_add(1))
+        .ok_or(WriteError::TooManyRows { per_segment })
+}
+
+/// Row `j` of a uniform sampling with `k` rows per segment, as both fast paths (CSV and
+/// `.npy`) write it: `u, cx, cy, cz, qw, qx, qy, qz` and, for a `point`, `px, py, pz` (the
+/// first 8 or 11 values), the spline's own quaternion normalised; the last row is at u = N
+/// exactly. Returns u where a value is not finite.
+fn uniform_row(
+    m: &RationalMotion,
+    k: usize,
+    point: Option<&Point3<f64>>,
+    j: usize,
+) -> Result<[f64; 11], f64> {
+    let u = if j == m.segment_count() * k {
+        m.segment_count() as f64
+    } else {
+        (j / k) as f64 + (j % k) as f64 / k as f64
+    };
+    let (seg, t) = m.locate(u).map_err(|_| u)?;
+    let s = &m.segments()[seg];
+    let pose = s.pose(t);
+    let q = s.q().eval(t);
+    let q = q / q.norm();
+    let c = pose.translation.vector;
+    let mut values = [u, c.x, c.y, c.z, q.w, q.i, q.j, q.k, 0.0, 0.0, 0.0];
+    let width = match point {
+        Some(p) => {
+            let x = pose.transform_point(p);
+            values[8..11].copy_from_slice(&[x.x, x.y, x.z]);
+            11
+        }
+        None => 8,
+    };
+    if values[..width].iter().all(|v| v.is_finite()) {
+        Ok(values)
+    } else {
+        Err(u)
+    }
+}
+
 /// Formats rows `lo..hi` of a uniform sampling with `k` rows per segment into `buf` (CSV,
 /// shortest round-trip numbers), or returns the parameter of the first row that is not
 /// finite.
@@ -224,37 +245,15 @@ fn format_rows(
     buf: &mut Vec<u8>,
 ) -> Result<(), f64> {
     let mut numbers = zmij::Buffer::new();
-    let last = m.segment_count() * k;
+    let width = if point.is_some() { 11 } else { 8 };
     buf.clear();
     for j in rows {
-        let u = if j == last {
-            m.segment_count() as f64
-        } else {
-            (j / k) as f64 + (j % k) as f64 / k as f64
-        };
-        let (seg, t) = m.locate(u).map_err(|_| u)?;
-        let s = &m.segments()[seg];
-        let pose = s.pose(t);
-        let q = s.q().eval(t);
-        let q = q / q.norm();
-        let c = pose.translation.vector;
-        let mut values = [u, c.x, c.y, c.z, q.w, q.i, q.j, q.k, 0.0, 0.0, 0.0];
-        let width = match point {
-            Some(p) => {
-                let x = pose.transform_point(p);
-                values[8..11].copy_from_slice(&[x.x, x.y, x.z]);
-                11
-            }
-            None => 8,
-        };
+        let values = uniform_row(m, k, point, j)?;
         // the row is assembled on the stack (25 bytes per number at most) and appended at
         // once: a library copy per number cost a quarter of the time
         let mut row = [0u8; 11 * 26];
         let mut n = 0;
         for (i, v) in values[..width].iter().enumerate() {
-            if !v.is_finite() {
-                return Err(u);
-            }
             if i > 0 {
                 row[n] = b',';
                 n += 1;
@@ -394,12 +393,7 @@ pub fn write_samples_as(
     // which the .npy header states before them
     let (count, params): (usize, Box<Params<'_>>) = match rows {
         SampleRows::PerSegment(k) => {
-            let k = k.max(1);
-            let count = m
-                .segment_count()
-                .checked_mul(k)
-                .and_then(|r| r.checked_add(1))
-                .ok_or(WriteError::TooManyRows { per_segment: k })?;
+            let count = uniform_row_count(m, k)?;
             (
                 count,
                 Box::new(m.uniform_parameters(k).map(|u| (None, None, u))),
@@ -491,10 +485,7 @@ pub fn write_samples_as(
         }
         let values = &row[..len];
         if values.iter().any(|x| !x.is_finite()) {
-            return Err(WriteError::PointTooFar {
-                point: [p.x, p.y, p.z],
-                at: format!("u = {u}"),
-            });
+            return Err(too_far(point, u));
         }
         match format {
             SampleFormat::Csv => {
