@@ -371,7 +371,7 @@ pub fn recognise(text: &str) -> Result<InputFormat, LogError> {
         return Ok(InputFormat::Json);
     }
     if let Some((_, names)) = csv_header(text) {
-        let euroc = names.iter().any(|n| column_name(n).0 == "p_rs_r_x");
+        let euroc = is_euroc(&names);
         return Ok(if euroc {
             InputFormat::Euroc
         } else {
@@ -554,6 +554,11 @@ fn column_name(field: &str) -> (String, String) {
         None => (field, ""),
     };
     (name.trim().to_lowercase(), unit.to_string())
+}
+
+/// Whether a CSV header is EuRoC's (it names `p_RS_R_x`, the ground truth's position).
+fn is_euroc(names: &[String]) -> bool {
+    names.iter().any(|n| column_name(n).0 == "p_rs_r_x")
 }
 
 /// What a CSV column holds.
@@ -847,8 +852,9 @@ fn read_csv(text: &str, options: &LogOptions) -> Result<Vec<Row>, LogError> {
             "a CSV needs a first line naming its columns, comma separated: {KNOWN_COLUMNS}"
         ),
     })?;
-    let euroc = names.iter().any(|n| column_name(n).0 == "p_rs_r_x");
-    let l = layout(header_line, &names, euroc, options)?;
+    let l = layout(header_line, &names, is_euroc(&names), options)?;
+    // each column's name as the messages give it, once (not per number read)
+    let shown: Vec<String> = names.iter().map(|n| column_name(n).0).collect();
     let rows = data_lines(text, by_comma).filter(|line| line.number > header_line);
     rows.map(|line| {
         let n = line.number;
@@ -862,7 +868,7 @@ fn read_csv(text: &str, options: &LogOptions) -> Result<Vec<Row>, LogError> {
                 ),
             });
         }
-        let f = |i: usize| number(n, line.fields[i], &column_name(&names[i]).0);
+        let f = |i: usize| number(n, line.fields[i], &shown[i]);
         let v3 = |c: [usize; 3]| -> Result<Vector3<f64>, LogError> {
             Ok(Vector3::new(f(c[0])?, f(c[1])?, f(c[2])?))
         };
