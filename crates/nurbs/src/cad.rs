@@ -183,9 +183,9 @@ impl Default for CadOptions {
     }
 }
 
-/// A STEP string's contents: `'` doubled, `\` written `\\`, and anything outside printable
-/// ASCII replaced by `_` (ISO 10303-21 §6.3.3 has escapes for it; a file name needs none).
-fn step_string(text: &str) -> String {
+/// `text` in printable ASCII, anything else replaced by `_`: what both headers can hold
+/// without escapes (ISO 10303-21 §6.3.3 has escapes for the rest; a file name needs none).
+fn printable(text: &str) -> String {
     text.chars()
         .map(|c| {
             if c == ' ' || c.is_ascii_graphic() {
@@ -194,23 +194,17 @@ fn step_string(text: &str) -> String {
                 '_'
             }
         })
-        .collect::<String>()
-        .replace('\\', "\\\\")
-        .replace('\'', "''")
+        .collect()
 }
 
-/// An IGES Hollerith string, `nHtext`, of printable ASCII (others replaced by `_`).
+/// A STEP string's contents: [`printable`], `'` doubled and `\` written `\\`.
+fn step_string(text: &str) -> String {
+    printable(text).replace('\\', "\\\\").replace('\'', "''")
+}
+
+/// An IGES Hollerith string, `nHtext`, of [`printable`] text.
 fn hollerith(text: &str) -> String {
-    let text: String = text
-        .chars()
-        .map(|c| {
-            if c == ' ' || c.is_ascii_graphic() {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect();
+    let text = printable(text);
     format!("{}H{text}", text.len())
 }
 
