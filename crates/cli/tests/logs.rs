@@ -465,81 +465,30 @@ fn the_tum_benchmark_log_reads_as_it_is_written() {
     assert!(times.windows(2).all(|w| w[1] > w[0]));
 }
 
-#[test]
-fn sample_writes_npy_and_tum_and_refuses_what_they_cannot_hold() {
-    let d = scratch("npy");
-    let input = d.join("keys.tum");
+/// The keys written as TUM into `dir` and fitted by `ratmotion fit`: the motion file.
+fn fitted_keys(dir: &Path) -> std::path::PathBuf {
+    let input = dir.join("keys.tum");
     std::fs::write(&input, tum(&keys())).unwrap();
-    let motion = d.join("m.json");
-    assert!(
-        ratmotion(&["fit", p(&input), "-o", p(&motion)])
-            .status
-            .success()
-    );
-    let csv = ratmotion(&["sample", p(&motion), "--dt", "0.25", "--velocities"]);
-    let npy = ratmotion(&[
-        "sample",
-        p(&motion),
-        "--dt",
-        "0.25",
-        "--velocities",
-        "--format",
-        "npy",
-    ]);
-    assert!(
-        csv.status.success() && npy.status.success(),
-        "{}",
-        stderr(&npy)
-    );
-    let text = String::from_utf8(csv.stdout).unwrap();
-    let rows: Vec<Vec<f64>> = text
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
-    // NumPy's format 1.0: magic, version, header length; the header padded to 64 bytes
-    let bytes = npy.stdout;
-    assert_eq!(&bytes[..8], b"\x93NUMPY\x01\x00");
-    let length = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
-    assert_eq!((10 + length) % 64, 0);
-    let header = std::str::from_utf8(&bytes[10..10 + length]).unwrap();
-    assert!(
-        header.starts_with("{'descr': '<f8', 'fortran_order': False, 'shape': (13, 15), }"),
-        "{header}"
-    );
-    assert!(header.ends_with('\n'));
-    assert_eq!(rows.len(), 13);
-    let data: Vec<f64> = bytes[10 + length..]
-        .chunks_exact(8)
-        .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
-        .collect();
-    assert_eq!(data, rows.concat());
-    // the fast path (--per-segment, no velocities), with a point: the CSV's numbers bit
-    // for bit
-    let csv = ratmotion(&[
-        "sample",
-        p(&motion),
-        "--per-segment",
-        "7",
-        "--point",
-        "1,-2,0.5",
-    ]);
-    let npy = ratmotion(&[
-        "sample",
-        p(&motion),
-        "--per-segment",
-        "7",
-        "--point",
-        "1,-2,0.5",
-        "--format",
-        "npy",
-    ]);
-    assert!(
-        csv.status.success() && npy.status.success(),
-        "{}",
-        stderr(&npy)
-    );
-    let rows: Vec<f64> = String::from_utf8(csv.stdout)
+    let motion = dir.join("m.json");
+    let o = ratmotion(&["fit", p(&input), "-o", p(&motion)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    motion
+}
+
+/// `ratmotion sample MOTION ARGS` as CSV and as `--format npy`: the CSV's numbers row by
+/// row, and the `.npy`'s header dictionary and numbers, after checking its framing (NumPy's
+/// format 1.0: magic, version, the header's length, the header padded to 64 bytes and
+/// ending in a newline).
+fn csv_and_npy(motion: &Path, args: &[&str]) -> (Vec<f64>, String, Vec<f64>) {
+    let run = |extra: &[&str]| {
+        let mut all = vec!["sample", p(motion)];
+        all.extend_from_slice(args);
+        all.extend_from_slice(extra);
+        let o = ratmotion(&all);
+        assert!(o.status.success(), "{all:?}: {}", stderr(&o));
+        o.stdout
+    };
+    let rows: Vec<f64> = String::from_utf8(run(&[]))
         .unwrap()
         .lines()
         .skip(1)
@@ -549,14 +498,37 @@ fn sample_writes_npy_and_tum_and_refuses_what_they_cannot_hold() {
                 .collect::<Vec<_>>()
         })
         .collect();
-    let bytes = npy.stdout;
+    let bytes = run(&["--format", "npy"]);
+    assert_eq!(&bytes[..8], b"\x93NUMPY\x01\x00");
     let length = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
-    let header = std::str::from_utf8(&bytes[10..10 + length]).unwrap();
-    assert!(header.contains("'shape': (43, 11)"), "{header}");
+    assert_eq!((10 + length) % 64, 0);
+    let header = std::str::from_utf8(&bytes[10..10 + length])
+        .unwrap()
+        .to_string();
+    assert!(header.ends_with('\n'));
     let data: Vec<f64> = bytes[10 + length..]
         .chunks_exact(8)
         .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
         .collect();
+    (rows, header, data)
+}
+
+#[test]
+fn sample_writes_npy_and_tum_and_refuses_what_they_cannot_hold() {
+    let d = scratch("npy");
+    let motion = fitted_keys(&d);
+    // by time with velocities (the general path)
+    let (rows, header, data) = csv_and_npy(&motion, &["--dt", "0.25", "--velocities"]);
+    assert!(
+        header.starts_with("{'descr': '<f8', 'fortran_order': False, 'shape': (13, 15), }"),
+        "{header}"
+    );
+    assert_eq!(rows.len(), 13 * 15);
+    assert_eq!(data, rows);
+    // the fast path (--per-segment, no velocities), with a point: the CSV's numbers bit
+    // for bit
+    let (rows, header, data) = csv_and_npy(&motion, &["--per-segment", "7", "--point", "1,-2,0.5"]);
+    assert!(header.contains("'shape': (43, 11)"), "{header}");
     assert_eq!(data, rows);
     // TUM lines: the pose at each time, scalar last, read back as TUM
     let times = d.join("times.txt");
@@ -641,14 +613,7 @@ fn a_file_of_the_wrong_kind_is_named_with_the_command_that_takes_it() {
 #[test]
 fn exports_of_a_timed_motion_keep_its_times_and_cad_headers_their_own_name_and_date() {
     let d = scratch("timed-export");
-    let input = d.join("keys.tum");
-    std::fs::write(&input, tum(&keys())).unwrap();
-    let motion = d.join("m.json");
-    assert!(
-        ratmotion(&["fit", p(&input), "-o", p(&motion)])
-            .status
-            .success()
-    );
+    let motion = fitted_keys(&d);
     // NURBS: each junction knot at its key's time, the orientations and the map's points
     let nurbs = d.join("paths.nurbs.json");
     let o = ratmotion(&[
