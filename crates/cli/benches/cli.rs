@@ -56,42 +56,26 @@ fn end_to_end(c: &mut Criterion) {
             assert!(s.success());
         })
     });
-    // the same rows as NumPy's .npy: the fast path, bytes without text
-    g.bench_function(BenchmarkId::new("sample_npy", 100_001), |b| {
-        b.iter(|| {
-            let s = bin()
-                .args([
-                    "sample",
-                    motion.to_str().unwrap(),
-                    "--per-segment",
-                    "100",
-                    "--format",
-                    "npy",
-                ])
-                .stdout(Stdio::null())
-                .status()
-                .unwrap();
-            assert!(s.success());
-        })
-    });
-    // start-up and loading alone: one row per segment (1 001 rows)
-    g.bench_function(BenchmarkId::new("sample_npy", 1_001), |b| {
-        b.iter(|| {
-            let s = bin()
-                .args([
-                    "sample",
-                    motion.to_str().unwrap(),
-                    "--per-segment",
-                    "1",
-                    "--format",
-                    "npy",
-                ])
-                .stdout(Stdio::null())
-                .status()
-                .unwrap();
-            assert!(s.success());
-        })
-    });
+    // the same rows as NumPy's .npy (the fast path, bytes without text), and one row per
+    // segment: the start-up and the loading alone
+    for (rows, per_segment) in [(100_001, "100"), (1_001, "1")] {
+        g.bench_function(BenchmarkId::new("sample_npy", rows), |b| {
+            b.iter(|| {
+                let s = bin()
+                    .args([
+                        "sample",
+                        motion.to_str().unwrap(),
+                        "--per-segment",
+                        per_segment,
+                    ])
+                    .args(["--format", "npy"])
+                    .stdout(Stdio::null())
+                    .status()
+                    .unwrap();
+                assert!(s.success());
+            })
+        });
+    }
     g.bench_function(BenchmarkId::new("fit", 2001), |b| {
         b.iter(|| {
             let s = bin()
