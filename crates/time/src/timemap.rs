@@ -358,7 +358,7 @@ impl TimeMap {
             if mid <= lo || mid >= hi {
                 break;
             }
-            if self.pieces[l].value(mid - self.times[l]) < u {
+            if self.pieces[l].value(mid - self.pieces[l].start) < u {
                 lo = mid;
             } else {
                 hi = mid;
