@@ -173,7 +173,7 @@ def main():
     print("| keys | centre, ours | centre, SciPy CubicSpline | ratio | rotation, ours | rotation, SciPy RotationSpline | ratio |")
     print("|---|---|---|---|---|---|---|")
     for r in timed:
-        print(f"| {r['keys']} | {r['ours_centre']:.2e} | {r['scipy_centre']:.2e} | {r['scipy_centre'] / r['ours_centre']:.1f}× "
+        print(f"| {r['keys']} | {r['ours_centre']:.2e} | {r['scipy_centre']:.2e} | {r['scipy_centre'] / r['ours_centre']:.4f}× "
               f"| {r['ours_rotation']:.2e} | {r['scipy_rotation']:.2e} | {r['scipy_rotation'] / r['ours_rotation']:.1f}× |")
     if timed[0]["drake_centre"] is not None:
         from importlib.metadata import version

@@ -53,7 +53,7 @@ const SCIPY: [(usize, [f64; 4]); 4] = [
 fn recorded_log_at_least_as_accurate_as_scipy() {
     // the default fit is SciPy's spline in position, to the rational form's deviation, and
     // its rotation is RotationSpline's at the ends (K3) and a spline of its own inside:
-    // measured 0.99992 … 1.00004 of SciPy's RMS, 0.9999 … 1.0004 of its maximum
+    // measured 0.999999 … 1.000033 of SciPy's RMS, 0.99992 … 1.00037 of its maximum
     let log = tum_fr1_xyz();
     for (k, s) in SCIPY {
         let (m, e) = left_out_errors(&log, k, &FitOptions::DEFAULT);

@@ -262,11 +262,11 @@ fn centre_numerator(
     let [v0, d0, dd0] = rs.eval_with_derivatives(0.0);
     let [v1, d1, dd1] = rs.eval_with_derivatives(1.0);
     let quintic = quintic_hermite([v0, d0, dd0], [v1, d1, dd1]);
-    // b = t³(1 − t)³ and ∫₀¹ b² = 1/24024
+    // b = t³(1 − t)³ and ∫₀¹ b² = B(7, 7) = 6!·6!/13! = 1/12012
     let b: Poly<7> = Poly::new([0.0, 0.0, 0.0, 1.0, -3.0, 3.0, -1.0]);
     let residual: Poly3<10> = rs - quintic.widen();
     let overlap: Poly3<16> = Poly::product(&b, &residual);
-    let gamma = overlap.integrate_unit() * 24024.0;
+    let gamma = overlap.integrate_unit() * 12012.0;
     let mut w: Poly3<7> = quintic.widen() + b.times_vector(&gamma);
     for (wi, ri) in w.coeffs.iter_mut().zip(r.coeffs) {
         *wi += origin * ri;
@@ -376,5 +376,41 @@ mod tests {
             })
             .fold(0.0f64, f64::max);
         assert!(worst < 1e-4, "{worst}");
+    }
+
+    #[test]
+    fn the_bump_coefficient_is_the_least_squares_one() {
+        // γ makes W + γb the least-squares fit of rS (maths (K5)): the residual
+        // rS − (w − T r) is orthogonal to b, so no other γ leaves a smaller residual. Until
+        // 2026-12-17 ∫b² was taken as 1/24024 instead of 1/12012, which doubled γ
+        let q0 = *UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3).quaternion();
+        let q1 = *UnitQuaternion::from_euler_angles(0.5, -0.3, 0.9).quaternion();
+        let q: QuatPoly<4> = Poly::cubic_hermite(q0, (q1 - q0) * 1.3, q1, (q1 - q0) * 0.7);
+        let (c0, c1) = (Vector3::new(1.0, 2.0, 3.0), Vector3::new(1.5, 2.4, 2.6));
+        let (m0, m1) = (Vector3::new(0.9, 0.3, 0.0), Vector3::new(0.2, -0.4, -0.6));
+        let h = 1.0;
+        let origin = (c0 + c1) * 0.5;
+        let w = centre_numerator(c0, m0, c1, m1, h, &q);
+        let r: Poly<7> = q.norm_squared();
+        let s: Poly3<4> = Poly::cubic_hermite(c0 - origin, m0 * h, c1 - origin, m1 * h);
+        let rs: Poly3<10> = Poly::product(&r, &s);
+        let mut w_local = w;
+        for (wi, ri) in w_local.coeffs.iter_mut().zip(r.coeffs) {
+            *wi -= origin * ri;
+        }
+        let b: Poly<7> = Poly::new([0.0, 0.0, 0.0, 1.0, -3.0, 3.0, -1.0]);
+        let residual: Poly3<10> = rs - w_local.widen();
+        let overlap: Poly3<16> = Poly::product(&b, &residual);
+        let overlap = overlap.integrate_unit();
+        // what is left is the cubic p's variation times b (of r's variation times the centre's
+        // step): 3.0e-5 at most here; with the doubled γ it was 1.6e-3, and the overlap 8e-6
+        let largest = (0..=50)
+            .map(|j| residual.eval(j as f64 / 50.0).norm())
+            .fold(0.0f64, f64::max);
+        assert!(largest > 1e-5 && largest < 1e-4, "{largest}");
+        assert!(
+            overlap.norm() < 1e-9 * largest,
+            "{overlap:?} against {largest}"
+        );
     }
 }
