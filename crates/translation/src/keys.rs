@@ -61,6 +61,17 @@ pub enum TangentSource {
     Rest,
 }
 
+impl std::fmt::Display for TangentSource {
+    /// `given`, `estimated` or `rest`, as `ratmotion check` and the Python bindings name them.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::Given => "given",
+            Self::Estimated => "estimated",
+            Self::Rest => "rest",
+        })
+    }
+}
+
 /// Validated centre data: one finite centre and one tangent per position, given where the
 /// data have one, estimated from the centres elsewhere, a rest where the centre stays put.
 ///
