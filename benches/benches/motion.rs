@@ -90,6 +90,16 @@ fn evaluation(c: &mut Criterion) {
     g.bench_function(BenchmarkId::new("sample", 100_000), |b| {
         b.iter(|| m.sample_uniform_into(k, black_box(&mut out)).unwrap())
     });
+    // batch evaluation at 100 001 increasing times (a log's samples, a camera's frames): the
+    // piece search starts at the previous time's piece, two poses a step
+    let times: Vec<f64> = (0..out.len())
+        .map(|j| a + (b - a) * j as f64 / (out.len() - 1) as f64)
+        .collect();
+    g.throughput(criterion::Throughput::Elements(times.len() as u64));
+    g.bench_function(
+        BenchmarkId::new("poses_at_times_into", times.len()),
+        |bench| bench.iter(|| mt.poses_at_times_into(black_box(&times), &mut out).unwrap()),
+    );
     g.finish();
 }
 

@@ -536,3 +536,52 @@ fn timed_degenerate_motions_fit_and_keep_their_rests_in_time() {
         }
     }
 }
+
+#[test]
+fn batch_evaluation_at_times_is_at_time_to_the_bit_in_every_order_and_layout() {
+    // poses_at_times_with starts each piece search at the previous time's piece (two
+    // comparisons for increasing times); for any order it must be exactly at_time
+    for (exact, name) in [(false, "key layout"), (true, "triple layout")] {
+        let (_, keys) = timed(exact);
+        let m = if exact {
+            fitted_triples(&keys)
+        } else {
+            fitted(&keys)
+        };
+        let (a, b) = m.time_range().unwrap();
+        let n = 2001;
+        let increasing: Vec<f64> = (0..n)
+            .map(|j| a + (b - a) * f64::from(j) / f64::from(n - 1))
+            .collect();
+        // decreasing, jumping back and forth, repeated, the key times themselves, odd length
+        let mut shuffled: Vec<f64> = (0..n)
+            .map(|j| increasing[(j * 7919) as usize % n as usize])
+            .collect();
+        shuffled.extend(increasing.iter().rev().take(11));
+        shuffled.extend(keys.iter().filter_map(|p| p.time));
+        shuffled.push(b);
+        shuffled.push(a);
+        for times in [&increasing, &shuffled] {
+            let mut count = 0;
+            m.poses_at_times_with(times, |i, pose| {
+                assert_eq!(
+                    pose,
+                    m.at_time(times[i]).unwrap(),
+                    "{name}: time {}",
+                    times[i]
+                );
+                assert_eq!(i, count, "{name}: in order");
+                count += 1;
+            })
+            .unwrap();
+            assert_eq!(count, times.len(), "{name}");
+        }
+        // a bad time anywhere stops it before the first pose, naming its index
+        let mut calls = 0;
+        let e = m
+            .poses_at_times_with(&[a, b, f64::NAN, a], |_, _| calls += 1)
+            .unwrap_err();
+        assert!(matches!(e, Error::TimeOutOfRange { index: 2, .. }), "{e:?}");
+        assert_eq!(calls, 0);
+    }
+}

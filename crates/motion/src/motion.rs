@@ -486,13 +486,13 @@ impl RationalMotion {
         Ok(out)
     }
 
-    /// The poses at the times `times`, written into `out` (same length). Allocates nothing:
-    /// each pose is [`RationalMotion::at_time`]'s, whose lookup of the time is a bucket
-    /// table and two comparisons.
+    /// The poses at the times `times`, written into `out` (same length). Allocates nothing;
+    /// each pose is [`RationalMotion::at_time`]'s, to the bit
+    /// ([`RationalMotion::poses_at_times_with`]).
     ///
     /// # Errors
     /// [`Error::BufferLength`]; [`Error::TimeOutOfRange`] naming the first time (its index)
-    /// that is outside the motion's times or not a number (`out` is then written up to it);
+    /// that is outside the motion's times or not a number (`out` is then not written);
     /// [`Error::NoTime`] for a motion without times.
     pub fn poses_at_times_into(
         &self,
@@ -505,21 +505,70 @@ impl RationalMotion {
                 expected: times.len(),
             });
         }
-        let Some((a, b)) = self.time_range() else {
+        self.poses_at_times_with(times, |i, pose| out[i] = pose)
+    }
+
+    /// Calls `sink(i, pose)` with the pose at `times[i]`, for every `i` in order: the batch
+    /// evaluation that writes where the caller wants (arrays of positions and quaternions, a
+    /// file's rows) and allocates nothing. Every pose is [`RationalMotion::at_time`]'s, to
+    /// the bit. Times that increase (samples of a log, frames) are cheapest: each starts its
+    /// piece search at the previous time's piece, so the time map's lookup is two
+    /// comparisons; any order is correct.
+    ///
+    /// # Errors
+    /// [`Error::TimeOutOfRange`] naming the first time (its index) that is outside the
+    /// motion's times or not a number, before any pose is computed; [`Error::NoTime`] for a
+    /// motion without times.
+    pub fn poses_at_times_with(
+        &self,
+        times: &[f64],
+        mut sink: impl FnMut(usize, Isometry3<f64>),
+    ) -> Result<(), Error> {
+        let Some(map) = self.time_map.as_ref() else {
             return Err(Error::NoTime(
                 "the motion has no times: fit positions that each have a \"time\" to evaluate it at times".into(),
             ));
         };
-        for (index, (tau, o)) in times.iter().zip(out.iter_mut()).enumerate() {
-            if !(*tau >= a && *tau <= b) {
-                return Err(Error::TimeOutOfRange {
-                    index,
-                    time: *tau,
-                    first: a,
-                    last: b,
-                });
-            }
-            *o = self.at_time(*tau)?;
+        let (a, b) = map.range();
+        if let Some(index) = times.iter().position(|tau| !(*tau >= a && *tau <= b)) {
+            return Err(Error::TimeOutOfRange {
+                index,
+                time: times[index],
+                first: a,
+                last: b,
+            });
+        }
+        // as in `at_time`: one piece per segment in the key layout, two in the triple
+        // layout's; u − k is exact (Sterbenz) and u is within [k, k + 1] to rounding
+        let shift = u32::from(self.keys.is_none());
+        let last = self.segments.len().saturating_sub(1);
+        let Some(first_segment) = self.segments.first() else {
+            return Err(Error::NoTime("the motion has no segments".into()));
+        };
+        let segment = |l: usize| {
+            let k = (l >> shift).min(last);
+            (self.segments.get(k).unwrap_or(first_segment), k as f64)
+        };
+        // two poses a step: each pose is a chain of dependent operations (the polynomials,
+        // |q|², the division and the square root), and two independent chains side by side
+        // keep the processor busy while each waits
+        let mut hint = 0;
+        let mut pairs = times.chunks_exact(2);
+        let mut i = 0;
+        for pair in &mut pairs {
+            let (l0, u0) = map.piece_value_from(hint, pair[0]);
+            let (l1, u1) = map.piece_value_from(l0, pair[1]);
+            hint = l1;
+            let ((s0, k0), (s1, k1)) = (segment(l0), segment(l1));
+            let (p0, p1) = (s0.pose(u0 - k0), s1.pose(u1 - k1));
+            sink(i, p0);
+            sink(i + 1, p1);
+            i += 2;
+        }
+        for tau in pairs.remainder() {
+            let (l, u) = map.piece_value_from(hint, *tau);
+            let (s, k) = segment(l);
+            sink(i, s.pose(u - k));
         }
         Ok(())
     }

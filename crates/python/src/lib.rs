@@ -364,32 +364,14 @@ fn fit(
 /// threads costs more than it saves: a thread starts in ≈ 20 µs, 10⁴ poses take ≈ 400 µs).
 const PARALLEL_FROM: usize = 1 << 14;
 
-/// Applies `f` to every `x`, writing `A` numbers to `a` and `B` to `b` per entry, on the
-/// machine's threads for long inputs; the error is the first entry's that failed.
+/// Runs `run` over `xs` with its `A` and `B` outputs per entry in `a` and `b`, in chunks on the
+/// machine's threads for long inputs; the error is the earliest chunk's.
 fn evaluate<const A: usize, const B: usize>(
     xs: &[f64],
     a: &mut [f64],
     b: &mut [f64],
-    f: &(impl Fn(f64) -> Result<([f64; A], [f64; B]), Error> + Sync),
+    run: &(impl Fn(&[f64], &mut [f64], &mut [f64]) -> Result<(), Error> + Sync),
 ) -> Result<(), Error> {
-    let run = |xs: &[f64], a: &mut [f64], b: &mut [f64]| -> Result<(), Error> {
-        if B == 0 {
-            for (x, oa) in xs.iter().zip(a.chunks_exact_mut(A)) {
-                oa.copy_from_slice(&f(*x)?.0);
-            }
-            return Ok(());
-        }
-        for ((x, oa), ob) in xs
-            .iter()
-            .zip(a.chunks_exact_mut(A))
-            .zip(b.chunks_exact_mut(B))
-        {
-            let (va, vb) = f(*x)?;
-            oa.copy_from_slice(&va);
-            ob.copy_from_slice(&vb);
-        }
-        Ok(())
-    };
     let threads = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
     if xs.len() < PARALLEL_FROM || threads < 2 {
         return run(xs, a, b);
@@ -422,6 +404,20 @@ fn evaluate<const A: usize, const B: usize>(
     })
 }
 
+/// The chunk kernel of [`evaluate`] that applies `f` to each entry.
+fn per_entry<const A: usize, const B: usize>(
+    f: impl Fn(f64) -> Result<([f64; A], [f64; B]), Error> + Sync,
+) -> impl Fn(&[f64], &mut [f64], &mut [f64]) -> Result<(), Error> + Sync {
+    move |xs, a, b| {
+        for (i, x) in xs.iter().enumerate() {
+            let (va, vb) = f(*x)?;
+            a[i * A..(i + 1) * A].copy_from_slice(&va);
+            b[i * B..(i + 1) * B].copy_from_slice(&vb);
+        }
+        Ok(())
+    }
+}
+
 /// A C-contiguous float64 array of any shape from `obj` (a number, a sequence or an array;
 /// `numpy.asarray(obj, "float64", "C")`, which copies only what is not already that).
 fn float_array<'py>(
@@ -450,17 +446,6 @@ fn is_scalar(py: Python<'_>, name: &str, a: &PyReadonlyArrayDyn<'_, f64>) -> PyR
             ),
         )),
     }
-}
-
-/// An `(m, k)` array (or `(k,)` for a scalar input) from a row-major vector.
-fn shaped<'py>(py: Python<'py>, v: Vec<f64>, k: usize, scalar: bool) -> PyResult<Py<PyAny>> {
-    let a = v.into_pyarray(py);
-    let m = a.len().checked_div(k).unwrap_or(0);
-    Ok(if scalar {
-        a.into_any().unbind()
-    } else {
-        a.reshape([m, k])?.into_any().unbind()
-    })
 }
 
 /// A serde value as Python objects (dicts, lists, floats, ints, strings, None).
@@ -520,15 +505,16 @@ struct Motion {
 }
 
 impl Motion {
-    /// `f` at every entry of `x` (times when `timed`, else parameters), as an `(m, A)` and
-    /// an `(m, B)` array. The entries are read in place (one conversion to contiguous
-    /// float64 at most) and the GIL is released while they are evaluated.
+    /// `run` over the entries of `x` (times when `timed`, else parameters) with an `(m, A)`
+    /// and an `(m, B)` output array (`(A,)` and `(B,)` for a number). The entries are read in
+    /// place (one conversion to contiguous float64 at most), the outputs are NumPy's own
+    /// uninitialised arrays written once, and the GIL is released while they are computed.
     fn batch<const A: usize, const B: usize>(
         &self,
         py: Python<'_>,
         x: &Bound<'_, PyAny>,
         timed: bool,
-        f: &(impl Fn(&RationalMotion, f64) -> Result<([f64; A], [f64; B]), Error> + Sync),
+        run: &(impl Fn(&[f64], &mut [f64], &mut [f64]) -> Result<(), Error> + Sync),
     ) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
         let name = if timed { "times" } else { "u" };
         let array = float_array(py, name, x)?;
@@ -538,18 +524,41 @@ impl Motion {
             .as_slice()
             .map_err(|e| input_error(py, format!("{name}: {e}")))?;
         let m = &self.inner;
-        let (a, b) = py
-            .detach(|| {
-                if timed {
-                    times_within(m, xs)?;
-                }
-                let mut a = vec![0.0; xs.len() * A];
-                let mut b = vec![0.0; xs.len() * B];
-                evaluate(xs, &mut a, &mut b, &|x| f(m, x)).map(|()| (a, b))
-            })
-            .map_err(|e| library_error(py, &e, Kind::Evaluate))?;
-        Ok((shaped(py, a, A, scalar)?, shaped(py, b, B, scalar)?))
+        if timed {
+            times_within(m, xs).map_err(|e| library_error(py, &e, Kind::Evaluate))?;
+        }
+        let (a, b) = (
+            empty(py, xs.len(), A, scalar)?,
+            empty(py, xs.len(), B, scalar)?,
+        );
+        {
+            let (mut aw, mut bw) = (a.readwrite(), b.readwrite());
+            let as_ = aw
+                .as_slice_mut()
+                .map_err(|e| input_error(py, e.to_string()))?;
+            let bs = bw
+                .as_slice_mut()
+                .map_err(|e| input_error(py, e.to_string()))?;
+            py.detach(|| evaluate::<A, B>(xs, as_, bs, run))
+                .map_err(|e| library_error(py, &e, Kind::Evaluate))?;
+        }
+        Ok((a.into_any().unbind(), b.into_any().unbind()))
     }
+}
+
+/// An uninitialised float64 array of `m` rows of `k` (or `k` numbers for a scalar input):
+/// `numpy.empty`, which every caller then writes in full.
+fn empty<'py>(
+    py: Python<'py>,
+    m: usize,
+    k: usize,
+    scalar: bool,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let numpy = py.import("numpy")?;
+    let shape: Vec<usize> = if scalar { vec![k] } else { vec![m, k] };
+    Ok(numpy
+        .call_method1("empty", (shape, "float64"))?
+        .cast_into::<PyArrayDyn<f64>>()?)
 }
 
 /// Refuses a time outside the motion's times (or any time on a motion without times),
@@ -590,10 +599,13 @@ impl Motion {
         t: &Bound<'_, PyAny>,
         scalar_first: bool,
     ) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
-        self.batch::<3, 4>(py, t, true, &|m, tau| {
-            let p = m.at_time(tau)?;
-            let c = p.translation.vector;
-            Ok(([c.x, c.y, c.z], quaternion_out(&p.rotation, scalar_first)))
+        let m = &self.inner;
+        // the library's batch evaluation, writing each pose into the two arrays
+        self.batch::<3, 4>(py, t, true, &|ts, a, b| {
+            m.poses_at_times_with(ts, |i, pose| {
+                a[3 * i..3 * i + 3].copy_from_slice(pose.translation.vector.as_slice());
+                b[4 * i..4 * i + 4].copy_from_slice(&quaternion_out(&pose.rotation, scalar_first));
+            })
         })
     }
 
@@ -617,21 +629,33 @@ impl Motion {
         u: &Bound<'_, PyAny>,
         scalar_first: bool,
     ) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
-        self.batch::<3, 4>(py, u, false, &|m, u| {
-            let p = m.pose(u)?;
-            let c = p.translation.vector;
-            Ok(([c.x, c.y, c.z], quaternion_out(&p.rotation, scalar_first)))
-        })
+        let m = &self.inner;
+        self.batch::<3, 4>(
+            py,
+            u,
+            false,
+            &per_entry(|u| {
+                let p = m.pose(u)?;
+                let c = p.translation.vector;
+                Ok(([c.x, c.y, c.z], quaternion_out(&p.rotation, scalar_first)))
+            }),
+        )
     }
 
     /// The centre's linear velocity (m, 3) and the fixed-frame angular velocity (m, 3) at the
     /// times `t`, per time unit.
     fn velocities(&self, py: Python<'_>, t: &Bound<'_, PyAny>) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
-        self.batch::<3, 3>(py, t, true, &|m, tau| {
-            let s = m.state_at_time(tau)?;
-            let (v, w) = (s.linear_velocity, s.angular_velocity);
-            Ok(([v.x, v.y, v.z], [w.x, w.y, w.z]))
-        })
+        let m = &self.inner;
+        self.batch::<3, 3>(
+            py,
+            t,
+            true,
+            &per_entry(|tau| {
+                let s = m.state_at_time(tau)?;
+                let (v, w) = (s.linear_velocity, s.angular_velocity);
+                Ok(([v.x, v.y, v.z], [w.x, w.y, w.z]))
+            }),
+        )
     }
 
     /// The linear and angular velocity at the parameters `u`, per unit of u.
@@ -640,11 +664,17 @@ impl Motion {
         py: Python<'_>,
         u: &Bound<'_, PyAny>,
     ) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
-        self.batch::<3, 3>(py, u, false, &|m, u| {
-            let s = m.state(u)?;
-            let (v, w) = (s.linear_velocity, s.angular_velocity);
-            Ok(([v.x, v.y, v.z], [w.x, w.y, w.z]))
-        })
+        let m = &self.inner;
+        self.batch::<3, 3>(
+            py,
+            u,
+            false,
+            &per_entry(|u| {
+                let s = m.state(u)?;
+                let (v, w) = (s.linear_velocity, s.angular_velocity);
+                Ok(([v.x, v.y, v.z], [w.x, w.y, w.z]))
+            }),
+        )
     }
 
     /// Where the body point `body_point` (body coordinates) is at the times `t`: (m, 3).
@@ -655,9 +685,11 @@ impl Motion {
         body_point: [f64; 3],
     ) -> PyResult<Py<PyAny>> {
         let p = Point3::from(body_point);
-        let (a, _) = self.batch::<3, 0>(py, t, true, &|m, tau| {
-            let x = m.at_time(tau)? * p;
-            Ok(([x.x, x.y, x.z], []))
+        let m = &self.inner;
+        let (a, _) = self.batch::<3, 0>(py, t, true, &|ts, a, _| {
+            m.poses_at_times_with(ts, |i, pose| {
+                a[3 * i..3 * i + 3].copy_from_slice((pose * p).coords.as_slice());
+            })
         })?;
         Ok(a)
     }
@@ -670,10 +702,16 @@ impl Motion {
         body_point: [f64; 3],
     ) -> PyResult<Py<PyAny>> {
         let p = Point3::from(body_point);
-        let (a, _) = self.batch::<3, 0>(py, u, false, &|m, u| {
-            let x = m.point(u, p)?;
-            Ok(([x.x, x.y, x.z], []))
-        })?;
+        let m = &self.inner;
+        let (a, _) = self.batch::<3, 0>(
+            py,
+            u,
+            false,
+            &per_entry(|u| {
+                let x = m.point(u, p)?;
+                Ok(([x.x, x.y, x.z], []))
+            }),
+        )?;
         Ok(a)
     }
 

@@ -379,6 +379,19 @@ impl TimeMap {
         (l, self.pieces[l].raw(d))
     }
 
+    /// [`TimeMap::piece_value`] starting from the piece `hint`, for times that mostly
+    /// increase (a batch of sample times): two comparisons when `tau` lies on that piece
+    /// ($\tau_\ell < \tau \le \tau_{\ell+1}$, the convention of the lookup), the lookup
+    /// otherwise. The same piece and value as [`TimeMap::piece_value`] for every `hint`.
+    #[inline]
+    pub fn piece_value_from(&self, hint: usize, tau: f64) -> (usize, f64) {
+        let l = match (self.times.get(hint), self.times.get(hint + 1)) {
+            (Some(a), Some(b)) if *a < tau && tau <= *b => hint,
+            _ => self.lookup.find(&self.times, tau),
+        };
+        (l, self.pieces[l].raw(tau - self.pieces[l].start))
+    }
+
     /// `tau` limited to the range.
     #[inline]
     fn clamped(&self, tau: f64) -> f64 {
@@ -593,6 +606,37 @@ impl Lookup {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn piece_value_from_any_hint_is_piece_value() {
+        // clustered and even times, both forms: the hint changes the search, never the result
+        for times in [
+            vec![0.0, 0.4, 1.0, 2.5, 2.6],
+            vec![0.0, 1e-6, 2e-6, 1.0, 3.0],
+        ] {
+            for form in [Form::Cubic, Form::QuinticSpans] {
+                let n = times.len();
+                let values: Vec<f64> = (0..n).map(|i| i as f64).collect();
+                let map =
+                    TimeMap::monotone(times.clone(), values, &[1.0; 5], &[None; 5], form).unwrap();
+                let (a, b) = map.range();
+                for j in 0..=400 {
+                    let tau = a + (b - a) * j as f64 / 400.0;
+                    let at = [tau, times[j % n]];
+                    for tau in at {
+                        let expected = map.piece_value(tau);
+                        for hint in 0..n + 2 {
+                            assert_eq!(
+                                map.piece_value_from(hint, tau),
+                                expected,
+                                "{tau} from {hint}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn time_of_inverts_the_map_exactly_at_the_points_and_to_rounding_between() {
