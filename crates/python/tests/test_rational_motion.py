@@ -397,3 +397,17 @@ def test_motion_files_and_exports_fail_with_their_own_errors(tmp_path):
 def test_every_error_is_a_value_error_with_its_place():
     for cls in (rm.InputError, rm.FitError, rm.EvaluationError, rm.MotionFileError, rm.ExportError):
         assert issubclass(cls, rm.RationalMotionError) and issubclass(cls, ValueError)
+
+
+def test_the_readme_python_blocks_run_as_written(tmp_path, monkeypatch):
+    pytest.importorskip("scipy", reason="the README's example uses SciPy's Rotation: pip install scipy")
+    text = (ROOT / "README.md").read_text()
+    blocks = text.split("```python\n")[1:]
+    assert blocks, "the README has a Python example"
+    monkeypatch.chdir(tmp_path)
+    for block in blocks:
+        code = block.split("```", 1)[0]
+        exec(compile(code, "README.md", "exec"), {})
+    assert (tmp_path / "motion.json").exists() and (tmp_path / "tip.step").exists()
+    back = rm.Motion.load(tmp_path / "motion.json")
+    assert back.segments == 8 and back.time_range == (0.0, 4.0)
