@@ -546,6 +546,43 @@ impl Motion {
     }
 }
 
+/// `points` (a body point's places) if every coordinate is finite; else the
+/// [`EvaluationError`] naming the first entry where it is not (a point so far from the body's
+/// origin that its coordinates overflow).
+fn finite_points(
+    py: Python<'_>,
+    points: Py<PyAny>,
+    body_point: [f64; 3],
+    what: &str,
+    at: &Bound<'_, PyAny>,
+) -> PyResult<Py<PyAny>> {
+    let array = points.bind(py).cast::<PyArrayDyn<f64>>()?.readonly();
+    let values = array
+        .as_slice()
+        .map_err(|e| input_error(py, e.to_string()))?;
+    match values.iter().position(|x| !x.is_finite()) {
+        None => Ok(points),
+        Some(j) => {
+            let index = j / 3;
+            let value = float_array(py, what, at)?
+                .readonly()
+                .as_slice()
+                .ok()
+                .and_then(|s| s.get(index).copied())
+                .unwrap_or(f64::NAN);
+            let message = format!(
+                "body point {body_point:?} at {what} {value} (entry {index}) is too far out: its place is not finite (the coordinates overflow); give a point within about 1e150 of the body's origin"
+            );
+            Err(raise(
+                py,
+                EvaluationError::new_err(message.clone()),
+                &message,
+                Some(index),
+            ))
+        }
+    }
+}
+
 /// An uninitialised float64 array of `m` rows of `k` (or `k` numbers for a scalar input):
 /// `numpy.empty`, which every caller then writes in full.
 fn empty<'py>(
@@ -691,7 +728,7 @@ impl Motion {
                 a[3 * i..3 * i + 3].copy_from_slice((pose * p).coords.as_slice());
             })
         })?;
-        Ok(a)
+        finite_points(py, a, body_point, "time", t)
     }
 
     /// The body point's place at the parameters `u`: (m, 3).
@@ -712,7 +749,7 @@ impl Motion {
                 Ok(([x.x, x.y, x.z], []))
             }),
         )?;
-        Ok(a)
+        finite_points(py, a, body_point, "u", u)
     }
 
     /// The first and last key time, or None for a motion without times.
@@ -906,7 +943,8 @@ impl Motion {
         let mut out = Vec::new();
         py.detach(|| write_export_with(m, &pts, format, &options, &mut out))
             .map_err(|e| {
-                let message = e.to_string();
+                // the CLI's words name its flag; here the point is an argument
+                let message = e.to_string().replacen("--point ", "body point ", 1);
                 raise(py, ExportError::new_err(message.clone()), &message, None)
             })?;
         write_atomically(&path, &out).map_err(|e| io_error(py, "write", &path, &e))

@@ -384,6 +384,12 @@ def test_motion_files_and_exports_fail_with_their_own_errors(tmp_path):
     before = (tmp_path / "keep.json").read_text()
     with pytest.raises(rm.MotionFileError, match="cannot write"):
         m.save(tmp_path / "no-such-dir" / "m.json")
+    with pytest.raises(rm.ExportError, match=r"body point \[1\.7e\+?308.*too far out"):
+        m.export(tmp_path / "far.step", [[1.7e308, 1.7e308, 1.7e308]])
+    assert not (tmp_path / "far.step").exists()
+    with pytest.raises(rm.EvaluationError, match="too far out") as e:
+        m.point(t, [1.7e308, -1.7e308, 1.7e308])
+    assert e.value.index == 1
     with pytest.raises(rm.InputError, match=r"points\[1\]"):
         m.export(tmp_path / "bad.step", [[0, 0, 0], [np.inf, 0, 0]])
     assert not (tmp_path / "bad.step").exists()
