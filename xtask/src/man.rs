@@ -17,7 +17,10 @@ pub(crate) fn run(args: &[String]) -> Result<(), String> {
         }
     };
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let command = rational_motion_cli::command();
+    let mut command = rational_motion_cli::command();
+    // builds the definition as parsing does, which copies the global flags (-q/--quiet)
+    // into every command, so that each command's page lists them as its --help does
+    command.build();
     // ratmotion.1, and a page per command as git has them (ratmotion-fit.1, …), each from
     // the same definition as its --help
     let mut pages = vec![("ratmotion".to_string(), command.clone())];

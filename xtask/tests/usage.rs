@@ -56,6 +56,10 @@ fn man_writes_the_pages_and_completions_from_the_cli_definition() {
         "{fit}"
     );
     assert!(read("ratmotion-sample.1").contains("arc\\-length"));
+    // the global flags on every command's page, as on its --help
+    for page in ["ratmotion-fit.1", "ratmotion-sample.1", "ratmotion-check.1"] {
+        assert!(read(page).contains("\\-\\-quiet"), "{page}");
+    }
     // completions that know the commands and their options
     let bash = read("ratmotion.bash");
     assert!(

@@ -27,7 +27,9 @@
 //! frame `wx,wy,wz`, the centre's velocity per time unit `vx,vy,vz` and its tangent per unit
 //! of parameter `dx,dy,dz`. The columns `u` and `s` of `ratmotion sample` are read over, so a
 //! sampled CSV fits again, and so is a first column without a name (the index pandas'
-//! `to_csv` writes); any other name is refused, naming the ones known.
+//! `to_csv` writes) and a last one (a comma ending every line); any other name is refused,
+//! naming the ones known, and a column without a name between others is refused by its
+//! number.
 //!
 //! Times must increase: a repeated time (a recorder writing one frame twice is common) is
 //! an error naming both lines, or, with [`LogOptions::drop_repeated_times`], the later line
@@ -345,11 +347,12 @@ fn csv_header(text: &str) -> Option<(usize, Vec<String>)> {
         }
         let body = line.strip_prefix('#').unwrap_or(line);
         let fields = by_comma(body);
-        // names, not numbers; the first may be empty (the unnamed index column pandas'
-        // `to_csv` writes), and the others name at least one letter
+        // names, not numbers: at least four that name a letter, and empty ones (the unnamed
+        // index column pandas' `to_csv` writes first, a trailing comma last, a gap between),
+        // which `layout` reads over or refuses by position
         let names = |f: &&str| !is_number(f) && f.chars().any(char::is_alphabetic);
-        let (first, rest) = fields.split_first()?;
-        if fields.len() >= 4 && (first.is_empty() || names(first)) && rest.iter().all(names) {
+        let named = fields.iter().filter(|f| names(f)).count();
+        if named >= 4 && fields.iter().all(|f| f.is_empty() || names(f)) {
             return Some((i + 1, fields.iter().map(|f| (*f).to_string()).collect()));
         }
         if !line.starts_with('#') {
@@ -726,6 +729,18 @@ fn layout(
         // pandas' index column: unnamed when written, `Unnamed: 0` once read and written again
         if i == 0 && (name.is_empty() || name == "unnamed: 0") {
             continue;
+        }
+        // a trailing comma: the rows end with an empty field too
+        if i + 1 == names.len() && name.is_empty() {
+            continue;
+        }
+        if name.is_empty() {
+            return Err(header(format!(
+                "column {} has no name (between {:?} and {:?}): name it, or remove the column",
+                i + 1,
+                names[i - 1],
+                names[i + 1]
+            )));
         }
         let c = column(&name, euroc).ok_or_else(|| {
             header(format!(

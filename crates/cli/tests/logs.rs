@@ -379,12 +379,41 @@ fn a_csv_written_by_pandas_reads_with_its_index_column() {
         let log = read_log(&text, &LogOptions::DEFAULT).unwrap();
         assert!(distance(&keys(), &log.positions) < 1e-15, "{index:?}");
     }
-    // an unnamed column elsewhere is refused
-    let e = read_log(
-        "time,,x,y,z,qw,qx,qy,qz\n0,0,0,0,0,1,0,0,0\n",
-        &LogOptions::DEFAULT,
+    // an unnamed column between named ones is refused, naming it and its neighbours
+    let text = "time,,x,y,z,qw,qx,qy,qz\n0,0,0,0,0,1,0,0,0\n";
+    assert_eq!(recognise(text).unwrap(), InputFormat::Csv);
+    let e = read_log(text, &LogOptions::DEFAULT)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("column 2 has no name (between \"time\" and \"x\")"),
+        "{e}"
     );
-    assert!(e.is_err());
+}
+
+#[test]
+fn a_csv_with_trailing_commas_reads_as_without() {
+    // spreadsheets and hand-written loggers end every line with a comma
+    let mut text = "time,x,y,z,qw,qx,qy,qz,\n".to_string();
+    for (t, c, q) in keys() {
+        text += &format!(
+            "{t:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},\n",
+            c.x, c.y, c.z, q.w, q.i, q.j, q.k
+        );
+    }
+    assert_eq!(recognise(&text).unwrap(), InputFormat::Csv);
+    let log = read_log(&text, &LogOptions::DEFAULT).unwrap();
+    assert!(distance(&keys(), &log.positions) < 1e-15);
+    // a row without its trailing comma has one field fewer than the header: named
+    // (the row of t = 0.4, line 3, is followed by t = 1.0's)
+    let short = text.replacen(",\n1.0,", "\n1.0,", 1);
+    let e = read_log(&short, &LogOptions::DEFAULT)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("line 3: 8 fields where the header names 9"),
+        "{e}"
+    );
 }
 
 #[test]
