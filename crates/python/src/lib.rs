@@ -392,10 +392,14 @@ fn evaluate<const A: usize, const B: usize>(
             .zip(bs)
             .map(|((xs, a), b)| s.spawn(move || run(xs, a, b)))
             .collect();
-        // joined in order, so the first error reported is the earliest chunk's
+        // joined in order, so the first error reported is the earliest chunk's; a worker's
+        // panic (a bug: nothing there indexes out of bounds) goes on as this thread's, which
+        // PyO3 raises as PanicException, never as arrays left partly unwritten
         let mut result = Ok(());
         for h in handles {
-            let r = h.join().unwrap_or(Ok(()));
+            let r = h
+                .join()
+                .unwrap_or_else(|payload| std::panic::resume_unwind(payload));
             if result.is_ok() {
                 result = r;
             }
