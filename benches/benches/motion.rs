@@ -60,6 +60,19 @@ fn fits(c: &mut Criterion) {
         });
     }
     g.finish();
+    // the cost per key of the same random walk from 10³ to 10⁶ keys (throughput in keys):
+    // the key layout is linear in the keys (tridiagonal splines, one pass per segment), so
+    // the time per key should stay flat; the data are built outside the timing
+    let mut g = c.benchmark_group("motion/fit_pose_only_walk_per_key");
+    g.sample_size(10);
+    for keys in [1_000, 10_000, 100_000, 1_000_000] {
+        let walk = HermiteData::new(&random_walk(keys, 0)).unwrap();
+        g.throughput(criterion::Throughput::Elements(keys as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(keys), &walk, |b, d| {
+            single_threaded(|| b.iter(|| fit(black_box(d), &FitOptions::DEFAULT).unwrap()))
+        });
+    }
+    g.finish();
 }
 
 fn evaluation(c: &mut Criterion) {
