@@ -360,6 +360,127 @@ fn fit(
     Ok(Motion { inner: motion })
 }
 
+/// Reads a recorded log as `ratmotion fit` does (the Python layer's `read_log` documents it):
+/// a dict of arrays.
+#[pyfunction]
+#[pyo3(signature = (path, input_format="auto", times=None, dt=None, euler=None,
+    degrees=false, drop_repeated_times=false))]
+#[allow(clippy::too_many_arguments)]
+fn read_log(
+    py: Python<'_>,
+    path: PathBuf,
+    input_format: &str,
+    times: Option<Vec<f64>>,
+    dt: Option<f64>,
+    euler: Option<&str>,
+    degrees: bool,
+    drop_repeated_times: bool,
+) -> PyResult<Py<PyAny>> {
+    use rational_motion_cli::logs::{self, EulerSequence, InputFormat, LogOptions};
+    let mut options = LogOptions::DEFAULT.with_drop_repeated_times(drop_repeated_times);
+    let formats = [
+        InputFormat::Json,
+        InputFormat::Csv,
+        InputFormat::Tum,
+        InputFormat::Kitti,
+        InputFormat::Euroc,
+    ];
+    if input_format != "auto" {
+        let Some(format) = formats.into_iter().find(|f| f.name() == input_format) else {
+            return Err(input_error(
+                py,
+                format!(
+                    "input_format={input_format:?}: give \"auto\", \"json\", \"csv\", \"tum\", \"kitti\" or \"euroc\""
+                ),
+            ));
+        };
+        options = options.with_format(format);
+    }
+    if let Some(seq) = euler {
+        let sequence = EulerSequence::parse(seq)
+            .map_err(|e| input_error(py, e.replacen("--euler", "euler=", 1)))?;
+        options = options.with_euler(sequence, degrees);
+    }
+    match (times, dt) {
+        (Some(_), Some(_)) => {
+            return Err(input_error(py, "give times or dt, not both".into()));
+        }
+        (Some(t), None) => options = options.with_times(t),
+        (None, Some(step)) => options = options.with_time_step(step),
+        (None, None) => {}
+    }
+    let text = std::fs::read_to_string(&path).map_err(|e| io_error(py, "read", &path, &e))?;
+    let log = py.detach(|| logs::read_log(&text, &options)).map_err(|e| {
+        let message = format!("{}: {e}", path.display());
+        raise(py, InputError::new_err(message.clone()), &message, None)
+    })?;
+    let n = log.positions.len();
+    let mut centres = Vec::with_capacity(3 * n);
+    let mut quats = Vec::with_capacity(4 * n);
+    let mut stamps = Vec::with_capacity(n);
+    let (mut omega, mut velocity, mut tangent) = (
+        vec![f64::NAN; 3 * n],
+        vec![f64::NAN; 3 * n],
+        vec![f64::NAN; 3 * n],
+    );
+    let (mut any_omega, mut any_velocity, mut any_tangent) = (false, false, false);
+    for (i, p) in log.positions.iter().enumerate() {
+        centres.extend_from_slice(p.center.as_slice());
+        let q = p.rotation;
+        // scalar last, as SciPy's as_quat() and the rest of this package
+        quats.extend_from_slice(&[q.i, q.j, q.k, q.w]);
+        stamps.push(p.time.unwrap_or(f64::NAN));
+        let w = p.velocity.map(|v| match v {
+            rational_motion::Velocity::Fixed(w) => w,
+            rational_motion::Velocity::Body(w) => rational_motion::quat::angular_velocity_fixed(
+                &q,
+                &rational_motion::quat::velocity_from_body(
+                    &nalgebra::UnitQuaternion::from_quaternion(q),
+                    &w,
+                ),
+            ),
+            rational_motion::Velocity::Quaternion(u) => {
+                rational_motion::quat::angular_velocity_fixed(&q, &u)
+            }
+        });
+        for (slot, value, any) in [
+            (&mut omega, w, &mut any_omega),
+            (&mut velocity, p.linear_velocity, &mut any_velocity),
+            (&mut tangent, p.tangent, &mut any_tangent),
+        ] {
+            if let Some(v) = value {
+                slot[3 * i..3 * i + 3].copy_from_slice(v.as_slice());
+                *any = true;
+            }
+        }
+    }
+    let rows = |v: Vec<f64>, k: usize| -> PyResult<Py<PyAny>> {
+        Ok(v.into_pyarray(py).reshape([n, k])?.into_any().unbind())
+    };
+    let d = PyDict::new(py);
+    let timed = log.positions.iter().all(|p| p.time.is_some()) && n > 0;
+    d.set_item(
+        "times",
+        if timed {
+            stamps.into_pyarray(py).into_any().unbind()
+        } else {
+            py.None()
+        },
+    )?;
+    d.set_item("positions", rows(centres, 3)?)?;
+    d.set_item("quaternions", rows(quats, 4)?)?;
+    for (name, v, any) in [
+        ("angular_velocities", omega, any_omega),
+        ("linear_velocities", velocity, any_velocity),
+        ("tangents", tangent, any_tangent),
+    ] {
+        d.set_item(name, if any { rows(v, 3)? } else { py.None() })?;
+    }
+    d.set_item("format", log.format.name())?;
+    d.set_item("dropped_repeats", log.dropped_repeats)?;
+    Ok(d.into_any().unbind())
+}
+
 /// Evaluations at or above this many entries run on several threads (below it, starting
 /// threads costs more than it saves: a thread starts in ≈ 20 µs, 10⁴ poses take ≈ 400 µs).
 const PARALLEL_FROM: usize = 1 << 14;
@@ -992,6 +1113,7 @@ fn write_time() -> u64 {
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_function(wrap_pyfunction!(fit, m)?)?;
+    m.add_function(wrap_pyfunction!(read_log, m)?)?;
     m.add_class::<Motion>()?;
     m.add("RationalMotionError", py.get_type::<RationalMotionError>())?;
     m.add("InputError", py.get_type::<InputError>())?;

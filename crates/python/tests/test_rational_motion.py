@@ -411,9 +411,37 @@ def test_the_readme_python_blocks_run_as_written(tmp_path, monkeypatch):
     blocks = text.split("```python\n")[1:]
     assert blocks, "the README has a Python example"
     monkeypatch.chdir(tmp_path)
+    (tmp_path / "tests" / "data").mkdir(parents=True)
+    log = "tum-fr1-xyz-groundtruth.txt"
+    (tmp_path / "tests" / "data" / log).write_bytes((ROOT / "tests" / "data" / log).read_bytes())
     for block in blocks:
         code = block.split("```", 1)[0]
         exec(compile(code, "README.md", "exec"), {})
     assert (tmp_path / "motion.json").exists() and (tmp_path / "tip.step").exists()
     back = rm.Motion.load(tmp_path / "motion.json")
     assert back.segments == 8 and back.time_range == (0.0, 4.0)
+
+
+def test_read_log_reads_the_repository_log_as_the_cli_does(tmp_path):
+    exe = ratmotion()
+    path = ROOT / "tests" / "data" / "tum-fr1-xyz-groundtruth.txt"
+    log = rm.read_log(path)
+    assert log["format"] == "tum" and log["positions"].shape == (3000, 3)
+    assert log["angular_velocities"] is None and log["dropped_repeats"] == 0
+    ours = rm.fit(log["positions"], log["quaternions"], times=log["times"], scalar_first=False)
+    assert ours.warnings == [] and ours.check()["ok"]
+    subprocess.run([exe, "-q", "fit", str(path), "-o", str(tmp_path / "m.json")], check=True)
+    cli = rm.Motion.load(tmp_path / "m.json")
+    tt = np.linspace(*ours.time_range, 5001)
+    assert np.max(np.abs(cli(tt)[0] - ours(tt)[0])) <= 1e-12
+    assert np.max(np.abs(cli(tt)[1] - ours(tt)[1])) <= 1e-12
+    # eight numbers a line without a header: the order cannot be told, and the message says so
+    (tmp_path / "plain.txt").write_text("0 0 0 0 0 0 0 1\n1 1 0 0 0 0 0 1\n")
+    with pytest.raises(rm.InputError, match="quaternion's order cannot be told"):
+        rm.read_log(tmp_path / "plain.txt")
+    log = rm.read_log(tmp_path / "plain.txt", "tum")
+    assert log["times"].tolist() == [0.0, 1.0]
+    with pytest.raises(rm.InputError, match="input_format="):
+        rm.read_log(path, "bvh")
+    with pytest.raises(rm.MotionFileError, match="cannot read"):
+        rm.read_log(tmp_path / "missing.txt")

@@ -43,6 +43,7 @@ __version__: str = _native.__version__
 
 __all__ = [
     "fit",
+    "read_log",
     "Motion",
     "RationalMotionError",
     "InputError",
@@ -221,6 +222,80 @@ def fit(
         strict=strict,
     )
     return Motion._wrap(native)
+
+
+def read_log(
+    path: PathLike,
+    input_format: str = "auto",
+    *,
+    times: Optional[ArrayLike] = None,
+    dt: Optional[float] = None,
+    euler: Optional[str] = None,
+    degrees: bool = False,
+    drop_repeated_times: bool = False,
+) -> dict:
+    r"""Read a recorded log as ``ratmotion fit`` reads it: TUM, KITTI, EuRoC, a CSV with a
+    header naming its columns, or a positions JSON file.
+
+    Parameters
+    ----------
+    path : str or path-like
+    input_format : {"auto", "tum", "kitti", "euroc", "csv", "json"}
+        "auto" recognises the format only where the content says it (a header, TUM's header
+        comment, twelve numbers a line); eight numbers a line without a header is refused,
+        since the two quaternion orders cannot be told apart.
+    times : array_like, optional
+        One time per pose, for a log without times (KITTI's ``times.txt``).
+    dt : float, optional
+        A time step instead: the poses at 0, dt, 2 dt, ...
+    euler : str, optional
+        The convention of a CSV's ``e1,e2,e3`` columns, as SciPy names it ("xyz", "ZYX").
+    degrees : bool
+        Euler angles in degrees.
+    drop_repeated_times : bool
+        Keep the first of poses with the same time (else a repeated time is an error naming
+        both lines).
+
+    Returns
+    -------
+    dict
+        ``times`` (n,) or None, ``positions`` (n, 3), ``quaternions`` (n, 4) scalar last as
+        read, ``angular_velocities``, ``linear_velocities``, ``tangents`` ((n, 3) with NaN rows
+        where a pose has none, or None), ``format`` and ``dropped_repeats``: what ``fit``
+        takes, ``rm.fit(log["positions"], log["quaternions"], times=log["times"],
+        scalar_first=False)``.
+
+    Raises
+    ------
+    InputError
+        A log that does not read, with the line and what to do.
+    MotionFileError
+        A file that cannot be read.
+
+    Examples
+    --------
+    >>> import os, tempfile, rational_motion as rm
+    >>> path = os.path.join(tempfile.mkdtemp(), "groundtruth.txt")
+    >>> with open(path, "w") as f:
+    ...     _ = f.write("# timestamp tx ty tz qx qy qz qw\n"
+    ...                 "0.0 0 0 0 0 0 0 1\n0.5 1 0 0 0 0 0.2474 0.9689\n1.0 2 1 0 0 0 0.4794 0.8776\n")
+    >>> log = rm.read_log(path)
+    >>> log["format"], log["positions"].shape, log["times"].tolist()
+    ('tum', (3, 3), [0.0, 0.5, 1.0])
+    >>> m = rm.fit(log["positions"], log["quaternions"], times=log["times"], scalar_first=False)
+    >>> m.segments
+    2
+    """
+    t = None if times is None else [float(x) for x in _float_array("times", times, (None,))]
+    return _native.read_log(
+        os.fspath(path),
+        input_format,
+        times=t,
+        dt=None if dt is None else float(dt),
+        euler=euler,
+        degrees=degrees,
+        drop_repeated_times=drop_repeated_times,
+    )
 
 
 def _rotation(quaternions_xyzw: np.ndarray) -> Any:

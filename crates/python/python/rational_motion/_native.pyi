@@ -39,6 +39,16 @@ def fit(
     strict: bool = False,
 ) -> Motion: ...
 
+def read_log(
+    path: str,
+    input_format: str = "auto",
+    times: Optional[Sequence[float]] = None,
+    dt: Optional[float] = None,
+    euler: Optional[str] = None,
+    degrees: bool = False,
+    drop_repeated_times: bool = False,
+) -> dict: ...
+
 class Motion:
     def at_times(
         self, t: Any, *, scalar_first: bool = False
