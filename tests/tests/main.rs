@@ -4,6 +4,7 @@
 //! with a filter: `cargo test -p rational-motion-tests --test integration real_logs::`.
 
 mod allocations;
+mod approximation;
 mod bad_input;
 mod coverage;
 mod defaults;

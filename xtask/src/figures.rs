@@ -11,11 +11,12 @@ use std::process::Command;
 const DIR: &str = "docs/figures";
 
 /// The files this task writes, relative to `docs/figures`.
-const FILES: [&str; 4] = [
+const FILES: [&str; 5] = [
     "spec-example.svg",
     "five-positions.motion.json",
     "five-positions-coupled.svg",
     "convergence.svg",
+    "approximation.svg",
 ];
 
 /// The variable naming a `ratmotion` binary to draw with instead of `cargo run`'s: `.ci/run`
@@ -91,6 +92,19 @@ fn draw(root: &Path, out: &Path) -> Result<Vec<Series>, String> {
     let series = study();
     std::fs::write(out.join("convergence.svg"), convergence_svg(&series))
         .map_err(|e| format!("writing convergence.svg: {e}"))?;
+    // 4. the approximation's keys against SciPy's uniform stride, from the table that
+    //    `benches/compare/approximate.py --write` measured (SciPy's side needs Python)
+    let table = root.join(DIR).join("approximation.json");
+    let text = std::fs::read_to_string(&table).map_err(|e| {
+        format!(
+            "{}: {e} (benches/compare/approximate.py --write makes it)",
+            table.display()
+        )
+    })?;
+    let rows: Vec<ApproximationRow> =
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", table.display()))?;
+    std::fs::write(out.join("approximation.svg"), approximation_svg(&rows))
+        .map_err(|e| format!("writing approximation.svg: {e}"))?;
     Ok(series)
 }
 
@@ -303,6 +317,116 @@ fn convergence_svg(series: &[Series]) -> String {
         rotation_order("natural, triple", true),
         rotation_order("natural, triple", false),
     );
+    svg.push_str("</svg>\n");
+    svg
+}
+
+/// One row of `docs/figures/approximation.json`.
+#[derive(serde::Deserialize)]
+struct ApproximationRow {
+    log: String,
+    tolerance_m: f64,
+    ours: usize,
+    scipy: usize,
+}
+
+/// Keys against the position tolerance, ours and SciPy's best uniform stride, one panel per
+/// log (log–log).
+fn approximation_svg(rows: &[ApproximationRow]) -> String {
+    let mut logs: Vec<&str> = Vec::new();
+    for r in rows {
+        if !logs.contains(&r.log.as_str()) {
+            logs.push(&r.log);
+        }
+    }
+    let (w, h) = (1000.0, 460.0);
+    let mut svg = String::new();
+    let _ = writeln!(
+        svg,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif">"#
+    );
+    let _ = writeln!(svg, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
+    let _ = writeln!(
+        svg,
+        r#"<text x="{}" y="24" font-size="16" text-anchor="middle">Keys needed to meet a tolerance at every sample: ratmotion approximate (red) and SciPy's best uniform stride (blue)</text>"#,
+        w / 2.0
+    );
+    for (panel, log) in logs.iter().enumerate() {
+        let mine: Vec<&ApproximationRow> = rows.iter().filter(|r| r.log == *log).collect();
+        let (x0, y0, pw, ph) = (70.0 + panel as f64 * 480.0, 60.0, 400.0, 300.0);
+        let tl: Vec<f64> = mine.iter().map(|r| r.tolerance_m.log10()).collect();
+        let (xl, xh) = (
+            tl.iter().cloned().fold(f64::INFINITY, f64::min),
+            tl.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+        );
+        let counts = mine.iter().flat_map(|r| [r.ours, r.scipy]);
+        let lo = counts.clone().min().unwrap_or(1).max(1) as f64;
+        let hi = counts.max().unwrap_or(10) as f64;
+        let (yl, yh) = (lo.log10().floor(), hi.log10().ceil());
+        let sx = |t: f64| x0 + (t.log10() - xl) / (xh - xl).max(1e-9) * pw;
+        let sy = |k: f64| y0 + (yh - k.log10()) / (yh - yl) * ph;
+        let _ = writeln!(
+            svg,
+            r##"<rect x="{x0}" y="{y0}" width="{pw}" height="{ph}" fill="none" stroke="#888"/>"##
+        );
+        let mut e = yl;
+        while e <= yh {
+            let y = sy(10f64.powf(e));
+            let _ = writeln!(
+                svg,
+                r##"<line x1="{x0}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="#ddd"/><text x="{:.2}" y="{:.2}" font-size="11" text-anchor="end">{}</text>"##,
+                x0 + pw,
+                x0 - 6.0,
+                y + 4.0,
+                10f64.powf(e)
+            );
+            e += 1.0;
+        }
+        for r in &mine {
+            let x = sx(r.tolerance_m);
+            let _ = writeln!(
+                svg,
+                r##"<line x1="{x:.2}" y1="{y0}" x2="{x:.2}" y2="{:.2}" stroke="#eee"/><text x="{x:.2}" y="{:.2}" font-size="11" text-anchor="middle">{} mm</text>"##,
+                y0 + ph,
+                y0 + ph + 16.0,
+                // micrometres at most: 0.3 mm, not its binary neighbour
+                (r.tolerance_m * 1e6).round() / 1e3
+            );
+        }
+        let _ = writeln!(
+            svg,
+            r#"<text x="{:.2}" y="{:.2}" font-size="13" text-anchor="middle">position tolerance (the angle scales with it)</text>"#,
+            x0 + pw / 2.0,
+            y0 + ph + 34.0
+        );
+        let _ = writeln!(
+            svg,
+            r#"<text x="{:.2}" y="{:.2}" font-size="14" text-anchor="middle">{log}</text>"#,
+            x0 + pw / 2.0,
+            y0 - 10.0
+        );
+        for (colour, pick) in [
+            (
+                "#c81e1e",
+                (|r: &ApproximationRow| r.ours) as fn(&ApproximationRow) -> usize,
+            ),
+            ("#1f5fa8", |r: &ApproximationRow| r.scipy),
+        ] {
+            let points: Vec<String> = mine
+                .iter()
+                .map(|r| format!("{:.2},{:.2}", sx(r.tolerance_m), sy(pick(r) as f64)))
+                .collect();
+            let _ = writeln!(
+                svg,
+                r#"<polyline points="{}" fill="none" stroke="{colour}" stroke-width="2"/>"#,
+                points.join(" ")
+            );
+            for p in &points {
+                let (x, y) = p.split_once(',').unwrap_or(("0", "0"));
+                let _ = writeln!(svg, r#"<circle cx="{x}" cy="{y}" r="3" fill="{colour}"/>"#);
+            }
+        }
+    }
     svg.push_str("</svg>\n");
     svg
 }

@@ -52,6 +52,13 @@ pub(crate) fn run(command: Command) -> Result<Outcome, CliError> {
             (layout, body_size),
             &output,
         ),
+        Command::Approximate {
+            input,
+            read,
+            tolerance,
+            report,
+            output,
+        } => run_approximate(&input, &read, tolerance, report.as_deref(), &output),
         Command::Sample {
             motion,
             per_segment,
@@ -793,6 +800,110 @@ fn run_check(path: &Path, json: bool, quiet: bool, b: &[f64; 6]) -> Result<Outco
     verdict(&mut out);
     write_to(None, &[], out.as_bytes())?;
     Ok(outcome)
+}
+
+/// What `approximate --report` writes.
+#[derive(Serialize)]
+struct ApproximationReport {
+    samples: usize,
+    tolerance_position: f64,
+    tolerance_angle_degrees: f64,
+    keys: Vec<usize>,
+    outliers: Vec<usize>,
+    rounds: usize,
+    /// The largest errors over the samples that are not outliers.
+    max_position_error: f64,
+    max_angle_error_degrees: f64,
+}
+
+fn run_approximate(
+    input: &Path,
+    read_args: &ReadArgs,
+    (length, angle): (f64, f64),
+    report: Option<&Path>,
+    output: &Path,
+) -> Result<Outcome, CliError> {
+    use rational_motion::approximate::{Tolerance, approximate_with_progress};
+    let tolerance = Tolerance::new(length, angle).map_err(in_file(input))?;
+    let options = log_options(read_args)?;
+    let progress = Progress::start("reading the samples");
+    let text = read(input)?;
+    let log = read_log(&text, &options).map_err(|source| match (&source, json_kind(&text)) {
+        (LogError::Json(_), Some(what)) => CliError::Usage(format!("{}: {what}", display(input))),
+        _ => CliError::Log {
+            path: input.to_path_buf(),
+            source,
+        },
+    })?;
+    drop(text);
+    let samples = log.positions;
+    progress.stage(&format!("approximating {}", count(samples.len(), "sample")));
+    let a = approximate_with_progress(&samples, &tolerance, |keys, missing| {
+        progress.stage(&format!(
+            "approximating {}: {}, {} outside the tolerance",
+            count(samples.len(), "sample"),
+            count(keys, "key"),
+            count(missing, "sample")
+        ));
+    })
+    .map_err(in_file(input))?;
+    progress.stage("writing the motion file");
+    let mut out = Output::open(Some(output), &[input])?;
+    let name = out.name();
+    a.motion().write_json(&mut out).map_err(|e| match e {
+        rational_motion::Error::Io { kind, message, .. } => {
+            write_error(output, std::io::Error::new(kind, message))
+        }
+        other => in_file(input)(other),
+    })?;
+    out.finish()?;
+    progress.done();
+    let (mut worst_p, mut worst_a) = (0.0f64, 0.0f64);
+    for (i, e) in a.errors().iter().enumerate() {
+        if a.outliers().binary_search(&i).is_err() {
+            worst_p = worst_p.max(e.position);
+            worst_a = worst_a.max(e.angle);
+        }
+    }
+    if let Some(path) = report {
+        let r = ApproximationReport {
+            samples: samples.len(),
+            tolerance_position: length,
+            tolerance_angle_degrees: angle.to_degrees(),
+            keys: a.keys().to_vec(),
+            outliers: a.outliers().to_vec(),
+            rounds: a.rounds(),
+            max_position_error: worst_p,
+            max_angle_error_degrees: worst_a.to_degrees(),
+        };
+        write_to(Some(path), &[input], to_json(&r)?.as_bytes())?;
+    }
+    let shown: Vec<String> = a
+        .outliers()
+        .iter()
+        .take(5)
+        .map(ToString::to_string)
+        .collect();
+    let outliers = match a.outliers().len() {
+        0 => "no outliers".to_string(),
+        k => format!(
+            "{} (sample{} {}{}, numbered from 0: the tolerance is not promised there)",
+            count(k, "outlier"),
+            if k == 1 { "" } else { "s" },
+            shown.join(", "),
+            if k > 5 { ", …" } else { "" }
+        ),
+    };
+    crate::output::note(&format!(
+        "approximated {} by {} ({}) within {length} m and {}°: largest error {} m and {}° at the other samples; {outliers}; wrote {name}",
+        count(samples.len(), "sample"),
+        count(a.keys().len(), "key"),
+        count(a.motion().segment_count(), "segment"),
+        angle.to_degrees(),
+        num(worst_p),
+        num(worst_a.to_degrees()),
+    ));
+    Ok(Outcome::Done)
 }
 
 /// Seconds since the Unix epoch at which an export is written: `SOURCE_DATE_EPOCH` when it is

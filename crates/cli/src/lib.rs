@@ -210,6 +210,23 @@ enum Command {
         #[arg(short, long, value_name = "MOTION.json")]
         output: PathBuf,
     },
+    /// Approximate a dense log within a tolerance by a motion through few of its samples (the keys, chosen where the motion turns or changes speed); reports the samples it finds to be outliers
+    Approximate {
+        /// The log: any input `fit` reads (a CSV with a header, TUM, KITTI, EuRoC, a JSON positions file; `-` reads standard input), poses only
+        input: PathBuf,
+        /// How to read INPUT.
+        #[command(flatten)]
+        read: ReadArgs,
+        /// The tolerance: a length and an angle with their units, e.g. `1mm,0.5deg` (lengths m, cm, mm, um, the log's coordinates being metres; angles deg, rad, mrad), met at every sample's time but the reported outliers
+        #[arg(long, value_name = "LENGTH,ANGLE", value_parser = output::parse_tolerance)]
+        tolerance: (f64, f64),
+        /// Also write a JSON report: the keys (sample indices), the outliers, the largest errors
+        #[arg(long, value_name = "REPORT.json")]
+        report: Option<PathBuf>,
+        /// Where to write the motion file (`-` for standard output; a file is replaced atomically)
+        #[arg(short, long, value_name = "MOTION.json")]
+        output: PathBuf,
+    },
     /// Sample a motion into CSV: u,cx,cy,cz,qw,qx,qy,qz (and px,py,pz with --point); or as NumPy .npy, or TUM lines
     Sample {
         /// A motion file written by `ratmotion fit` (`-` reads standard input)

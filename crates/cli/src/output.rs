@@ -480,6 +480,41 @@ pub(crate) fn parse_point(s: &str) -> Result<[f64; 3], String> {
     parse_list(s, "a point (x,y,z)")
 }
 
+/// `--tolerance LENGTH,ANGLE` with units (`1mm,0.5deg`): the length in the log's unit
+/// (metres) and the angle in radians.
+pub(crate) fn parse_tolerance(s: &str) -> Result<(f64, f64), String> {
+    let usage = "give a length and an angle with their units, e.g. 1mm,0.5deg (lengths m, cm, mm, um; angles deg, rad, mrad)";
+    let Some((length, angle)) = s.split_once(',') else {
+        return Err(format!("--tolerance {s:?}: {usage}"));
+    };
+    let with_unit = |text: &str, units: &[(&str, f64)]| -> Option<f64> {
+        let text = text.trim();
+        units.iter().find_map(|(unit, scale)| {
+            let number = text.strip_suffix(unit)?.trim();
+            let x: f64 = number.parse().ok()?;
+            (x.is_finite() && x > 0.0).then_some(x * scale)
+        })
+    };
+    // longest suffixes first, so that "mm" is not read as "m" and "mrad" not as "rad"
+    let lengths = [
+        ("mm", 1e-3),
+        ("cm", 1e-2),
+        ("um", 1e-6),
+        ("µm", 1e-6),
+        ("m", 1.0),
+    ];
+    let angles = [
+        ("mrad", 1e-3),
+        ("rad", 1.0),
+        ("deg", std::f64::consts::PI / 180.0),
+        ("°", std::f64::consts::PI / 180.0),
+    ];
+    match (with_unit(length, &lengths), with_unit(angle, &angles)) {
+        (Some(l), Some(a)) => Ok((l, a)),
+        _ => Err(format!("--tolerance {s:?}: {usage}, both positive")),
+    }
+}
+
 /// `x0,y0,z0,x1,y1,z1`.
 pub(crate) fn parse_box(s: &str) -> Result<[f64; 6], String> {
     parse_list(s, "a box (x0,y0,z0,x1,y1,z1)")

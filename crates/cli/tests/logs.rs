@@ -787,3 +787,56 @@ fn check_reports_no_false_kinks_far_from_the_origin() {
         );
     }
 }
+
+#[test]
+fn approximate_carries_the_benchmark_log_by_few_keys_within_the_tolerance() {
+    let dir = scratch("approximate");
+    let log =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/tum-fr1-xyz-groundtruth.txt");
+    let (motion, report) = (dir.join("m.json"), dir.join("report.json"));
+    let o = ratmotion(&[
+        "approximate",
+        p(&log),
+        "--tolerance",
+        "2mm,1deg",
+        "--report",
+        p(&report),
+        "-o",
+        p(&motion),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let summary = stderr(&o);
+    assert!(
+        summary.starts_with("approximated 3000 samples by ")
+            && summary.contains("within 0.002 m and 1°"),
+        "{summary}"
+    );
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    let keys = r["keys"].as_array().unwrap().len();
+    // the library's test asserts the count (197 on 2026-12-17); here the report agrees
+    // with the summary and the tolerance was met
+    assert!(summary.contains(&format!("by {keys} keys")), "{summary}");
+    assert!((150..=250).contains(&keys), "{keys}");
+    assert!(r["max_position_error"].as_f64().unwrap() <= 0.002);
+    assert!(r["max_angle_error_degrees"].as_f64().unwrap() <= 1.0);
+    // the motion passes `check`, timed like the log
+    let c = ratmotion(&["check", p(&motion)]);
+    assert!(c.status.success(), "{}", String::from_utf8_lossy(&c.stdout));
+    let m = rational_motion::RationalMotion::from_json(&std::fs::read_to_string(&motion).unwrap())
+        .unwrap();
+    assert_eq!(m.segment_count(), keys - 1);
+    let (a, b) = m.time_range().unwrap();
+    assert_eq!((a, b), (1_305_031_098.665_9, 1_305_031_128.755_5));
+    // a tolerance without its units is refused, saying how to write one
+    let o = ratmotion(&[
+        "approximate",
+        p(&log),
+        "--tolerance",
+        "1,0.5",
+        "-o",
+        p(&motion),
+    ]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("e.g. 1mm,0.5deg"), "{}", stderr(&o));
+}

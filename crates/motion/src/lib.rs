@@ -86,6 +86,7 @@ pub use rational_motion_translation as translation;
 pub use rational_motion_spherical::{Mode, Velocity};
 pub use rational_motion_translation::{Coupling, Energy, FitOptions, Frame, Layout, Method};
 
+pub mod approximate;
 mod bezier;
 mod diagnostics;
 mod error;
