@@ -82,7 +82,7 @@ def main():
         "TUM fr1/xyz (3000 poses, 100 Hz)": (read_tum(ROOT / "tests/data/tum-fr1-xyz-groundtruth.txt"),
                                               [(0.5e-3, 0.25), (1e-3, 0.5), (2e-3, 1.0), (5e-3, 2.5)]),
         "synthetic, σ = 1e-4 (2001 poses, 100 Hz)": (synthetic(),
-                                                     [(1e-4 * f, np.degrees(1e-4 * f)) for f in (2.0, 3.0, 5.0, 10.0)]),
+                                                     [(1e-4 * f, np.degrees(1e-4 * f)) for f in (1.0, 2.0, 3.0, 5.0, 10.0)]),
     }
     table = []
     print("| log | tolerance | ours: keys | outliers | SciPy: stride | SciPy: keys | SciPy keys / ours |")
