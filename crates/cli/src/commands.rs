@@ -3,7 +3,7 @@
 use crate::check::{CLOSED_FORM, check_report};
 use crate::demo::{DemoMethod, demo};
 use crate::error::{CliError, count, in_file};
-use crate::logs::{InputFormat, LogError, LogOptions, read_log, read_times};
+use crate::logs::{InputFormat, Log, LogError, LogOptions, read_log, read_times};
 use crate::output::{Output, display, method_words, read, write_error, write_to};
 use crate::progress::Progress;
 use crate::writers::{
@@ -402,15 +402,7 @@ fn run_fit(
     }
     let options = log_options(read_args)?;
     let progress = Progress::start("reading the positions");
-    let text = read(input)?;
-    let log = read_log(&text, &options).map_err(|source| match (&source, json_kind(&text)) {
-        (LogError::Json(_), Some(what)) => CliError::Usage(format!("{}: {what}", display(input))),
-        _ => CliError::Log {
-            path: input.to_path_buf(),
-            source,
-        },
-    })?;
-    drop(text);
+    let log = read_input_log(input, &options)?;
     let positions = log.positions;
     let dropped = log.dropped_repeats;
     let data = HermiteData::new(&positions).map_err(in_file(input))?;
@@ -451,15 +443,7 @@ fn run_fit(
         )));
     }
     progress.stage("writing the motion file");
-    let mut out = Output::open(Some(output), &[input])?;
-    let name = out.name();
-    motion.write_json(&mut out).map_err(|e| match e {
-        rational_motion::Error::Io { kind, message, .. } => {
-            write_error(output, std::io::Error::new(kind, message))
-        }
-        other => in_file(input)(other),
-    })?;
-    out.finish()?;
+    let name = write_motion_file(&motion, input, output)?;
     progress.done();
     let info = motion.info();
     let mut summary = match motion.key_diagnostics() {
@@ -802,6 +786,39 @@ fn run_check(path: &Path, json: bool, quiet: bool, b: &[f64; 6]) -> Result<Outco
     Ok(outcome)
 }
 
+/// The log at `input` read with `options` (`fit`'s and `approximate`'s input), with a
+/// wrong-kind JSON file (a motion, an export) named for what it is; the text is dropped
+/// before the fit (at a million poses it is 80+ MB).
+fn read_input_log(input: &Path, options: &LogOptions) -> Result<Log, CliError> {
+    let text = read(input)?;
+    read_log(&text, options).map_err(|source| match (&source, json_kind(&text)) {
+        (LogError::Json(_), Some(what)) => CliError::Usage(format!("{}: {what}", display(input))),
+        _ => CliError::Log {
+            path: input.to_path_buf(),
+            source,
+        },
+    })
+}
+
+/// Writes `motion`'s file to `output` (atomically), the errors naming `input` or `output`;
+/// returns the name the summary gives it.
+fn write_motion_file(
+    motion: &RationalMotion,
+    input: &Path,
+    output: &Path,
+) -> Result<String, CliError> {
+    let mut out = Output::open(Some(output), &[input])?;
+    let name = out.name();
+    motion.write_json(&mut out).map_err(|e| match e {
+        rational_motion::Error::Io { kind, message, .. } => {
+            write_error(output, std::io::Error::new(kind, message))
+        }
+        other => in_file(input)(other),
+    })?;
+    out.finish()?;
+    Ok(name)
+}
+
 /// What `approximate --report` writes.
 #[derive(Serialize)]
 struct ApproximationReport {
@@ -827,15 +844,7 @@ fn run_approximate(
     let tolerance = Tolerance::new(length, angle).map_err(in_file(input))?;
     let options = log_options(read_args)?;
     let progress = Progress::start("reading the samples");
-    let text = read(input)?;
-    let log = read_log(&text, &options).map_err(|source| match (&source, json_kind(&text)) {
-        (LogError::Json(_), Some(what)) => CliError::Usage(format!("{}: {what}", display(input))),
-        _ => CliError::Log {
-            path: input.to_path_buf(),
-            source,
-        },
-    })?;
-    drop(text);
+    let log = read_input_log(input, &options)?;
     let samples = log.positions;
     progress.stage(&format!("approximating {}", count(samples.len(), "sample")));
     let a = approximate_with_progress(&samples, &tolerance, |keys, missing| {
@@ -848,15 +857,7 @@ fn run_approximate(
     })
     .map_err(in_file(input))?;
     progress.stage("writing the motion file");
-    let mut out = Output::open(Some(output), &[input])?;
-    let name = out.name();
-    a.motion().write_json(&mut out).map_err(|e| match e {
-        rational_motion::Error::Io { kind, message, .. } => {
-            write_error(output, std::io::Error::new(kind, message))
-        }
-        other => in_file(input)(other),
-    })?;
-    out.finish()?;
+    let name = write_motion_file(a.motion(), input, output)?;
     progress.done();
     let (mut worst_p, mut worst_a) = (0.0f64, 0.0f64);
     for (i, e) in a.errors().iter().enumerate() {
