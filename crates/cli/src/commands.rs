@@ -14,7 +14,7 @@ use crate::{
     Command, ExportFormatArg, FrameArg, InputFormatArg, LayoutArg, MethodArg, Outcome, ReadArgs,
     SampleFormatArg, UnitArg,
 };
-use rational_motion::cad::{CadOptions, LengthUnit, Timestamp};
+use rational_motion::cad::LengthUnit;
 use rational_motion::nalgebra::Point3;
 use rational_motion::nurbs::KnotContinuity;
 use rational_motion::{
@@ -907,19 +907,6 @@ fn run_approximate(
     Ok(Outcome::Done)
 }
 
-/// Seconds since the Unix epoch at which an export is written: `SOURCE_DATE_EPOCH` when it is
-/// set to a number (so that builds and tests can write byte-identical files), else now.
-fn write_time() -> u64 {
-    std::env::var("SOURCE_DATE_EPOCH")
-        .ok()
-        .and_then(|s| s.trim().parse().ok())
-        .unwrap_or_else(|| {
-            std::time::SystemTime::now()
-                .duration_since(std::time::UNIX_EPOCH)
-                .map_or(0, |d| d.as_secs())
-        })
-}
-
 fn run_export(
     path: &Path,
     points: &[[f64; 3]],
@@ -941,15 +928,7 @@ fn run_export(
         UnitArg::Mm => LengthUnit::Millimetre,
         UnitArg::M => LengthUnit::Metre,
     };
-    // the header records the file's own name and the time it is written (or
-    // SOURCE_DATE_EPOCH, the reproducible-builds convention, for byte-identical files)
-    let name = output
-        .and_then(Path::file_name)
-        .map_or_else(|| "paths".to_string(), |n| n.to_string_lossy().into_owned());
-    let options = CadOptions::DEFAULT
-        .with_unit(units)
-        .with_file_name(name)
-        .with_timestamp(Timestamp::from_unix(write_time()));
+    let options = crate::writers::export_options(output, units);
     write_export_with(&m, &points, format, &options, &mut out)
         .map_err(|e| writer_error(e, &shown, path))?;
     out.finish()?;

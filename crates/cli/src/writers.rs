@@ -690,6 +690,32 @@ pub fn write_export(
     write_export_with(m, points, format, &options, out)
 }
 
+/// The CAD options of an export written to `output` in `unit`: the headers record the
+/// file's own name (`paths` for standard output) and the time it is written, or
+/// `SOURCE_DATE_EPOCH` when that is set to a number (the reproducible-builds convention, so
+/// that builds and tests can write byte-identical files). `ratmotion export` and the Python
+/// bindings' `Motion.export` both take theirs from here.
+pub fn export_options(
+    output: Option<&std::path::Path>,
+    unit: LengthUnit,
+) -> rational_motion::cad::CadOptions {
+    let name = output
+        .and_then(std::path::Path::file_name)
+        .map_or_else(|| "paths".to_string(), |n| n.to_string_lossy().into_owned());
+    let seconds = std::env::var("SOURCE_DATE_EPOCH")
+        .ok()
+        .and_then(|s| s.trim().parse().ok())
+        .unwrap_or_else(|| {
+            std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(0, |d| d.as_secs())
+        });
+    rational_motion::cad::CadOptions::DEFAULT
+        .with_unit(unit)
+        .with_file_name(name)
+        .with_timestamp(rational_motion::cad::Timestamp::from_unix(seconds))
+}
+
 /// [`write_export`] with every CAD option: the unit, and for STEP and IGES the tolerance,
 /// the file name and the time their headers record.
 ///

@@ -29,7 +29,7 @@ use numpy::{
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use rational_motion::cad::{CadOptions, LengthUnit, Timestamp};
+use rational_motion::cad::LengthUnit;
 use rational_motion::{
     Coupling, Error, FitOptions, Frame, HermiteData, Layout, Method, Mode, Position, RationalMotion,
 };
@@ -1057,13 +1057,7 @@ impl Motion {
                 ));
             }
         };
-        let name = path
-            .file_name()
-            .map_or_else(|| "paths".to_string(), |n| n.to_string_lossy().into_owned());
-        let options = CadOptions::DEFAULT
-            .with_unit(unit)
-            .with_file_name(name)
-            .with_timestamp(Timestamp::from_unix(write_time()));
+        let options = rational_motion_cli::writers::export_options(Some(&path), unit);
         let m = &self.inner;
         let mut out = Vec::new();
         py.detach(|| write_export_with(m, &pts, format, &options, &mut out))
@@ -1093,19 +1087,6 @@ impl Motion {
             ),
         }
     }
-}
-
-/// Seconds since the Unix epoch that a CAD header records: `SOURCE_DATE_EPOCH` when set (the
-/// reproducible-builds convention, as `ratmotion export` honours it), else now.
-fn write_time() -> u64 {
-    std::env::var("SOURCE_DATE_EPOCH")
-        .ok()
-        .and_then(|s| s.trim().parse().ok())
-        .unwrap_or_else(|| {
-            std::time::SystemTime::now()
-                .duration_since(std::time::UNIX_EPOCH)
-                .map_or(0, |d| d.as_secs())
-        })
 }
 
 /// The extension module `rational_motion._native`.
