@@ -432,13 +432,8 @@ fn read_log(
         stamps.push(p.time.unwrap_or(f64::NAN));
         let w = p.velocity.map(|v| match v {
             rational_motion::Velocity::Fixed(w) => w,
-            rational_motion::Velocity::Body(w) => rational_motion::quat::angular_velocity_fixed(
-                &q,
-                &rational_motion::quat::velocity_from_body(
-                    &nalgebra::UnitQuaternion::from_quaternion(q),
-                    &w,
-                ),
-            ),
+            // the fixed frame's ω is the body's rotated by the pose
+            rational_motion::Velocity::Body(w) => nalgebra::UnitQuaternion::from_quaternion(q) * w,
             rational_motion::Velocity::Quaternion(u) => {
                 rational_motion::quat::angular_velocity_fixed(&q, &u)
             }
@@ -493,8 +488,15 @@ fn evaluate<const A: usize, const B: usize>(
     b: &mut [f64],
     run: &(impl Fn(&[f64], &mut [f64], &mut [f64]) -> Result<(), Error> + Sync),
 ) -> Result<(), Error> {
-    let threads = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
-    if xs.len() < PARALLEL_FROM || threads < 2 {
+    // the thread count once per process (it reads the scheduler's affinity and cgroup limits),
+    // and not at all for the short inputs most calls are
+    static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    if xs.len() < PARALLEL_FROM {
+        return run(xs, a, b);
+    }
+    let threads = *THREADS
+        .get_or_init(|| std::thread::available_parallelism().map_or(1, std::num::NonZero::get));
+    if threads < 2 {
         return run(xs, a, b);
     }
     let chunk = xs.len().div_ceil(threads);
