@@ -297,14 +297,11 @@ impl RationalMotion {
     pub fn at_time(&self, tau: f64) -> Result<Isometry3<f64>, Error> {
         match &self.time_map {
             Some(map) if tau >= map.range().0 && tau <= map.range().1 => {
-                // the map has one piece per segment in the key layout and two in the
-                // triple layout (points at k, k + t₂, k + 1), so the piece names the
-                // segment, whose loads then need not wait for u; u lies in [k, k + 1] up to
-                // a rounding error (which the pose extrapolates by), and u − k is exact
+                // the piece names the segment (`segment_of_piece`); u lies in [k, k + 1] up
+                // to a rounding error (which the pose extrapolates by), and u − k is exact
                 // (Sterbenz)
                 let (l, u) = map.piece_value(tau);
-                let l = if self.keys.is_some() { l } else { l / 2 };
-                let k = l.min(self.segments.len().saturating_sub(1));
+                let k = self.segment_of_piece(l);
                 let t = u - k as f64;
                 match self.segments.get(k) {
                     Some(segment) => Ok(segment.pose(t)),
@@ -313,6 +310,15 @@ impl RationalMotion {
             }
             _ => self.parameter_at_time(tau).and_then(|(u, _)| self.pose(u)),
         }
+    }
+
+    /// The segment that the time map's piece `l` lies on: the map has one piece per segment
+    /// in the key layout and two in the triple layout (points at k, k + t₂, k + 1), so the
+    /// piece names the segment, whose loads then need not wait for u.
+    #[inline]
+    fn segment_of_piece(&self, l: usize) -> usize {
+        let shift = u32::from(self.keys.is_none());
+        (l >> shift).min(self.segments.len().saturating_sub(1))
     }
 
     /// The pose, the centre's linear velocity and the fixed-frame angular velocity at the
@@ -538,15 +544,12 @@ impl RationalMotion {
                 last: b,
             });
         }
-        // as in `at_time`: one piece per segment in the key layout, two in the triple
-        // layout's; u − k is exact (Sterbenz) and u is within [k, k + 1] to rounding
-        let shift = u32::from(self.keys.is_none());
-        let last = self.segments.len().saturating_sub(1);
+        // as in `at_time`: u − k is exact (Sterbenz) and u is within [k, k + 1] to rounding
         let Some(first_segment) = self.segments.first() else {
             return Err(Error::NoTime("the motion has no segments".into()));
         };
         let segment = |l: usize| {
-            let k = (l >> shift).min(last);
+            let k = self.segment_of_piece(l);
             (self.segments.get(k).unwrap_or(first_segment), k as f64)
         };
         // two poses a step: each pose is a chain of dependent operations (the polynomials,
