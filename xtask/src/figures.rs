@@ -161,6 +161,30 @@ pub(crate) fn run(args: &[String]) -> Result<(), String> {
     Ok(())
 }
 
+/// A log axis's horizontal grid lines and labels, one per decade $10^e$, $e$ = `lo` … `hi`,
+/// across the panel from `x0` over the width `pw`; `sy` places a value, `label` names it.
+fn decades(
+    svg: &mut String,
+    (x0, pw): (f64, f64),
+    (lo, hi): (f64, f64),
+    sy: impl Fn(f64) -> f64,
+    label: impl Fn(f64) -> String,
+) {
+    let mut e = lo;
+    while e <= hi {
+        let y = sy(10f64.powf(e));
+        let _ = writeln!(
+            svg,
+            r##"<line x1="{x0}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="#ddd"/><text x="{:.2}" y="{:.2}" font-size="11" text-anchor="end">{}</text>"##,
+            x0 + pw,
+            x0 - 6.0,
+            y + 4.0,
+            label(e)
+        );
+        e += 1.0;
+    }
+}
+
 const COLOURS: [&str; 5] = ["#c81e1e", "#1f5fa8", "#2e8b57", "#8e44ad", "#d35400"];
 
 /// The log–log figure: rotation (left) and centre (right) errors against segments.
@@ -205,18 +229,7 @@ fn convergence_svg(series: &[Series]) -> String {
             r##"<rect x="{x0}" y="{y0}" width="{pw}" height="{ph}" fill="none" stroke="#888"/>"##
         );
         // decades on y, the segment counts on x
-        let mut e = lo;
-        while e <= hi {
-            let y = sy(10f64.powf(e));
-            let _ = writeln!(
-                svg,
-                r##"<line x1="{x0}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="#ddd"/><text x="{:.2}" y="{:.2}" font-size="11" text-anchor="end">1e{e}</text>"##,
-                x0 + pw,
-                x0 - 6.0,
-                y + 4.0
-            );
-            e += 1.0;
-        }
+        decades(&mut svg, (x0, pw), (lo, hi), sy, |e| format!("1e{e}"));
         for n in &segments {
             let x = sx(*n);
             let _ = writeln!(
@@ -369,19 +382,9 @@ fn approximation_svg(rows: &[ApproximationRow]) -> String {
             svg,
             r##"<rect x="{x0}" y="{y0}" width="{pw}" height="{ph}" fill="none" stroke="#888"/>"##
         );
-        let mut e = yl;
-        while e <= yh {
-            let y = sy(10f64.powf(e));
-            let _ = writeln!(
-                svg,
-                r##"<line x1="{x0}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="#ddd"/><text x="{:.2}" y="{:.2}" font-size="11" text-anchor="end">{}</text>"##,
-                x0 + pw,
-                x0 - 6.0,
-                y + 4.0,
-                10f64.powf(e)
-            );
-            e += 1.0;
-        }
+        decades(&mut svg, (x0, pw), (yl, yh), sy, |e| {
+            format!("{}", 10f64.powf(e))
+        });
         for r in &mine {
             let x = sx(r.tolerance_m);
             let _ = writeln!(
