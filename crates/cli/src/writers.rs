@@ -159,18 +159,24 @@ pub fn write_samples_npy(
     let total = uniform_row_count(m, per_segment)?;
     let width = if point.is_some() { 11 } else { 8 };
     out.write_all(&npy_header(total, width))?;
-    let mut buf: Vec<u8> = Vec::with_capacity(CHUNK_ROWS * width * 8);
+    // one chunk's bytes, written in place: eight stores a row instead of eight appends,
+    // each of which checked the vector's capacity (a third of the row's instructions)
+    let row_bytes = width * 8;
+    let mut buf = vec![0u8; CHUNK_ROWS.min(total) * row_bytes];
     let mut start = 0;
     while start < total {
         let end = (start + CHUNK_ROWS).min(total);
-        buf.clear();
-        for j in start..end {
-            let values = uniform_row(m, k, point, j).map_err(|u| too_far(point, u))?;
-            for v in &values[..width] {
-                buf.extend_from_slice(&v.to_le_bytes());
+        let chunk = &mut buf[..(end - start) * row_bytes];
+        let mut rows = chunk.chunks_exact_mut(row_bytes);
+        uniform_rows(m, k, point, start..end, |values| {
+            if let Some(row) = rows.next() {
+                for (bytes, v) in row.chunks_exact_mut(8).zip(values) {
+                    bytes.copy_from_slice(&v.to_le_bytes());
+                }
             }
-        }
-        out.write_all(&buf)?;
+        })
+        .map_err(|u| too_far(point, u))?;
+        out.write_all(chunk)?;
         start = end;
     }
     Ok(())
@@ -197,41 +203,52 @@ fn uniform_row_count(m: &RationalMotion, per_segment: usize) -> Result<usize, Wr
         .ok_or(WriteError::TooManyRows { per_segment })
 }
 
-/// Row `j` of a uniform sampling with `k` rows per segment, as both fast paths (CSV and
-/// `.npy`) write it: `u, cx, cy, cz, qw, qx, qy, qz` and, for a `point`, `px, py, pz` (the
-/// first 8 or 11 values), the spline's own quaternion normalised; the last row is at u = N
-/// exactly. Returns u where a value is not finite.
-fn uniform_row(
+/// Rows `rows` of a uniform sampling with `k` rows per segment, as both fast paths (CSV
+/// and `.npy`) write them, each given to `emit`: `u, cx, cy, cz, qw, qx, qy, qz` and, for a
+/// `point`, `px, py, pz` (8 or 11 values), the pose's unit quaternion (the spline's own,
+/// normalised); row `j` is at u = ⌊j/k⌋ + (j mod k)/k and the last row at u = N exactly.
+/// Returns u where a value is not finite.
+fn uniform_rows(
     m: &RationalMotion,
     k: usize,
     point: Option<&Point3<f64>>,
-    j: usize,
-) -> Result<[f64; 11], f64> {
-    let u = if j == m.segment_count() * k {
-        m.segment_count() as f64
-    } else {
-        (j / k) as f64 + (j % k) as f64 / k as f64
-    };
-    let (seg, t) = m.locate(u).map_err(|_| u)?;
-    let s = &m.segments()[seg];
-    let pose = s.pose(t);
-    let q = s.q().eval(t);
-    let q = q / q.norm();
-    let c = pose.translation.vector;
-    let mut values = [u, c.x, c.y, c.z, q.w, q.i, q.j, q.k, 0.0, 0.0, 0.0];
-    let width = match point {
-        Some(p) => {
+    rows: std::ops::Range<usize>,
+    mut emit: impl FnMut(&[f64]),
+) -> Result<(), f64> {
+    let n = m.segment_count();
+    let width = if point.is_some() { 11 } else { 8 };
+    let kf = k as f64;
+    // ⌊j/k⌋ and j mod k carried along instead of divided out per row: a 64-bit division
+    // takes 40–90 cycles, more than the pose itself
+    let (mut whole, mut rest) = (rows.start / k, rows.start % k);
+    for j in rows {
+        let u = if j == n * k {
+            n as f64
+        } else {
+            whole as f64 + rest as f64 / kf
+        };
+        rest += 1;
+        if rest == k {
+            (whole, rest) = (whole + 1, 0);
+        }
+        let (seg, t) = m.locate(u).map_err(|_| u)?;
+        // the pose's own unit quaternion and centre: one evaluation of q, as `pose` gives
+        // them
+        let pose = m.segments()[seg].pose(t);
+        let q = pose.rotation.quaternion();
+        let c = pose.translation.vector;
+        let mut values = [u, c.x, c.y, c.z, q.w, q.i, q.j, q.k, 0.0, 0.0, 0.0];
+        if let Some(p) = point {
             let x = pose.transform_point(p);
             values[8..11].copy_from_slice(&[x.x, x.y, x.z]);
-            11
         }
-        None => 8,
-    };
-    if values[..width].iter().all(|v| v.is_finite()) {
-        Ok(values)
-    } else {
-        Err(u)
+        let values = &values[..width];
+        if !values.iter().all(|v| v.is_finite()) {
+            return Err(u);
+        }
+        emit(values);
     }
+    Ok(())
 }
 
 /// Formats rows `lo..hi` of a uniform sampling with `k` rows per segment into `buf` (CSV,
@@ -245,15 +262,13 @@ fn format_rows(
     buf: &mut Vec<u8>,
 ) -> Result<(), f64> {
     let mut numbers = zmij::Buffer::new();
-    let width = if point.is_some() { 11 } else { 8 };
     buf.clear();
-    for j in rows {
-        let values = uniform_row(m, k, point, j)?;
+    uniform_rows(m, k, point, rows, |values| {
         // the row is assembled on the stack (25 bytes per number at most) and appended at
         // once: a library copy per number cost a quarter of the time
         let mut row = [0u8; 11 * 26];
         let mut n = 0;
-        for (i, v) in values[..width].iter().enumerate() {
+        for (i, v) in values.iter().enumerate() {
             if i > 0 {
                 row[n] = b',';
                 n += 1;
@@ -272,8 +287,7 @@ fn format_rows(
         }
         row[n] = b'\n';
         buf.extend_from_slice(&row[..=n]);
-    }
-    Ok(())
+    })
 }
 
 /// Which rows [`write_samples_with`] writes.
