@@ -132,23 +132,50 @@ fn given_angular_velocities_are_reproduced_per_time_unit() {
 
 #[test]
 fn a_timed_motion_file_is_version_2_and_reads_back() {
-    // the key layout's file is version 3, with the times and the key record
+    // the key layout's file is version 4: the key record and one node per position, from
+    // which the segments and the time map are rebuilt, to the bit
     let (_, keys) = timed(false);
     let m = fitted(&keys);
     let text = m.to_json().unwrap();
     assert!(
-        text.contains("\"version\": 3")
-            && text.contains("\"time_map\"")
+        text.contains("\"version\": 4")
+            && text.contains("\"nodes\"")
             && text.contains("\"keys\"")
+            && !text.contains("\"time_map\"")
+            && !text.contains("\"segments\"")
     );
     let back = RationalMotion::from_json(&text).unwrap();
     assert_eq!(back, m);
     assert_eq!(back.at_time(2.5).unwrap(), m.at_time(2.5).unwrap());
+    assert_eq!(back.to_json().unwrap(), text);
     let untimed: Vec<Position> = keys.iter().map(|k| Position { time: None, ..*k }).collect();
     let u = fitted(&untimed);
     let text = u.to_json().unwrap();
-    assert!(text.contains("\"version\": 3") && !text.contains("\"time_map\""));
+    assert!(text.contains("\"version\": 4") && text.contains("\"knots\":\"sizes\""));
     assert_eq!(RationalMotion::from_json(&text).unwrap(), u);
+    // version 3 (the segments' coefficients, the time map, the sources as words) still
+    // reads, to the same motion, and is written back as version 3
+    let v3 = version_3(&m);
+    let old = RationalMotion::from_json(&v3).unwrap();
+    assert!(old.key_nodes().is_none());
+    assert_eq!(old.segments(), m.segments());
+    assert_eq!(old.time_map(), m.time_map());
+    assert_eq!(old.key_diagnostics(), m.key_diagnostics());
+    let again = old.to_json().unwrap();
+    assert!(again.contains("\"version\": 3"));
+    assert_eq!(RationalMotion::from_json(&again).unwrap(), old);
+    // a node whose knot does not increase, or a version 4 file with segments, is refused
+    let mut json: serde_json::Value = serde_json::from_str(&m.to_json().unwrap()).unwrap();
+    json["nodes"][3][0] = json["nodes"][2][0].clone();
+    let e = RationalMotion::from_json(&serde_json::to_string(&json).unwrap()).unwrap_err();
+    assert!(e.to_string().contains("do not increase strictly"), "{e}");
+    let mut json: serde_json::Value = serde_json::from_str(&m.to_json().unwrap()).unwrap();
+    json["segments"] = serde_json::from_str::<serde_json::Value>(&v3).unwrap()["segments"].clone();
+    let e = RationalMotion::from_json(&serde_json::to_string(&json).unwrap()).unwrap_err();
+    assert!(
+        e.to_string().contains("neither segments nor a time map"),
+        "{e}"
+    );
     // the triple layout's: version 2
     let m = fitted_triples(&keys);
     let text = m.to_json().unwrap();
@@ -584,4 +611,45 @@ fn batch_evaluation_at_times_is_at_time_to_the_bit_in_every_order_and_layout() {
         assert!(matches!(e, Error::TimeOutOfRange { index: 2, .. }), "{e:?}");
         assert_eq!(calls, 0);
     }
+}
+
+/// The version 3 file of a key-layout motion `m` (what this build wrote before version 4),
+/// formed from `m`'s parts: segment coefficients, the time map, the sources as words.
+fn version_3(m: &RationalMotion) -> String {
+    let mut json: serde_json::Value = serde_json::from_str(&m.to_json().unwrap()).unwrap();
+    let obj = json.as_object_mut().unwrap();
+    obj.remove("nodes");
+    obj.insert("version".into(), 3.into());
+    let word = |c: char| match c {
+        'g' => "given",
+        'e' => "estimated",
+        'r' => "rest",
+        _ => "chosen",
+    };
+    for field in ["rotation_sources", "centre_sources"] {
+        let letters = obj["keys"][field].as_str().unwrap().to_string();
+        obj["keys"][field] = letters.chars().map(word).collect::<Vec<_>>().into();
+    }
+    let map = m.time_map().unwrap();
+    obj.insert(
+        "time_map".into(),
+        serde_json::json!({
+            "times": map.times(),
+            "u": map.values(),
+            "slopes": map.slopes(),
+        }),
+    );
+    let segments: Vec<serde_json::Value> = m
+        .segments()
+        .iter()
+        .map(|s| {
+            serde_json::json!({
+                "q": s.q().coeffs.iter().map(|q| [q.w, q.i, q.j, q.k]).collect::<Vec<_>>(),
+                "w": s.w().coeffs.iter().map(|w| [w.x, w.y, w.z]).collect::<Vec<_>>(),
+                "r": s.r().coeffs,
+            })
+        })
+        .collect();
+    obj.insert("segments".into(), segments.into());
+    serde_json::to_string(&json).unwrap()
 }

@@ -2,8 +2,8 @@
 
 use crate::input::KeyTimes;
 use crate::{
-    Error, FitOptions, HermiteData, KeyDiagnostics, Layout, MotionSegment, RationalMotion,
-    SegmentDiagnostics,
+    Error, FitOptions, HermiteData, KeyDiagnostics, KeyNodes, Layout, MotionSegment,
+    RationalMotion, SegmentDiagnostics,
 };
 use rational_motion_quat::angular_velocity_fixed;
 use rational_motion_spherical::{KeySpline, Knots, Spacing, SphericalSpline, VelocitySource};
@@ -103,19 +103,25 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
     let rotation = KeySpline::fit(rotations, &knots)?;
     let centres = CenterKeys::new(data.centers().centers(), data.given_tangents())?;
     let velocities = given_linear(data, &knots);
-    let centre = CenterSpline::fit(&centres, velocities, &knots, rotation.segments())?;
-    let segments: Vec<MotionSegment> = rotation
-        .segments()
-        .iter()
-        .zip(centre.numerators())
-        .map(|(q, w)| MotionSegment::new(*q, *w))
-        .collect();
+    let centre = CenterSpline::fit(&centres, velocities, &knots)?;
     let keys = KeyDiagnostics {
         rotation_sources: rotation.sources().to_vec(),
         center_sources: centre.sources().to_vec(),
         secant_weights: rotation.secant_weights(),
         knots: knots.source(),
     };
+    // the splines give up their keys and slopes to the motion, which forms each segment
+    // once: the cubics and numerators are never all held twice (at 10⁶ positions that was
+    // 296 MB of the fit's peak)
+    let (keys_q, slopes_q) = rotation.into_rotations_and_slopes();
+    let nodes = KeyNodes::new(
+        knots.values().to_vec(),
+        keys_q,
+        slopes_q,
+        centres.centers().to_vec(),
+        centre.into_slopes(),
+    );
+    drop(centres);
     let info = FitInfo {
         layout: Layout::Keys,
         method: Method::Natural,
@@ -125,7 +131,7 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         estimated_velocities: keys.rotation_sources.contains(&VelocitySource::Estimated),
         estimated_tangents: keys.center_sources.contains(&TangentSource::Estimated),
     };
-    let motion = RationalMotion::from_key_parts(segments, keys, info);
+    let motion = RationalMotion::from_key_nodes(nodes, keys, info);
     // the time map is the knots' own: the one parametrisation the rotation and the centre
     // were built on
     match knots.time_map() {

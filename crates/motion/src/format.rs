@@ -41,25 +41,49 @@
 //! the left, from the right] per position], "form": "quintic_spans"}` (without `form`, the
 //! map's pieces are cubic, as the first version 2 files wrote them). Version 1 files (no time map) read as
 //! before; a file of another `format` or `version` is refused.
+//!
+//! A motion in the key layout ([maths §12](crate::maths#key-nodes)) is version 4: instead
+//! of segments it holds the [`KeyNodes`] the segments are built from, one
+//! line per position, and the key record:
+//!
+//! ```json
+//! {"format": "rational-motion", "version": 4, "method": "natural", ...,
+//!  "keys": {"knots": "times", "rotation_sources": "eer…", "centre_sources": "eee…", "secant_weights": [0, 0]},
+//!  "nodes": [[s, qw, qx, qy, qz, mw, mx, my, mz, cx, cy, cz, vx, vy, vz] per position]}
+//! ```
+//!
+//! A node is the knot $s_k$ (the time with `"knots": "times"`; the sum of the step sizes
+//! with `"sizes"`, which also gives `body_size`), the unit key $Q_k$, the rotation spline's
+//! slope $m_k$, the centre $C_k$ and the centre spline's slope $v_k$ (slopes per unit of
+//! $s$). The reader forms each segment from two nodes with the fit's own functions
+//! ([`key_segment`](rational_motion_spherical::key_segment),
+//! [`key_centre_numerator`](rational_motion_translation::key_centre_numerator)) over
+//! $h_k = s_{k+1} - s_k$, and the time map from the times as the fit does, so the motion
+//! read back is the fitted one to the bit: 15 numbers a position where version 3 held 44
+//! coefficients a segment and the time map's four. The sources are one letter a position:
+//! `g` given, `e` estimated, `r` rest. Version 3 (the key layout's segments, the time map
+//! and the sources as words) still reads, and a motion read from it is written back as
+//! version 3.
 
 use crate::{
-    Error, FitInfo, KeyDiagnostics, Layout, MotionSegment, Position, RationalMotion,
+    Error, FitInfo, KeyDiagnostics, KeyNodes, Layout, MotionSegment, Position, RationalMotion,
     SegmentDiagnostics, Velocity,
 };
 use nalgebra::{Quaternion, Vector3};
 use rational_motion_poly::{Coefficient, Poly, Poly3};
 use rational_motion_quat::QuatPoly;
-use rational_motion_spherical::{KnotSource, VelocitySource, check_norm};
+use rational_motion_spherical::{KnotSource, Knots, VelocitySource, check_norm};
 use rational_motion_time::{Form, TimeMap};
 use rational_motion_translation::{Coupling, Energy, Frame, Method, TangentSource, position_betas};
 use serde::{Deserialize, Serialize};
 
 /// The `format` tag of motion files.
 pub const MOTION_FORMAT: &str = "rational-motion";
-/// The newest motion file version this build writes and reads: 3 for a motion in the key
-/// layout ([maths §12](crate::maths#key-spline)). A triple-layout motion is written as
-/// version 2 with a time map and as version 1 without, byte for byte as before.
-pub const MOTION_VERSION: u32 = 3;
+/// The newest motion file version this build writes and reads: 4 for a motion in the key
+/// layout ([maths §12](crate::maths#key-spline)), its nodes; 3 for a key-layout motion read
+/// from a version 3 file, its segments. A triple-layout motion is written as version 2 with
+/// a time map and as version 1 without, byte for byte as before.
+pub const MOTION_VERSION: u32 = 4;
 
 /// Bounds on the coefficients a motion file may hold, so that evaluating the motion (up
 /// to second powers of $q$ and quotients by $|q|^2$) cannot overflow: $10^{100}$ squared is
@@ -329,10 +353,20 @@ struct MotionFile {
     /// Version 2: the time map τ ↦ u (maths §11), when the positions had times.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     time_map: Option<TimeMapFile>,
+    /// Version 4: the key layout's nodes, one per position ([`NODE_LEN`] numbers each),
+    /// which the segments are built from; versions 1–3 hold the segments instead.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    nodes: Option<Vec<[f64; NODE_LEN]>>,
+    #[serde(default)]
     segments: Vec<SegmentFile>,
 }
 
-/// [`KeyDiagnostics`] as the file spells it (version 3, the key layout).
+/// The numbers of a version 4 node: the knot $s_k$, the unit key $Q_k$ `[w, x, y, z]`, the
+/// rotation spline's slope $m_k$ `[w, x, y, z]`, the centre $C_k$ `[x, y, z]` and the
+/// centre spline's slope $v_k$ `[x, y, z]`.
+const NODE_LEN: usize = 15;
+
+/// [`KeyDiagnostics`] as the file spells it (versions 3 and 4, the key layout).
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct KeysFile {
@@ -341,13 +375,37 @@ struct KeysFile {
     /// The body size of `sizes` knots.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     body_size: Option<f64>,
-    /// Per position: `given`, `estimated` or `rest`.
-    rotation_sources: Vec<SourceFile>,
-    /// Per position: `given`, `estimated` or `rest` (the file keeps the spelling of its
-    /// version 3).
+    /// Per position: `given`, `estimated` or `rest` (version 3), or one letter per position
+    /// `g`, `e`, `r` (version 4).
+    rotation_sources: SourcesFile,
+    /// As `rotation_sources` (the file keeps the spelling of its version 3).
     #[serde(rename = "centre_sources")]
-    center_sources: Vec<SourceFile>,
+    center_sources: SourcesFile,
     secant_weights: [f64; 2],
+}
+
+/// The velocity sources of a keys record: a word per position (version 3), or a string of
+/// one letter per position (version 4: `g` given, `e` estimated, `r` rest, `c` chosen), a
+/// byte where a word took eleven.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(untagged)]
+enum SourcesFile {
+    Words(Vec<SourceFile>),
+    Letters(String),
+}
+
+impl SourcesFile {
+    fn letters(sources: impl Iterator<Item = SourceFile>) -> Self {
+        Self::Letters(sources.map(SourceFile::letter).collect())
+    }
+
+    /// The sources in order, or `None` for a letter that names none.
+    fn sources(self) -> Option<Vec<SourceFile>> {
+        match self {
+            Self::Words(words) => Some(words),
+            Self::Letters(letters) => letters.chars().map(SourceFile::from_letter).collect(),
+        }
+    }
 }
 
 impl From<TangentSource> for SourceFile {
@@ -458,6 +516,29 @@ enum SourceFile {
     Estimated,
     Chosen,
     Rest,
+}
+
+impl SourceFile {
+    /// The version 4 letter.
+    fn letter(self) -> char {
+        match self {
+            SourceFile::Given => 'g',
+            SourceFile::Estimated => 'e',
+            SourceFile::Chosen => 'c',
+            SourceFile::Rest => 'r',
+        }
+    }
+
+    fn from_letter(c: char) -> Option<Self> {
+        [
+            SourceFile::Given,
+            SourceFile::Estimated,
+            SourceFile::Chosen,
+            SourceFile::Rest,
+        ]
+        .into_iter()
+        .find(|s| s.letter() == c)
+    }
 }
 
 impl From<VelocitySource> for SourceFile {
@@ -653,21 +734,7 @@ impl RationalMotion {
     /// [`Error::Io`] when `out` fails.
     pub fn write_json(&self, mut out: impl std::io::Write) -> Result<(), Error> {
         for (k, s) in self.segments().iter().enumerate() {
-            let finite = s.q().coeffs.iter().all(Coefficient::is_finite)
-                && s.w().coeffs.iter().all(Coefficient::is_finite);
-            let q_size = s
-                .q()
-                .coeffs
-                .iter()
-                .flat_map(|q| q.coords.iter())
-                .fold(0.0f64, |m, x| m.max(x.abs()));
-            let w_size = s
-                .w()
-                .coeffs
-                .iter()
-                .flat_map(|w| w.iter())
-                .fold(0.0f64, |m, x| m.max(x.abs()));
-            if !(finite && (MIN_SIZE..=MAX_SIZE).contains(&q_size) && w_size <= MAX_SIZE) {
+            if !in_file_range(s) {
                 return Err(Error::InvalidMotion {
                     segment: k,
                     reason: "its coefficients are beyond what a motion file holds (q within 1e-100 … 1e100, w at most 1e100); scale the data into that range",
@@ -675,6 +742,7 @@ impl RationalMotion {
             }
         }
         let info = self.info();
+        let nodes = self.key_nodes();
         let json = |e: serde_json::Error| json_error("motion file", &e);
         let io = |e: std::io::Error| Error::Io {
             what: "motion file",
@@ -688,7 +756,9 @@ impl RationalMotion {
             ),
             (
                 "version",
-                if self.layout() == Layout::Keys {
+                if nodes.is_some() {
+                    4
+                } else if self.layout() == Layout::Keys {
                     3
                 } else if self.time_map().is_some() {
                     2
@@ -735,17 +805,65 @@ impl RationalMotion {
                 KnotSource::Times => ("times", None),
                 KnotSource::Sizes { body_size } => ("sizes", Some(body_size)),
             };
+            let rotation = k.rotation_sources.iter().map(|s| SourceFile::from(*s));
+            let centre = k.center_sources.iter().map(|s| SourceFile::from(*s));
+            let (rotation_sources, center_sources) = if nodes.is_some() {
+                (SourcesFile::letters(rotation), SourcesFile::letters(centre))
+            } else {
+                (
+                    SourcesFile::Words(rotation.collect()),
+                    SourcesFile::Words(centre.collect()),
+                )
+            };
             let file = KeysFile {
                 knots: knots.to_string(),
                 body_size,
-                rotation_sources: k.rotation_sources.iter().map(|s| (*s).into()).collect(),
-                center_sources: k.center_sources.iter().map(|s| (*s).into()).collect(),
+                rotation_sources,
+                center_sources,
                 secant_weights: k.secant_weights,
             };
             text.push_str(&format!(
                 "  \"keys\": {},\n",
                 serde_json::to_string(&file).map_err(json)?
             ));
+        }
+        if let Some(nodes) = nodes {
+            // the nodes, one a line; the segments and the time map are rebuilt from them
+            text.push_str("  \"nodes\": [\n");
+            out.write_all(text.as_bytes()).map_err(io)?;
+            let mut line = Vec::with_capacity(512);
+            let n = nodes.knots().len();
+            for k in 0..n {
+                let (q, m) = (nodes.rotations()[k], nodes.rotation_slopes()[k]);
+                let (c, v) = (nodes.centres()[k], nodes.centre_slopes()[k]);
+                let node: [f64; NODE_LEN] = [
+                    nodes.knots()[k],
+                    q.w,
+                    q.i,
+                    q.j,
+                    q.k,
+                    m.w,
+                    m.i,
+                    m.j,
+                    m.k,
+                    c.x,
+                    c.y,
+                    c.z,
+                    v.x,
+                    v.y,
+                    v.z,
+                ];
+                line.clear();
+                line.extend_from_slice(b"    ");
+                serde_json::to_writer(&mut line, &node).map_err(json)?;
+                if k + 1 < n {
+                    line.push(b',');
+                }
+                line.push(b'\n');
+                out.write_all(&line).map_err(io)?;
+            }
+            out.write_all(b"  ]\n}\n").map_err(io)?;
+            return out.flush().map_err(io);
         }
         if let Some(map) = self.time_map() {
             let file = TimeMapFile {
@@ -828,14 +946,27 @@ impl RationalMotion {
                 reason: "a version 1 file has no time map; a file with one is version 2",
             });
         }
-        let keyed = file.version == 3;
+        let keyed = file.version >= 3;
         if keyed != file.keys.is_some() {
             return Err(Error::InvalidMotion {
                 segment: 0,
-                reason: "a version 3 file is a motion in the key layout and has a \"keys\" record; versions 1 and 2 have none",
+                reason: "versions 3 and 4 are motions in the key layout and have a \"keys\" record; versions 1 and 2 have none",
             });
         }
-        if file.segments.is_empty() {
+        let noded = file.version == 4;
+        if noded != file.nodes.is_some()
+            || (noded && (!file.segments.is_empty() || file.time_map.is_some()))
+        {
+            return Err(Error::InvalidMotion {
+                segment: 0,
+                reason: "a version 4 file has \"nodes\" and neither segments nor a time map (they are built from the nodes); versions 1–3 have segments and no nodes",
+            });
+        }
+        let nodes = match file.nodes {
+            Some(nodes) => Some(read_nodes(&nodes)?),
+            None => None,
+        };
+        if nodes.is_none() && file.segments.is_empty() {
             return Err(Error::InvalidMotion {
                 segment: 0,
                 reason: "the motion has no segments",
@@ -855,19 +986,8 @@ impl RationalMotion {
                 return Err(invalid("a coefficient is not finite"));
             }
             let q = QuatPoly::new(s.q.map(quat));
-            let q_size = s.q.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-            let w_size = s.w.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-            if !((MIN_SIZE..=MAX_SIZE).contains(&q_size) && w_size <= MAX_SIZE) {
-                return Err(invalid(
-                    "coefficients out of range (q must be within 1e-100 … 1e100, w at most 1e100)",
-                ));
-            }
-            if check_norm(&q).is_err() {
-                return Err(invalid(
-                    "|q|² nearly vanishes on the segment (the centre would blow up)",
-                ));
-            }
             let segment = MotionSegment::new(q, Poly3::new(s.w.map(Vector3::from)));
+            check_segment(&segment).map_err(invalid)?;
             let expected: &Poly<7> = segment.r();
             let scale = expected.coeffs.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             if !(scale > 0.0)
@@ -905,7 +1025,9 @@ impl RationalMotion {
                 reason: "unknown method or coupling (methods: natural, fixed, deg4, deg5, deg6; couplings: local, coupled)",
             },
         )?;
-        let n = segments.len();
+        let n = nodes
+            .as_ref()
+            .map_or(segments.len(), |n| n.knots().len() - 1);
         let info = FitInfo {
             layout: if keyed { Layout::Keys } else { Layout::Triples },
             method,
@@ -929,29 +1051,58 @@ impl RationalMotion {
                     }
                     _ => return Err(bad),
                 };
+                let (Some(rotation_sources), Some(center_sources)) =
+                    (k.rotation_sources.sources(), k.center_sources.sources())
+                else {
+                    return Err(bad);
+                };
                 let center_sources: Option<Vec<TangentSource>> =
-                    k.center_sources.iter().map(|s| s.tangent()).collect();
+                    center_sources.iter().map(|s| s.tangent()).collect();
                 let (Some(center_sources), true, true) = (
                     center_sources,
-                    k.rotation_sources.len() == n + 1,
-                    k.center_sources.len() == n + 1
-                        && k.secant_weights.iter().all(|w| (0.0..=1.0).contains(w)),
+                    rotation_sources.len() == n + 1,
+                    k.secant_weights.iter().all(|w| (0.0..=1.0).contains(w)),
                 ) else {
                     return Err(bad);
                 };
-                if (knots == KnotSource::Times) != file.time_map.is_some() {
+                if center_sources.len() != n + 1 {
+                    return Err(bad);
+                }
+                if nodes.is_none() && (knots == KnotSource::Times) != file.time_map.is_some() {
                     return Err(Error::InvalidMotion {
                         segment: 0,
                         reason: "a key-layout motion has a time map exactly when its knots are the times",
                     });
                 }
                 let keys = KeyDiagnostics {
-                    rotation_sources: k.rotation_sources.into_iter().map(Into::into).collect(),
+                    rotation_sources: rotation_sources.into_iter().map(Into::into).collect(),
                     center_sources,
                     secant_weights: k.secant_weights,
                     knots,
                 };
-                RationalMotion::from_key_parts(segments, keys, info)
+                match nodes {
+                    None => RationalMotion::from_key_parts(segments, keys, info),
+                    Some(nodes) => {
+                        let timed = knots == KnotSource::Times;
+                        let motion = RationalMotion::from_key_nodes(nodes, keys, info);
+                        for (k, s) in motion.segments().iter().enumerate() {
+                            check_segment(s)
+                                .map_err(|reason| Error::InvalidMotion { segment: k, reason })?;
+                        }
+                        if !timed {
+                            return Ok(motion);
+                        }
+                        // the key times' map, as the fit forms it
+                        let map = Knots::from_times(motion.key_nodes().map_or(&[], |n| n.knots()))
+                            .ok()
+                            .and_then(|k| k.time_map().ok().flatten())
+                            .ok_or(Error::InvalidMotion {
+                                segment: 0,
+                                reason: "no time map through the knots (the key times)",
+                            })?;
+                        return Ok(motion.with_time_map(map));
+                    }
+                }
             }
         };
         match file.time_map {
@@ -980,4 +1131,89 @@ impl RationalMotion {
             }
         }
     }
+}
+
+/// The checks every segment of a motion file passes, whichever way it was stored: finite
+/// coefficients within the range a file may hold, and a $|q|^2$ that does not nearly vanish
+/// (as the solver refuses).
+fn check_segment(s: &MotionSegment) -> Result<(), &'static str> {
+    if !in_file_range(s) {
+        return Err(
+            "coefficients not finite or out of range (q must be within 1e-100 … 1e100, w at most 1e100)",
+        );
+    }
+    if check_norm(s.q()).is_err() {
+        return Err("|q|² nearly vanishes on the segment (the centre would blow up)");
+    }
+    Ok(())
+}
+
+/// Whether a segment's coefficients are finite and within what a motion file holds: the
+/// largest of q within [`MIN_SIZE`] … [`MAX_SIZE`], of w at most [`MAX_SIZE`].
+fn in_file_range(s: &MotionSegment) -> bool {
+    let finite = s.q().coeffs.iter().all(Coefficient::is_finite)
+        && s.w().coeffs.iter().all(Coefficient::is_finite);
+    let q_size = s
+        .q()
+        .coeffs
+        .iter()
+        .flat_map(|q| q.coords.iter())
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    let w_size = s
+        .w()
+        .coeffs
+        .iter()
+        .flat_map(|w| w.iter())
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    finite && (MIN_SIZE..=MAX_SIZE).contains(&q_size) && w_size <= MAX_SIZE
+}
+
+/// A version 4 file's nodes: at least two, finite, the knots strictly increasing, the keys
+/// and centres within the range a file may hold.
+fn read_nodes(nodes: &[[f64; NODE_LEN]]) -> Result<KeyNodes, Error> {
+    let bad = |position: usize, reason: &'static str| Error::InvalidMotion {
+        segment: position.saturating_sub(1),
+        reason,
+    };
+    if nodes.len() < 2 {
+        return Err(bad(
+            0,
+            "a version 4 file needs at least two nodes (one per position)",
+        ));
+    }
+    let n = nodes.len();
+    let (mut knots, mut rotations, mut rotation_slopes, mut centres, mut centre_slopes) = (
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+    );
+    for (k, node) in nodes.iter().enumerate() {
+        if !node.iter().all(|x| x.is_finite() && x.abs() <= MAX_SIZE) {
+            return Err(bad(
+                k,
+                "a node holds a number that is not finite or above 1e100",
+            ));
+        }
+        if k > 0 && !(node[0] > knots[k - 1]) {
+            return Err(bad(k, "the nodes' knots do not increase strictly"));
+        }
+        let q = Quaternion::new(node[1], node[2], node[3], node[4]);
+        if !(q.norm() >= MIN_SIZE) {
+            return Err(bad(k, "a node's key rotation is zero"));
+        }
+        knots.push(node[0]);
+        rotations.push(q);
+        rotation_slopes.push(Quaternion::new(node[5], node[6], node[7], node[8]));
+        centres.push(Vector3::new(node[9], node[10], node[11]));
+        centre_slopes.push(Vector3::new(node[12], node[13], node[14]));
+    }
+    Ok(KeyNodes::new(
+        knots,
+        rotations,
+        rotation_slopes,
+        centres,
+        centre_slopes,
+    ))
 }

@@ -24,6 +24,94 @@ pub struct MotionSegment {
     r: Poly<7>,
 }
 
+/// What a key-layout motion is built from ([maths §12](crate::maths#key-nodes)): per
+/// position its knot $s_k$, unit key $Q_k$, the rotation spline's slope $m_k$, its centre
+/// $C_k$ and the centre spline's slope $v_k$ (slopes per unit of the knots' parameter: per
+/// time unit when the knots are the times). Segment $k$ is the cubic
+/// [`key_segment`](rational_motion_spherical::key_segment) of $Q_k, m_k, Q_{k+1}, m_{k+1}$
+/// over $h_k = s_{k+1} - s_k$ and the numerator
+/// [`key_centre_numerator`](rational_motion_translation::key_centre_numerator) of $C_k, v_k,
+/// C_{k+1}, v_{k+1}$ over it: what the fit builds and what the motion file (version 4) keeps,
+/// 15 numbers a position instead of a segment's 44 coefficients.
+///
+/// The fields are private: the knots increase strictly and there is one of each per
+/// position.
+#[derive(Debug, Clone, PartialEq)]
+pub struct KeyNodes {
+    knots: Vec<f64>,
+    rotations: Vec<Quaternion<f64>>,
+    rotation_slopes: Vec<Quaternion<f64>>,
+    centres: Vec<Vector3<f64>>,
+    centre_slopes: Vec<Vector3<f64>>,
+}
+
+impl KeyNodes {
+    /// The nodes from their parts, one per position (what the fit and the file reader have;
+    /// the reader checks the counts and the knots first).
+    pub(crate) fn new(
+        knots: Vec<f64>,
+        rotations: Vec<Quaternion<f64>>,
+        rotation_slopes: Vec<Quaternion<f64>>,
+        centres: Vec<Vector3<f64>>,
+        centre_slopes: Vec<Vector3<f64>>,
+    ) -> Self {
+        Self {
+            knots,
+            rotations,
+            rotation_slopes,
+            centres,
+            centre_slopes,
+        }
+    }
+
+    /// The knots $s_k$: the key times, or the sums of the step sizes.
+    pub fn knots(&self) -> &[f64] {
+        &self.knots
+    }
+
+    /// The unit keys $Q_k$ (with the fit's sign choices).
+    pub fn rotations(&self) -> &[Quaternion<f64>] {
+        &self.rotations
+    }
+
+    /// The rotation spline's slopes $m_k = dq/ds$ at the knots.
+    pub fn rotation_slopes(&self) -> &[Quaternion<f64>] {
+        &self.rotation_slopes
+    }
+
+    /// The centres $C_k$.
+    pub fn centres(&self) -> &[Vector3<f64>] {
+        &self.centres
+    }
+
+    /// The centre spline's slopes $v_k$ at the knots: the centre's velocity there (per time
+    /// unit with times).
+    pub fn centre_slopes(&self) -> &[Vector3<f64>] {
+        &self.centre_slopes
+    }
+
+    /// Segment `k` (of positions `k`, `k + 1`; `k` below the number of intervals).
+    pub(crate) fn segment(&self, k: usize) -> MotionSegment {
+        let h = self.knots[k + 1] - self.knots[k];
+        let q = rational_motion_spherical::key_segment(
+            &self.rotations[k],
+            &self.rotation_slopes[k],
+            &self.rotations[k + 1],
+            &self.rotation_slopes[k + 1],
+            h,
+        );
+        let w = rational_motion_translation::key_centre_numerator(
+            self.centres[k],
+            self.centre_slopes[k],
+            self.centres[k + 1],
+            self.centre_slopes[k + 1],
+            h,
+            &q,
+        );
+        MotionSegment::new(q, w)
+    }
+}
+
 /// A point of the motion: where the body is, how it moves.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct State {
@@ -152,6 +240,9 @@ pub struct RationalMotion {
     diagnostics: Vec<SegmentDiagnostics>,
     /// The key layout's record; `None` in the triple layout.
     keys: Option<KeyDiagnostics>,
+    /// What the key layout's segments are built from; `None` in the triple layout and for
+    /// a motion read from a version 3 file (which holds the segments themselves).
+    nodes: Option<KeyNodes>,
     info: FitInfo,
     /// τ ↦ u, when the positions had times.
     time_map: Option<TimeMap>,
@@ -169,6 +260,7 @@ impl RationalMotion {
             segments,
             diagnostics,
             keys: None,
+            nodes: None,
             info,
             time_map: None,
         }
@@ -185,9 +277,21 @@ impl RationalMotion {
             segments,
             diagnostics: Vec::new(),
             keys: Some(keys),
+            nodes: None,
             info,
             time_map: None,
         }
+    }
+
+    /// A key-layout motion built from its nodes, one segment per interval
+    /// ([`KeyNodes::segment`]): what the fit and a version 4 file give.
+    pub(crate) fn from_key_nodes(nodes: KeyNodes, keys: KeyDiagnostics, info: FitInfo) -> Self {
+        let segments = (0..nodes.knots.len().saturating_sub(1))
+            .map(|k| nodes.segment(k))
+            .collect();
+        let mut motion = Self::from_key_parts(segments, keys, info);
+        motion.nodes = Some(nodes);
+        motion
     }
 
     /// With a time map (a fit of timed positions, or a version 2 or 3 file): one point per
@@ -213,6 +317,13 @@ impl RationalMotion {
     /// per segment ([`RationalMotion::diagnostics`]).
     pub fn key_diagnostics(&self) -> Option<&KeyDiagnostics> {
         self.keys.as_ref()
+    }
+
+    /// What the key layout's segments are built from: the knots, keys and slopes per
+    /// position. `None` in the triple layout, and for a motion read from a version 3 motion
+    /// file, which holds the segments' coefficients instead.
+    pub fn key_nodes(&self) -> Option<&KeyNodes> {
+        self.nodes.as_ref()
     }
 
     /// The number of positions the motion interpolates: $N + 1$ in the key layout,

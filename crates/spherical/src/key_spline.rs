@@ -85,9 +85,14 @@ pub enum KeySplineError {
 /// $h_k m_{k+1}$ of the $C^2$ spline through the keys on the knots
 /// ([maths §12](crate::maths#key-spline)). Given velocities are met exactly (with times,
 /// magnitude included), rests hold still, and everything else is the spline's own.
+///
+/// It holds the keys, the knot spacing and the slopes; [`KeySpline::segment`] forms a
+/// segment's cubic when it is asked for ([`key_segment`]), so that a long spline's cubics
+/// are never all held twice (here and in the motion built from them).
 #[derive(Debug, Clone, PartialEq)]
 pub struct KeySpline {
-    segments: Vec<QuatPoly<4>>,
+    rotations: Vec<Quaternion<f64>>,
+    spacing: Vec<f64>,
     slopes: Vec<Quaternion<f64>>,
     sources: Vec<VelocitySource>,
     secant_weights: [f64; 2],
@@ -121,19 +126,18 @@ impl KeySpline {
         }
         let secant_weights = end_weights(q, h, &clamps);
         let slopes = spline_slopes_with(q, h, &clamps, secant_weights);
-        let mut segments = Vec::with_capacity(n - 1);
         for k in 0..n - 1 {
-            let seg = Poly::cubic_hermite(q[k], slopes[k] * h[k], q[k + 1], slopes[k + 1] * h[k]);
+            let seg = key_segment(&q[k], &slopes[k], &q[k + 1], &slopes[k + 1], h[k]);
             if check_norm(&seg).is_err() {
                 return Err(KeySplineError::VanishingNorm {
                     segment: k,
                     angle_degrees: rotation_angle(&q[k], &q[k + 1]).to_degrees(),
                 });
             }
-            segments.push(seg);
         }
         Ok(Self {
-            segments,
+            rotations: q.to_vec(),
+            spacing: h.to_vec(),
             slopes,
             sources,
             secant_weights,
@@ -157,9 +161,47 @@ impl KeySpline {
         }
     }
 
-    /// The cubics, one per segment, in the local parameter $t \in [0, 1]$.
-    pub fn segments(&self) -> &[QuatPoly<4>] {
-        &self.segments
+    /// The number of segments: one per interval between keys.
+    pub fn segment_count(&self) -> usize {
+        self.spacing.len()
+    }
+
+    /// Segment `k`'s cubic in the local parameter $t \in [0, 1]$ ([`key_segment`] of its
+    /// keys and slopes), or `None` past the last segment.
+    pub fn segment(&self, k: usize) -> Option<QuatPoly<4>> {
+        let h = *self.spacing.get(k)?;
+        Some(key_segment(
+            &self.rotations[k],
+            &self.slopes[k],
+            &self.rotations[k + 1],
+            &self.slopes[k + 1],
+            h,
+        ))
+    }
+
+    /// The cubics, one per segment, in order.
+    pub fn segments(&self) -> impl ExactSizeIterator<Item = QuatPoly<4>> + '_ {
+        self.spacing.iter().enumerate().map(|(k, h)| {
+            key_segment(
+                &self.rotations[k],
+                &self.slopes[k],
+                &self.rotations[k + 1],
+                &self.slopes[k + 1],
+                *h,
+            )
+        })
+    }
+
+    /// The unit keys $Q_k$ the spline passes through (after the sign choices of the
+    /// [`RotationKeys`]).
+    pub fn rotations(&self) -> &[Quaternion<f64>] {
+        &self.rotations
+    }
+
+    /// The keys and the slopes, given up: what a key-layout motion keeps to rebuild its
+    /// cubics ([`key_segment`]).
+    pub fn into_rotations_and_slopes(self) -> (Vec<Quaternion<f64>>, Vec<Quaternion<f64>>) {
+        (self.rotations, self.slopes)
     }
 
     /// The spline's slopes $m_\ell = dq/ds$ at the knots (per time unit with times).
@@ -178,6 +220,21 @@ impl KeySpline {
     pub fn secant_weights(&self) -> [f64; 2] {
         self.secant_weights
     }
+}
+
+/// The key layout's cubic between the unit keys $Q_0, Q_1$ with slopes $m_0, m_1$ (per unit
+/// of the knots' parameter) over an interval of length $h$: the cubic Hermite interpolant
+/// of $Q_0, h m_0$ and $Q_1, h m_1$ in the local parameter $t \in [0, 1]$
+/// ([maths §12](crate::maths#key-spline)). The fit and the motion file's reader both form
+/// the cubics here, so a motion read back is the fitted one to the bit.
+pub fn key_segment(
+    q0: &Quaternion<f64>,
+    m0: &Quaternion<f64>,
+    q1: &Quaternion<f64>,
+    m1: &Quaternion<f64>,
+    h: f64,
+) -> QuatPoly<4> {
+    Poly::cubic_hermite(*q0, *m0 * h, *q1, *m1 * h)
 }
 
 /// The rotation's clamps and velocity sources ([maths (K4)](crate::maths#eq-k4)): rests at
@@ -353,7 +410,7 @@ mod tests {
     /// The largest angle between the spline and the tumbling body on `times`.
     fn worst(s: &KeySpline, times: &[f64]) -> f64 {
         let mut worst = 0.0f64;
-        for (k, seg) in s.segments().iter().enumerate() {
+        for (k, seg) in s.segments().enumerate() {
             for j in 0..=20 {
                 let t = j as f64 / 20.0;
                 let tau = times[k] + t * (times[k + 1] - times[k]);
@@ -373,15 +430,16 @@ mod tests {
                 .collect();
             let k = keys(&times, |_| None);
             let s = KeySpline::fit(&k, &Knots::from_times(&times).unwrap()).unwrap();
-            for (i, seg) in s.segments().iter().enumerate() {
+            for (i, seg) in s.segments().enumerate() {
                 assert!((seg.eval(0.0) - k.rotations()[i]).norm() < 1e-15);
                 assert!((seg.eval(1.0) - k.rotations()[i + 1]).norm() < 1e-15);
             }
             // second derivatives in time agree at every inner knot
             let h = Knots::from_times(&times).unwrap().spacing().to_vec();
             for i in 1..n - 1 {
-                let a = s.segments()[i - 1].eval_with_derivatives(1.0)[2] / (h[i - 1] * h[i - 1]);
-                let b = s.segments()[i].eval_with_derivatives(0.0)[2] / (h[i] * h[i]);
+                let a =
+                    s.segment(i - 1).unwrap().eval_with_derivatives(1.0)[2] / (h[i - 1] * h[i - 1]);
+                let b = s.segment(i).unwrap().eval_with_derivatives(0.0)[2] / (h[i] * h[i]);
                 assert!((a - b).norm() < 1e-9 * a.norm().max(1.0), "{i}");
             }
             errors.push(worst(&s, &times));
@@ -409,7 +467,7 @@ mod tests {
         let k = keys(&times, |i| (i == 4).then_some(Velocity::Fixed(w)));
         let s = KeySpline::fit(&k, &knots).unwrap();
         assert_eq!(s.sources()[4], VelocitySource::Given);
-        let [q, dq, _] = s.segments()[4].eval_with_derivatives(0.0);
+        let [q, dq, _] = s.segment(4).unwrap().eval_with_derivatives(0.0);
         let got = angular_velocity_fixed(&q, &(dq / 0.1));
         assert!((got - w).norm() < 1e-12 * w.norm(), "{got} against {w}");
         // reversed: refused, naming the position
@@ -430,8 +488,8 @@ mod tests {
         let change = |seg: usize| {
             (0..=10)
                 .map(|j| {
-                    (rest.segments()[seg].eval(j as f64 / 10.0)
-                        - plain.segments()[seg].eval(j as f64 / 10.0))
+                    (rest.segment(seg).unwrap().eval(j as f64 / 10.0)
+                        - plain.segment(seg).unwrap().eval(j as f64 / 10.0))
                     .norm()
                 })
                 .fold(0.0f64, f64::max)
@@ -450,7 +508,7 @@ mod tests {
         };
         let k = RotationKeys::new(&[z(0.0), z(0.0), z(0.0), z(0.5), z(1.0)]).unwrap();
         let s = KeySpline::fit(&k, &Knots::from_times(&times).unwrap()).unwrap();
-        for seg in &s.segments()[..2] {
+        for seg in s.segments().take(2) {
             for j in 0..=10 {
                 assert!((seg.eval(j as f64 / 10.0) - k.rotations()[0]).norm() < 1e-15);
             }
@@ -459,7 +517,7 @@ mod tests {
         // two keys: one cubic, the straight line in ℝ⁴
         let k = RotationKeys::new(&[z(0.0), z(1.0)]).unwrap();
         let s = KeySpline::fit(&k, &Knots::from_times(&[0.0, 2.0]).unwrap()).unwrap();
-        let mid = s.segments()[0].eval(0.5);
+        let mid = s.segment(0).unwrap().eval(0.5);
         let angle = rotation_angle(&mid, &k.rotations()[0]);
         assert!((angle - 0.5).abs() < 1e-12, "{angle}");
     }

@@ -223,9 +223,19 @@ impl Knots {
         }
         let mut values = Vec::with_capacity(n);
         values.push(0.0);
-        for h in &spacing {
+        for h in &mut spacing {
             let last = values[values.len() - 1];
-            values.push(last + h);
+            // a step below the rounding of the knots so far does not register in them: it
+            // counts as a repeated pose
+            if !(last + *h > last) {
+                *h = fill;
+            }
+            values.push(last + *h);
+        }
+        // h_k = s_{k+1} − s_k exactly, as a motion rebuilt from its knots takes it (the sum
+        // rounds: the step size itself can differ from the difference in its last bit)
+        for (h, s) in spacing.iter_mut().zip(values.windows(2)) {
+            *h = s[1] - s[0];
         }
         let glitches = vec![0.0; spacing.len()];
         Ok(Self {

@@ -14,11 +14,8 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum CenterSplineError {
-    /// The centres, the knots, the velocities and the rotation's segments disagree in
-    /// number.
-    #[error(
-        "{centres} centres, {knots} knots, {velocities} velocities and {segments} rotation segments: give one per position (one segment per interval)"
-    )]
+    /// The centres, the knots and the velocities disagree in number.
+    #[error("{centres} centres, {knots} knots and {velocities} velocities: give one per position")]
     Count {
         /// Centres.
         centres: usize,
@@ -26,8 +23,6 @@ pub enum CenterSplineError {
         knots: usize,
         /// Linear velocities.
         velocities: usize,
-        /// Segments of the rotation.
-        segments: usize,
     },
     /// A tangent (a direction) given where the centre does not move, so that its speed
     /// cannot come from the centres.
@@ -56,20 +51,25 @@ pub enum CenterSplineError {
 /// parameter $t \in [0, 1]$) of $c = w_k/|q_k|^2$ ([maths (K5)](crate::maths#eq-k5)), which
 /// interpolates the centres and is $C^2$ in the knots' parameter wherever the cubic spline
 /// through the centres is (everywhere but at given velocities and rests, where it is $C^1$).
+///
+/// It holds the centres, the knot spacing and the spline's slopes; [`CenterSpline::numerator`]
+/// forms a segment's $w_k$ over the rotation's cubic when it is asked for
+/// ([`key_centre_numerator`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct CenterSpline {
-    w: Vec<Poly3<7>>,
+    centres: Vec<Vector3<f64>>,
+    spacing: Vec<f64>,
     slopes: Vec<Vector3<f64>>,
     sources: Vec<TangentSource>,
 }
 
 impl CenterSpline {
-    /// Fits the centre to the `centres` on the `knots`, over the rotation's `segments`
-    /// (one cubic per interval): the cubic spline $s$ through the centres (not-a-knot ends;
-    /// given `velocities`, per time unit with times, met exactly; given tangent directions
-    /// met with the spline's own speed along them; a rest at a zero tangent and at both ends
-    /// of every step of at most `REST_STEP` times the largest), then on each segment the
-    /// $w$ of [(K5)](crate::maths#eq-k5).
+    /// Fits the centre to the `centres` on the `knots`: the cubic spline $s$ through the
+    /// centres (not-a-knot ends; given `velocities`, per time unit with times, met exactly;
+    /// given tangent directions met with the spline's own speed along them; a rest at a zero
+    /// tangent and at both ends of every step of at most `REST_STEP` times the largest),
+    /// whose segment $k$ over the rotation's cubic $q_k$ is the $w_k$ of
+    /// [(K5)](crate::maths#eq-k5) ([`CenterSpline::numerator`]).
     ///
     /// # Errors
     /// [`CenterSplineError::Count`], and [`CenterSplineError::AgainstThePath`] for a given
@@ -79,19 +79,14 @@ impl CenterSpline {
         centres: &CenterKeys,
         velocities: &[Option<Vector3<f64>>],
         knots: &Knots,
-        segments: &[QuatPoly<4>],
     ) -> Result<Self, CenterSplineError> {
         let c = centres.centers();
         let n = c.len();
-        if knots.len() != n
-            || (!velocities.is_empty() && velocities.len() != n)
-            || segments.len() + 1 != n
-        {
+        if knots.len() != n || (!velocities.is_empty() && velocities.len() != n) {
             return Err(CenterSplineError::Count {
                 centres: n,
                 knots: knots.len(),
                 velocities: velocities.len(),
-                segments: segments.len(),
             });
         }
         let (mut clamps, sources) = clamps(centres, velocities, knots);
@@ -105,10 +100,12 @@ impl CenterSpline {
             glitch_clamps(c, h, clamps, &free, glitches);
         }
         let slopes = spline_slopes_with(c, h, clamps, clamped_short_ends(clamps));
-        let w = (0..n - 1)
-            .map(|k| centre_numerator(c[k], slopes[k], c[k + 1], slopes[k + 1], h[k], &segments[k]))
-            .collect();
-        Ok(Self { w, slopes, sources })
+        Ok(Self {
+            centres: c.to_vec(),
+            spacing: h.to_vec(),
+            slopes,
+            sources,
+        })
     }
 
     /// The test [`CenterSpline::fit`] applies to given linear velocities and tangents, alone:
@@ -128,9 +125,25 @@ impl CenterSpline {
         }
     }
 
-    /// The numerators $w_k$, one per segment.
-    pub fn numerators(&self) -> &[Poly3<7>] {
-        &self.w
+    /// Segment `k`'s numerator $w_k$ over the rotation's cubic `q` on that segment
+    /// ([`key_centre_numerator`] of its centres and slopes), or `None` past the last
+    /// segment.
+    pub fn numerator(&self, k: usize, q: &QuatPoly<4>) -> Option<Poly3<7>> {
+        let h = *self.spacing.get(k)?;
+        Some(key_centre_numerator(
+            self.centres[k],
+            self.slopes[k],
+            self.centres[k + 1],
+            self.slopes[k + 1],
+            h,
+            q,
+        ))
+    }
+
+    /// The slopes, given up: what a key-layout motion keeps to rebuild its numerators
+    /// ([`key_centre_numerator`]).
+    pub fn into_slopes(self) -> Vec<Vector3<f64>> {
+        self.slopes
     }
 
     /// The slopes of the cubic spline through the centres at the knots (per time unit with
@@ -246,8 +259,11 @@ fn clamps(
 /// origin $T$ at the middle of the two centres and the cubic $S$ of the spline in the local
 /// parameter, $w = W + \gamma b + T r$, where $W$ is the quintic Hermite interpolant of
 /// $rS$ and its first two derivatives at both ends, $b = t^3(1-t)^3$, and $\gamma$ makes
-/// $W + \gamma b$ the least-squares fit of $rS$ on $[0, 1]$.
-fn centre_numerator(
+/// $W + \gamma b$ the least-squares fit of $rS$ on $[0, 1]$. Here $c_0, c_1$ are the
+/// centres, $m_0, m_1$ the spline's slopes there (per unit of the knots' parameter), $h$ the
+/// interval's length and `q` the rotation's cubic on it. The fit and the motion file's
+/// reader both form the numerators here, so a motion read back is the fitted one to the bit.
+pub fn key_centre_numerator(
     c0: Vector3<f64>,
     m0: Vector3<f64>,
     c1: Vector3<f64>,
@@ -354,7 +370,7 @@ mod tests {
         );
         let (m0, m1) = (Vector3::new(0.4, 0.3, 0.0), Vector3::new(0.6, -0.1, -0.2));
         let h = 0.8;
-        let w = centre_numerator(c0, m0, c1, m1, h, &q);
+        let w = key_centre_numerator(c0, m0, c1, m1, h, &q);
         let r: Poly<7> = q.norm_squared();
         let s: Poly3<4> = Poly::cubic_hermite(c0, m0 * h, c1, m1 * h);
         for t in [0.0, 1.0] {
@@ -390,7 +406,7 @@ mod tests {
         let (m0, m1) = (Vector3::new(0.9, 0.3, 0.0), Vector3::new(0.2, -0.4, -0.6));
         let h = 1.0;
         let origin = (c0 + c1) * 0.5;
-        let w = centre_numerator(c0, m0, c1, m1, h, &q);
+        let w = key_centre_numerator(c0, m0, c1, m1, h, &q);
         let r: Poly<7> = q.norm_squared();
         let s: Poly3<4> = Poly::cubic_hermite(c0 - origin, m0 * h, c1 - origin, m1 * h);
         let rs: Poly3<10> = Poly::product(&r, &s);
