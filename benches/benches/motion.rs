@@ -97,6 +97,18 @@ fn evaluation(c: &mut Criterion) {
             mt.at_time(black_box(taus[i])).unwrap()
         })
     });
+    // `pose` on that motion (2000 segments, twice `motion/pose`'s: its cache misses are
+    // `pose_at_time`'s too), at the parameters of those times: what the time map adds
+    let us: Vec<f64> = taus
+        .iter()
+        .map(|t| mt.parameter_at_time(*t).unwrap().0)
+        .collect();
+    c.bench_function("motion/pose_timed_motion", |bench| {
+        bench.iter(|| {
+            i = (i + 1) & 1023;
+            mt.pose(black_box(us[i])).unwrap()
+        })
+    });
     let mut g = c.benchmark_group("motion");
     let k = 100; // 100 poses per segment: 100 001 poses
     let mut out = vec![Isometry3::identity(); m.segment_count() * k + 1];

@@ -159,7 +159,15 @@ fn a_timed_motion_file_is_version_2_and_reads_back() {
     let old = RationalMotion::from_json(&v3).unwrap();
     assert!(old.key_nodes().is_none());
     assert_eq!(old.segments(), m.segments());
-    assert_eq!(old.time_map(), m.time_map());
+    // its map is the cubic form the earlier fits wrote, the line through the same points
+    let (old_map, map) = (old.time_map().unwrap(), m.time_map().unwrap());
+    assert_eq!(old_map.times(), map.times());
+    assert_eq!(old_map.values(), map.values());
+    let (a, b) = map.range();
+    for j in 0..=100 {
+        let tau = a + (b - a) * j as f64 / 100.0;
+        assert!((old_map.value(tau) - map.value(tau)).abs() < 1e-14, "{tau}");
+    }
     assert_eq!(old.key_diagnostics(), m.key_diagnostics());
     let again = old.to_json().unwrap();
     assert!(again.contains("\"version\": 3"));

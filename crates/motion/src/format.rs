@@ -444,6 +444,9 @@ struct TimeMapFile {
 
 /// The file's name of a time map's form.
 const QUINTIC_SPANS: &str = "quintic_spans";
+/// The file's name of the linear form (a key-layout map; version 4 files rebuild it from
+/// the knots, so only a version 3 file written from such a motion would hold it).
+const LINEAR: &str = "linear";
 
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -870,7 +873,11 @@ impl RationalMotion {
                 times: map.times().to_vec(),
                 u: map.values().to_vec(),
                 slopes: map.slopes().to_vec(),
-                form: (map.form() == Form::QuinticSpans).then(|| QUINTIC_SPANS.to_string()),
+                form: match map.form() {
+                    Form::QuinticSpans => Some(QUINTIC_SPANS.to_string()),
+                    Form::Linear => Some(LINEAR.to_string()),
+                    Form::Cubic => None,
+                },
             };
             text.push_str(&format!(
                 "  \"time_map\": {},\n",
@@ -1124,6 +1131,7 @@ impl RationalMotion {
                 let form = match t.form.as_deref() {
                     None => Form::Cubic,
                     Some(QUINTIC_SPANS) => Form::QuinticSpans,
+                    Some(LINEAR) => Form::Linear,
                     Some(_) => return Err(bad),
                 };
                 let map = TimeMap::new(t.times, t.u, t.slopes, form).map_err(|_| bad)?;

@@ -317,7 +317,7 @@ impl Knots {
             })
             .collect();
         let values: Vec<f64> = (0..=n).map(|l| l as f64).collect();
-        TimeMap::new(self.values.clone(), values, slopes, Form::Cubic).map(Some)
+        TimeMap::new(self.values.clone(), values, slopes, Form::Linear).map(Some)
     }
 }
 

@@ -22,6 +22,11 @@ pub enum Form {
     /// point has one slope, else the span's two cubics: error $O(h^6)$ instead of $O(h^4)$
     /// where the map is smooth within each span, as a motion's is within a segment.
     QuinticSpans,
+    /// The line between consecutive points: $u$ linear in $\tau$ on every piece, each
+    /// point's slopes the secants of its two pieces (the slopes given are replaced by them).
+    /// A key-layout motion's map on its key times ([maths §11](crate::maths#time-map)); its
+    /// evaluation is one multiply-add instead of a quintic's Estrin scheme.
+    Linear,
 }
 
 /// A strictly increasing piecewise polynomial map with one-sided slopes.
@@ -155,6 +160,14 @@ impl TimeMap {
                 slopes.len()
             )));
         }
+        let secant = |l: usize| (values[l + 1] - values[l]) / (times[l + 1] - times[l]);
+        let slopes = if form == Form::Linear {
+            (0..n)
+                .map(|l| [secant(l.saturating_sub(1)), secant(l.min(n - 2))])
+                .collect()
+        } else {
+            slopes
+        };
         for l in 0..n - 1 {
             let (dt, du) = (times[l + 1] - times[l], values[l + 1] - values[l]);
             if !(dt > 0.0 && du > 0.0 && dt.is_finite() && du.is_finite()) {
@@ -183,6 +196,14 @@ impl TimeMap {
         };
         let (pieces, quintic) = match form {
             Form::Cubic => ((0..n - 1).map(cubic).collect(), Vec::new()),
+            Form::Linear => {
+                let line = |l: usize| Piece {
+                    start: times[l],
+                    coeffs: [values[l], secant(l), 0.0, 0.0, 0.0, 0.0],
+                    end: values[l + 1],
+                };
+                ((0..n - 1).map(line).collect(), Vec::new())
+            }
             Form::QuinticSpans => {
                 if n.is_multiple_of(2) {
                     return Err(bad(format!(
@@ -375,8 +396,25 @@ impl TimeMap {
     /// critical path cost a tenth of `motion/pose_at_time`.
     #[inline]
     pub fn piece_value(&self, tau: f64) -> (usize, f64) {
-        let (l, d) = self.piece(tau);
-        (l, self.pieces[l].raw(d))
+        let l = self.lookup.find(&self.times, tau);
+        (l, self.raw(l, tau))
+    }
+
+    /// Piece `l`'s raw value at `tau`. For [`Form::Linear`] one multiply-add from the
+    /// points' own arrays, $u_\ell + m^+_\ell(\tau - \tau_\ell)$: the same number as the
+    /// Estrin scheme of the piece's zero higher coefficients (adding zeros changes no bit),
+    /// without waiting for $d^2$ and $d^4$, and read from 32 bytes a point instead of the
+    /// piece's 64-byte line (`motion/pose_at_time`'s motion has 2000 pieces: their lines
+    /// compete with the segments for the cache). The branch is on the map's form, the same
+    /// at every call.
+    #[inline]
+    fn raw(&self, l: usize, tau: f64) -> f64 {
+        if self.form == Form::Linear {
+            self.values[l] + self.slopes[l][1] * (tau - self.times[l])
+        } else {
+            let p = &self.pieces[l];
+            p.raw(tau - p.start)
+        }
     }
 
     /// [`TimeMap::piece_value`] starting from the piece `hint`, for times that mostly
@@ -389,7 +427,7 @@ impl TimeMap {
             (Some(a), Some(b)) if *a < tau && tau <= *b => hint,
             _ => self.lookup.find(&self.times, tau),
         };
-        (l, self.pieces[l].raw(tau - self.pieces[l].start))
+        (l, self.raw(l, tau))
     }
 
     /// `tau` limited to the range.
@@ -578,8 +616,11 @@ impl Lookup {
     /// The bucket of `tau`.
     #[inline]
     fn bucket(&self, tau: f64) -> usize {
-        // `as` saturates: a τ before the first gives 0
-        (((tau - self.first) * self.scale) as usize).min(self.buckets.len() - 1)
+        // `as` saturates: a τ before the first gives 0 (and NaN 0). Through i64: f64 → i64
+        // is one conversion and two checks, f64 → usize a dozen instructions (the range
+        // above 2⁶³ handled apart), on the path of every `at_time`
+        let b = ((tau - self.first) * self.scale) as i64;
+        (b.max(0) as usize).min(self.buckets.len() - 1)
     }
 
     /// The piece $\ell$ with $\tau_\ell < \tau \le \tau_{\ell+1}$ (the first piece at $\tau_0$)
@@ -608,13 +649,41 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_linear_form_is_the_line_through_the_points_and_its_fast_path_its_pieces() {
+        let times = vec![0.0, 0.3, 1.0, 1.1, 4.0];
+        let values: Vec<f64> = (0..5).map(|i| i as f64).collect();
+        // the slopes given are replaced by the secants
+        let map = TimeMap::new(times.clone(), values, vec![[1.0, 1.0]; 5], Form::Linear).unwrap();
+        for l in 0..4 {
+            let secant = 1.0 / (times[l + 1] - times[l]);
+            assert_eq!(map.slopes()[l][1], secant);
+            assert_eq!(map.slopes()[l + 1][0], secant);
+        }
+        for j in 0..=400 {
+            let tau = 4.0 * j as f64 / 400.0;
+            let (l, u) = map.piece_value(tau);
+            // the line k + (τ − τ_k)/h_k, to rounding
+            let line = l as f64 + (tau - times[l]) / (times[l + 1] - times[l]);
+            assert!(
+                (u - line).abs() <= 4.0 * f64::EPSILON * line.max(1.0),
+                "{tau}"
+            );
+            // the fast path is the piece's polynomial to the bit, and the inverse returns τ
+            let piece = map.pieces().nth(l).unwrap().eval_estrin(tau - times[l]);
+            assert_eq!(u.to_bits(), piece.to_bits(), "{tau}");
+            assert_eq!(map.eval(tau).1, 1.0 / (times[l + 1] - times[l]));
+            assert!((map.time_of(u) - tau).abs() < 1e-15 * 4.0, "{tau}");
+        }
+    }
+
+    #[test]
     fn piece_value_from_any_hint_is_piece_value() {
         // clustered and even times, both forms: the hint changes the search, never the result
         for times in [
             vec![0.0, 0.4, 1.0, 2.5, 2.6],
             vec![0.0, 1e-6, 2e-6, 1.0, 3.0],
         ] {
-            for form in [Form::Cubic, Form::QuinticSpans] {
+            for form in [Form::Cubic, Form::QuinticSpans, Form::Linear] {
                 let n = times.len();
                 let values: Vec<f64> = (0..n).map(|i| i as f64).collect();
                 let map =
