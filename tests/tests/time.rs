@@ -661,3 +661,112 @@ fn version_3(m: &RationalMotion) -> String {
     obj.insert("segments".into(), segments.into());
     serde_json::to_string(&json).unwrap()
 }
+
+/// Exact timed data of the helical test motion at `n` positions over τ ∈ [0, 6]: velocity
+/// quaternions per time unit and, with `linear`, linear velocities.
+fn helical_timed(
+    n: usize,
+    linear: bool,
+) -> (rational_motion_testkit::HelicalMotion, Vec<Position>) {
+    let body = rational_motion_testkit::HelicalMotion::new(3);
+    let keys = (0..n)
+        .map(|i| {
+            let t = 6.0 * i as f64 / (n - 1) as f64;
+            let (q, dq) = body.rotation(t);
+            let (c, dc) = body.center(t);
+            let p = Position::from_quaternion(c, q)
+                .at_time(t)
+                .with_velocity_quaternion(dq);
+            if linear {
+                p.with_linear_velocity(dc)
+            } else {
+                p
+            }
+        })
+        .collect();
+    (body, keys)
+}
+
+/// The largest rotation angle and centre distance between the motion and the body, in time.
+fn error_in_time(m: &RationalMotion, body: &rational_motion_testkit::HelicalMotion) -> (f64, f64) {
+    let (mut rotation, mut centre) = (0.0f64, 0.0f64);
+    for j in 0..=3000 {
+        let t = 6.0 * j as f64 / 3000.0;
+        let p = m.at_time(t).unwrap();
+        let (q, _) = body.rotation(t);
+        let (c, _) = body.center(t);
+        let q = nalgebra::UnitQuaternion::from_quaternion(q);
+        rotation = rotation.max(p.rotation.angle_to(&q));
+        centre = centre.max((p.translation.vector - c).norm());
+    }
+    (rotation, centre)
+}
+
+#[test]
+fn exact_timed_data_at_an_even_count_are_as_accurate_as_at_an_odd_one() {
+    // maths (K7): an even count takes the triple layout with an auxiliary middle in its last
+    // interval; before, the key layout (order 4) was 10⁴ times less accurate at 66 positions
+    for linear in [true, false] {
+        let mut even_errors = Vec::new();
+        for (odd, even) in [(17, 18), (33, 34), (65, 66)] {
+            let (body, keys) = helical_timed(odd, linear);
+            let (r_odd, c_odd) = error_in_time(&fitted(&keys), &body);
+            let (body, keys) = helical_timed(even, linear);
+            let m = fitted(&keys);
+            assert_eq!(m.layout(), Layout::Triples);
+            assert!(m.auxiliary_middle());
+            assert_eq!(m.position_count(), even);
+            assert_eq!(m.key_parameters().len(), even);
+            assert_eq!(
+                m.segment_positions(m.segment_count() - 1),
+                (even - 2, even - 1)
+            );
+            let (r, c) = error_in_time(&m, &body);
+            assert!(
+                r < 2.0 * r_odd && c < 2.0 * c_odd,
+                "{even} (linear velocities {linear}): {r:.2e} rad, {c:.2e} against {odd}: {r_odd:.2e}, {c_odd:.2e}"
+            );
+            even_errors.push((r, c));
+            // through every position at its time, with its angular velocity
+            for k in &keys {
+                let tau = k.time.unwrap();
+                let p = m.at_time(tau).unwrap();
+                let q = nalgebra::UnitQuaternion::from_quaternion(k.rotation);
+                assert!(p.rotation.angle_to(&q) < 1e-12, "τ = {tau}");
+                assert!(
+                    (p.translation.vector - k.center).norm() < 1e-12,
+                    "τ = {tau}"
+                );
+                let (q, dq) = body.rotation(tau);
+                let omega: Vector3<f64> = (dq * q.conjugate()).imag() * 2.0;
+                let w = m.state_at_time(tau).unwrap().angular_velocity;
+                assert!((w - omega).norm() < 1e-9 * omega.norm(), "τ = {tau}");
+            }
+        }
+        // order ≈ 6: each doubling of the keys divides the error by well over 16 (order 4)
+        for pair in even_errors.windows(2) {
+            assert!(
+                pair[0].0 / pair[1].0 > 40.0 && pair[0].1 / pair[1].1 > 40.0,
+                "{even_errors:?}"
+            );
+        }
+    }
+    // the motion file says so and reads back; without times an even count keeps the key
+    // layout (a velocity's magnitude has no common parameter there)
+    let (_, keys) = helical_timed(18, true);
+    let m = fitted(&keys);
+    let text = m.to_json().unwrap();
+    assert!(text.contains("\"auxiliary_middle\": true"), "{text:.400}");
+    let back = RationalMotion::from_json(&text).unwrap();
+    assert_eq!(back, m);
+    assert_eq!(back.position_count(), 18);
+    let untimed: Vec<Position> = keys
+        .iter()
+        .map(|k| Position {
+            time: None,
+            linear_velocity: None,
+            ..*k
+        })
+        .collect();
+    assert_eq!(fitted(&untimed).layout(), Layout::Keys);
+}

@@ -135,7 +135,7 @@ pub fn check_report(motion: &RationalMotion, lo: Point3<f64>, hi: Point3<f64>) -
                     .iter()
                     .enumerate()
                     .filter(|(_, f)| **f)
-                    .map(|(i, _)| 2 * k + i)
+                    .filter_map(|(i, _)| motion.triple_point_position(k, i))
                     .collect(),
                 t2: Some(d.t2),
                 energy: Some(d.energy.total),

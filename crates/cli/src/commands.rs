@@ -495,8 +495,13 @@ fn run_fit(
         }
         None => {
             let total: f64 = motion.diagnostics().iter().map(|d| d.energy.total).sum();
+            let auxiliary = if motion.auxiliary_middle() {
+                "; the last segment's middle is an auxiliary pose from the last three positions' data (an even count)"
+            } else {
+                ""
+            };
             format!(
-                "fitted {} through {} ({}, δ = {delta}, {} frames); total energy {}; wrote {name}",
+                "fitted {} through {} ({}, δ = {delta}, {} frames{auxiliary}); total energy {}; wrote {name}",
                 count(motion.segment_count(), "segment"),
                 count(data.position_count(), "position"),
                 method_words(&info.method),
@@ -550,11 +555,14 @@ fn run_fit(
         }
         for (i, flag) in d.nonpositive_beta.iter().enumerate() {
             if *flag {
+                let at = motion.triple_point_position(k, i).map_or_else(
+                    || format!("segment {k}'s auxiliary middle"),
+                    |p| format!("position {p}"),
+                );
                 warnings.push((
                     "reversed tangent",
                     format!(
-                        "position {}: β = {} ≤ 0, the centre's tangent is reversed there (not G¹); refit with --method natural or deg6",
-                        2 * k + i,
+                        "{at}: β = {} ≤ 0, the centre's tangent is reversed there (not G¹); refit with --method natural or deg6",
                         num(d.beta[i])
                     ),
                 ));

@@ -111,7 +111,7 @@ struct ReadArgs {
 /// `--layout` of `fit`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum LayoutArg {
-    /// keys, except for the source's case (a rotational velocity at every position, an odd count) and the methods defined on triples (fixed, deg4, deg5, deg6, speeds)
+    /// keys, except for the source's case (a rotational velocity at every position, an odd count, or with times any count ≥ 4: an even one gets an auxiliary middle pose in its last interval) and the methods defined on triples (fixed, deg4, deg5, deg6, speeds)
     Auto,
     /// One segment per interval between positions: C² splines on the key times (or on the step sizes without times); any count from 2
     Keys,

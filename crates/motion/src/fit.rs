@@ -5,6 +5,8 @@ use crate::{
     Error, FitOptions, HermiteData, KeyDiagnostics, KeyNodes, Layout, MotionSegment,
     RationalMotion, SegmentDiagnostics,
 };
+use crate::{Position, Velocity};
+use nalgebra::Vector3;
 use rational_motion_quat::angular_velocity_fixed;
 use rational_motion_spherical::{KeySpline, Knots, Spacing, SphericalSpline, VelocitySource};
 use rational_motion_time::{KeySpeeds, TimeMap, triple_time_map};
@@ -40,7 +42,9 @@ pub struct FitInfo {
 /// for pose-only, partial and recorded data and any number of positions; the source's
 /// triple layout, [maths §4](crate::maths#spherical-part) and
 /// [§5](crate::maths#translational-part), where every position has a rotational velocity
-/// and the count is odd, or where the method is one of the source's).
+/// and the count is odd, or where the method is one of the source's; with times, an even
+/// count with every rotational velocity given takes the triple layout with an auxiliary
+/// middle pose in its last interval, [maths (K7)](crate::maths#eq-k7)).
 ///
 /// # Errors
 /// In the key layout [`Error::Knots`], [`Error::KeyRotation`] and [`Error::KeyCenter`]
@@ -51,9 +55,9 @@ pub struct FitInfo {
 /// in strict mode). [`Error::Options`] for a method of the triple layout with the key layout.
 pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, Error> {
     let triples_method = !matches!(options.method, Method::Natural);
+    let n = data.position_count();
     let layout = match options.layout {
         Layout::Auto => {
-            let n = data.position_count();
             let source_case = data.all_velocities_given() && n >= 3 && n % 2 == 1;
             if triples_method || source_case {
                 Layout::Triples
@@ -63,6 +67,27 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         }
         other => other,
     };
+    let even_source_case = options.layout == Layout::Auto
+        && !triples_method
+        && data.all_velocities_given()
+        && data.times().is_some()
+        && n >= 4
+        && n.is_multiple_of(2);
+    if even_source_case {
+        // exact velocities at an even count of timed positions: the triple layout through
+        // them and one auxiliary middle pose in the last interval ((K7)), order ≈ 6 as at
+        // an odd count; the key layout (order 4) where that cannot be made
+        let knots = knots(data, options)?;
+        KeySpline::check_velocities(data.rotations(), &knots)?;
+        let centres = CenterKeys::new(data.centers().centers(), data.given_tangents())?;
+        CenterSpline::check_velocities(&centres, given_linear(data, &knots), &knots)?;
+        if let Some(augmented) = with_auxiliary_middle(data)
+            && let Ok(m) = triple_fit(&augmented, options)
+        {
+            return Ok(m.with_auxiliary_middle(data.rotations().flipped().to_vec()));
+        }
+        return key_fit(data, options);
+    }
     if options.layout == Layout::Auto && layout == Layout::Triples && !triples_method {
         // the source's case: its closed form takes the given velocities, and would let one
         // that points against the keys through as an inadmissible segment (a swing); the
@@ -309,4 +334,131 @@ fn time_map_from(
 /// the centre's steps where the rotation barely moves ([`Spacing`]).
 fn spacing(data: &HermiteData) -> Spacing {
     Spacing::of_motion(data.rotations().rotations(), data.centers().centers())
+}
+
+/// The data with one more position, the auxiliary middle of the last interval
+/// ([maths (K7)](crate::maths#eq-k7)): at the mean of its two times, the pose and
+/// velocities of the interpolant through the last three positions' values and derivatives
+/// in time (the quintic Hermite interpolant of the quaternions in ℝ⁴, normalised; of the
+/// centres with their velocities in time, given or estimated, else the polynomial through
+/// the last six centres). `None` for data without times or velocities at those positions, or
+/// when the augmented data do not validate.
+fn with_auxiliary_middle(data: &HermiteData) -> Option<HermiteData> {
+    let times = data.times()?;
+    let n = data.position_count();
+    if n < 4 {
+        return None;
+    }
+    let tau = &times.times;
+    let keys = data.rotations();
+    let (q, c) = (keys.rotations(), data.centers().centers());
+    let last3 = [n - 3, n - 2, n - 1];
+    let mid = 0.5 * (tau[n - 2] + tau[n - 1]);
+    // the quaternion quintic, and the unit curve's value and derivative at the middle
+    let mut q_data = Vec::with_capacity(3);
+    for &l in &last3 {
+        let u = keys.given(l)?;
+        q_data.push((
+            tau[l],
+            [q[l].w, q[l].i, q[l].j, q[l].k],
+            Some([u.w, u.i, u.j, u.k]),
+        ));
+    }
+    let (p, dp) = hermite_at(&q_data, mid);
+    let p = nalgebra::Quaternion::new(p[0], p[1], p[2], p[3]);
+    let dp = nalgebra::Quaternion::new(dp[0], dp[1], dp[2], dp[3]);
+    let len = p.norm();
+    if !(len > 0.0 && len.is_finite()) {
+        return None;
+    }
+    // d/dτ (p/|p|) = p'/|p| − p (p·p')/|p|³
+    let unit = p / len;
+    let velocity = dp / len - unit * (p.coords.dot(&dp.coords) / (len * len));
+    // the centre: quintic Hermite with the velocities in time at the three (given, or the
+    // seven-point estimates), else the polynomial through the last (up to) six centres; the
+    // middle's velocity is passed on only where the three were given
+    let given = data.given_linear_velocities();
+    let velocities = &times.linear_velocities;
+    let (centre, linear) = if last3.iter().all(|l| velocities[*l].is_some()) {
+        let c_data: Vec<_> = last3
+            .iter()
+            .map(|&l| {
+                (
+                    tau[l],
+                    [c[l].x, c[l].y, c[l].z],
+                    velocities[l].map(|v| [v.x, v.y, v.z]),
+                )
+            })
+            .collect();
+        let (x, v) = hermite_at(&c_data, mid);
+        let all_given = last3.iter().all(|l| given[*l].is_some());
+        (x, all_given.then(|| Vector3::from(v)))
+    } else {
+        let c_data: Vec<_> = (n.saturating_sub(6)..n)
+            .map(|l| (tau[l], [c[l].x, c[l].y, c[l].z], None))
+            .collect();
+        (hermite_at(&c_data, mid).0, None)
+    };
+    let mut positions: Vec<Position> = (0..n)
+        .map(|l| {
+            let mut p = Position::from_quaternion(c[l], q[l]).at_time(tau[l]);
+            p.velocity = keys.given(l).map(Velocity::Quaternion);
+            p.tangent = data.given_tangents()[l];
+            p.linear_velocity = given[l];
+            p
+        })
+        .collect();
+    let mut middle = Position::from_quaternion(Vector3::from(centre), unit)
+        .at_time(mid)
+        .with_velocity_quaternion(velocity);
+    middle.linear_velocity = linear;
+    positions.insert(n - 1, middle);
+    HermiteData::new(&positions).ok()
+}
+
+/// A point of [`hermite_at`]: a time, a value and optionally the derivative there.
+type HermitePoint<const D: usize> = (f64, [f64; D], Option<[f64; D]>);
+
+/// The value and derivative at `at` of the polynomial through `points`: each a time, a
+/// value and optionally the derivative there (a derivative counts as a repeated node, the
+/// confluent divided differences of Hermite interpolation). Times are taken relative to
+/// `at` so that the differences are of the data's own size.
+fn hermite_at<const D: usize>(points: &[HermitePoint<D>], at: f64) -> ([f64; D], [f64; D]) {
+    // the nodes with repeats, and the first column of the divided-difference table
+    let mut z: Vec<f64> = Vec::new();
+    let mut f: Vec<[f64; D]> = Vec::new();
+    let mut derivative: Vec<Option<[f64; D]>> = Vec::new();
+    for (t, v, d) in points {
+        z.push(t - at);
+        f.push(*v);
+        derivative.push(None);
+        if let Some(d) = d {
+            z.push(t - at);
+            f.push(*v);
+            derivative.push(Some(*d));
+        }
+    }
+    let m = z.len();
+    // coefficients of the Newton form, in place: after column j, f[i] = f[z_{i-j} … z_i]
+    let mut coeffs = f.clone();
+    for j in 1..m {
+        for i in (j..m).rev() {
+            let dz = z[i] - z[i - j];
+            coeffs[i] = if dz == 0.0 {
+                // a repeated node: only in the first column, where it is the derivative
+                derivative[i].unwrap_or([0.0; D])
+            } else {
+                std::array::from_fn(|k| (coeffs[i][k] - coeffs[i - 1][k]) / dz)
+            };
+        }
+    }
+    // Newton's form at 0 (the time `at`) and its derivative, by Horner's rule from the top
+    let (mut value, mut slope) = (coeffs[m - 1], [0.0; D]);
+    for i in (0..m - 1).rev() {
+        for k in 0..D {
+            slope[k] = slope[k] * (0.0 - z[i]) + value[k];
+            value[k] = value[k] * (0.0 - z[i]) + coeffs[i][k];
+        }
+    }
+    (value, slope)
 }

@@ -347,6 +347,10 @@ struct MotionFile {
     flipped: Vec<usize>,
     estimated_velocities: bool,
     estimated_tangents: bool,
+    /// Whether the last segment's middle is an auxiliary pose, not a position (an even
+    /// count in the triple layout, maths (K7)); written only when true.
+    #[serde(default, skip_serializing_if = "is_false")]
+    auxiliary_middle: bool,
     /// Version 3: the key layout's record (absent in the triple layout).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     keys: Option<KeysFile>,
@@ -505,6 +509,14 @@ fn yes() -> bool {
 )]
 fn is_true(b: &bool) -> bool {
     *b
+}
+
+#[expect(
+    clippy::trivially_copy_pass_by_ref,
+    reason = "serde's skip_serializing_if signature"
+)]
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 fn no_rest(rests: &[bool; 3]) -> bool {
@@ -803,6 +815,9 @@ impl RationalMotion {
         for (key, value) in header {
             text.push_str(&format!("  \"{key}\": {value},\n"));
         }
+        if self.auxiliary_middle() {
+            text.push_str("  \"auxiliary_middle\": true,\n");
+        }
         if let Some(k) = self.key_diagnostics() {
             let (knots, body_size) = match k.knots {
                 KnotSource::Times => ("times", None),
@@ -1045,7 +1060,24 @@ impl RationalMotion {
             estimated_tangents: file.estimated_tangents,
         };
         let motion = match file.keys {
+            None if file.auxiliary_middle => {
+                if n < 2 {
+                    return Err(Error::InvalidMotion {
+                        segment: 0,
+                        reason: "an auxiliary middle needs two or more segments (an even count of four or more positions)",
+                    });
+                }
+                let flipped = info.flipped.clone();
+                RationalMotion::from_parts(segments, diagnostics, info)
+                    .with_auxiliary_middle(flipped)
+            }
             None => RationalMotion::from_parts(segments, diagnostics, info),
+            Some(_) if file.auxiliary_middle => {
+                return Err(Error::InvalidMotion {
+                    segment: 0,
+                    reason: "an auxiliary middle belongs to the triple layout (versions 1 and 2)",
+                });
+            }
             Some(k) => {
                 let bad = Error::InvalidMotion {
                     segment: 0,

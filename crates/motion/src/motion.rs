@@ -1,6 +1,8 @@
 //! The fitted motion and its evaluation.
 
-use crate::{Error, FitInfo, JunctionDiagnostics, KeyDiagnostics, Layout, SegmentDiagnostics};
+use crate::{
+    Error, FitInfo, JunctionDiagnostics, KeyDiagnostics, Layout, Method, SegmentDiagnostics,
+};
 use nalgebra::{Isometry3, Matrix3, Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use rational_motion_poly::{OutOfRange, Poly, Poly3, Quotient, angle_between, locate};
 use rational_motion_quat::{
@@ -243,6 +245,9 @@ pub struct RationalMotion {
     /// What the key layout's segments are built from; `None` in the triple layout and for
     /// a motion read from a version 3 file (which holds the segments themselves).
     nodes: Option<KeyNodes>,
+    /// Whether the last segment's middle point is an auxiliary pose, not one of the
+    /// positions (a triple-layout fit of an even count, [maths (K7)](crate::maths#eq-k7)).
+    auxiliary_middle: bool,
     info: FitInfo,
     /// τ ↦ u, when the positions had times.
     time_map: Option<TimeMap>,
@@ -261,6 +266,7 @@ impl RationalMotion {
             diagnostics,
             keys: None,
             nodes: None,
+            auxiliary_middle: false,
             info,
             time_map: None,
         }
@@ -278,6 +284,7 @@ impl RationalMotion {
             diagnostics: Vec::new(),
             keys: Some(keys),
             nodes: None,
+            auxiliary_middle: false,
             info,
             time_map: None,
         }
@@ -301,6 +308,45 @@ impl RationalMotion {
     pub(crate) fn with_time_map(mut self, map: TimeMap) -> Self {
         self.time_map = Some(map);
         self
+    }
+
+    /// A triple-layout motion whose last segment's middle point is the auxiliary pose of
+    /// [maths (K7)](crate::maths#eq-k7) rather than a position: the positions are those of
+    /// every segment's three points but that one. `flipped` are the positions' sign flips;
+    /// the β of the fixed and speeds methods lose the auxiliary point's, and its velocity
+    /// counts as chosen.
+    pub(crate) fn with_auxiliary_middle(mut self, flipped: Vec<usize>) -> Self {
+        self.auxiliary_middle = true;
+        self.info.flipped = flipped;
+        let aux = 2 * self.segments.len() - 1;
+        if let Method::FixedBeta(Some(b)) | Method::Speeds(Some(b)) = &mut self.info.method
+            && aux < b.len()
+        {
+            b.remove(aux);
+        }
+        if let Some(d) = self.diagnostics.last_mut() {
+            d.velocity_sources[1] = rational_motion_spherical::VelocitySource::Chosen;
+        }
+        self
+    }
+
+    /// Whether the last segment's middle point is an auxiliary pose, not a position (an
+    /// even count of timed positions with every velocity given, fitted in the triple layout
+    /// by [maths (K7)](crate::maths#eq-k7)).
+    pub fn auxiliary_middle(&self) -> bool {
+        self.auxiliary_middle
+    }
+
+    /// The position that point `i` (0: start, 1: middle, 2: end) of triple-layout segment
+    /// `k` interpolates, $2k + i$; `None` for the auxiliary middle
+    /// ([`RationalMotion::auxiliary_middle`]).
+    pub fn triple_point_position(&self, k: usize, i: usize) -> Option<usize> {
+        let last = k + 1 == self.segments.len();
+        match (self.auxiliary_middle && last, i) {
+            (true, 1) => None,
+            (true, 2) => Some(2 * k + 1),
+            _ => Some(2 * k + i),
+        }
     }
 
     /// How the segments lie over the positions: [`Layout::Keys`] or [`Layout::Triples`].
@@ -327,16 +373,18 @@ impl RationalMotion {
     }
 
     /// The number of positions the motion interpolates: $N + 1$ in the key layout,
-    /// $2N + 1$ in the triple layout.
+    /// $2N + 1$ in the triple layout ($2N$ with an [auxiliary
+    /// middle](RationalMotion::auxiliary_middle)).
     pub fn position_count(&self) -> usize {
         match self.layout() {
             Layout::Keys => self.segments.len() + 1,
-            _ => 2 * self.segments.len() + 1,
+            _ => 2 * self.segments.len() + 1 - usize::from(self.auxiliary_middle),
         }
     }
 
     /// The parameter $u$ of every position: $0, 1, \dots, N$ in the key layout;
-    /// $k$ and $k + t_2^{(k)}$ for each segment, then $N$, in the triple layout.
+    /// $k$ and $k + t_2^{(k)}$ for each segment, then $N$, in the triple layout (without
+    /// the last segment's middle where it is [auxiliary](RationalMotion::auxiliary_middle)).
     pub fn key_parameters(&self) -> Vec<f64> {
         let n = self.segments.len();
         match self.layout() {
@@ -348,6 +396,10 @@ impl RationalMotion {
                     .enumerate()
                     .flat_map(|(k, d)| [k as f64, k as f64 + d.t2])
                     .collect();
+                if self.auxiliary_middle {
+                    // the last segment's middle is no position
+                    u.pop();
+                }
                 u.push(n as f64);
                 u
             }
@@ -355,11 +407,12 @@ impl RationalMotion {
     }
 
     /// The first and last position segment `k` interpolates: $k, k + 1$ in the key layout,
-    /// $2k, 2k + 2$ in the triple layout.
+    /// $2k, 2k + 2$ in the triple layout ($2k, 2k + 1$ for a last segment with an
+    /// [auxiliary middle](RationalMotion::auxiliary_middle)).
     pub fn segment_positions(&self, k: usize) -> (usize, usize) {
         match self.layout() {
             Layout::Keys => (k, k + 1),
-            _ => (2 * k, 2 * k + 2),
+            _ => (2 * k, self.triple_point_position(k, 2).unwrap_or(2 * k + 2)),
         }
     }
 

@@ -130,7 +130,9 @@ pub const QUADRATURE_TOLERANCE: f64 = 1e-12;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Layout {
     /// [`Layout::Triples`] for the source's case — a rotational velocity given at every
-    /// position and an odd number of positions — and for the methods defined on triples
+    /// position and an odd number of positions, or with times any number from four (an
+    /// even one gets an auxiliary middle pose in its last interval, the facade's maths
+    /// (K7)) — and for the methods defined on triples
     /// ([`Method::FixedBeta`], [`Method::Degree4`], [`Method::Degree5`],
     /// [`Method::Degree6`], [`Method::Speeds`]); [`Layout::Keys`] for everything else:
     /// pose-only, partial, noisy and recorded data, any number of positions. In the source's

@@ -149,7 +149,8 @@ def fit(
         The centre's tangent directions (their lengths are chosen); NaN rows as above.
     method : {"natural", "fixed", "deg4", "deg5", "deg6", "speeds"}
         How the tangent lengths are chosen in the triple layout (the source's construction,
-        used where every angular velocity is given at an odd count); the key layout (the
+        used where every angular velocity is given at an odd count, or with times at any
+        count from four); the key layout (the
         default for pose-only and recorded data) does not use it.
     scalar_first : bool
         Required with a quaternion array: True for ``[w, x, y, z]``, False for
