@@ -44,7 +44,8 @@ pub struct TimeMap {
     /// Per span of [`Form::QuinticSpans`], whether it is the quintic (empty for cubics).
     quintic: Vec<bool>,
     /// Per piece, what an evaluation reads, together in one place: its start, its
-    /// monomial coefficients in $\tau - \tau_\ell$ and its end value.
+    /// monomial coefficients in $\tau - \tau_\ell$ and its end value (empty for
+    /// [`Form::Linear`], whose lines the points' arrays hold).
     pieces: Vec<Piece>,
     /// Per bucket of equal width in τ, a piece starting before every time in the bucket
     /// (see [`Lookup`]).
@@ -196,14 +197,9 @@ impl TimeMap {
         };
         let (pieces, quintic) = match form {
             Form::Cubic => ((0..n - 1).map(cubic).collect(), Vec::new()),
-            Form::Linear => {
-                let line = |l: usize| Piece {
-                    start: times[l],
-                    coeffs: [values[l], secant(l), 0.0, 0.0, 0.0, 0.0],
-                    end: values[l + 1],
-                };
-                ((0..n - 1).map(line).collect(), Vec::new())
-            }
+            // the lines are read from the points' own arrays ([`TimeMap::piece_at`]): no
+            // pieces kept (64 bytes a point of a key-layout motion's memory)
+            Form::Linear => (Vec::new(), Vec::new()),
             Form::QuinticSpans => {
                 if n.is_multiple_of(2) {
                     return Err(bad(format!(
@@ -325,9 +321,7 @@ impl TimeMap {
     /// \tau_{\ell+1}]$, one per piece in order: what a renderer of its own evaluates
     /// (and then keeps within $[u_\ell, u_{\ell+1}]$, as [`TimeMap::eval`] does).
     pub fn pieces(&self) -> impl ExactSizeIterator<Item = rational_motion_poly::Poly<6>> + '_ {
-        self.pieces
-            .iter()
-            .map(|p| rational_motion_poly::Poly::new(p.coeffs))
+        (0..self.times.len() - 1).map(|l| rational_motion_poly::Poly::new(self.piece_at(l).coeffs))
     }
 
     /// The form the map was made in.
@@ -346,7 +340,7 @@ impl TimeMap {
     /// parameter, and from the right at the first).
     pub fn eval(&self, tau: f64) -> (f64, f64) {
         let (l, d) = self.piece(self.clamped(tau));
-        let p = &self.pieces[l];
+        let p = self.piece_at(l);
         (p.value(d), p.slope(d))
     }
 
@@ -354,7 +348,7 @@ impl TimeMap {
     #[inline]
     pub fn value(&self, tau: f64) -> f64 {
         let (l, d) = self.piece(self.clamped(tau));
-        self.pieces[l].value(d)
+        self.piece_at(l).value(d)
     }
 
     /// The time $\tau(u)$ at which the map reaches `u` (clamped to the map's values): the
@@ -379,7 +373,8 @@ impl TimeMap {
             if mid <= lo || mid >= hi {
                 break;
             }
-            if self.pieces[l].value(mid - self.pieces[l].start) < u {
+            let piece = self.piece_at(l);
+            if piece.value(mid - piece.start) < u {
                 lo = mid;
             } else {
                 hi = mid;
@@ -440,7 +435,22 @@ impl TimeMap {
     #[inline]
     fn piece(&self, tau: f64) -> (usize, f64) {
         let l = self.lookup.find(&self.times, tau);
-        (l, tau - self.pieces[l].start)
+        (l, tau - self.times[l])
+    }
+
+    /// Piece `l` (`l` below the number of pieces): kept, or for [`Form::Linear`] the line
+    /// formed from the points' arrays.
+    #[inline]
+    fn piece_at(&self, l: usize) -> Piece {
+        if self.form == Form::Linear {
+            Piece {
+                start: self.times[l],
+                coeffs: [self.values[l], self.slopes[l][1], 0.0, 0.0, 0.0, 0.0],
+                end: self.values[l + 1],
+            }
+        } else {
+            self.pieces[l]
+        }
     }
 }
 
