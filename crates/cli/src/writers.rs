@@ -956,7 +956,7 @@ fn write_motion(m: &RationalMotion, out: &mut impl Write) -> Result<(), WriteErr
     }
     out.write_all(b"\n]")?;
     // a motion with times: its time map's points (each position's time and parameter); the
-    // motion file holds the map whole
+    // motion file holds the map whole (version 4: its knots, from which it is rebuilt)
     if let Some(map) = m.time_map() {
         #[derive(Serialize)]
         struct TimeMapOut<'a> {
@@ -968,7 +968,7 @@ fn write_motion(m: &RationalMotion, out: &mut impl Write) -> Result<(), WriteErr
         text.extend_from_slice(b",\"time_map\":");
         json_line(
             &TimeMapOut {
-                note: "the motion passes u[i] at times[i]; between them u(time) is the motion file's time map (monotone, C1)",
+                note: "the motion passes u[i] at times[i]; between them u(time) is the motion file's time map (increasing; in the key layout the line between the points)",
                 times: map.times(),
                 u: map.values(),
             },
