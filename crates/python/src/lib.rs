@@ -915,6 +915,13 @@ impl Motion {
         self.inner.layout().to_string()
     }
 
+    /// Whether the last segment's middle point is an auxiliary pose, not a position (an even
+    /// count of timed positions with every angular velocity given, in the triple layout).
+    #[getter]
+    fn auxiliary_middle(&self) -> bool {
+        self.inner.auxiliary_middle()
+    }
+
     /// The fit's warnings (implausible segments), as messages naming the positions.
     #[getter]
     fn warnings(&self) -> Vec<String> {

@@ -50,6 +50,17 @@ def _exact(tt):
     return pos, q
 
 
+def exact_angular_velocity(tt):
+    """The tumbling body's angular velocity in the fixed frame, ω = 2 q' q̄ (central
+    differences of the exact quaternion, to about 1e-10)."""
+    e = 1e-5
+    dq = (_exact(tt + e)[1] - _exact(tt - e)[1]) / (2.0 * e)
+    q = _exact(tt)[1]
+    w1, v1 = dq[:, 0:1], dq[:, 1:]
+    w2, v2 = q[:, 0:1], -q[:, 1:]
+    return 2.0 * (w1 * v2 + w2 * v1 + np.cross(v1, v2))
+
+
 def angle_between(qa, qb):
     """Rotation angle between unit quaternions (either sign), per row."""
     d = np.abs(np.sum(qa * qb, axis=1)).clip(0.0, 1.0)
@@ -106,18 +117,23 @@ def test_fit_equals_the_cli_fit_to_1e_12(tmp_path):
 
 def test_given_angular_velocities_equal_the_cli_to_1e_12(tmp_path):
     exe = ratmotion()
-    t, pos, q, _ = tumbling(9, uneven=False)
-    omega = np.tile([0.0, 0.1, 0.9], (9, 1))
-    positions_file(tmp_path / "keys.json", t, pos, q, omega)
-    subprocess.run([exe, "-q", "fit", str(tmp_path / "keys.json"), "-o", str(tmp_path / "m.json")], check=True)
-    cli = rm.Motion.load(tmp_path / "m.json")
-    ours = rm.fit(pos, q, times=t, angular_velocities=omega, scalar_first=True)
-    assert cli.layout == ours.layout
-    tt = np.linspace(t[0], t[-1], 333)
-    assert np.max(np.abs(cli(tt)[0] - ours(tt)[0])) <= 1e-12
-    # the given angular velocity is met at its key (per time unit)
-    _, w = ours.velocities(t)
-    assert np.max(np.abs(w - omega)) <= 1e-9
+    # the body's own angular velocities at an odd count and an even one (the triple layout,
+    # the even count with an auxiliary middle pose)
+    for n, auxiliary in ((9, False), (10, True)):
+        t, pos, q, _ = tumbling(n, uneven=False)
+        omega = exact_angular_velocity(t)
+        positions_file(tmp_path / "keys.json", t, pos, q, omega)
+        subprocess.run([exe, "-q", "fit", str(tmp_path / "keys.json"), "-o", str(tmp_path / "m.json")], check=True)
+        cli = rm.Motion.load(tmp_path / "m.json")
+        ours = rm.fit(pos, q, times=t, angular_velocities=omega, scalar_first=True)
+        assert cli.layout == ours.layout == "triples", n
+        assert ours.auxiliary_middle == cli.auxiliary_middle == auxiliary, n
+        assert ours.position_count == len(ours.key_parameters) == n
+        tt = np.linspace(t[0], t[-1], 333)
+        assert np.max(np.abs(cli(tt)[0] - ours(tt)[0])) <= 1e-12
+        # the given angular velocity is met at its key (per time unit)
+        _, w = ours.velocities(t)
+        assert np.max(np.abs(w - omega)) <= 1e-9, n
 
 
 def test_save_load_and_the_cli_read_what_python_writes(tmp_path):

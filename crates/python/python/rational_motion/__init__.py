@@ -403,6 +403,13 @@ class Motion:
         return self._m.layout
 
     @property
+    def auxiliary_middle(self) -> bool:
+        """Whether the last segment's middle point is an auxiliary pose rather than one of
+        the poses: an even count of timed poses with every angular velocity given, fitted in
+        the triple layout (``key_parameters`` and ``position_count`` leave it out)."""
+        return self._m.auxiliary_middle
+
+    @property
     def warnings(self) -> list:
         """The fit's warnings (implausible segments), as messages naming the positions;
         ``check()`` fails on them."""
