@@ -2,7 +2,7 @@
 //! left-out-poses protocol of `rational_motion_tests::logs`, against SciPy's numbers.
 
 use nalgebra::Point3;
-use rational_motion::{FitOptions, HermiteData, Position, fit};
+use rational_motion::{FitOptions, HermiteData, Position, RationalMotion, fit};
 use rational_motion_cli::check::check_report;
 use rational_motion_tests::logs::{Pose, left_out_errors, tum_fr1_xyz};
 
@@ -116,6 +116,11 @@ fn whole(log: &[Pose], name: &str) {
         let pose = m.at_time(p.time).unwrap();
         assert!((pose.translation.vector - p.center).norm() < 1e-9, "{name}");
     }
+    // the motion file (version 4: the nodes) reads back as the fitted motion, to the bit,
+    // rests, glitch clamps and all
+    let text = m.to_json().unwrap();
+    assert!(text.contains("\"version\": 4"), "{name}");
+    assert_eq!(RationalMotion::from_json(&text).unwrap(), m, "{name}");
 }
 
 #[test]
