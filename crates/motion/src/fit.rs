@@ -77,10 +77,7 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         // exact velocities at an even count of timed positions: the triple layout through
         // them and one auxiliary middle pose in the last interval ((K7)), order ≈ 6 as at
         // an odd count; the key layout (order 4) where that cannot be made
-        let knots = knots(data, options)?;
-        KeySpline::check_velocities(data.rotations(), &knots)?;
-        let centres = CenterKeys::new(data.centers().centers(), data.given_tangents())?;
-        CenterSpline::check_velocities(&centres, given_linear(data, &knots), &knots)?;
+        refuse_velocities_against_the_keys(data, options)?;
         if let Some(augmented) = with_auxiliary_middle(data)
             && let Ok(m) = triple_fit(&augmented, options)
         {
@@ -89,15 +86,7 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         return key_fit(data, options);
     }
     if options.layout == Layout::Auto && layout == Layout::Triples && !triples_method {
-        // the source's case: its closed form takes the given velocities, and would let one
-        // that points against the keys through as an inadmissible segment (a swing); the
-        // key layout's test refuses it, naming the position (maths (K4))
-        let knots = knots(data, options)?;
-        KeySpline::check_velocities(data.rotations(), &knots)?;
-        let centres = CenterKeys::new(data.centers().centers(), data.given_tangents())?;
-        CenterSpline::check_velocities(&centres, given_linear(data, &knots), &knots)?;
-    }
-    if options.layout == Layout::Auto && layout == Layout::Triples && !triples_method {
+        refuse_velocities_against_the_keys(data, options)?;
         // the source's case whose closed form has no admissible solution somewhere (a
         // segment across a sign change of the rotation's torsion, or data whose rounding
         // decides t₂): the key layout meets every given velocity as well
@@ -114,6 +103,21 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         Layout::Keys => key_fit(data, options),
         _ => triple_fit(data, options),
     }
+}
+
+/// The key layout's test of given velocities, run where the source's closed form takes
+/// them instead: that form would let one that points against the keys through as an
+/// inadmissible segment (a swing); the key layout's test refuses it, naming the position
+/// ([maths (K4)](crate::maths#eq-k4)).
+fn refuse_velocities_against_the_keys(
+    data: &HermiteData,
+    options: &FitOptions,
+) -> Result<(), Error> {
+    let knots = knots(data, options)?;
+    KeySpline::check_velocities(data.rotations(), &knots)?;
+    let centres = CenterKeys::new(data.centers().centers(), data.given_tangents())?;
+    CenterSpline::check_velocities(&centres, given_linear(data, &knots), &knots)?;
+    Ok(())
 }
 
 /// The key layout ([maths §12](crate::maths#key-spline)): knots from the times (or the step
@@ -426,21 +430,20 @@ type HermitePoint<const D: usize> = (f64, [f64; D], Option<[f64; D]>);
 fn hermite_at<const D: usize>(points: &[HermitePoint<D>], at: f64) -> ([f64; D], [f64; D]) {
     // the nodes with repeats, and the first column of the divided-difference table
     let mut z: Vec<f64> = Vec::new();
-    let mut f: Vec<[f64; D]> = Vec::new();
+    let mut coeffs: Vec<[f64; D]> = Vec::new();
     let mut derivative: Vec<Option<[f64; D]>> = Vec::new();
     for (t, v, d) in points {
         z.push(t - at);
-        f.push(*v);
+        coeffs.push(*v);
         derivative.push(None);
         if let Some(d) = d {
             z.push(t - at);
-            f.push(*v);
+            coeffs.push(*v);
             derivative.push(Some(*d));
         }
     }
     let m = z.len();
-    // coefficients of the Newton form, in place: after column j, f[i] = f[z_{i-j} … z_i]
-    let mut coeffs = f.clone();
+    // coefficients of the Newton form, in place: after column j, coeffs[i] = f[z_{i-j} … z_i]
     for j in 1..m {
         for i in (j..m).rev() {
             let dz = z[i] - z[i - j];
