@@ -169,27 +169,23 @@ impl KeySpline {
     /// Segment `k`'s cubic in the local parameter $t \in [0, 1]$ ([`key_segment`] of its
     /// keys and slopes), or `None` past the last segment.
     pub fn segment(&self, k: usize) -> Option<QuatPoly<4>> {
-        let h = *self.spacing.get(k)?;
-        Some(key_segment(
-            &self.rotations[k],
-            &self.slopes[k],
-            &self.rotations[k + 1],
-            &self.slopes[k + 1],
-            h,
-        ))
+        (k < self.segment_count()).then(|| self.cubic(k))
     }
 
     /// The cubics, one per segment, in order.
     pub fn segments(&self) -> impl ExactSizeIterator<Item = QuatPoly<4>> + '_ {
-        self.spacing.iter().enumerate().map(|(k, h)| {
-            key_segment(
-                &self.rotations[k],
-                &self.slopes[k],
-                &self.rotations[k + 1],
-                &self.slopes[k + 1],
-                *h,
-            )
-        })
+        (0..self.segment_count()).map(|k| self.cubic(k))
+    }
+
+    /// Segment `k`'s cubic, `k` below [`KeySpline::segment_count`].
+    fn cubic(&self, k: usize) -> QuatPoly<4> {
+        key_segment(
+            &self.rotations[k],
+            &self.slopes[k],
+            &self.rotations[k + 1],
+            &self.slopes[k + 1],
+            self.spacing[k],
+        )
     }
 
     /// The unit keys $Q_k$ the spline passes through (after the sign choices of the
