@@ -185,11 +185,9 @@ fn decades(
     }
 }
 
-const COLOURS: [&str; 5] = ["#c81e1e", "#1f5fa8", "#2e8b57", "#8e44ad", "#d35400"];
-
-/// The log–log figure: rotation (left) and centre (right) errors against segments.
-fn convergence_svg(series: &[Series]) -> String {
-    let (w, h) = (1000.0, 580.0);
+/// A figure's opening: the `svg` element of width `w` and height `h`, a white background
+/// and the `title` centred on top.
+fn svg_page(w: f64, h: f64, title: &str) -> String {
     let mut svg = String::new();
     let _ = writeln!(
         svg,
@@ -198,8 +196,43 @@ fn convergence_svg(series: &[Series]) -> String {
     let _ = writeln!(svg, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
     let _ = writeln!(
         svg,
-        r#"<text x="{}" y="24" font-size="16" text-anchor="middle">Largest errors on a tumbling body against the number of keys (solid: exact derivative data, dashed: estimated)</text>"#,
+        r#"<text x="{}" y="24" font-size="16" text-anchor="middle">{title}</text>"#,
         w / 2.0
+    );
+    svg
+}
+
+/// A panel's labels, for the panel at `(x0, y0)` of size `pw` × `ph`: the x axis's label
+/// below it and its `title` `gap` above it.
+fn panel_labels(
+    svg: &mut String,
+    (x0, y0, pw, ph): (f64, f64, f64, f64),
+    x_label: &str,
+    title: &str,
+    gap: f64,
+) {
+    let _ = writeln!(
+        svg,
+        r#"<text x="{:.2}" y="{:.2}" font-size="13" text-anchor="middle">{x_label}</text>"#,
+        x0 + pw / 2.0,
+        y0 + ph + 34.0
+    );
+    let _ = writeln!(
+        svg,
+        r#"<text x="{:.2}" y="{:.2}" font-size="14" text-anchor="middle">{title}</text>"#,
+        x0 + pw / 2.0,
+        y0 - gap
+    );
+}
+
+const COLOURS: [&str; 5] = ["#c81e1e", "#1f5fa8", "#2e8b57", "#8e44ad", "#d35400"];
+
+/// The log–log figure: rotation (left) and centre (right) errors against segments.
+fn convergence_svg(series: &[Series]) -> String {
+    let mut svg = svg_page(
+        1000.0,
+        580.0,
+        "Largest errors on a tumbling body against the number of keys (solid: exact derivative data, dashed: estimated)",
     );
     let segments: Vec<f64> = KEYS.iter().map(|k| *k as f64).collect();
     for (panel, (title, pick)) in [
@@ -239,18 +272,7 @@ fn convergence_svg(series: &[Series]) -> String {
                 y0 + ph + 16.0
             );
         }
-        let _ = writeln!(
-            svg,
-            r#"<text x="{:.2}" y="{:.2}" font-size="13" text-anchor="middle">number of keys</text>"#,
-            x0 + pw / 2.0,
-            y0 + ph + 34.0
-        );
-        let _ = writeln!(
-            svg,
-            r#"<text x="{:.2}" y="{:.2}" font-size="14" text-anchor="middle">{title}</text>"#,
-            x0 + pw / 2.0,
-            y0 - 8.0
-        );
+        panel_labels(&mut svg, (x0, y0, pw, ph), "number of keys", title, 8.0);
         for (i, s) in series.iter().enumerate() {
             let baseline = s.name.starts_with("baseline");
             let colour = if baseline {
@@ -352,17 +374,10 @@ fn approximation_svg(rows: &[ApproximationRow]) -> String {
             logs.push(&r.log);
         }
     }
-    let (w, h) = (1000.0, 460.0);
-    let mut svg = String::new();
-    let _ = writeln!(
-        svg,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif">"#
-    );
-    let _ = writeln!(svg, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
-    let _ = writeln!(
-        svg,
-        r#"<text x="{}" y="24" font-size="16" text-anchor="middle">Keys needed to meet a tolerance at every sample: ratmotion approximate (red) and SciPy's best uniform stride (blue)</text>"#,
-        w / 2.0
+    let mut svg = svg_page(
+        1000.0,
+        460.0,
+        "Keys needed to meet a tolerance at every sample: ratmotion approximate (red) and SciPy's best uniform stride (blue)",
     );
     for (panel, log) in logs.iter().enumerate() {
         let mine: Vec<&ApproximationRow> = rows.iter().filter(|r| r.log == *log).collect();
@@ -396,17 +411,12 @@ fn approximation_svg(rows: &[ApproximationRow]) -> String {
                 (r.tolerance_m * 1e6).round() / 1e3
             );
         }
-        let _ = writeln!(
-            svg,
-            r#"<text x="{:.2}" y="{:.2}" font-size="13" text-anchor="middle">position tolerance (the angle scales with it)</text>"#,
-            x0 + pw / 2.0,
-            y0 + ph + 34.0
-        );
-        let _ = writeln!(
-            svg,
-            r#"<text x="{:.2}" y="{:.2}" font-size="14" text-anchor="middle">{log}</text>"#,
-            x0 + pw / 2.0,
-            y0 - 10.0
+        panel_labels(
+            &mut svg,
+            (x0, y0, pw, ph),
+            "position tolerance (the angle scales with it)",
+            log,
+            10.0,
         );
         for (colour, pick) in [
             (
