@@ -115,6 +115,20 @@ fn evaluation(c: &mut Criterion) {
     g.bench_function(BenchmarkId::new("sample", 100_000), |b| {
         b.iter(|| m.sample_uniform_into(k, black_box(&mut out)).unwrap())
     });
+    // the batch at the same 100 001 parameters (four poses of a segment side by side, with
+    // the vector instructions chosen at run time), beside the scalar path: `pose` one by one
+    let us: Vec<f64> = m.uniform_parameters(k).collect();
+    g.throughput(criterion::Throughput::Elements(us.len() as u64));
+    g.bench_function(BenchmarkId::new("poses_into", us.len()), |b| {
+        b.iter(|| m.poses_into(black_box(&us), &mut out).unwrap())
+    });
+    g.bench_function(BenchmarkId::new("poses_scalar", us.len()), |b| {
+        b.iter(|| {
+            for (u, o) in black_box(&us).iter().zip(out.iter_mut()) {
+                *o = m.pose(*u).unwrap();
+            }
+        })
+    });
     // batch evaluation at 100 001 increasing times (a log's samples, a camera's frames): the
     // piece search starts at the previous time's piece, two poses a step
     let times: Vec<f64> = (0..out.len())

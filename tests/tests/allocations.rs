@@ -32,6 +32,16 @@ fn evaluation_allocates_nothing() {
         std::hint::black_box(acc);
     });
     assert_eq!(info.count_total, 0, "{info:?}");
+    // the vectorised batches: poses, body points, states
+    let us: Vec<f64> = m.uniform_parameters(10).collect();
+    let mut points = vec![nalgebra::Point3::origin(); us.len()];
+    let mut states = vec![m.state(0.0).unwrap(); us.len()];
+    let info = measure(|| {
+        m.poses_into(&us, &mut out).unwrap();
+        m.points_into(&us, [1.0, 0.0, 0.0], &mut points).unwrap();
+        m.states_into(&us, &mut states).unwrap();
+    });
+    assert_eq!(info.count_total, 0, "{info:?}");
 }
 
 #[test]

@@ -120,6 +120,93 @@ fn batch_sampling_into_buffers() {
             segments: 2
         }))
     );
+    // refused before any pose is computed
+    assert_eq!(two, vec![Isometry3::identity(); 2]);
+}
+
+/// Parameters a batch meets: dense increasing ones with every knot, 0 and N (runs on one
+/// segment, the vector path), then shuffled, repeated, decreasing, odd in length (runs of
+/// one, the scalar path), and the knots alone.
+fn batch_parameters(segments: usize) -> Vec<f64> {
+    let n = segments as f64;
+    let dense: Vec<f64> = (0..=segments * 37).map(|j| j as f64 / 37.0).collect();
+    let mut us = dense.clone();
+    us.extend((0..dense.len()).map(|j| dense[(j * 7919) % dense.len()]));
+    us.extend([0.0, 0.0, n, n, 1.0, 1.0, 0.5, 0.25, n - 1e-15, 1.0 + 1e-15]);
+    us.extend(dense.iter().rev().take(13));
+    us.extend((0..=segments).map(|k| k as f64));
+    us
+}
+
+#[test]
+fn batch_evaluation_is_the_one_at_a_time_evaluation_to_the_bit() {
+    // the batches run the poses of a segment side by side on the vector instructions
+    // (AVX2 where the processor has it): the same operations as `pose`, so the same bits
+    let long = rational_motion_tests::positions(
+        &rational_motion_testkit::HelicalMotion::new(1).sample_uniform(0.4, 65),
+    );
+    let poses_only: Vec<rational_motion::Position> = long
+        .iter()
+        .map(|p| rational_motion::Position::from_quaternion(p.center, p.rotation))
+        .collect();
+    let motions = [
+        motion(Method::Degree5(Coupling::Local)).1,
+        fit(&HermiteData::new(&long).unwrap(), &FitOptions::DEFAULT).unwrap(),
+        fit(
+            &HermiteData::new(&poses_only).unwrap(),
+            &FitOptions::DEFAULT,
+        )
+        .unwrap(),
+    ];
+    for m in &motions {
+        let name = format!("{:?} layout, {} segments", m.layout(), m.segment_count());
+        let us = batch_parameters(m.segment_count());
+        let mut poses = vec![Isometry3::identity(); us.len()];
+        m.poses_into(&us, &mut poses).unwrap();
+        let body = Point3::new(0.3, -0.2, 0.1);
+        let mut points = vec![Point3::origin(); us.len()];
+        m.points_into(&us, body, &mut points).unwrap();
+        let mut states = vec![m.state(0.0).unwrap(); us.len()];
+        m.states_into(&us, &mut states).unwrap();
+        for (i, u) in us.iter().enumerate() {
+            assert_eq!(poses[i], m.pose(*u).unwrap(), "{name}: pose at u = {u}");
+            assert_eq!(
+                points[i],
+                m.point(*u, body).unwrap(),
+                "{name}: point at u = {u}"
+            );
+            assert_eq!(states[i], m.state(*u).unwrap(), "{name}: state at u = {u}");
+        }
+        // the uniform samples: segment s at t = j/K, the last pose at the end
+        let k = 7;
+        let mut uniform = vec![Isometry3::identity(); m.segment_count() * k + 1];
+        m.sample_uniform_into(k, &mut uniform).unwrap();
+        for (s, segment) in m.segments().iter().enumerate() {
+            for j in 0..k {
+                let t = j as f64 * (1.0 / k as f64); // as the sampler steps
+                assert_eq!(uniform[s * k + j], segment.pose(t), "{name}");
+            }
+        }
+        assert_eq!(
+            *uniform.last().unwrap(),
+            m.segments().last().unwrap().pose(1.0)
+        );
+        // a bad parameter anywhere: refused, naming it, nothing written
+        let mut bad = us.clone();
+        bad[us.len() / 2] = f64::NAN;
+        let before = poses.clone();
+        assert!(matches!(
+            m.poses_into(&bad, &mut poses),
+            Err(Error::OutOfRange(OutOfRange { u, .. })) if u.is_nan()
+        ));
+        assert_eq!(poses, before, "{name}");
+        assert!(m.points_into(&bad, body, &mut points).is_err());
+        assert!(m.states_into(&bad, &mut states).is_err());
+        assert!(matches!(
+            m.states_into(&us[1..], &mut states),
+            Err(Error::BufferLength { .. })
+        ));
+    }
 }
 
 #[test]

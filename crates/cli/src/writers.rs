@@ -19,7 +19,7 @@
 
 use rational_motion::RationalMotion;
 use rational_motion::cad::LengthUnit;
-use rational_motion::nalgebra::Point3;
+use rational_motion::nalgebra::{Isometry3, Point3};
 use serde::Serialize;
 use std::io::Write;
 
@@ -221,32 +221,44 @@ fn uniform_rows(
     // ⌊j/k⌋ and j mod k carried along instead of divided out per row: a 64-bit division
     // takes 40–90 cycles, more than the pose itself
     let (mut whole, mut rest) = (rows.start / k, rows.start % k);
-    for j in rows {
-        let u = if j == n * k {
-            n as f64
-        } else {
-            whole as f64 + rest as f64 / kf
-        };
-        rest += 1;
-        if rest == k {
-            (whole, rest) = (whole + 1, 0);
+    // a block of parameters at a time, whose poses the library's batch evaluates side by
+    // side on the vector instructions (`RationalMotion::poses_into`), then the block's rows
+    const BLOCK: usize = 256;
+    let mut us = [0.0; BLOCK];
+    let mut poses = [Isometry3::identity(); BLOCK];
+    let mut j = rows.start;
+    while j < rows.end {
+        let m_rows = (rows.end - j).min(BLOCK);
+        for u in &mut us[..m_rows] {
+            *u = if j == n * k {
+                n as f64
+            } else {
+                whole as f64 + rest as f64 / kf
+            };
+            rest += 1;
+            if rest == k {
+                (whole, rest) = (whole + 1, 0);
+            }
+            j += 1;
         }
-        let (seg, t) = m.locate(u).map_err(|_| u)?;
-        // the pose's own unit quaternion and centre: one evaluation of q, as `pose` gives
-        // them
-        let pose = m.segments()[seg].pose(t);
-        let q = pose.rotation.quaternion();
-        let c = pose.translation.vector;
-        let mut values = [u, c.x, c.y, c.z, q.w, q.i, q.j, q.k, 0.0, 0.0, 0.0];
-        if let Some(p) = point {
-            let x = pose.transform_point(p);
-            values[8..11].copy_from_slice(&[x.x, x.y, x.z]);
+        let (us, poses) = (&us[..m_rows], &mut poses[..m_rows]);
+        m.poses_into(us, poses).map_err(|_| us[0])?;
+        for (u, pose) in us.iter().zip(poses.iter()) {
+            // the pose's own unit quaternion and centre: one evaluation of q, as `pose`
+            // gives them
+            let q = pose.rotation.quaternion();
+            let c = pose.translation.vector;
+            let mut values = [*u, c.x, c.y, c.z, q.w, q.i, q.j, q.k, 0.0, 0.0, 0.0];
+            if let Some(p) = point {
+                let x = pose.transform_point(p);
+                values[8..11].copy_from_slice(&[x.x, x.y, x.z]);
+            }
+            let values = &values[..width];
+            if !values.iter().all(|v| v.is_finite()) {
+                return Err(*u);
+            }
+            emit(values);
         }
-        let values = &values[..width];
-        if !values.iter().all(|v| v.is_finite()) {
-            return Err(u);
-        }
-        emit(values);
     }
     Ok(())
 }

@@ -87,6 +87,7 @@ pub use rational_motion_spherical::{Mode, Velocity};
 pub use rational_motion_translation::{Coupling, Energy, FitOptions, Frame, Layout, Method};
 
 pub mod approximate;
+mod batch;
 mod bezier;
 mod diagnostics;
 mod error;

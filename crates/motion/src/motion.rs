@@ -628,21 +628,84 @@ impl RationalMotion {
     }
 
     /// Poses at the parameters `us`, written into `out` (same length). Allocates nothing.
+    /// Each pose is [`RationalMotion::pose`]'s to the bit; parameters that follow each other
+    /// on one segment (increasing samples) are evaluated four at a time with the processor's
+    /// vector instructions, chosen at run time (AVX2 on x86-64-v3).
     ///
     /// # Errors
-    /// [`Error::BufferLength`], [`Error::OutOfRange`] (naming the first bad parameter;
-    /// `out` is then partly written).
-    pub fn sample_into(&self, us: &[f64], out: &mut [Isometry3<f64>]) -> Result<(), Error> {
+    /// [`Error::BufferLength`], [`Error::OutOfRange`] naming the first bad parameter (`out`
+    /// is then not written).
+    pub fn poses_into(&self, us: &[f64], out: &mut [Isometry3<f64>]) -> Result<(), Error> {
         if us.len() != out.len() {
             return Err(Error::BufferLength {
                 given: out.len(),
                 expected: us.len(),
             });
         }
-        for (u, o) in us.iter().zip(out.iter_mut()) {
-            *o = self.pose(*u)?;
-        }
+        self.check_parameters(us)?;
+        crate::batch::eval_into(&self.segments, us, out, MotionSegment::pose);
         Ok(())
+    }
+
+    /// Poses at the parameters `us`, written into `out`: [`RationalMotion::poses_into`].
+    ///
+    /// # Errors
+    /// As [`RationalMotion::poses_into`].
+    pub fn sample_into(&self, us: &[f64], out: &mut [Isometry3<f64>]) -> Result<(), Error> {
+        self.poses_into(us, out)
+    }
+
+    /// Where the body point `p` (body coordinates) is at each parameter of `us`, written into
+    /// `out` (same length): [`RationalMotion::point`] at each, vectorised as
+    /// [`RationalMotion::poses_into`]. Allocates nothing.
+    ///
+    /// # Errors
+    /// As [`RationalMotion::poses_into`].
+    pub fn points_into(
+        &self,
+        us: &[f64],
+        p: impl Into<Point3<f64>>,
+        out: &mut [Point3<f64>],
+    ) -> Result<(), Error> {
+        if us.len() != out.len() {
+            return Err(Error::BufferLength {
+                given: out.len(),
+                expected: us.len(),
+            });
+        }
+        self.check_parameters(us)?;
+        let p = p.into();
+        crate::batch::eval_into(&self.segments, us, out, |s, t| s.pose(t) * p);
+        Ok(())
+    }
+
+    /// Pose, linear and angular velocity at each parameter of `us`, written into `out` (same
+    /// length): [`RationalMotion::state`] at each, to the bit, run by run on the processor's
+    /// vector instructions. Allocates nothing.
+    ///
+    /// # Errors
+    /// As [`RationalMotion::poses_into`].
+    pub fn states_into(&self, us: &[f64], out: &mut [State]) -> Result<(), Error> {
+        if us.len() != out.len() {
+            return Err(Error::BufferLength {
+                given: out.len(),
+                expected: us.len(),
+            });
+        }
+        self.check_parameters(us)?;
+        crate::batch::eval_into(&self.segments, us, out, MotionSegment::state);
+        Ok(())
+    }
+
+    /// [`Error::OutOfRange`] for the first parameter of `us` outside $[0, N]$ or NaN (the
+    /// test of `locate`), before any pose is computed.
+    fn check_parameters(&self, us: &[f64]) -> Result<(), Error> {
+        let n = self.segments.len();
+        let end = n as f64;
+        match us.iter().find(|u| !(**u >= 0.0 && **u <= end)) {
+            Some(u) => Err(Error::OutOfRange(OutOfRange { u: *u, segments: n })),
+            None => Ok(()),
+        }
     }
 
     /// The poses at the times `times` (a timed motion): what a recorded log's left-out
@@ -678,6 +741,29 @@ impl RationalMotion {
         self.poses_at_times_with(times, |i, pose| out[i] = pose)
     }
 
+    /// [`Error::TimeOutOfRange`] naming the first of `times` outside the motion's times or
+    /// not a number; [`Error::NoTime`] for a motion without times or segments.
+    fn check_times(&self, times: &[f64]) -> Result<(), Error> {
+        let Some(map) = self.time_map.as_ref() else {
+            return Err(Error::NoTime(
+                "the motion has no times: fit positions that each have a \"time\" to evaluate it at times".into(),
+            ));
+        };
+        let (a, b) = map.range();
+        if let Some(index) = times.iter().position(|tau| !(*tau >= a && *tau <= b)) {
+            return Err(Error::TimeOutOfRange {
+                index,
+                time: times[index],
+                first: a,
+                last: b,
+            });
+        }
+        if self.segments.is_empty() {
+            return Err(Error::NoTime("the motion has no segments".into()));
+        }
+        Ok(())
+    }
+
     /// Calls `sink(i, pose)` with the pose at `times[i]`, for every `i` in order: the batch
     /// evaluation that writes where the caller wants (arrays of positions and quaternions, a
     /// file's rows) and allocates nothing. Every pose is [`RationalMotion::at_time`]'s, to
@@ -694,48 +780,37 @@ impl RationalMotion {
         times: &[f64],
         mut sink: impl FnMut(usize, Isometry3<f64>),
     ) -> Result<(), Error> {
+        self.check_times(times)?;
         let Some(map) = self.time_map.as_ref() else {
-            return Err(Error::NoTime(
-                "the motion has no times: fit positions that each have a \"time\" to evaluate it at times".into(),
-            ));
+            return Ok(()); // `check_times` refuses a motion without times
         };
-        let (a, b) = map.range();
-        if let Some(index) = times.iter().position(|tau| !(*tau >= a && *tau <= b)) {
-            return Err(Error::TimeOutOfRange {
-                index,
-                time: times[index],
-                first: a,
-                last: b,
-            });
-        }
-        // as in `at_time`: u − k is exact (Sterbenz) and u is within [k, k + 1] to rounding
-        let Some(first_segment) = self.segments.first() else {
-            return Err(Error::NoTime("the motion has no segments".into()));
-        };
-        let segment = |l: usize| {
-            let k = self.segment_of_piece(l);
-            (self.segments.get(k).unwrap_or(first_segment), k as f64)
-        };
-        // two poses a step: each pose is a chain of dependent operations (the polynomials,
-        // |q|², the division and the square root), and two independent chains side by side
-        // keep the processor busy while each waits
+        // the time map's lookups a block at a time into the stack (no allocation), then the
+        // block's poses run by run on the vector instructions (`batch`)
+        const BLOCK: usize = 256;
+        let (mut ks, mut ts) = ([0usize; BLOCK], [0.0f64; BLOCK]);
+        let mut poses = [Isometry3::identity(); BLOCK];
         let mut hint = 0;
-        let mut pairs = times.chunks_exact(2);
-        let mut i = 0;
-        for pair in &mut pairs {
-            let (l0, u0) = map.piece_value_from(hint, pair[0]);
-            let (l1, u1) = map.piece_value_from(l0, pair[1]);
-            hint = l1;
-            let ((s0, k0), (s1, k1)) = (segment(l0), segment(l1));
-            let (p0, p1) = (s0.pose(u0 - k0), s1.pose(u1 - k1));
-            sink(i, p0);
-            sink(i + 1, p1);
-            i += 2;
-        }
-        for tau in pairs.remainder() {
-            let (l, u) = map.piece_value_from(hint, *tau);
-            let (s, k) = segment(l);
-            sink(i, s.pose(u - k));
+        for (b, taus) in times.chunks(BLOCK).enumerate() {
+            for ((tau, k), t) in taus.iter().zip(&mut ks).zip(&mut ts) {
+                // as in `at_time`: the piece names the segment, and u − k is exact
+                // (Sterbenz; u is within [k, k + 1] to rounding)
+                let (l, u) = map.piece_value_from(hint, *tau);
+                hint = l;
+                *k = self.segment_of_piece(l);
+                *t = u - *k as f64;
+            }
+            let m = taus.len();
+            let block = &mut poses[..m];
+            crate::batch::eval_located_into(
+                &self.segments,
+                &ks[..m],
+                &ts[..m],
+                block,
+                MotionSegment::pose,
+            );
+            for (j, pose) in block.iter().enumerate() {
+                sink(b * BLOCK + j, *pose);
+            }
         }
         Ok(())
     }
@@ -758,12 +833,7 @@ impl RationalMotion {
                 expected,
             });
         }
-        let step = 1.0 / k as f64;
-        for (s, seg) in self.segments.iter().enumerate() {
-            for j in 0..k {
-                out[s * k + j] = seg.pose(j as f64 * step);
-            }
-        }
+        crate::batch::uniform_into(&self.segments, k, out);
         if let (Some(last), Some(seg)) = (out.last_mut(), self.segments.last()) {
             *last = seg.pose(1.0);
         }

@@ -9,16 +9,18 @@
 /// The one knot convention of the project: the spherical spline and the motion both use it.
 #[inline]
 pub fn locate(u: f64, pieces: usize) -> Option<(usize, f64)> {
-    if !(u >= 0.0 && u <= pieces as f64) {
+    // every integer here goes through i64: f64 ↔ i64 is one instruction each way, f64 ↔ usize
+    // a dozen on x86-64 without AVX-512 (a piece count beyond 2⁶³ is not a motion)
+    let n = i64::try_from(pieces).unwrap_or(i64::MAX);
+    if !(u >= 0.0 && u <= n as f64) {
         return None;
     }
     // ⌈u⌉ − 1 without libm's ceil (a call on baseline x86-64): truncate, and step back
-    // when u is an integer ≥ 1. With u ∈ [0, N] the conversions are exact; they go through
-    // i64 because f64 ↔ i64 is one instruction each way and f64 ↔ usize a dozen.
+    // when u is an integer ≥ 1. With u ∈ [0, N] the conversions are exact.
     let i = u as i64;
     let at_knot = i as f64 == u && i > 0;
-    let k = ((i - i64::from(at_knot)) as usize).min(pieces.saturating_sub(1));
-    Some((k, u - k as f64))
+    let k = (i - i64::from(at_knot)).min(n - 1).max(0);
+    Some((k as usize, u - k as f64))
 }
 
 /// A global parameter outside the range $[0, N]$ of a piecewise curve (or NaN).
