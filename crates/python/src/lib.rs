@@ -21,7 +21,7 @@
     deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
 )]
 
-use nalgebra::{Point3, Quaternion, Vector3};
+use nalgebra::{Isometry3, Point3, Quaternion, Vector3};
 use numpy::{
     IntoPyArray, PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2,
     PyReadonlyArrayDyn, PyUntypedArrayMethods,
@@ -31,7 +31,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use rational_motion::cad::LengthUnit;
 use rational_motion::{
-    Coupling, Error, FitOptions, Frame, HermiteData, Layout, Method, Mode, Position, RationalMotion,
+    Coupling, Error, FitOptions, Frame, HermiteData, Layout, Method, Mode, Position,
+    RationalMotion, State,
 };
 use rational_motion_cli::writers::{ExportFormat, write_export_with};
 use std::path::{Path, PathBuf};
@@ -545,6 +546,29 @@ fn per_entry<const A: usize, const B: usize>(
     }
 }
 
+/// The library's vectorised batch `batch` (`poses_into`, `states_into`, `points_into`) over
+/// `xs`, a block at a time into a stack buffer, with `put(i, value, a_i, b_i)` writing entry
+/// `i`'s `A` and `B` outputs; the error is the batch's.
+fn in_blocks<T: Copy, const A: usize, const B: usize>(
+    fill: T,
+    batch: impl Fn(&[f64], &mut [T]) -> Result<(), Error>,
+    put: impl Fn(&T, &mut [f64], &mut [f64]),
+) -> impl Fn(&[f64], &mut [f64], &mut [f64]) -> Result<(), Error> {
+    move |xs, a, b| {
+        const BLOCK: usize = 256;
+        let mut values = [fill; BLOCK];
+        for (j, block) in xs.chunks(BLOCK).enumerate() {
+            let values = &mut values[..block.len()];
+            batch(block, values)?;
+            for (i, v) in values.iter().enumerate() {
+                let e = j * BLOCK + i;
+                put(v, &mut a[e * A..(e + 1) * A], &mut b[e * B..(e + 1) * B]);
+            }
+        }
+        Ok(())
+    }
+}
+
 /// A C-contiguous float64 array of any shape from `obj` (a number, a sequence or an array;
 /// `numpy.asarray(obj, "float64", "C")`, which copies only what is not already that).
 fn float_array<'py>(
@@ -798,11 +822,14 @@ impl Motion {
             py,
             u,
             false,
-            &per_entry(|u| {
-                let p = m.pose(u)?;
-                let c = p.translation.vector;
-                Ok(([c.x, c.y, c.z], quaternion_out(&p.rotation, scalar_first)))
-            }),
+            &in_blocks::<_, 3, 4>(
+                Isometry3::identity(),
+                |us, out| m.poses_into(us, out),
+                |p, a, b| {
+                    a.copy_from_slice(p.translation.vector.as_slice());
+                    b.copy_from_slice(&quaternion_out(&p.rotation, scalar_first));
+                },
+            ),
         )
     }
 
@@ -833,11 +860,18 @@ impl Motion {
             py,
             u,
             false,
-            &per_entry(|u| {
-                let s = m.state(u)?;
-                let (v, w) = (s.linear_velocity, s.angular_velocity);
-                Ok(([v.x, v.y, v.z], [w.x, w.y, w.z]))
-            }),
+            &in_blocks::<_, 3, 3>(
+                State {
+                    pose: Isometry3::identity(),
+                    linear_velocity: Vector3::zeros(),
+                    angular_velocity: Vector3::zeros(),
+                },
+                |us, out| m.states_into(us, out),
+                |s, a, b| {
+                    a.copy_from_slice(s.linear_velocity.as_slice());
+                    b.copy_from_slice(s.angular_velocity.as_slice());
+                },
+            ),
         )
     }
 
@@ -871,10 +905,11 @@ impl Motion {
             py,
             u,
             false,
-            &per_entry(|u| {
-                let x = m.point(u, p)?;
-                Ok(([x.x, x.y, x.z], []))
-            }),
+            &in_blocks::<_, 3, 0>(
+                Point3::origin(),
+                |us, out| m.points_into(us, p, out),
+                |x, a, _| a.copy_from_slice(x.coords.as_slice()),
+            ),
         )?;
         finite_points(py, a, body_point, "u", u)
     }
