@@ -157,26 +157,45 @@ pub fn write_samples_npy(
 ) -> Result<(), WriteError> {
     let k = per_segment.max(1);
     let total = uniform_row_count(m, per_segment)?;
-    let width = if point.is_some() { 11 } else { 8 };
-    out.write_all(&npy_header(total, width))?;
-    // one chunk's bytes, written in place: eight stores a row instead of eight appends,
-    // each of which checked the vector's capacity (a third of the row's instructions)
-    let row_bytes = width * 8;
-    let mut buf = vec![0u8; CHUNK_ROWS.min(total) * row_bytes];
+    match point {
+        Some(_) => npy_rows::<11>(m, k, point, total, out),
+        None => npy_rows::<8>(m, k, point, total, out),
+    }
+}
+
+/// [`write_samples_npy`] for rows of `W` numbers (8, or 11 with a point): the width a
+/// constant, so that a row is one fixed-size move and its bytes one flat pass the compiler
+/// turns into vector moves (a row's numbers copied one by one through slices of the row's
+/// bytes cost three quarters of the row's instructions).
+fn npy_rows<const W: usize>(
+    m: &RationalMotion,
+    k: usize,
+    point: Option<&Point3<f64>>,
+    total: usize,
+    out: &mut impl Write,
+) -> Result<(), WriteError> {
+    out.write_all(&npy_header(total, W))?;
+    let chunk_rows = CHUNK_ROWS.min(total);
+    let mut numbers = vec![[0.0f64; W]; chunk_rows];
+    let mut buf = vec![0u8; chunk_rows * W * 8];
     let mut start = 0;
     while start < total {
         let end = (start + CHUNK_ROWS).min(total);
-        let chunk = &mut buf[..(end - start) * row_bytes];
-        let mut rows = chunk.chunks_exact_mut(row_bytes);
-        uniform_rows(m, k, point, start..end, |values| {
+        let numbers = &mut numbers[..end - start];
+        let mut rows = numbers.iter_mut();
+        uniform_rows::<W>(m, k, point, start..end, |values| {
             if let Some(row) = rows.next() {
-                for (bytes, v) in row.chunks_exact_mut(8).zip(values) {
-                    bytes.copy_from_slice(&v.to_le_bytes());
-                }
+                *row = *values;
             }
         })
         .map_err(|u| too_far(point, u))?;
-        out.write_all(chunk)?;
+        let bytes = &mut buf[..numbers.len() * W * 8];
+        for (b, row) in bytes.chunks_exact_mut(W * 8).zip(numbers.iter()) {
+            for (i, v) in row.iter().enumerate() {
+                b[8 * i..8 * i + 8].copy_from_slice(&v.to_le_bytes());
+            }
+        }
+        out.write_all(bytes)?;
         start = end;
     }
     Ok(())
@@ -208,15 +227,14 @@ fn uniform_row_count(m: &RationalMotion, per_segment: usize) -> Result<usize, Wr
 /// `point`, `px, py, pz` (8 or 11 values), the pose's unit quaternion (the spline's own,
 /// normalised); row `j` is at u = ⌊j/k⌋ + (j mod k)/k and the last row at u = N exactly.
 /// Returns u where a value is not finite.
-fn uniform_rows(
+fn uniform_rows<const W: usize>(
     m: &RationalMotion,
     k: usize,
     point: Option<&Point3<f64>>,
     rows: std::ops::Range<usize>,
-    mut emit: impl FnMut(&[f64]),
+    mut emit: impl FnMut(&[f64; W]),
 ) -> Result<(), f64> {
     let n = m.segment_count();
-    let width = if point.is_some() { 11 } else { 8 };
     let kf = k as f64;
     // ⌊j/k⌋ and j mod k carried along instead of divided out per row: a 64-bit division
     // takes 40–90 cycles, more than the pose itself
@@ -248,16 +266,21 @@ fn uniform_rows(
             // gives them
             let q = pose.rotation.quaternion();
             let c = pose.translation.vector;
-            let mut values = [*u, c.x, c.y, c.z, q.w, q.i, q.j, q.k, 0.0, 0.0, 0.0];
-            if let Some(p) = point {
-                let x = pose.transform_point(p);
-                values[8..11].copy_from_slice(&[x.x, x.y, x.z]);
+            let mut values = [0.0; W];
+            for (v, x) in values
+                .iter_mut()
+                .zip([*u, c.x, c.y, c.z, q.w, q.i, q.j, q.k])
+            {
+                *v = x;
             }
-            let values = &values[..width];
+            if let (Some(p), Some(tail)) = (point, values.get_mut(8..11)) {
+                let x = pose.transform_point(p);
+                tail.copy_from_slice(&[x.x, x.y, x.z]);
+            }
             if !values.iter().all(|v| v.is_finite()) {
                 return Err(*u);
             }
-            emit(values);
+            emit(&values);
         }
     }
     Ok(())
@@ -279,7 +302,23 @@ fn format_rows(
     // not per row) and appended at once: a library copy per number cost a quarter of the
     // time
     let mut row = [0u8; 11 * 26];
-    uniform_rows(m, k, point, rows, |values| {
+    match point {
+        Some(_) => csv_rows::<11>(m, k, point, rows, buf, &mut numbers, &mut row),
+        None => csv_rows::<8>(m, k, point, rows, buf, &mut numbers, &mut row),
+    }
+}
+
+/// [`format_rows`] for rows of `W` numbers.
+fn csv_rows<const W: usize>(
+    m: &RationalMotion,
+    k: usize,
+    point: Option<&Point3<f64>>,
+    rows: std::ops::Range<usize>,
+    buf: &mut Vec<u8>,
+    numbers: &mut zmij::Buffer,
+    row: &mut [u8; 11 * 26],
+) -> Result<(), f64> {
+    uniform_rows::<W>(m, k, point, rows, |values| {
         let mut n = 0;
         for (i, v) in values.iter().enumerate() {
             if i > 0 {
@@ -287,7 +326,7 @@ fn format_rows(
                 n += 1;
             }
             let text = numbers.format_finite(*v).as_bytes();
-            put(&mut row, n, text);
+            put(row, n, text);
             n += text.len();
         }
         row[n] = b'\n';
