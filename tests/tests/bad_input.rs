@@ -46,7 +46,7 @@ fn even_or_too_few_positions() {
         Error::Rotations(KeyError::PositionCount { count: 1 }),
         "1 position given: a motion needs at least 2 positions",
     );
-    // four positions fit in the key layout; the triple layout asks for 2N + 1
+    // four positions fit (the triple layout asked for refuses them: it needs 2N + 1)
     let four = prepare(|p| p.truncate(4)).unwrap();
     let triples = FitOptions::DEFAULT.with_layout(Layout::Triples);
     check(
@@ -57,7 +57,15 @@ fn even_or_too_few_positions() {
         }),
         "segment 1 (positions 2–4): 4 positions: the triple layout needs an odd number, at least 3 (2N + 1 for N segments); use the key layout (the default), or drop or repeat a position",
     );
-    assert_eq!(fit(&four, &FitOptions::DEFAULT).unwrap().segment_count(), 3);
+    // by default, with every velocity given: two triple segments through the four and an
+    // auxiliary middle in the last interval (maths (K7)); the key layout: three segments
+    let m = fit(&four, &FitOptions::DEFAULT).unwrap();
+    assert_eq!(
+        (m.segment_count(), m.position_count(), m.auxiliary_middle()),
+        (2, 4, true)
+    );
+    let keys = FitOptions::DEFAULT.with_layout(Layout::Keys);
+    assert_eq!(fit(&four, &keys).unwrap().segment_count(), 3);
     assert_eq!(
         HermiteData::new(&[]).unwrap_err(),
         Error::Rotations(KeyError::PositionCount { count: 0 })

@@ -751,8 +751,7 @@ fn exact_timed_data_at_an_even_count_are_as_accurate_as_at_an_odd_one() {
             );
         }
     }
-    // the motion file says so and reads back; without times an even count keeps the key
-    // layout (a velocity's magnitude has no common parameter there)
+    // the motion file says so and reads back
     let (_, keys) = helical_timed(18, true);
     let m = fitted(&keys);
     let text = m.to_json().unwrap();
@@ -760,13 +759,88 @@ fn exact_timed_data_at_an_even_count_are_as_accurate_as_at_an_odd_one() {
     let back = RationalMotion::from_json(&text).unwrap();
     assert_eq!(back, m);
     assert_eq!(back.position_count(), 18);
-    let untimed: Vec<Position> = keys
-        .iter()
-        .map(|k| Position {
-            time: None,
-            linear_velocity: None,
-            ..*k
-        })
-        .collect();
-    assert_eq!(fitted(&untimed).layout(), Layout::Keys);
+}
+
+/// The largest rotation angle and centre distance between an untimed motion and the body:
+/// each sample's centre matched to the body's nearest point (its true parameter s, by a
+/// golden-section search next to the previous sample's), the rotation compared there. An
+/// untimed fit has its own parameter, so this is the error a parametrisation cannot hide: a
+/// centre off the path, or a rotation out of step with it.
+fn error_along_the_path(
+    m: &RationalMotion,
+    body: &rational_motion_testkit::HelicalMotion,
+) -> (f64, f64) {
+    let (a, b) = m.range();
+    let (mut rotation, mut centre) = (0.0f64, 0.0f64);
+    let mut s = 0.0;
+    let samples = 1500;
+    for j in 0..=samples {
+        let p = m.pose(a + (b - a) * j as f64 / samples as f64).unwrap();
+        let c = p.translation.vector;
+        let distance = |s: f64| (body.center(s).0 - c).norm();
+        // the body moves less than 0.05 in s between samples here (6 over 1500, times the
+        // parametrisations' ratio, well below 10)
+        let (mut lo, mut hi) = ((s - 0.05f64).max(0.0), (s + 0.05f64).min(6.0));
+        for _ in 0..60 {
+            let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
+            if distance(m1) < distance(m2) {
+                hi = m2;
+            } else {
+                lo = m1;
+            }
+        }
+        s = 0.5 * (lo + hi);
+        centre = centre.max(distance(s));
+        let q = nalgebra::UnitQuaternion::from_quaternion(body.rotation(s).0);
+        rotation = rotation.max(p.rotation.angle_to(&q));
+    }
+    (rotation, centre)
+}
+
+#[test]
+fn exact_untimed_data_at_an_even_count_are_as_accurate_as_at_an_odd_one() {
+    // maths (K7) without times: the auxiliary middle from the odd fit of positions 1…n−1,
+    // its velocities converted to the data's parameter by λ = du/ds; before, the key layout
+    // (order 4) was 6× (rotation) and 300× (centre) less accurate at 66 even positions.
+    // Evenly and unevenly spaced (s = 6 (ℓ/(n − 1))^1.3: the last intervals the longest)
+    let body = rational_motion_testkit::HelicalMotion::new(3);
+    let keys = |n: usize, power: f64| -> Vec<Position> {
+        (0..n)
+            .map(|i| {
+                let s = 6.0 * (i as f64 / (n - 1) as f64).powf(power);
+                let ((q, dq), (c, dc)) = (body.rotation(s), body.center(s));
+                Position::from_quaternion(c, q)
+                    .with_velocity_quaternion(dq)
+                    .with_tangent(dc)
+            })
+            .collect()
+    };
+    for power in [1.0, 1.3] {
+        for (odd, even) in [(17, 18), (65, 66)] {
+            let (r_odd, c_odd) = error_along_the_path(&fitted(&keys(odd, power)), &body);
+            let data = keys(even, power);
+            let m = fitted(&data);
+            assert_eq!(m.layout(), Layout::Triples, "{even}, power {power}");
+            assert!(m.auxiliary_middle());
+            assert_eq!(m.position_count(), even);
+            let (r, c) = error_along_the_path(&m, &body);
+            let options = FitOptions::DEFAULT.with_layout(Layout::Keys);
+            let keyed = fit(&HermiteData::new(&data).unwrap(), &options).unwrap();
+            let (r_keys, c_keys) = error_along_the_path(&keyed, &body);
+            // and ahead of the key layout once the orders tell (6 against 4)
+            let ahead = even < 60 || (r < r_keys && 10.0 * c < c_keys);
+            assert!(
+                r < 1.5 * r_odd && c < 1.5 * c_odd && ahead,
+                "{even}, power {power}: {r:.2e} rad, {c:.2e} against {odd}: {r_odd:.2e}, {c_odd:.2e}, and the key layout's {r_keys:.2e}, {c_keys:.2e}"
+            );
+            // through every position, with its velocity's direction
+            for (l, p) in data.iter().enumerate() {
+                let u = m.key_parameters()[l];
+                let pose = m.pose(u).unwrap();
+                let q = nalgebra::UnitQuaternion::from_quaternion(p.rotation);
+                assert!(pose.rotation.angle_to(&q) < 1e-12, "position {l}");
+                assert!((pose.translation.vector - p.center).norm() < 1e-12);
+            }
+        }
+    }
 }

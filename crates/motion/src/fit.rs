@@ -42,9 +42,9 @@ pub struct FitInfo {
 /// for pose-only, partial and recorded data and any number of positions; the source's
 /// triple layout, [maths §4](crate::maths#spherical-part) and
 /// [§5](crate::maths#translational-part), where every position has a rotational velocity
-/// and the count is odd, or where the method is one of the source's; with times, an even
-/// count with every rotational velocity given takes the triple layout with an auxiliary
-/// middle pose in its last interval, [maths (K7)](crate::maths#eq-k7)).
+/// and the count is odd, or where the method is one of the source's; an even count with
+/// every rotational velocity given takes the triple layout with an auxiliary middle pose in
+/// its last interval, [maths (K7)](crate::maths#eq-k7)).
 ///
 /// # Errors
 /// In the key layout [`Error::Knots`], [`Error::KeyRotation`] and [`Error::KeyCenter`]
@@ -70,15 +70,19 @@ pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
     let even_source_case = options.layout == Layout::Auto
         && !triples_method
         && data.all_velocities_given()
-        && data.times().is_some()
         && n >= 4
         && n.is_multiple_of(2);
     if even_source_case {
-        // exact velocities at an even count of timed positions: the triple layout through
-        // them and one auxiliary middle pose in the last interval ((K7)), order ≈ 6 as at
-        // an odd count; the key layout (order 4) where that cannot be made
+        // exact velocities at an even count of positions: the triple layout through them
+        // and one auxiliary middle pose in the last interval ((K7): from the data in time
+        // with times, from the odd fit of positions 1…n−1 without), order ≈ 6 as at an odd
+        // count; the key layout (order 4) where that cannot be made
         refuse_velocities_against_the_keys(data, options)?;
-        if let Some(augmented) = with_auxiliary_middle(data)
+        let augmented = match data.times() {
+            Some(_) => with_auxiliary_middle(data),
+            None => with_auxiliary_middle_untimed(data, options),
+        };
+        if let Some(augmented) = augmented
             && let Ok(m) = triple_fit(&augmented, options)
         {
             return Ok(m.with_auxiliary_middle(data.rotations().flipped().to_vec()));
@@ -403,19 +407,75 @@ fn with_auxiliary_middle(data: &HermiteData) -> Option<HermiteData> {
             .collect();
         (hermite_at(&c_data, mid).0, None)
     };
-    let mut positions: Vec<Position> = (0..n)
-        .map(|l| {
-            let mut p = Position::from_quaternion(c[l], q[l]).at_time(tau[l]);
-            p.velocity = keys.given(l).map(Velocity::Quaternion);
-            p.tangent = data.given_tangents()[l];
-            p.linear_velocity = given[l];
-            p
-        })
-        .collect();
+    let mut positions = data_positions(data);
     let mut middle = Position::from_quaternion(Vector3::from(centre), unit)
         .at_time(mid)
         .with_velocity_quaternion(velocity);
     middle.linear_velocity = linear;
+    positions.insert(n - 1, middle);
+    HermiteData::new(&positions).ok()
+}
+
+/// The data as positions again (keys after their sign choices, given velocities and
+/// tangents, times): what an augmented copy of the data starts from.
+fn data_positions(data: &HermiteData) -> Vec<Position> {
+    let (keys, c) = (data.rotations(), data.centers().centers());
+    let q = keys.rotations();
+    let times = data.times().map(|t| &t.times);
+    (0..data.position_count())
+        .map(|l| {
+            let mut p = Position::from_quaternion(c[l], q[l]);
+            if let Some(tau) = times {
+                p = p.at_time(tau[l]);
+            }
+            p.velocity = keys.given(l).map(Velocity::Quaternion);
+            p.tangent = data.given_tangents()[l];
+            p.linear_velocity = data.given_linear_velocities()[l];
+            p
+        })
+        .collect()
+}
+
+/// The data without times with one more position, the auxiliary middle of the last interval
+/// ([maths (K7)](crate::maths#eq-k7)): the pose of the source's closed form through positions
+/// 1…n−1 (an odd count) at the middle of its last segment's second half, with its angular
+/// velocity and tangent converted from that fit's parameter $u$ to the data's own by
+/// $\lambda = du/ds$: the ratio of the given angular speed to the fit's at the last
+/// segment's three positions, interpolated quadratically in $u$. `None` where that fit
+/// fails, a speed there is zero, or the augmented data do not validate.
+fn with_auxiliary_middle_untimed(data: &HermiteData, options: &FitOptions) -> Option<HermiteData> {
+    let n = data.position_count();
+    let mut positions = data_positions(data);
+    let odd = triple_fit(&HermiteData::new(&positions[1..]).ok()?, options).ok()?;
+    let t2 = odd.diagnostics().last()?.t2;
+    // the last segment's three points (positions n−3, n−2, n−1) and the middle of its
+    // second half, in its local parameter: at t = 0 the segment's own velocity, not the
+    // previous segment's end (u = N − 1 would locate there, and its scale differs)
+    let segment = odd.segments().last()?;
+    let nodes = [0.0, t2, 1.0];
+    let at = t2 + 0.5 * (1.0 - t2);
+    let keys = data.rotations();
+    let mut lambda = [0.0; 3];
+    for (i, (t, l)) in nodes.iter().zip([n - 3, n - 2, n - 1]).enumerate() {
+        let given = angular_velocity_fixed(&keys.rotations()[l], &keys.given(l)?).norm();
+        let fitted = segment.state(*t).angular_velocity.norm();
+        lambda[i] = given / fitted;
+        if !(lambda[i].is_finite() && lambda[i] > 0.0) {
+            return None;
+        }
+    }
+    // Lagrange's quadratic through the three ratios, at the middle
+    let [a, b, c] = nodes;
+    let scale = lambda[0] * (at - b) * (at - c) / ((a - b) * (a - c))
+        + lambda[1] * (at - a) * (at - c) / ((b - a) * (b - c))
+        + lambda[2] * (at - a) * (at - b) / ((c - a) * (c - b));
+    let state = segment.state(at);
+    let q = *state.pose.rotation.quaternion();
+    // the unit curve's derivative from the fixed-frame angular velocity: q' = ½ ω q
+    let velocity = nalgebra::Quaternion::from_imag(state.angular_velocity * scale) * q * 0.5;
+    let middle = Position::from_quaternion(state.pose.translation.vector, q)
+        .with_velocity_quaternion(velocity)
+        .with_tangent(state.linear_velocity * scale);
     positions.insert(n - 1, middle);
     HermiteData::new(&positions).ok()
 }

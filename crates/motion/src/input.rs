@@ -209,8 +209,8 @@ impl HermiteData {
     }
 
     /// Whether every position has a given rotational velocity (the source's case, which the
-    /// default layout fits by the triple layout's closed form when the count is odd, and
-    /// with times also when it is even, [maths (K7)](crate::maths#eq-k7)).
+    /// default layout fits by the triple layout's closed form, at an even count with an
+    /// auxiliary middle pose, [maths (K7)](crate::maths#eq-k7)).
     pub fn all_velocities_given(&self) -> bool {
         (0..self.position_count()).all(|p| self.rotations.given(p).is_some())
     }

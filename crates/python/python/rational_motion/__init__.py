@@ -405,7 +405,7 @@ class Motion:
     @property
     def auxiliary_middle(self) -> bool:
         """Whether the last segment's middle point is an auxiliary pose rather than one of
-        the poses: an even count of timed poses with every angular velocity given, fitted in
+        the poses: an even count of poses with every angular velocity given, fitted in
         the triple layout (``key_parameters`` and ``position_count`` leave it out)."""
         return self._m.auxiliary_middle
 
