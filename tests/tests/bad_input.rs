@@ -447,16 +447,16 @@ fn motion_file_of_another_format_version() {
     let text = m
         .to_json()
         .unwrap()
-        .replacen("\"version\": 1", "\"version\": 5", 1);
+        .replacen("\"version\": 1", "\"version\": 6", 1);
     check(
         RationalMotion::from_json(&text).unwrap_err(),
         Error::Format {
             found: "rational-motion".into(),
-            version: 5,
+            version: 6,
             expected: "rational-motion",
-            supported: 4,
+            supported: 5,
         },
-        "motion file: format \"rational-motion\" version 5 is not supported (this build reads \"rational-motion\" versions 1 to 4)",
+        "motion file: format \"rational-motion\" version 6 is not supported (this build reads \"rational-motion\" versions 1 to 5)",
     );
     // a positions file read as a motion: said so, with what to do
     let e = RationalMotion::from_json(r#"{"positions": []}"#).unwrap_err();

@@ -93,7 +93,7 @@ fn other_log() {
 }
 
 /// The whole log, every pose with its time: no warning, and `check` passes.
-fn whole(log: &[Pose], name: &str) {
+fn whole(log: &[Pose], name: &str, version: u32) {
     let keys: Vec<Position> = log
         .iter()
         .map(|p| Position::from_quaternion(p.center, p.rotation).at_time(p.time))
@@ -116,16 +116,17 @@ fn whole(log: &[Pose], name: &str) {
         let pose = m.at_time(p.time).unwrap();
         assert!((pose.translation.vector - p.center).norm() < 1e-9, "{name}");
     }
-    // the motion file (version 4: the nodes) reads back as the fitted motion, to the bit,
-    // rests, glitch clamps and all
+    // the motion file (the nodes: version 5, a slope only where clamped, or version 4,
+    // every slope, where timing glitches clamp estimated slopes) reads back as the fitted
+    // motion, to the bit, rests, glitch clamps and all
     let text = m.to_json().unwrap();
-    assert!(text.contains("\"version\": 4"), "{name}");
+    assert!(text.contains(&format!("\"version\": {version}")), "{name}");
     assert_eq!(RationalMotion::from_json(&text).unwrap(), m, "{name}");
 }
 
 #[test]
 fn the_whole_recorded_log_fits_without_warning_and_passes_check() {
-    whole(&tum_fr1_xyz(), "TUM fr1/xyz");
+    whole(&tum_fr1_xyz(), "TUM fr1/xyz", 5);
 }
 
 #[test]
@@ -140,5 +141,5 @@ fn a_long_log_with_timing_glitches_fits_without_warning() {
         .filter(|w| w[1].time - w[0].time < 2e-4)
         .count();
     assert!(glitches >= 20, "{glitches}");
-    whole(&log, "synthetic 20 000 poses");
+    whole(&log, "synthetic 20 000 poses", 4);
 }

@@ -132,13 +132,14 @@ fn given_angular_velocities_are_reproduced_per_time_unit() {
 
 #[test]
 fn a_timed_motion_file_is_version_2_and_reads_back() {
-    // the key layout's file is version 4: the key record and one node per position, from
-    // which the segments and the time map are rebuilt, to the bit
+    // the key layout's file is version 5: the key record and one node per position (knot,
+    // key, centre, and a slope only where it is clamped), from which the splines' slopes,
+    // the segments and the time map are rebuilt, to the bit
     let (_, keys) = timed(false);
     let m = fitted(&keys);
     let text = m.to_json().unwrap();
     assert!(
-        text.contains("\"version\": 4")
+        text.contains("\"version\": 5")
             && text.contains("\"nodes\"")
             && text.contains("\"keys\"")
             && !text.contains("\"time_map\"")
@@ -151,8 +152,52 @@ fn a_timed_motion_file_is_version_2_and_reads_back() {
     let untimed: Vec<Position> = keys.iter().map(|k| Position { time: None, ..*k }).collect();
     let u = fitted(&untimed);
     let text = u.to_json().unwrap();
-    assert!(text.contains("\"version\": 4") && text.contains("\"knots\":\"sizes\""));
+    assert!(text.contains("\"version\": 5") && text.contains("\"knots\":\"sizes\""));
     assert_eq!(RationalMotion::from_json(&text).unwrap(), u);
+    // version 4 (every node's 15 numbers) still reads, to the same motion
+    let v4 = version_4(&m);
+    assert_eq!(RationalMotion::from_json(&v4).unwrap(), m);
+    // clamped slopes are written, the rest rebuilt: a rest (a repeated pose), a given angular
+    // velocity at one position and a linear velocity at another, each node as long as its
+    // clamps (8 numbers, 12 with the rotation's slope, 11 with the centre's, 15 with both)
+    let mut mixed = keys.clone();
+    mixed[5] = Position {
+        time: mixed[5].time,
+        ..mixed[4]
+    };
+    let (body, _) = timed(true);
+    let (q, dq) = body.rotation(mixed[9].time.unwrap());
+    mixed[9] = mixed[9].with_velocity_quaternion(dq * (1.0 / q.norm()));
+    mixed[12] = mixed[12].with_linear_velocity(body.center(mixed[12].time.unwrap()).1);
+    let mm = fitted(&mixed);
+    let text = mm.to_json().unwrap();
+    assert!(text.contains("\"version\": 5"));
+    let json: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let lengths: Vec<usize> = json["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n.as_array().unwrap().len())
+        .collect();
+    assert_eq!(lengths[0], 8);
+    assert_eq!(
+        (lengths[4], lengths[5]),
+        (15, 15),
+        "the rest clamps both: {lengths:?}"
+    );
+    assert_eq!((lengths[9], lengths[12]), (12, 11), "{lengths:?}");
+    let back = RationalMotion::from_json(&text).unwrap();
+    assert_eq!(back, mm);
+    assert_eq!(back.to_json().unwrap(), text);
+    // a node of another length is refused, naming it
+    let mut bad = json.clone();
+    bad["nodes"][3].as_array_mut().unwrap().push(1.0.into());
+    let e = RationalMotion::from_json(&serde_json::to_string(&bad).unwrap()).unwrap_err();
+    assert!(
+        matches!(e, rational_motion::Error::InvalidMotion { segment: 2, .. })
+            && e.to_string().contains("8, 11, 12 or 15 numbers"),
+        "{e}"
+    );
     // version 3 (the segments' coefficients, the time map, the sources as words) still
     // reads, to the same motion, and is written back as version 3
     let v3 = version_3(&m);
@@ -619,6 +664,40 @@ fn batch_evaluation_at_times_is_at_time_to_the_bit_in_every_order_and_layout() {
         assert!(matches!(e, Error::TimeOutOfRange { index: 2, .. }), "{e:?}");
         assert_eq!(calls, 0);
     }
+}
+
+/// The version 4 file of a key-layout motion `m` (what this build wrote before version 5):
+/// version 5's with every node whole, `[s, Q, m, C, v]`.
+fn version_4(m: &RationalMotion) -> String {
+    let mut json: serde_json::Value = serde_json::from_str(&m.to_json().unwrap()).unwrap();
+    let n = m.key_nodes().unwrap();
+    let nodes: Vec<Vec<f64>> = (0..n.knots().len())
+        .map(|k| {
+            let (q, r) = (n.rotations()[k], n.rotation_slopes()[k]);
+            let (c, v) = (n.centres()[k], n.centre_slopes()[k]);
+            vec![
+                n.knots()[k],
+                q.w,
+                q.i,
+                q.j,
+                q.k,
+                r.w,
+                r.i,
+                r.j,
+                r.k,
+                c.x,
+                c.y,
+                c.z,
+                v.x,
+                v.y,
+                v.z,
+            ]
+        })
+        .collect();
+    let obj = json.as_object_mut().unwrap();
+    obj.insert("version".into(), 4.into());
+    obj.insert("nodes".into(), serde_json::to_value(nodes).unwrap());
+    serde_json::to_string(&json).unwrap()
 }
 
 /// The version 3 file of a key-layout motion `m` (what this build wrote before version 4),

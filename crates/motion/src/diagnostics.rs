@@ -21,6 +21,12 @@ pub struct KeyDiagnostics {
     pub secant_weights: [f64; 2],
     /// Where the knots come from: the times, or the step sizes with the body size.
     pub knots: KnotSource,
+    /// Whether timing glitches ([maths (K6)](crate::maths#eq-k6)) clamped some estimated
+    /// slopes: then the slopes do not follow from the sources' clamps alone, and the motion
+    /// file writes every node whole (version 4; version 5 otherwise). For a motion read from
+    /// a version 4 file: whether its slopes do not follow from the clamps; from version 3
+    /// (segments, no nodes): `false`.
+    pub glitch_clamped: bool,
 }
 
 /// What the construction found on one segment.

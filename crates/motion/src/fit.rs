@@ -142,6 +142,8 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         center_sources: centre.sources().to_vec(),
         secant_weights: rotation.secant_weights(),
         knots: knots.source(),
+        // both splines clamp across the same glitches (K6), where there are any
+        glitch_clamped: knots.timing_glitches().iter().any(|w| *w > 0.0),
     };
     // the splines give up their keys and slopes to the motion, which forms each segment
     // once: the cubics and numerators are never all held twice (at 10⁶ positions that was

@@ -64,6 +64,14 @@
 //! `g` given, `e` estimated, `r` rest. Version 3 (the key layout's segments, the time map
 //! and the sources as words) still reads, and a motion read from it is written back as
 //! version 3.
+//!
+//! Version 5 is version 4 with a node's slopes written only where they are clamps (a given
+//! velocity or tangent, a rest: the sources not `e`): `[s, Q, C]` (8 numbers), `[s, Q, m, C]`
+//! (12: the rotation's slope clamped), `[s, Q, C, v]` (11) or all 15. The reader solves the
+//! splines' last systems with those clamps and the keys' `secant_weights` (the fit's own
+//! [`rotation_slopes`] and [`centre_slopes`]), which gives every other slope to the bit
+//! ([maths §12](crate::maths#key-nodes)); a motion whose timing glitches clamped estimated
+//! slopes is written as version 4.
 
 use crate::{
     Error, FitInfo, KeyDiagnostics, KeyNodes, Layout, MotionSegment, Position, RationalMotion,
@@ -72,9 +80,11 @@ use crate::{
 use nalgebra::{Quaternion, Vector3};
 use rational_motion_poly::{Coefficient, Poly, Poly3};
 use rational_motion_quat::QuatPoly;
-use rational_motion_spherical::{KnotSource, Knots, VelocitySource, check_norm};
+use rational_motion_spherical::{KnotSource, Knots, VelocitySource, check_norm, rotation_slopes};
 use rational_motion_time::{Form, TimeMap};
-use rational_motion_translation::{Coupling, Energy, Frame, Method, TangentSource, position_betas};
+use rational_motion_translation::{
+    Coupling, Energy, Frame, Method, TangentSource, centre_slopes, position_betas,
+};
 use serde::{Deserialize, Serialize};
 
 /// The `format` tag of motion files.
@@ -83,7 +93,7 @@ pub const MOTION_FORMAT: &str = "rational-motion";
 /// layout ([maths §12](crate::maths#key-spline)), its nodes; 3 for a key-layout motion read
 /// from a version 3 file, its segments. A triple-layout motion is written as version 2 with
 /// a time map and as version 1 without, byte for byte as before.
-pub const MOTION_VERSION: u32 = 4;
+pub const MOTION_VERSION: u32 = 5;
 
 /// Bounds on the coefficients a motion file may hold, so that evaluating the motion (up
 /// to second powers of $q$ and quotients by $|q|^2$) cannot overflow: $10^{100}$ squared is
@@ -360,7 +370,7 @@ struct MotionFile {
     /// Version 4: the key layout's nodes, one per position ([`NODE_LEN`] numbers each),
     /// which the segments are built from; versions 1–3 hold the segments instead.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    nodes: Option<Vec<[f64; NODE_LEN]>>,
+    nodes: Option<Vec<Vec<f64>>>,
     #[serde(default)]
     segments: Vec<SegmentFile>,
 }
@@ -758,6 +768,12 @@ impl RationalMotion {
         }
         let info = self.info();
         let nodes = self.key_nodes();
+        // version 5 where the splines' slopes rebuild from the clamps alone (checked here, to
+        // the bit), else version 4's whole nodes
+        let clamped = match (nodes, self.key_diagnostics()) {
+            (Some(n), Some(k)) => clamped_nodes(n, k),
+            _ => None,
+        };
         let json = |e: serde_json::Error| json_error("motion file", &e);
         let io = |e: std::io::Error| Error::Io {
             what: "motion file",
@@ -772,7 +788,7 @@ impl RationalMotion {
             (
                 "version",
                 if nodes.is_some() {
-                    4
+                    if clamped.is_some() { 5 } else { 4 }
                 } else if self.layout() == Layout::Keys {
                     3
                 } else if self.time_map().is_some() {
@@ -854,26 +870,25 @@ impl RationalMotion {
             for k in 0..n {
                 let (q, m) = (nodes.rotations()[k], nodes.rotation_slopes()[k]);
                 let (c, v) = (nodes.centres()[k], nodes.centre_slopes()[k]);
-                let node: [f64; NODE_LEN] = [
-                    nodes.knots()[k],
-                    q.w,
-                    q.i,
-                    q.j,
-                    q.k,
-                    m.w,
-                    m.i,
-                    m.j,
-                    m.k,
-                    c.x,
-                    c.y,
-                    c.z,
-                    v.x,
-                    v.y,
-                    v.z,
-                ];
+                // version 5: a slope only where it is clamped (the rest are the splines')
+                let (with_m, with_v) = clamped.as_ref().map_or((true, true), |(r, c)| (r[k], c[k]));
+                let mut node = [0.0; NODE_LEN];
+                let mut len = 0;
+                let mut put = |xs: &[f64]| {
+                    node[len..len + xs.len()].copy_from_slice(xs);
+                    len += xs.len();
+                };
+                put(&[nodes.knots()[k], q.w, q.i, q.j, q.k]);
+                if with_m {
+                    put(&[m.w, m.i, m.j, m.k]);
+                }
+                put(&[c.x, c.y, c.z]);
+                if with_v {
+                    put(&[v.x, v.y, v.z]);
+                }
                 line.clear();
                 line.extend_from_slice(b"    ");
-                serde_json::to_writer(&mut line, &node).map_err(json)?;
+                serde_json::to_writer(&mut line, &node[..len]).map_err(json)?;
                 if k + 1 < n {
                     line.push(b',');
                 }
@@ -975,17 +990,20 @@ impl RationalMotion {
                 reason: "versions 3 and 4 are motions in the key layout and have a \"keys\" record; versions 1 and 2 have none",
             });
         }
-        let noded = file.version == 4;
+        let noded = file.version >= 4;
         if noded != file.nodes.is_some()
             || (noded && (!file.segments.is_empty() || file.time_map.is_some()))
         {
             return Err(Error::InvalidMotion {
                 segment: 0,
-                reason: "a version 4 file has \"nodes\" and neither segments nor a time map (they are built from the nodes); versions 1–3 have segments and no nodes",
+                reason: "a version 4 or 5 file has \"nodes\" and neither segments nor a time map (they are built from the nodes); versions 1–3 have segments and no nodes",
             });
         }
         let nodes = match file.nodes {
-            Some(nodes) => Some(read_nodes(&nodes)?),
+            Some(nodes) => {
+                let weights = file.keys.as_ref().map_or([0.0; 2], |k| k.secant_weights);
+                Some(read_nodes(&nodes, file.version, weights)?)
+            }
             None => None,
         };
         if nodes.is_none() && file.segments.is_empty() {
@@ -1113,12 +1131,19 @@ impl RationalMotion {
                         reason: "a key-layout motion has a time map exactly when its knots are the times",
                     });
                 }
-                let keys = KeyDiagnostics {
+                let mut keys = KeyDiagnostics {
                     rotation_sources: rotation_sources.into_iter().map(Into::into).collect(),
                     center_sources,
                     secant_weights: k.secant_weights,
                     knots,
+                    // a version 5 file's slopes rebuild from its clamps (it was written so);
+                    // a version 4 file's are tested below; a version 3 file has no nodes
+                    glitch_clamped: false,
                 };
+                if let (4, Some(nodes)) = (file.version, &nodes) {
+                    let (rotation, centre) = clamp_flags(&keys);
+                    keys.glitch_clamped = !slopes_rebuild(nodes, &keys, &rotation, &centre);
+                }
                 match nodes {
                     None => RationalMotion::from_key_parts(segments, keys, info),
                     Some(nodes) => {
@@ -1208,9 +1233,91 @@ fn in_file_range(s: &MotionSegment) -> bool {
     finite && (MIN_SIZE..=MAX_SIZE).contains(&q_size) && w_size <= MAX_SIZE
 }
 
-/// A version 4 file's nodes: at least two, finite, the knots strictly increasing, the keys
-/// and centres within the range a file may hold.
-fn read_nodes(nodes: &[[f64; NODE_LEN]]) -> Result<KeyNodes, Error> {
+/// Which nodes a version 5 file writes a slope for, rotation's and centre's: those whose
+/// source is not the spline's estimate (given, rest). The fit's last solves
+/// ([`rotation_slopes`], [`centre_slopes`]) took exactly those clamps, with the clamped
+/// slopes as their values, so the reader's same solves over the same keys, centres and
+/// knots rebuild the other slopes to the bit. `None` where timing glitches clamped some
+/// estimated slopes too (maths (K6)): the file is then version 4, every slope written.
+fn clamped_nodes(nodes: &KeyNodes, keys: &KeyDiagnostics) -> Option<(Vec<bool>, Vec<bool>)> {
+    if keys.glitch_clamped {
+        return None;
+    }
+    let (rotation, centre) = clamp_flags(keys);
+    // what the reader will do, checked in debug builds (a release build writes 10⁶ nodes
+    // without the solves' 170 bytes a node)
+    debug_assert!(slopes_rebuild(nodes, keys, &rotation, &centre));
+    Some((rotation, centre))
+}
+
+/// Whether the splines' slopes of `nodes` are what the last solves give with the slopes at
+/// the `rotation` and `centre` flags as clamps, to the bit: what a version 5 file relies on.
+fn slopes_rebuild(
+    nodes: &KeyNodes,
+    keys: &KeyDiagnostics,
+    rotation: &[bool],
+    centre: &[bool],
+) -> bool {
+    let h = spacing_of(nodes.knots());
+    let bits = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+    let m = nodes.rotation_slopes();
+    let rebuilt = rotation_slopes(
+        nodes.rotations(),
+        &h,
+        &clamps(rotation, m),
+        keys.secant_weights,
+    );
+    let same = rebuilt
+        .iter()
+        .zip(m)
+        .all(|(a, b)| bits(a.coords.as_slice(), b.coords.as_slice()));
+    let v = nodes.centre_slopes();
+    let rebuilt = centre_slopes(nodes.centres(), &h, &clamps(centre, v));
+    same && rebuilt
+        .iter()
+        .zip(v)
+        .all(|(a, b)| bits(a.as_slice(), b.as_slice()))
+}
+
+/// The source flags of [`clamped_nodes`]: which positions' slopes are clamps.
+fn clamp_flags(keys: &KeyDiagnostics) -> (Vec<bool>, Vec<bool>) {
+    (
+        keys.rotation_sources
+            .iter()
+            .map(|s| *s != VelocitySource::Estimated)
+            .collect(),
+        keys.center_sources
+            .iter()
+            .map(|s| *s != TangentSource::Estimated)
+            .collect(),
+    )
+}
+
+/// `slopes[k]` where `flags[k]`: a spline's clamps.
+fn clamps<T: Copy>(flags: &[bool], slopes: &[T]) -> Vec<Option<T>> {
+    flags
+        .iter()
+        .zip(slopes)
+        .map(|(f, m)| f.then_some(*m))
+        .collect()
+}
+
+/// The knot spacing $h_k = s_{k+1} - s_k$: the fit's own (`Knots`' spacing is the
+/// differences of its values).
+fn spacing_of(knots: &[f64]) -> Vec<f64> {
+    knots.windows(2).map(|w| w[1] - w[0]).collect()
+}
+
+/// A version 4 or 5 file's nodes: at least two, finite, the knots strictly increasing, the
+/// keys and centres within the range a file may hold. Version 4 nodes are [`NODE_LEN`]
+/// numbers; version 5 nodes are 8 (`[s, Q, C]`: both slopes the splines'), 12 (`[s, Q, m,
+/// C]`: the rotation's clamped), 11 (`[s, Q, C, v]`: the centre's) or 15 (both), and the
+/// free slopes are rebuilt by the fit's last solves with the keys' `secant_weights`.
+fn read_nodes(
+    nodes: &[Vec<f64>],
+    version: u32,
+    secant_weights: [f64; 2],
+) -> Result<KeyNodes, Error> {
     let bad = |position: usize, reason: &'static str| Error::InvalidMotion {
         segment: position.saturating_sub(1),
         reason,
@@ -1218,11 +1325,14 @@ fn read_nodes(nodes: &[[f64; NODE_LEN]]) -> Result<KeyNodes, Error> {
     if nodes.len() < 2 {
         return Err(bad(
             0,
-            "a version 4 file needs at least two nodes (one per position)",
+            "a version 4 or 5 file needs at least two nodes (one per position)",
         ));
     }
+    if version >= 5 && !secant_weights.iter().all(|w| (0.0..=1.0).contains(w)) {
+        return Err(bad(0, "the secant weights are not within [0, 1]"));
+    }
     let n = nodes.len();
-    let (mut knots, mut rotations, mut rotation_slopes, mut centres, mut centre_slopes) = (
+    let (mut knots, mut rotations, mut rotation_clamps, mut centres, mut centre_clamps) = (
         Vec::with_capacity(n),
         Vec::with_capacity(n),
         Vec::with_capacity(n),
@@ -1230,6 +1340,19 @@ fn read_nodes(nodes: &[[f64; NODE_LEN]]) -> Result<KeyNodes, Error> {
         Vec::with_capacity(n),
     );
     for (k, node) in nodes.iter().enumerate() {
+        let (with_m, with_v) = match (version, node.len()) {
+            (4, NODE_LEN) | (5.., NODE_LEN) => (true, true),
+            (5.., 8) => (false, false),
+            (5.., 12) => (true, false),
+            (5.., 11) => (false, true),
+            (4, _) => return Err(bad(k, "a version 4 node has 15 numbers")),
+            _ => {
+                return Err(bad(
+                    k,
+                    "a version 5 node has 8, 11, 12 or 15 numbers (knot, key, the rotation's slope where clamped, centre, the centre's slope where clamped)",
+                ));
+            }
+        };
         if !node.iter().all(|x| x.is_finite() && x.abs() <= MAX_SIZE) {
             return Err(bad(
                 k,
@@ -1245,10 +1368,26 @@ fn read_nodes(nodes: &[[f64; NODE_LEN]]) -> Result<KeyNodes, Error> {
         }
         knots.push(node[0]);
         rotations.push(q);
-        rotation_slopes.push(Quaternion::new(node[5], node[6], node[7], node[8]));
-        centres.push(Vector3::new(node[9], node[10], node[11]));
-        centre_slopes.push(Vector3::new(node[12], node[13], node[14]));
+        let mut at = 5;
+        rotation_clamps.push(with_m.then(|| {
+            at += 4;
+            Quaternion::new(node[5], node[6], node[7], node[8])
+        }));
+        centres.push(Vector3::new(node[at], node[at + 1], node[at + 2]));
+        centre_clamps.push(with_v.then(|| Vector3::new(node[at + 3], node[at + 4], node[at + 5])));
     }
+    // version 4 holds every slope; version 5 the clamped ones, the rest the splines' own
+    let h = spacing_of(&knots);
+    let rotation_slopes = if rotation_clamps.iter().all(Option::is_some) {
+        rotation_clamps.iter().flatten().copied().collect()
+    } else {
+        rotation_slopes(&rotations, &h, &rotation_clamps, secant_weights)
+    };
+    let centre_slopes = if centre_clamps.iter().all(Option::is_some) {
+        centre_clamps.iter().flatten().copied().collect()
+    } else {
+        centre_slopes(&centres, &h, &centre_clamps)
+    };
     Ok(KeyNodes::new(
         knots,
         rotations,

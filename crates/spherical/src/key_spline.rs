@@ -80,6 +80,20 @@ pub enum KeySplineError {
     },
 }
 
+/// The slopes of the rotation's spline through the unit keys `keys` on knots `spacing` apart,
+/// with the slopes `clamps` fixed (given velocities, rests, timing glitches) and the free
+/// ends' `secant_weights` ([maths (K3)](crate::maths#eq-k3)): [`KeySpline::fit`]'s last solve.
+/// A version 5 motion file rebuilds the rotation's slopes with it from the keys, the clamps
+/// and the two weights alone, to the bit.
+pub fn rotation_slopes(
+    keys: &[Quaternion<f64>],
+    spacing: &[f64],
+    clamps: &[Option<Quaternion<f64>>],
+    secant_weights: [f64; 2],
+) -> Vec<Quaternion<f64>> {
+    spline_slopes_with(keys, spacing, clamps, secant_weights)
+}
+
 /// The rotation of a key-layout motion: segment $k$ is the cubic $q_k(t)$, $t \in [0, 1]$,
 /// the Hermite interpolant of the unit keys $Q_k, Q_{k+1}$ and the slopes $h_k m_k$,
 /// $h_k m_{k+1}$ of the $C^2$ spline through the keys on the knots
@@ -125,7 +139,7 @@ impl KeySpline {
             glitch_clamps(q, h, &mut clamps, &free, glitches);
         }
         let secant_weights = end_weights(q, h, &clamps);
-        let slopes = spline_slopes_with(q, h, &clamps, secant_weights);
+        let slopes = rotation_slopes(q, h, &clamps, secant_weights);
         for k in 0..n - 1 {
             let seg = key_segment(&q[k], &slopes[k], &q[k + 1], &slopes[k + 1], h[k]);
             if check_norm(&seg).is_err() {

@@ -115,7 +115,9 @@ mod spline;
 
 pub use admissibility::{Admissibility, AdmissibilityCondition};
 pub use alphas::{Alphas, DENSE_DETERMINANT_TOLERANCE, ExistenceDeterminant};
-pub use key_spline::{AGAINST_THE_TURN, GIVEN_SPEED_FLOOR, KeySpline, KeySplineError, key_segment};
+pub use key_spline::{
+    AGAINST_THE_TURN, GIVEN_SPEED_FLOOR, KeySpline, KeySplineError, key_segment, rotation_slopes,
+};
 pub use keys::{
     KeyError, RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, Velocity, angular_speeds_in_time,
 };

@@ -99,7 +99,7 @@ impl CenterSpline {
             let free = spline_slopes_with(c, h, clamps, clamped_short_ends(clamps));
             glitch_clamps(c, h, clamps, &free, glitches);
         }
-        let slopes = spline_slopes_with(c, h, clamps, clamped_short_ends(clamps));
+        let slopes = centre_slopes(c, h, clamps);
         Ok(Self {
             centres: c.to_vec(),
             spacing: h.to_vec(),
@@ -309,6 +309,20 @@ fn quintic_hermite(at0: [Vector3<f64>; 3], at1: [Vector3<f64>; 3]) -> Poly3<6> {
 /// closes it: five ([maths (K3)](crate::maths#eq-k3)). The rotation's ends count their window
 /// with the clamp's knot, so the centre's secant reaches one free knot further.
 const CLAMPED_RUN_MIN_FREE: usize = 5;
+
+/// The slopes of the centre's spline through `centres` on knots `spacing` apart with the
+/// slopes `clamps` fixed (given velocities, tangents at the spline's speed, rests, timing
+/// glitches): [`CenterSpline::fit`]'s last solve, with its end conditions (the secant at
+/// an end whose run to the first clamp is short, `CLAMPED_RUN_MIN_FREE`). A version 5
+/// motion file rebuilds the centre's slopes with it from the centres and the clamps alone,
+/// to the bit.
+pub fn centre_slopes(
+    centres: &[Vector3<f64>],
+    spacing: &[f64],
+    clamps: &[Option<Vector3<f64>>],
+) -> Vec<Vector3<f64>> {
+    spline_slopes_with(centres, spacing, clamps, clamped_short_ends(clamps))
+}
 
 /// The centre's secant weights at its two ends ([maths (K3)](crate::maths#eq-k3)): 0
 /// (not-a-knot, SciPy's `CubicSpline`) except at an end whose run a clamp (a rest, a given

@@ -114,7 +114,7 @@ pub use error::{
 pub use fit::{NonPositiveBeta, TranslationalPart, fit, position_betas, speeds_betas};
 pub use gram::FALLBACK_RELATIVE_ERROR;
 pub use input::SegmentInput;
-pub use key_spline::{CenterSpline, CenterSplineError, key_centre_numerator};
+pub use key_spline::{CenterSpline, CenterSplineError, centre_slopes, key_centre_numerator};
 pub use keys::{
     CenterKeys, Tangent, TangentSource, moving_steps, touches_rest, velocities_in_time,
 };
