@@ -636,15 +636,7 @@ impl RationalMotion {
     /// [`Error::BufferLength`], [`Error::OutOfRange`] naming the first bad parameter (`out`
     /// is then not written).
     pub fn poses_into(&self, us: &[f64], out: &mut [Isometry3<f64>]) -> Result<(), Error> {
-        if us.len() != out.len() {
-            return Err(Error::BufferLength {
-                given: out.len(),
-                expected: us.len(),
-            });
-        }
-        self.check_parameters(us)?;
-        crate::batch::eval_into(&self.segments, us, out, MotionSegment::pose);
-        Ok(())
+        self.batch_into(us, out, MotionSegment::pose)
     }
 
     /// Poses at the parameters `us`, written into `out`: [`RationalMotion::poses_into`].
@@ -667,16 +659,8 @@ impl RationalMotion {
         p: impl Into<Point3<f64>>,
         out: &mut [Point3<f64>],
     ) -> Result<(), Error> {
-        if us.len() != out.len() {
-            return Err(Error::BufferLength {
-                given: out.len(),
-                expected: us.len(),
-            });
-        }
-        self.check_parameters(us)?;
         let p = p.into();
-        crate::batch::eval_into(&self.segments, us, out, |s, t| s.pose(t) * p);
-        Ok(())
+        self.batch_into(us, out, |s, t| s.pose(t) * p)
     }
 
     /// Pose, linear and angular velocity at each parameter of `us`, written into `out` (same
@@ -686,26 +670,27 @@ impl RationalMotion {
     /// # Errors
     /// As [`RationalMotion::poses_into`].
     pub fn states_into(&self, us: &[f64], out: &mut [State]) -> Result<(), Error> {
-        if us.len() != out.len() {
-            return Err(Error::BufferLength {
-                given: out.len(),
-                expected: us.len(),
-            });
-        }
-        self.check_parameters(us)?;
-        crate::batch::eval_into(&self.segments, us, out, MotionSegment::state);
-        Ok(())
+        self.batch_into(us, out, MotionSegment::state)
     }
 
-    /// [`Error::OutOfRange`] for the first parameter of `us` outside $[0, N]$ or NaN (the
-    /// test of `locate`), before any pose is computed.
-    fn check_parameters(&self, us: &[f64]) -> Result<(), Error> {
+    /// `out[i] = f(segment, t)` at each parameter of `us` (the batches above): the buffer's
+    /// length and every parameter checked first ([`Error::BufferLength`], then
+    /// [`Error::OutOfRange`] for the first outside $[0, N]$ or NaN, the test of `locate`),
+    /// so that nothing is written for bad input.
+    fn batch_into<T>(
+        &self,
+        us: &[f64],
+        out: &mut [T],
+        f: impl Fn(&MotionSegment, f64) -> T,
+    ) -> Result<(), Error> {
+        same_length(out.len(), us.len())?;
         let n = self.segments.len();
         let end = n as f64;
-        match us.iter().find(|u| !(**u >= 0.0 && **u <= end)) {
-            Some(u) => Err(Error::OutOfRange(OutOfRange { u: *u, segments: n })),
-            None => Ok(()),
+        if let Some(u) = us.iter().find(|u| !(**u >= 0.0 && **u <= end)) {
+            return Err(Error::OutOfRange(OutOfRange { u: *u, segments: n }));
         }
+        crate::batch::eval_into(&self.segments, us, out, f);
+        Ok(())
     }
 
     /// The poses at the times `times` (a timed motion): what a recorded log's left-out
@@ -732,12 +717,7 @@ impl RationalMotion {
         times: &[f64],
         out: &mut [Isometry3<f64>],
     ) -> Result<(), Error> {
-        if times.len() != out.len() {
-            return Err(Error::BufferLength {
-                given: out.len(),
-                expected: times.len(),
-            });
-        }
+        same_length(out.len(), times.len())?;
         self.poses_at_times_with(times, |i, pose| out[i] = pose)
     }
 
@@ -826,13 +806,7 @@ impl RationalMotion {
         out: &mut [Isometry3<f64>],
     ) -> Result<(), Error> {
         let k = per_segment.max(1);
-        let expected = self.segments.len() * k + 1;
-        if out.len() != expected {
-            return Err(Error::BufferLength {
-                given: out.len(),
-                expected,
-            });
-        }
+        same_length(out.len(), self.segments.len() * k + 1)?;
         crate::batch::uniform_into(&self.segments, k, out);
         if let (Some(last), Some(seg)) = (out.last_mut(), self.segments.last()) {
             *last = seg.pose(1.0);
@@ -932,6 +906,16 @@ impl RationalMotion {
 /// Speeds below this fraction of the motion's fastest (at the segments' middles) count as
 /// zero at a junction: a stop, where the direction of motion may change.
 const STOP_FRACTION: f64 = 1e-8;
+
+/// [`Error::BufferLength`] unless a caller's buffer holds `given` entries where the batch
+/// writes `expected`.
+fn same_length(given: usize, expected: usize) -> Result<(), Error> {
+    if given == expected {
+        Ok(())
+    } else {
+        Err(Error::BufferLength { given, expected })
+    }
+}
 
 /// The corners of the box $\[\text{lo}, \text{hi}\]$ (body coordinates): the body points a
 /// check usually tests.
