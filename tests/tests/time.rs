@@ -666,6 +666,41 @@ fn batch_evaluation_at_times_is_at_time_to_the_bit_in_every_order_and_layout() {
     }
 }
 
+#[test]
+fn a_timing_glitch_between_given_velocities_clamps_nothing_and_the_file_stays_version_5() {
+    // a frame delivered late: key 8's time 0.1 ms after key 7's, its pose a whole step on
+    // (maths (K6)); pose-only, the glitch clamps the estimated slopes at both knots, which
+    // a version 5 file cannot rebuild, so the motion is written whole (version 4)
+    let (body, mut keys) = timed(false);
+    keys[8].time = Some(keys[7].time.unwrap() + 1e-4);
+    let m = fitted(&keys);
+    assert!(m.key_diagnostics().unwrap().glitch_clamped);
+    let text = m.to_json().unwrap();
+    assert!(text.contains("\"version\": 4"));
+    assert_eq!(RationalMotion::from_json(&text).unwrap(), m);
+    // with velocities given at both knots of the glitch, those clamp them already and the
+    // glitch changes nothing: not glitch-clamped, version 5, and read back to the bit (the
+    // fit used to call any glitch a clamp, the reader of its version 4 file not, and the
+    // motion read back differed from the fitted one in that flag: found by the recorded-like
+    // property test)
+    for l in [7, 8] {
+        let tau = keys[l].time.unwrap();
+        let (q, dq) = body.rotation(tau);
+        keys[l] = keys[l]
+            .with_velocity_quaternion(dq * (1.0 / q.norm()))
+            .with_linear_velocity(body.center(tau).1);
+    }
+    let m = fitted(&keys);
+    assert!(!m.key_diagnostics().unwrap().glitch_clamped);
+    let text = m.to_json().unwrap();
+    assert!(text.contains("\"version\": 5"), "{}", &text[..200]);
+    let back = RationalMotion::from_json(&text).unwrap();
+    assert_eq!(back, m);
+    assert_eq!(back.to_json().unwrap(), text);
+    // and the same motion from its version 4 file (every node whole)
+    assert_eq!(RationalMotion::from_json(&version_4(&m)).unwrap(), m);
+}
+
 /// The version 4 file of a key-layout motion `m` (what this build wrote before version 5):
 /// version 5's with every node whole, `[s, Q, m, C, v]`.
 fn version_4(m: &RationalMotion) -> String {

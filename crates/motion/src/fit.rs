@@ -124,6 +124,21 @@ fn refuse_velocities_against_the_keys(
     Ok(())
 }
 
+/// Whether a timing glitch (K6) clamped a slope that a spline would otherwise have chosen:
+/// both splines clamp across the same glitch intervals, each at a knot of the interval that
+/// no given velocity and no rest clamps already (those it leaves as they are, so a glitch
+/// between two such knots changes nothing, and the motion file's reader, which asks whether
+/// the slopes follow from the other clamps, finds that they do).
+fn glitch_clamped(weights: &[f64], rotation: &[VelocitySource], centre: &[TangentSource]) -> bool {
+    weights.iter().enumerate().any(|(i, w)| {
+        *w > 0.0
+            && [i, i + 1].into_iter().any(|j| {
+                rotation.get(j) == Some(&VelocitySource::Estimated)
+                    || centre.get(j) == Some(&TangentSource::Estimated)
+            })
+    })
+}
+
 /// The key layout ([maths §12](crate::maths#key-spline)): knots from the times (or the step
 /// sizes), the rotation's $C^2$ spline, the centre's $c = w/r$, and with times the linear
 /// time map $u = k + (\tau - \tau_k)/h_k$.
@@ -142,8 +157,11 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         center_sources: centre.sources().to_vec(),
         secant_weights: rotation.secant_weights(),
         knots: knots.source(),
-        // both splines clamp across the same glitches (K6), where there are any
-        glitch_clamped: knots.timing_glitches().iter().any(|w| *w > 0.0),
+        glitch_clamped: glitch_clamped(
+            knots.timing_glitches(),
+            rotation.sources(),
+            centre.sources(),
+        ),
     };
     // the splines give up their keys and slopes to the motion, which forms each segment
     // once: the cubics and numerators are never all held twice (at 10⁶ positions that was
