@@ -4,8 +4,9 @@
 //! `cargo build --profile bench -p rational-motion-benches --example instructions`, then
 //! run `valgrind --tool=callgrind target/release/examples/instructions OP N` for two
 //! iteration counts N₁ < N₂: (I₂ − I₁)/(N₂ − N₁) is the cost of one operation without
-//! the set-up. OP is `spherical_segment`, `translation_deg5`, `motion_pose` or
-//! `motion_pose_at_time`.
+//! the set-up. OP is `spherical_segment`, `translation_deg5`, `motion_pose`,
+//! `motion_pose_at_time`, `fit_walk` (one fit of N keys) or `fit_log` (N fits of the recorded log
+//! of 20 000 timed poses, validation included).
 
 use rational_motion::{FitOptions, fit};
 use rational_motion_benches::{SEED, SPACING, data};
@@ -69,8 +70,25 @@ fn main() {
                 black_box(m.at_time(black_box(tau)).unwrap());
             }
         }
+        "fit_walk" => {
+            // one default fit of a random walk of N rotations (the key layout; under
+            // `valgrind --tool=dhat`, the bytes it allocates and touches per key)
+            let walk =
+                rational_motion::HermiteData::new(&rational_motion_benches::random_walk(n, 0))
+                    .unwrap();
+            black_box(fit(black_box(&walk), &FitOptions::DEFAULT).unwrap());
+        }
+        "fit_log" => {
+            // `motion/fit_log`: validating and fitting the recorded log of 20 000 timed poses,
+            // N times
+            let log = rational_motion_benches::recorded_log();
+            for _ in 0..n {
+                let data = rational_motion::HermiteData::new(black_box(&log)).unwrap();
+                black_box(fit(&data, &FitOptions::DEFAULT).unwrap());
+            }
+        }
         _ => panic!(
-            "usage: instructions spherical_segment|translation_deg5|motion_pose|motion_pose_at_time N"
+            "usage: instructions spherical_segment|translation_deg5|motion_pose|motion_pose_at_time|fit_walk|fit_log N"
         ),
     }
 }

@@ -5,6 +5,7 @@ use rational_motion_poly::{Coefficient, lagrange_slopes, stretch_slopes};
 use rational_motion_quat::{
     align_signs, angular_velocity_fixed, rotation_angle, velocity_from_body, velocity_from_fixed,
 };
+use std::sync::OnceLock;
 use thiserror::Error;
 
 /// Rotational derivative data of a position, in any of three forms.
@@ -147,14 +148,31 @@ pub(crate) const REST_ANGLE: f64 = 1e-6;
 /// and estimates of the missing ones where the rotation moves.
 ///
 /// Built only by [`RotationKeys::new`], which checks everything the solver relies on, so
-/// the fields are private.
-#[derive(Debug, Clone, PartialEq)]
+/// the fields are private. The estimates are formed the first time one is asked for
+/// ([`RotationKeys::estimate`]): the key layout never asks (its spline has slopes of its
+/// own), and the stencils were a sixth of the instructions of validating and fitting
+/// pose-only keys that way (callgrind: 993 of 6 180 a key).
+/// They are a function of the other fields, so two keys are equal when those are.
+#[derive(Debug, Clone)]
 pub struct RotationKeys {
     rotations: Vec<Quaternion<f64>>,
     given: Vec<Option<Quaternion<f64>>>,
-    estimates: Vec<Option<Quaternion<f64>>>,
+    /// The points of the velocity estimates' stencil.
+    stencil: usize,
+    estimates: OnceLock<Vec<Option<Quaternion<f64>>>>,
     flipped: Vec<usize>,
     durations: Option<Vec<f64>>,
+}
+
+impl PartialEq for RotationKeys {
+    fn eq(&self, other: &Self) -> bool {
+        // the estimates follow from the rest, formed or not
+        self.rotations == other.rotations
+            && self.given == other.given
+            && self.stencil == other.stencil
+            && self.flipped == other.flipped
+            && self.durations == other.durations
+    }
 }
 
 impl RotationKeys {
@@ -219,11 +237,11 @@ impl RotationKeys {
                 *u = -*u;
             }
         }
-        let estimates = estimate_velocities(&rotations, &given, stencil.max(2));
         Ok(Self {
             rotations,
             given,
-            estimates,
+            stencil: stencil.max(2),
+            estimates: OnceLock::new(),
             flipped,
             durations: None,
         })
@@ -305,9 +323,14 @@ impl RotationKeys {
         self.given.get(position).copied().flatten()
     }
 
-    /// The estimate of a velocity that is not given, where the rotation moves.
+    /// The estimate of a velocity that is not given, where the rotation moves (the first
+    /// call forms every position's).
     pub fn estimate(&self, position: usize) -> Option<Quaternion<f64>> {
-        self.estimates.get(position).copied().flatten()
+        self.estimates
+            .get_or_init(|| estimate_velocities(&self.rotations, &self.given, self.stencil))
+            .get(position)
+            .copied()
+            .flatten()
     }
 
     /// Whether no velocity is given at any position (pose-only rotations).

@@ -206,8 +206,9 @@ fn clamps(
             } else {
                 given.push((p, Given::Velocity(v)));
             }
-        } else if centres.sources()[p] == TangentSource::Given {
-            let d = centres.tangents()[p].vector();
+        } else if let Some(t) = centres.given(p) {
+            // the given tangent alone: the key layout never forms the stencil estimates
+            let d = t.vector();
             if d.norm_squared() == 0.0 {
                 clamps[p] = Some(Vector3::zeros());
                 sources[p] = TangentSource::Rest;

@@ -4,6 +4,7 @@ use crate::CenterKeyError;
 use nalgebra::{Unit, Vector3};
 use rational_motion_poly::{Coefficient, stretch_slopes};
 use rational_motion_spherical::TIMED_VELOCITY_STENCIL;
+use std::sync::OnceLock;
 
 /// The points of a tangent estimate: five when the centre moves through five consecutive
 /// positions, fewer where it moves through fewer ([maths §7](crate::maths#pose-only)).
@@ -75,12 +76,25 @@ impl std::fmt::Display for TangentSource {
 /// Validated centre data: one finite centre and one tangent per position, given where the
 /// data have one, estimated from the centres elsewhere, a rest where the centre stays put.
 ///
-/// Built only by [`CenterKeys::new`], so the fields are private.
-#[derive(Debug, Clone, PartialEq)]
+/// Built only by [`CenterKeys::new`], so the fields are private. The estimates are formed
+/// the first time a tangent or a source is asked for ([`CenterKeys::tangents`],
+/// [`CenterKeys::sources`]): the key layout reads only the given tangents
+/// ([`CenterKeys::given`]), and the stencils, formed twice (for the data, and for the
+/// layout's own given-only keys), were a quarter of the instructions of validating and
+/// fitting pose-only keys that way (callgrind: 1 572 of 6 180 a key). They are a function
+/// of the centres and the given tangents, so two keys are equal when those are.
+#[derive(Debug, Clone)]
 pub struct CenterKeys {
     centres: Vec<Vector3<f64>>,
-    tangents: Vec<Tangent>,
-    sources: Vec<TangentSource>,
+    given: Vec<Option<Tangent>>,
+    completed: OnceLock<(Vec<Tangent>, Vec<TangentSource>)>,
+}
+
+impl PartialEq for CenterKeys {
+    fn eq(&self, other: &Self) -> bool {
+        // the estimates follow from the rest, formed or not
+        self.centres == other.centres && self.given == other.given
+    }
 }
 
 impl CenterKeys {
@@ -119,11 +133,10 @@ impl CenterKeys {
                 });
             }
         }
-        let (tangents, sources) = complete_tangents(centres, &given);
         Ok(Self {
             centres: centres.to_vec(),
-            tangents,
-            sources,
+            given,
+            completed: OnceLock::new(),
         })
     }
 
@@ -142,19 +155,32 @@ impl CenterKeys {
         &self.centres
     }
 
-    /// The tangents (given, estimated, or rests).
+    /// The tangents (given, estimated, or rests; the first call of this or
+    /// [`CenterKeys::sources`] forms the estimates).
     pub fn tangents(&self) -> &[Tangent] {
-        &self.tangents
+        &self.completed().0
     }
 
     /// Where each tangent comes from.
     pub fn sources(&self) -> &[TangentSource] {
-        &self.sources
+        &self.completed().1
+    }
+
+    /// The tangent given at `position` (normalised; [`Tangent::Rest`] for a zero one), or
+    /// `None`, without forming the estimates.
+    pub fn given(&self, position: usize) -> Option<Tangent> {
+        self.given.get(position).copied().flatten()
     }
 
     /// Whether some tangent was not given (estimated, or a rest found in the centres).
     pub fn estimated(&self) -> bool {
-        self.sources.iter().any(|s| *s != TangentSource::Given)
+        self.given.iter().any(Option::is_none)
+    }
+
+    /// The tangents and their sources, estimated where none is given.
+    fn completed(&self) -> &(Vec<Tangent>, Vec<TangentSource>) {
+        self.completed
+            .get_or_init(|| complete_tangents(&self.centres, &self.given))
     }
 }
 
