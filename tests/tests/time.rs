@@ -337,11 +337,11 @@ fn beta_from_the_speeds_is_a_named_method() {
     assert_eq!(RationalMotion::from_json(&text).unwrap(), m);
     // (T4): the centre's velocity in time at each key is its seven-point estimate, which
     // on this smooth body is close to the true velocity
-    let times = data.times().unwrap();
+    let velocities = data.linear_velocities().unwrap();
     for (l, k) in keys.iter().enumerate() {
         let tau = k.time.unwrap();
         let v = m.state_at_time(tau).unwrap().linear_velocity;
-        let estimate = times.linear_velocities[l].unwrap();
+        let estimate = velocities[l].unwrap();
         assert!(
             (v - estimate).norm() < 1e-9 * estimate.norm(),
             "position {l}"

@@ -11,7 +11,7 @@ use rational_motion_quat::angular_velocity_fixed;
 use rational_motion_spherical::{KeySpline, Knots, Spacing, SphericalSpline, VelocitySource};
 use rational_motion_time::{KeySpeeds, TimeMap, triple_time_map};
 use rational_motion_translation::{
-    CenterKeys, CenterSpline, Frame, Method, TangentSource, position_betas, speeds_betas,
+    CenterSpline, Frame, Method, TangentSource, position_betas, speeds_betas,
 };
 
 /// How a motion was made: everything needed to reproduce it from its data.
@@ -119,8 +119,7 @@ fn refuse_velocities_against_the_keys(
 ) -> Result<(), Error> {
     let knots = knots(data, options)?;
     KeySpline::check_velocities(data.rotations(), &knots)?;
-    let centres = CenterKeys::new(data.centers().centers(), data.given_tangents())?;
-    CenterSpline::check_velocities(&centres, given_linear(data, &knots), &knots)?;
+    CenterSpline::check_velocities(data.key_centers(), given_linear(data, &knots), &knots)?;
     Ok(())
 }
 
@@ -149,9 +148,9 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         .settings()
         .map_err(|e| Error::TranslationalPart(e.into()))?;
     let rotation = KeySpline::fit(rotations, &knots)?;
-    let centres = CenterKeys::new(data.centers().centers(), data.given_tangents())?;
+    let centres = data.key_centers();
     let velocities = given_linear(data, &knots);
-    let centre = CenterSpline::fit(&centres, velocities, &knots)?;
+    let centre = CenterSpline::fit(centres, velocities, &knots)?;
     let keys = KeyDiagnostics {
         rotation_sources: rotation.sources().to_vec(),
         center_sources: centre.sources().to_vec(),
@@ -174,7 +173,6 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         centres.centers().to_vec(),
         centre.into_slopes(),
     );
-    drop(centres);
     let info = FitInfo {
         layout: Layout::Keys,
         method: Method::Natural,
@@ -200,7 +198,7 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
 /// The key layout's knots ([maths (K1)](crate::maths#eq-k1)): the times, with their timing
 /// glitches (K6), or the step sizes.
 fn knots(data: &HermiteData, options: &FitOptions) -> Result<Knots, Error> {
-    let (rotations, centres) = (data.rotations().rotations(), data.centers().centers());
+    let (rotations, centres) = (data.rotations().rotations(), data.key_centers().centers());
     Ok(match data.times() {
         Some(t) => Knots::from_times_and_poses(&t.times, rotations, centres, options.body_size)?,
         None => Knots::from_sizes(rotations, centres, options.body_size)?,
@@ -231,8 +229,9 @@ fn triple_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion
             ));
         }
         (Some(times), Method::Natural)
-            if times
-                .linear_velocities
+            if data
+                .linear_velocities()
+                .unwrap_or_default()
                 .iter()
                 .flatten()
                 .any(|v| v.norm() > 0.0) =>
@@ -278,7 +277,11 @@ fn triple_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion
     match data.times() {
         None => Ok(motion),
         Some(times) => {
-            let map = time_map(&motion, times)?;
+            let map = time_map(
+                &motion,
+                times,
+                data.estimated_angular_speeds().unwrap_or_default(),
+            )?;
             Ok(motion.with_time_map(map))
         }
     }
@@ -293,8 +296,13 @@ fn speeds_fit(
     times: &KeyTimes,
     options: &FitOptions,
 ) -> Result<rational_motion_translation::TranslationalPart, Error> {
-    let map = time_map_from_spline(spline, times)?;
-    let betas = speeds_betas(spline, data.centers(), &map, &times.linear_velocities)?;
+    let map = time_map_from_spline(
+        spline,
+        times,
+        data.estimated_angular_speeds().unwrap_or_default(),
+    )?;
+    let velocities = data.linear_velocities().unwrap_or_default();
+    let betas = speeds_betas(spline, data.centers(), &map, velocities)?;
     let fixed = options.clone().with_method(Method::Speeds(Some(betas)));
     Ok(rational_motion_translation::fit(
         spline,
@@ -307,7 +315,11 @@ fn speeds_fit(
 /// at each position the parameter $u_\ell$ ($k$, $k + t_2$), one-sided slopes whose ratio
 /// at a junction is the junction's speed ratio (so velocities are continuous in time),
 /// and, where an angular velocity was given, the slope that reproduces its magnitude.
-fn time_map(motion: &RationalMotion, times: &KeyTimes) -> Result<TimeMap, Error> {
+fn time_map(
+    motion: &RationalMotion,
+    times: &KeyTimes,
+    estimated: &[Option<f64>],
+) -> Result<TimeMap, Error> {
     let n = motion.segment_count();
     let t2: Vec<f64> = motion.diagnostics().iter().map(|d| d.t2).collect();
     let segs = motion.segments();
@@ -315,13 +327,17 @@ fn time_map(motion: &RationalMotion, times: &KeyTimes) -> Result<TimeMap, Error>
         let s = segs[seg].state(t);
         (s.angular_velocity.norm(), s.linear_velocity.norm())
     };
-    time_map_from(n, &t2, at, times)
+    time_map_from(n, &t2, at, times, estimated)
 }
 
 /// The time map before the translational part exists: angular speeds from the cubics,
 /// and for the centre's speed ratio (used where the rotation rests) the $\varphi$ of each
 /// side, which one β per position multiplies alike.
-fn time_map_from_spline(spline: &SphericalSpline, times: &KeyTimes) -> Result<TimeMap, Error> {
+fn time_map_from_spline(
+    spline: &SphericalSpline,
+    times: &KeyTimes,
+    estimated: &[Option<f64>],
+) -> Result<TimeMap, Error> {
     let segs = spline.segments();
     let t2: Vec<f64> = segs.iter().map(|s| s.t2()).collect();
     let at = |seg: usize, t: f64| {
@@ -337,7 +353,7 @@ fn time_map_from_spline(spline: &SphericalSpline, times: &KeyTimes) -> Result<Ti
         };
         (angular_velocity_fixed(&q, &dq).norm(), centre)
     };
-    time_map_from(segs.len(), &t2, at, times)
+    time_map_from(segs.len(), &t2, at, times, estimated)
 }
 
 /// The time crate's [`triple_time_map`] through `times`, its error as the fit's.
@@ -346,11 +362,12 @@ fn time_map_from(
     t2: &[f64],
     at: impl Fn(usize, f64) -> (f64, f64),
     times: &KeyTimes,
+    estimated: &[Option<f64>],
 ) -> Result<TimeMap, Error> {
     let keys = KeySpeeds {
         times: &times.times,
         angular_speeds: &times.angular_speeds,
-        estimated_angular_speeds: &times.estimated_angular_speeds,
+        estimated_angular_speeds: estimated,
     };
     triple_time_map(n, t2, at, keys).map_err(|e| Error::Time {
         position: e.position,
@@ -361,7 +378,7 @@ fn time_map_from(
 /// The interval sizes of the spherical part's minimal-energy segments: rotation angles, with
 /// the centre's steps where the rotation barely moves ([`Spacing`]).
 fn spacing(data: &HermiteData) -> Spacing {
-    Spacing::of_motion(data.rotations().rotations(), data.centers().centers())
+    Spacing::of_motion(data.rotations().rotations(), data.key_centers().centers())
 }
 
 /// The data with one more position, the auxiliary middle of the last interval
@@ -379,7 +396,7 @@ fn with_auxiliary_middle(data: &HermiteData) -> Option<HermiteData> {
     }
     let tau = &times.times;
     let keys = data.rotations();
-    let (q, c) = (keys.rotations(), data.centers().centers());
+    let (q, c) = (keys.rotations(), data.key_centers().centers());
     let last3 = [n - 3, n - 2, n - 1];
     let mid = 0.5 * (tau[n - 2] + tau[n - 1]);
     // the quaternion quintic, and the unit curve's value and derivative at the middle
@@ -406,7 +423,7 @@ fn with_auxiliary_middle(data: &HermiteData) -> Option<HermiteData> {
     // seven-point estimates), else the polynomial through the last (up to) six centres; the
     // middle's velocity is passed on only where the three were given
     let given = data.given_linear_velocities();
-    let velocities = &times.linear_velocities;
+    let velocities = data.linear_velocities().unwrap_or_default();
     let (centre, linear) = if last3.iter().all(|l| velocities[*l].is_some()) {
         let c_data: Vec<_> = last3
             .iter()
@@ -439,7 +456,7 @@ fn with_auxiliary_middle(data: &HermiteData) -> Option<HermiteData> {
 /// The data as positions again (keys after their sign choices, given velocities and
 /// tangents, times): what an augmented copy of the data starts from.
 fn data_positions(data: &HermiteData) -> Vec<Position> {
-    let (keys, c) = (data.rotations(), data.centers().centers());
+    let (keys, c) = (data.rotations(), data.key_centers().centers());
     let q = keys.rotations();
     let times = data.times().map(|t| &t.times);
     (0..data.position_count())

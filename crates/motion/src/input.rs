@@ -4,9 +4,10 @@ use crate::Error;
 use nalgebra::{Isometry3, Quaternion, UnitQuaternion, Vector3};
 use rational_motion_quat::angular_velocity_fixed;
 use rational_motion_spherical::{
-    RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, Velocity, angular_speeds_in_time,
+    RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, Velocity, unit_angular_speeds_in_time,
 };
 use rational_motion_translation::{CenterKeys, velocities_in_time};
+use std::sync::OnceLock;
 
 /// One position of the body: a centre, a rotation, and optionally the derivative data (a
 /// rotational velocity and a centre tangent). Lengths of the derivative data do not matter
@@ -111,17 +112,42 @@ impl From<Isometry3<f64>> for Position {
 ///
 /// [`HermiteData::new`] is the one place input is checked; the solvers take these types
 /// and check nothing again.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// The estimates in time (the centre's velocities, the rotation's speeds, and the centre
+/// keys whose tangents are those velocities' directions) are formed the first time they are
+/// asked for: the key layout never asks (its splines have slopes of their own), and they
+/// were over a quarter of the instructions of validating and fitting timed pose-only keys
+/// that way. They follow from the rest, so two data are equal when the rest is.
+#[derive(Debug, Clone)]
 pub struct HermiteData {
     rotations: RotationKeys,
-    centres: CenterKeys,
+    /// The centres with the tangents given (validated; the key layout's centre keys, and
+    /// without times the triple layout's too).
+    key_centres: CenterKeys,
+    /// With times, the triple layout's centre keys: where no tangent is given, the
+    /// direction of the velocity in time (given, or estimated).
+    timed_centres: OnceLock<CenterKeys>,
     /// Key times and the given angular speeds per time unit, when the positions have times.
     times: Option<KeyTimes>,
+    /// With times, the centre's velocity per time unit ([`HermiteData::linear_velocities`]).
+    linear_velocities: OnceLock<Vec<Option<Vector3<f64>>>>,
+    /// With times, the rotation's estimated speeds ([`HermiteData::estimated_angular_speeds`]).
+    estimated_angular_speeds: OnceLock<Vec<Option<f64>>>,
     /// The centre data as given, per position: the linear velocity (with times) and the
-    /// tangent. [`HermiteData::centres`] holds the triple layout's tangents, which with times
-    /// include the directions of estimated velocities; the key layout reads these.
+    /// tangent.
     given_linear_velocities: Vec<Option<Vector3<f64>>>,
     given_tangents: Vec<Option<Vector3<f64>>>,
+}
+
+impl PartialEq for HermiteData {
+    fn eq(&self, other: &Self) -> bool {
+        // the estimates follow from the rest, formed or not
+        self.rotations == other.rotations
+            && self.key_centres == other.key_centres
+            && self.times == other.times
+            && self.given_linear_velocities == other.given_linear_velocities
+            && self.given_tangents == other.given_tangents
+    }
 }
 
 /// The key times of timed data, and the angular speed $\lvert\omega\rvert$ per time unit
@@ -133,15 +159,6 @@ pub struct KeyTimes {
     pub times: Vec<f64>,
     /// $\lvert\omega_\ell\rvert$ per time unit where the position gave a velocity.
     pub angular_speeds: Vec<Option<f64>>,
-    /// $\lvert\omega_\ell\rvert$ per time unit estimated in time from the rotations (the
-    /// slope of the polynomial through the five nearest unit quaternions on their times),
-    /// where no velocity was given: the time map's slope there when it fits (maths §11).
-    pub estimated_angular_speeds: Vec<Option<f64>>,
-    /// The centre's velocity per time unit: given (`linear_velocity`), or estimated in time
-    /// from the seven nearest centres ([maths §11](crate::maths#speeds-in-time)) where
-    /// neither a tangent nor a linear velocity was given; `None`
-    /// where only a tangent (a direction) was given.
-    pub linear_velocities: Vec<Option<Vector3<f64>>>,
 }
 
 impl HermiteData {
@@ -173,28 +190,63 @@ impl HermiteData {
             RotationKeys::new(&keys)?
         };
         let centres: Vec<Vector3<f64>> = positions.iter().map(|p| p.center).collect();
-        // with times, a position without a tangent takes the direction of its velocity
-        // (given, or estimated in time): the speed then sets β (maths §11)
-        let tangents: Vec<Option<Vector3<f64>>> = positions
-            .iter()
-            .enumerate()
-            .map(|(l, p)| {
-                p.tangent.or_else(|| {
-                    times
-                        .as_ref()
-                        .and_then(|t| t.linear_velocities[l])
-                        .map(|v| if v.norm() > 0.0 { v } else { Vector3::zeros() })
-                })
-            })
-            .collect();
-        let centres = CenterKeys::new(&centres, &tangents)?;
+        let given_tangents: Vec<Option<Vector3<f64>>> =
+            positions.iter().map(|p| p.tangent).collect();
+        let key_centres = CenterKeys::new(&centres, &given_tangents)?;
         Ok(Self {
             rotations,
-            centres,
+            key_centres,
+            timed_centres: OnceLock::new(),
             times,
+            linear_velocities: OnceLock::new(),
+            estimated_angular_speeds: OnceLock::new(),
             given_linear_velocities: positions.iter().map(|p| p.linear_velocity).collect(),
-            given_tangents: positions.iter().map(|p| p.tangent).collect(),
+            given_tangents,
         })
+    }
+
+    /// With times, the centre's velocity per time unit at each position: given
+    /// (`linear_velocity`), or estimated in time from the seven nearest centres
+    /// ([maths §11](crate::maths#speeds-in-time)) where neither a tangent nor a linear
+    /// velocity was given; `None` where only a tangent (a direction) was given. Without
+    /// times, `None`. Formed on the first call.
+    pub fn linear_velocities(&self) -> Option<&[Option<Vector3<f64>>]> {
+        let times = self.times.as_ref()?;
+        Some(self.linear_velocities.get_or_init(|| {
+            // the slope of the polynomial through the seven nearest centres, on the times
+            // (exact for sextics; maths "which estimate": seven points measured ahead of
+            // five and of the spline's slopes)
+            let spacing: Vec<f64> = times.times.windows(2).map(|w| w[1] - w[0]).collect();
+            let estimated = velocities_in_time(self.key_centres.centers(), &spacing);
+            self.given_linear_velocities
+                .iter()
+                .zip(&self.given_tangents)
+                .zip(estimated)
+                .map(|((v, d), e)| match (v, d) {
+                    (Some(v), _) => Some(*v),
+                    (None, Some(_)) => None,
+                    (None, None) => Some(e),
+                })
+                .collect()
+        }))
+    }
+
+    /// With times, $\lvert\omega_\ell\rvert$ per time unit estimated in time from the
+    /// rotations (the slope of the polynomial through the five nearest unit quaternions on
+    /// their times) where no velocity was given: the time map's slope there when it fits
+    /// (maths §11). Without times, `None`. Formed on the first call.
+    pub fn estimated_angular_speeds(&self) -> Option<&[Option<f64>]> {
+        let times = self.times.as_ref()?;
+        Some(self.estimated_angular_speeds.get_or_init(|| {
+            let spacing: Vec<f64> = times.times.windows(2).map(|w| w[1] - w[0]).collect();
+            // the keys' rotations are the positions' normalised and sign aligned, as the
+            // estimate takes them
+            unit_angular_speeds_in_time(self.rotations.rotations(), &spacing)
+                .into_iter()
+                .enumerate()
+                .map(|(l, w)| (self.rotations.given(l).is_none() && w.is_finite()).then_some(w))
+                .collect()
+        }))
     }
 
     /// The linear velocities given with the positions (per time unit; only with times).
@@ -230,9 +282,36 @@ impl HermiteData {
         &self.rotations
     }
 
-    /// The centre keys.
+    /// The centre keys of the triple layout: with times, a position without a tangent takes
+    /// the direction of its velocity in time ([`HermiteData::linear_velocities`]; the speed
+    /// then sets β, maths §11), formed on the first call; without times, the given tangents
+    /// ([`HermiteData::key_centers`]).
     pub fn centers(&self) -> &CenterKeys {
-        &self.centres
+        let Some(velocities) = self.linear_velocities() else {
+            return &self.key_centres;
+        };
+        self.timed_centres.get_or_init(|| {
+            let tangents: Vec<Option<Vector3<f64>>> = self
+                .given_tangents
+                .iter()
+                .zip(velocities)
+                .map(|(d, v)| {
+                    // an estimate that overflowed (coordinates near f64's limits over tiny
+                    // intervals) gives no direction: the stencil estimates the tangent
+                    d.or_else(|| {
+                        v.filter(|v| v.iter().all(|x| x.is_finite()))
+                            .map(|v| if v.norm() > 0.0 { v } else { Vector3::zeros() })
+                    })
+                })
+                .collect();
+            CenterKeys::new(self.key_centres.centers(), &tangents)
+                .unwrap_or_else(|_| self.key_centres.clone())
+        })
+    }
+
+    /// The centres with the tangents given alone (the key layout's centre keys), validated.
+    pub fn key_centers(&self) -> &CenterKeys {
+        &self.key_centres
     }
 }
 
@@ -300,32 +379,8 @@ fn key_times(positions: &[Position]) -> Result<Option<KeyTimes>, Error> {
             })
         })
         .collect();
-    // the centre's velocity in time where nothing is given: the slope of the polynomial
-    // through the seven nearest centres, on the times (exact for sextics; maths
-    // "which estimate": seven points measured ahead of five and of the spline's slopes)
-    let centres: Vec<Vector3<f64>> = positions.iter().map(|p| p.center).collect();
-    let spacing: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
-    let estimated = velocities_in_time(&centres, &spacing);
-    let linear_velocities = positions
-        .iter()
-        .zip(estimated)
-        .map(|(p, e)| match (p.linear_velocity, p.tangent) {
-            (Some(v), _) => Some(v),
-            (None, Some(_)) => None,
-            (None, None) => Some(e),
-        })
-        .collect();
-    // the rotations' speeds in time where no velocity is given
-    let rotations: Vec<Quaternion<f64>> = positions.iter().map(|p| p.rotation).collect();
-    let estimated_angular_speeds = angular_speeds_in_time(&rotations, &spacing)
-        .into_iter()
-        .zip(positions)
-        .map(|(w, p)| (p.velocity.is_none() && w.is_finite()).then_some(w))
-        .collect();
     Ok(Some(KeyTimes {
         times,
         angular_speeds,
-        estimated_angular_speeds,
-        linear_velocities,
     }))
 }

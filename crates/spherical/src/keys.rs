@@ -130,7 +130,15 @@ pub const TIMED_VELOCITY_STENCIL: usize = 7;
 pub fn angular_speeds_in_time(rotations: &[Quaternion<f64>], spacing: &[f64]) -> Vec<f64> {
     let mut unit: Vec<Quaternion<f64>> = rotations.iter().map(|q| q / q.norm()).collect();
     align_signs(&mut unit);
-    let slopes = lagrange_slopes(&unit, spacing, VELOCITY_STENCIL);
+    unit_angular_speeds_in_time(&unit, spacing)
+}
+
+/// [`angular_speeds_in_time`] of rotations that are unit and sign aligned already (a
+/// [`RotationKeys::rotations`], normalised and aligned by the same operations): the same
+/// numbers, without normalising twice.
+#[must_use]
+pub fn unit_angular_speeds_in_time(unit: &[Quaternion<f64>], spacing: &[f64]) -> Vec<f64> {
+    let slopes = lagrange_slopes(unit, spacing, VELOCITY_STENCIL);
     unit.iter()
         .zip(&slopes)
         .map(|(q, dq)| angular_velocity_fixed(q, dq).norm())

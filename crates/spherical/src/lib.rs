@@ -120,6 +120,7 @@ pub use key_spline::{
 };
 pub use keys::{
     KeyError, RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, Velocity, angular_speeds_in_time,
+    unit_angular_speeds_in_time,
 };
 pub use knots::{KnotError, KnotSource, Knots};
 pub use segment::{SegmentError, SphericalSegment, check_norm, node_name};
