@@ -163,10 +163,11 @@ pub struct KeyTimes {
 
 impl HermiteData {
     /// Validates and prepares positions: the rotational data by
-    /// [`RotationKeys::new`] (at least two positions, finiteness, normalisation, sign alignment,
-    /// velocity estimates for pose-only rotations), the centres and tangents by
-    /// [`CenterKeys::new`] (finiteness, normalisation, tangent estimates when none is
-    /// given).
+    /// [`RotationKeys::new`] (at least two positions, finiteness, normalisation, sign
+    /// alignment; velocity estimates for pose-only rotations when first asked for), the
+    /// centres and tangents by [`CenterKeys::new`] (finiteness, normalisation; tangent
+    /// estimates where none is given, when first asked for), and the times (on every
+    /// position or on none, finite, strictly increasing).
     ///
     /// # Errors
     /// [`Error::Rotations`] and [`Error::Centres`], naming the first position at fault.
