@@ -477,3 +477,104 @@ fn a_dart_after_a_rest_at_the_end_of_a_log_does_not_swing() {
         "{end} against {secant}"
     );
 }
+
+/// The key layout's excursion warnings as the 65 samples of every segment give them
+/// (maths §12, plausibility), computed here without the shortcut the library takes (a
+/// segment whose centre's control points clear it is not sampled): each segment's largest
+/// distance outside the box of its neighbouring positions, over the box's size.
+fn sampled_excursions(m: &RationalMotion) -> Vec<f64> {
+    let segs = m.segments();
+    let n = segs.len();
+    let centres: Vec<Vector3<f64>> = (0..=n)
+        .map(|l| segs[l.min(n - 1)].center_value(if l == n { 1.0 } else { 0.0 }))
+        .collect();
+    let (mut lo_all, mut hi_all) = (centres[0], centres[0]);
+    for c in &centres {
+        lo_all = lo_all.inf(c);
+        hi_all = hi_all.sup(c);
+    }
+    let floor =
+        1e-6 * (hi_all - lo_all).norm() + 1e-12 * lo_all.abs().max().max(hi_all.abs().max());
+    (0..n)
+        .map(|k| {
+            let near = &centres[k.saturating_sub(1)..=(k + 2).min(n)];
+            let (mut lo, mut hi) = (near[0], near[0]);
+            for c in near {
+                lo = lo.inf(c);
+                hi = hi.sup(c);
+            }
+            let outside = (0..=64)
+                .map(|j| {
+                    let c = segs[k].center_value(f64::from(j) / 64.0);
+                    (lo - c).sup(&(c - hi)).sup(&Vector3::zeros()).norm()
+                })
+                .fold(0.0f64, f64::max);
+            outside / (hi - lo).norm().max(floor)
+        })
+        .collect()
+}
+
+#[test]
+fn excursion_warnings_are_the_samples_own_and_a_stop_after_a_dash_overshoots() {
+    // the last keys of a drone's log (EuRoC V1_02 every 50th pose, 0.25 s apart): it
+    // darts 37 mm between two keys and stops; the C² spline (SciPy's CubicSpline too)
+    // overshoots the last segment's box of 1.2 mm by about three times its size
+    let stop: Vec<Position> = [
+        [0.45912, 1.953353, 1.099414],
+        [0.508069, 1.94475, 1.07454],
+        [0.526541, 1.929029, 1.03894],
+        [0.53164, 1.930551, 1.009566],
+        [0.52878, 1.949754, 0.996382],
+        [0.524496, 1.987168, 0.972394],
+        [0.525687, 1.987277, 0.971678],
+        [0.524964, 1.987142, 0.971484],
+    ]
+    .iter()
+    .enumerate()
+    .map(|(l, c)| {
+        Position::new(Vector3::from(*c), UnitQuaternion::identity()).at_time(0.25 * l as f64)
+    })
+    .collect();
+    let m = fitted(&stop);
+    let w = m.warnings();
+    let sampled = sampled_excursions(&m);
+    assert!(
+        matches!(w[..], [rational_motion::Warning::LocalExcursion { segment: 6, ratio, .. }] if (ratio - sampled[6]).abs() < 1e-12 && ratio > 2.5 && ratio < 3.5),
+        "{w:?} {sampled:?}"
+    );
+    // on a recorded-like log (noise, rounding, holds, late frames), a random walk of
+    // rotations and a tumbling body, the warned segments are exactly those whose samples
+    // pass the limit (none within 1e-9 of it here, where rounding could decide)
+    let log: Vec<Position> = rational_motion_tests::logs::synthetic_log(3000, 300.0, 3)
+        .iter()
+        .map(|p| Position::from_quaternion(p.center, p.rotation).at_time(p.time))
+        .collect();
+    let walk: Vec<Position> = (0..400)
+        .map(|l| {
+            let t = f64::from(l) * 0.05;
+            let axis = Vector3::new(t.sin(), (1.3 * t).cos(), 0.4);
+            Position::new(
+                Vector3::new(t.cos(), (2.0 * t).sin(), 0.1 * t),
+                UnitQuaternion::from_scaled_axis(axis * (0.7 * t)),
+            )
+        })
+        .collect();
+    for (name, keys) in [
+        ("stop", stop),
+        ("log", log),
+        ("walk", walk),
+        ("tumbling", keys(33).1),
+    ] {
+        let m = fitted(&keys);
+        let warned: Vec<usize> = m
+            .warnings()
+            .iter()
+            .filter(|w| matches!(w, rational_motion::Warning::LocalExcursion { .. }))
+            .map(rational_motion::Warning::segment)
+            .collect();
+        let sampled = sampled_excursions(&m);
+        assert!(sampled.iter().all(|r| (r - 1.0).abs() > 1e-9), "{name}");
+        let over: Vec<usize> = (0..sampled.len()).filter(|k| sampled[*k] > 1.0).collect();
+        assert_eq!(warned, over, "{name}");
+    }
+}

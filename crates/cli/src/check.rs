@@ -213,7 +213,7 @@ fn motion_extent(motion: &RationalMotion) -> f64 {
     let mut hi = rational_motion::nalgebra::Vector3::repeat(f64::NEG_INFINITY);
     for seg in motion.segments() {
         for t in [0.0, 0.5, 1.0] {
-            let c = seg.center(t).0;
+            let c = seg.center_value(t);
             lo = lo.inf(&c);
             hi = hi.sup(&c);
         }

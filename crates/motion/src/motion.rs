@@ -186,6 +186,15 @@ impl MotionSegment {
         (q, dq, c, dc)
     }
 
+    /// The centre $c = w/r$ at local `t` alone: the same number as [`MotionSegment::center`]'s
+    /// first (the same Horner sums of $w$ and $r$, and $w \cdot (1/r)$), without $q$, $q'$
+    /// and the derivatives, for a caller that samples the path (the plausibility checks
+    /// take 65 samples a segment, which with the derivatives cost four times the fit).
+    #[inline]
+    pub fn center_value(&self, t: f64) -> Vector3<f64> {
+        self.w.eval(t) * (1.0 / self.r.eval(t))
+    }
+
     /// The centre $c$ and its derivative $c'$ at local `t`.
     #[inline]
     pub fn center(&self, t: f64) -> (Vector3<f64>, Vector3<f64>) {

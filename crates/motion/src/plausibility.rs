@@ -4,8 +4,9 @@
 //! a segment whose energy dwarfs its neighbours'. [`RationalMotion::warnings`] finds them;
 //! `ratmotion fit` prints them and `ratmotion check` fails on them.
 
-use crate::{Layout, RationalMotion};
+use crate::{Layout, MotionSegment, RationalMotion};
 use nalgebra::Vector3;
+use rational_motion_poly::to_bernstein;
 use thiserror::Error;
 
 /// A centre path that leaves its data by more than this many times their spread is
@@ -30,6 +31,29 @@ pub(crate) const ENERGY_LIMIT: f64 = 1e3;
 
 /// Samples per segment of the excursion check.
 const SAMPLES: usize = 64;
+
+/// The bounding box of a segment's centre on $[0, 1]$ from its form as a rational Bézier
+/// curve ([maths §8](crate::maths#bezier)): with $W_j$ and $R_j$ the Bernstein
+/// coefficients of $w$ and $r$, where every weight $R_j$ is positive the centre
+/// $c = \sum_j W_j B_j / \sum_j R_j B_j$ is a convex combination of the points $W_j/R_j$, so
+/// it lies in their box. `None` where a weight is not positive or a point not finite. The
+/// excursion checks sample the centre only where this box alone does not clear the segment
+/// (about 300 instructions against 65 samples' 7 000): the warnings stay exactly the
+/// samples', since a box that clears the segment with room to spare clears every sample.
+fn centre_box(seg: &MotionSegment) -> Option<(Vector3<f64>, Vector3<f64>)> {
+    let r = to_bernstein(seg.r());
+    if !r.iter().all(|x| *x > 0.0) {
+        return None;
+    }
+    let mut lo = Vector3::repeat(f64::INFINITY);
+    let mut hi = Vector3::repeat(f64::NEG_INFINITY);
+    for (w, r) in to_bernstein(seg.w()).iter().zip(r) {
+        let p = w / r;
+        lo = lo.inf(&p);
+        hi = hi.sup(&p);
+    }
+    (lo.iter().chain(hi.iter()).all(|x| x.is_finite())).then_some((lo, hi))
+}
 
 /// Something implausible about one segment of a fitted motion. Positions and segments are
 /// numbered from 0; `positions` are the first and last the segment interpolates.
@@ -139,9 +163,15 @@ impl RationalMotion {
                 .map(|x| (x - centroid).norm())
                 .fold(0.0f64, f64::max)
                 .max(1e-3 * all_spread);
-            if spread > 0.0 {
+            // the farthest corner of the centre's box from the centroid bounds the farthest
+            // sample; within half the limit (room for the box's rounding), no sample passes it
+            let cleared = centre_box(seg).is_some_and(|(lo, hi)| {
+                (lo - centroid).abs().sup(&(hi - centroid).abs()).norm()
+                    <= 0.5 * EXCURSION_LIMIT * spread
+            });
+            if spread > 0.0 && !cleared {
                 let far = (0..=SAMPLES)
-                    .map(|j| (seg.center(j as f64 / SAMPLES as f64).0 - centroid).norm())
+                    .map(|j| (seg.center_value(j as f64 / SAMPLES as f64) - centroid).norm())
                     .fold(0.0f64, f64::max);
                 let ratio = far / spread;
                 if ratio > EXCURSION_LIMIT || !ratio.is_finite() {
@@ -204,18 +234,27 @@ impl RationalMotion {
                 hi = hi.sup(c);
             }
             let size = (hi - lo).norm().max(floor);
-            let outside = (0..=SAMPLES)
-                .map(|j| {
-                    let c = seg.center(j as f64 / SAMPLES as f64).0;
-                    (lo - c).sup(&(c - hi)).sup(&Vector3::zeros()).norm()
-                })
-                .fold(0.0f64, |m, d| {
-                    if d.is_finite() {
-                        m.max(d)
-                    } else {
-                        f64::INFINITY
-                    }
-                });
+            // the centre's box within half the limit of the neighbours' box on every axis
+            // puts every sample within √3/2 of the limit (room for the box's rounding)
+            let margin = 0.5 * KEY_EXCURSION_LIMIT * size;
+            let cleared = centre_box(seg)
+                .is_some_and(|(clo, chi)| (lo - clo).max() <= margin && (chi - hi).max() <= margin);
+            let outside = if cleared {
+                0.0
+            } else {
+                (0..=SAMPLES)
+                    .map(|j| {
+                        let c = seg.center_value(j as f64 / SAMPLES as f64);
+                        (lo - c).sup(&(c - hi)).sup(&Vector3::zeros()).norm()
+                    })
+                    .fold(0.0f64, |m, d| {
+                        if d.is_finite() {
+                            m.max(d)
+                        } else {
+                            f64::INFINITY
+                        }
+                    })
+            };
             let ratio = outside / size;
             if ratio > KEY_EXCURSION_LIMIT || !ratio.is_finite() {
                 out.push(Warning::LocalExcursion {
