@@ -337,6 +337,45 @@ fn run_demo(delta: Option<f64>, json: bool, svg: Option<&Path>) -> Result<Outcom
 /// How many of a fit's warnings its summary prints in full before counting the rest.
 const WARNINGS_SHOWN: usize = 5;
 
+/// How many runs of consecutive positions the sign-flip note names before it counts the
+/// rest: a recorded log's quaternions change sign in long stretches (fr2/desk: 5 856 of its
+/// 20 956 positions, in 15 runs), which listed one by one made a line of about 40 KB.
+const FLIPPED_RUNS_SHOWN: usize = 8;
+
+/// `positions` (increasing) as runs of consecutive ones, `a–b`, the first `shown` of them
+/// and a count of the rest: "position 4", "positions 3, 7–12", "18 962 positions: 1753–2391,
+/// …, and 33 more runs".
+fn position_runs(positions: &[usize], shown: usize) -> String {
+    let mut runs: Vec<(usize, usize)> = Vec::new();
+    for &p in positions {
+        match runs.last_mut() {
+            Some((_, end)) if p == *end + 1 => *end = p,
+            _ => runs.push((p, p)),
+        }
+    }
+    let text: Vec<String> = runs
+        .iter()
+        .take(shown)
+        .map(|&(a, b)| {
+            if a == b {
+                a.to_string()
+            } else {
+                format!("{a}–{b}")
+            }
+        })
+        .collect();
+    let rest = runs.len().saturating_sub(shown);
+    match (positions.len(), rest) {
+        (1, _) => format!("position {}", text.join("")),
+        (_, 0) => format!("positions {}", text.join(", ")),
+        (n, rest) => format!(
+            "{n} positions: {}, and {}",
+            text.join(", "),
+            count(rest, "more run")
+        ),
+    }
+}
+
 /// A warning's kind, for the count of those not shown.
 fn warning_kind(w: &rational_motion::Warning) -> &'static str {
     match w {
@@ -533,8 +572,8 @@ fn run_fit(
     if !info.flipped.is_empty() {
         let _ = write!(
             summary,
-            "\nnote: quaternion signs flipped at positions {:?} (q and −q are the same rotation)",
-            info.flipped
+            "\nnote: quaternion signs flipped at {} (q and −q are the same rotation)",
+            position_runs(&info.flipped, FLIPPED_RUNS_SHOWN)
         );
     }
     // the warnings: the first few in full, then a count by kind (a log of 2 000 poses can
@@ -1003,5 +1042,26 @@ fn writer_error(e: WriteError, output: &Path, motion: &Path) -> CliError {
         WriteError::Io(e) => write_error(output, e),
         WriteError::Motion(e) => in_file(motion)(e),
         other => CliError::Usage(other.to_string()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::position_runs;
+
+    #[test]
+    fn flipped_positions_are_named_as_runs_and_the_rest_counted() {
+        assert_eq!(position_runs(&[4], 8), "position 4");
+        assert_eq!(position_runs(&[3, 7, 8, 9], 8), "positions 3, 7–9");
+        let long: Vec<usize> = (10..20).chain(30..31).chain(40..45).collect();
+        assert_eq!(
+            position_runs(&long, 2),
+            "16 positions: 10–19, 30, and 1 more run"
+        );
+        let many: Vec<usize> = (0..100).map(|i| 3 * i).collect();
+        assert_eq!(
+            position_runs(&many, 3),
+            "100 positions: 0, 3, 6, and 97 more runs"
+        );
     }
 }
