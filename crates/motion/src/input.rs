@@ -2,12 +2,12 @@
 
 use crate::Error;
 use nalgebra::{Isometry3, Quaternion, UnitQuaternion, Vector3};
+use rational_motion_poly::Derived;
 use rational_motion_quat::angular_velocity_fixed;
 use rational_motion_spherical::{
     RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, Velocity, unit_angular_speeds_in_time,
 };
 use rational_motion_translation::{CenterKeys, velocities_in_time};
-use std::sync::OnceLock;
 
 /// One position of the body: a centre, a rotation, and optionally the derivative data (a
 /// rotational velocity and a centre tangent). Lengths of the derivative data do not matter
@@ -118,7 +118,7 @@ impl From<Isometry3<f64>> for Position {
 /// asked for: the key layout never asks (its splines have slopes of their own), and they
 /// were over a quarter of the instructions of validating and fitting timed pose-only keys
 /// that way. They follow from the rest, so two data are equal when the rest is.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct HermiteData {
     rotations: RotationKeys,
     /// The centres with the tangents given (validated; the key layout's centre keys, and
@@ -126,28 +126,17 @@ pub struct HermiteData {
     key_centres: CenterKeys,
     /// With times, the triple layout's centre keys: where no tangent is given, the
     /// direction of the velocity in time (given, or estimated).
-    timed_centres: OnceLock<CenterKeys>,
+    timed_centres: Derived<CenterKeys>,
     /// Key times and the given angular speeds per time unit, when the positions have times.
     times: Option<KeyTimes>,
     /// With times, the centre's velocity per time unit ([`HermiteData::linear_velocities`]).
-    linear_velocities: OnceLock<Vec<Option<Vector3<f64>>>>,
+    linear_velocities: Derived<Vec<Option<Vector3<f64>>>>,
     /// With times, the rotation's estimated speeds ([`HermiteData::estimated_angular_speeds`]).
-    estimated_angular_speeds: OnceLock<Vec<Option<f64>>>,
+    estimated_angular_speeds: Derived<Vec<Option<f64>>>,
     /// The centre data as given, per position: the linear velocity (with times) and the
     /// tangent.
     given_linear_velocities: Vec<Option<Vector3<f64>>>,
     given_tangents: Vec<Option<Vector3<f64>>>,
-}
-
-impl PartialEq for HermiteData {
-    fn eq(&self, other: &Self) -> bool {
-        // the estimates follow from the rest, formed or not
-        self.rotations == other.rotations
-            && self.key_centres == other.key_centres
-            && self.times == other.times
-            && self.given_linear_velocities == other.given_linear_velocities
-            && self.given_tangents == other.given_tangents
-    }
 }
 
 /// The key times of timed data, and the angular speed $\lvert\omega\rvert$ per time unit
@@ -197,10 +186,10 @@ impl HermiteData {
         Ok(Self {
             rotations,
             key_centres,
-            timed_centres: OnceLock::new(),
+            timed_centres: Derived::new(),
             times,
-            linear_velocities: OnceLock::new(),
-            estimated_angular_speeds: OnceLock::new(),
+            linear_velocities: Derived::new(),
+            estimated_angular_speeds: Derived::new(),
             given_linear_velocities: positions.iter().map(|p| p.linear_velocity).collect(),
             given_tangents,
         })

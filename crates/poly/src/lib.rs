@@ -54,6 +54,8 @@
 //!   determinants) for the computations that need more than f64.
 //! - [`lagrange_slopes`]: derivative estimates from samples.
 //! - [`angle_between`]: the angle between two vectors, robust for any size.
+//! - [`Derived`]: a value formed from its owner's data when first read, outside the owner's
+//!   equality (the keys' estimates).
 //! - [`MONOTONE_LIMIT`]: the slope bound that keeps a cubic Hermite piece increasing (shared
 //!   by the time map of `rational-motion-time` and the spherical speed floors).
 //! - [`locate`] and [`map_pieces`]: the unit-knot convention of piecewise curves, and
@@ -70,6 +72,7 @@ mod adaptive;
 mod angle;
 mod bernstein;
 mod coefficient;
+mod derived;
 mod double_double;
 mod error;
 mod gauss;
@@ -92,6 +95,7 @@ pub use bernstein::{
     from_bernstein, to_bernstein,
 };
 pub use coefficient::{Coefficient, InnerProduct, all_finite};
+pub use derived::Derived;
 pub use double_double::{DoubleDouble, PreSplit};
 pub use error::PolyError;
 pub use gauss::{GaussLegendre, MAX_GAUSS_LEGENDRE_POINTS, legendre};

@@ -1,11 +1,10 @@
 //! Rotation keys: the spherical solver's validated input.
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
-use rational_motion_poly::{Coefficient, lagrange_slopes, stretch_slopes};
+use rational_motion_poly::{Coefficient, Derived, lagrange_slopes, stretch_slopes};
 use rational_motion_quat::{
     align_signs, angular_velocity_fixed, rotation_angle, velocity_from_body, velocity_from_fixed,
 };
-use std::sync::OnceLock;
 use thiserror::Error;
 
 /// Rotational derivative data of a position, in any of three forms.
@@ -161,26 +160,15 @@ pub(crate) const REST_ANGLE: f64 = 1e-6;
 /// own), and the stencils were a sixth of the instructions of validating and fitting
 /// pose-only keys that way (callgrind: 993 of 6 180 a key).
 /// They are a function of the other fields, so two keys are equal when those are.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct RotationKeys {
     rotations: Vec<Quaternion<f64>>,
     given: Vec<Option<Quaternion<f64>>>,
     /// The points of the velocity estimates' stencil.
     stencil: usize,
-    estimates: OnceLock<Vec<Option<Quaternion<f64>>>>,
+    estimates: Derived<Vec<Option<Quaternion<f64>>>>,
     flipped: Vec<usize>,
     durations: Option<Vec<f64>>,
-}
-
-impl PartialEq for RotationKeys {
-    fn eq(&self, other: &Self) -> bool {
-        // the estimates follow from the rest, formed or not
-        self.rotations == other.rotations
-            && self.given == other.given
-            && self.stencil == other.stencil
-            && self.flipped == other.flipped
-            && self.durations == other.durations
-    }
 }
 
 impl RotationKeys {
@@ -249,7 +237,7 @@ impl RotationKeys {
             rotations,
             given,
             stencil: stencil.max(2),
-            estimates: OnceLock::new(),
+            estimates: Derived::new(),
             flipped,
             durations: None,
         })

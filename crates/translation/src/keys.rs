@@ -2,9 +2,8 @@
 
 use crate::CenterKeyError;
 use nalgebra::{Unit, Vector3};
-use rational_motion_poly::{Coefficient, stretch_slopes};
+use rational_motion_poly::{Coefficient, Derived, stretch_slopes};
 use rational_motion_spherical::TIMED_VELOCITY_STENCIL;
-use std::sync::OnceLock;
 
 /// The points of a tangent estimate: five when the centre moves through five consecutive
 /// positions, fewer where it moves through fewer ([maths §7](crate::maths#pose-only)).
@@ -83,18 +82,11 @@ impl std::fmt::Display for TangentSource {
 /// layout's own given-only keys), were a quarter of the instructions of validating and
 /// fitting pose-only keys that way (callgrind: 1 572 of 6 180 a key). They are a function
 /// of the centres and the given tangents, so two keys are equal when those are.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct CenterKeys {
     centres: Vec<Vector3<f64>>,
     given: Vec<Option<Tangent>>,
-    completed: OnceLock<(Vec<Tangent>, Vec<TangentSource>)>,
-}
-
-impl PartialEq for CenterKeys {
-    fn eq(&self, other: &Self) -> bool {
-        // the estimates follow from the rest, formed or not
-        self.centres == other.centres && self.given == other.given
-    }
+    completed: Derived<(Vec<Tangent>, Vec<TangentSource>)>,
 }
 
 impl CenterKeys {
@@ -136,7 +128,7 @@ impl CenterKeys {
         Ok(Self {
             centres: centres.to_vec(),
             given,
-            completed: OnceLock::new(),
+            completed: Derived::new(),
         })
     }
 
