@@ -201,13 +201,13 @@ impl HermiteData {
     /// velocity was given; `None` where only a tangent (a direction) was given. Without
     /// times, `None`. Formed on the first call.
     pub fn linear_velocities(&self) -> Option<&[Option<Vector3<f64>>]> {
-        let times = self.times.as_ref()?;
+        // the key times' intervals, which the rotation keys hold with times (and only then)
+        let spacing = self.rotations.durations()?;
         Some(self.linear_velocities.get_or_init(|| {
             // the slope of the polynomial through the seven nearest centres, on the times
             // (exact for sextics; maths "which estimate": seven points measured ahead of
             // five and of the spline's slopes)
-            let spacing: Vec<f64> = times.times.windows(2).map(|w| w[1] - w[0]).collect();
-            let estimated = velocities_in_time(self.key_centres.centers(), &spacing);
+            let estimated = velocities_in_time(self.key_centres.centers(), spacing);
             self.given_linear_velocities
                 .iter()
                 .zip(&self.given_tangents)
@@ -226,12 +226,11 @@ impl HermiteData {
     /// their times) where no velocity was given: the time map's slope there when it fits
     /// (maths §11). Without times, `None`. Formed on the first call.
     pub fn estimated_angular_speeds(&self) -> Option<&[Option<f64>]> {
-        let times = self.times.as_ref()?;
+        let spacing = self.rotations.durations()?;
         Some(self.estimated_angular_speeds.get_or_init(|| {
-            let spacing: Vec<f64> = times.times.windows(2).map(|w| w[1] - w[0]).collect();
             // the keys' rotations are the positions' normalised and sign aligned, as the
             // estimate takes them
-            unit_angular_speeds_in_time(self.rotations.rotations(), &spacing)
+            unit_angular_speeds_in_time(self.rotations.rotations(), spacing)
                 .into_iter()
                 .enumerate()
                 .map(|(l, w)| (self.rotations.given(l).is_none() && w.is_finite()).then_some(w))
