@@ -5,8 +5,8 @@
 //! run `valgrind --tool=callgrind target/release/examples/instructions OP N` for two
 //! iteration counts N₁ < N₂: (I₂ − I₁)/(N₂ − N₁) is the cost of one operation without
 //! the set-up. OP is `spherical_segment`, `translation_deg5`, `motion_pose`,
-//! `motion_pose_at_time`, `fit_walk` (one fit of N keys) or `fit_log` (N fits of the recorded log
-//! of 20 000 timed poses, validation included).
+//! `motion_pose_at_time`, `poses_into` (N batches of 100 001 poses), `fit_walk` (one fit of N
+//! keys) or `fit_log` (N fits of the recorded log of 20 000 timed poses, validation included).
 
 use rational_motion::{FitOptions, fit};
 use rational_motion_benches::{SEED, SPACING, data};
@@ -68,6 +68,16 @@ fn main() {
                     tau -= b - a;
                 }
                 black_box(m.at_time(black_box(tau)).unwrap());
+            }
+        }
+        "poses_into" => {
+            // N batches of 100 001 poses of the 2001-position motion (100 a segment)
+            let m = fit(&data(2001), &FitOptions::DEFAULT).unwrap();
+            let us: Vec<f64> = m.uniform_parameters(100).collect();
+            let mut out = vec![nalgebra::Isometry3::identity(); us.len()];
+            for _ in 0..n {
+                m.poses_into(black_box(&us), &mut out).unwrap();
+                black_box(&out);
             }
         }
         "fit_walk" => {
