@@ -230,7 +230,7 @@ fn given_velocities_no_cubic_can_meet() {
             VelocitySource::Given
         ]
     );
-    let w = keys.angular_velocity(2.0).unwrap();
+    let w = keys.angular_velocity(keys.key_parameters()[2]).unwrap();
     let Some(Velocity::Quaternion(u2)) = p[2].velocity else {
         panic!()
     };

@@ -410,7 +410,7 @@ fn a_rest_at_the_middle_of_a_turning_segment_is_refused_with_advice() {
     // the default meets them in the key layout (the triple layout has no cubic for them)
     let m = fit(&HermiteData::new(&p).unwrap(), &FitOptions::DEFAULT).unwrap();
     assert_eq!(m.layout(), Layout::Keys);
-    assert!(m.angular_velocity(3.0).unwrap().norm() < 1e-14);
+    assert!(m.angular_velocity(m.key_parameters()[3]).unwrap().norm() < 1e-14);
     let triples = FitOptions::DEFAULT.with_layout(Layout::Triples);
     let e = fit(&HermiteData::new(&p).unwrap(), &triples).unwrap_err();
     assert!(

@@ -24,13 +24,19 @@ fn fitted(keys: &[Position]) -> RationalMotion {
     fit(&HermiteData::new(keys).unwrap(), &FitOptions::DEFAULT).unwrap()
 }
 
-/// The largest change between two motions over segment `k` (centre distance plus the
-/// rotation angle times the body's size, 1 here).
+/// The largest change between two timed motions over the interval from position `k` to
+/// `k + 1` (centre distance plus the rotation angle times the body's size, 1 here), at
+/// equal times (an interval may be cut into pieces in one and not the other, maths (K8)).
 fn change(a: &RationalMotion, b: &RationalMotion, k: usize) -> f64 {
+    let u = a.key_parameters();
+    let (t0, t1) = (
+        a.time_at_parameter(u[k]).unwrap(),
+        a.time_at_parameter(u[k + 1]).unwrap(),
+    );
     (0..=20)
         .map(|j| {
-            let u = k as f64 + f64::from(j) / 20.0;
-            let (p, q) = (a.pose(u).unwrap(), b.pose(u).unwrap());
+            let t = t0 + (t1 - t0) * f64::from(j) / 20.0;
+            let (p, q) = (a.at_time(t).unwrap(), b.at_time(t).unwrap());
             (p.translation.vector - q.translation.vector).norm() + p.rotation.angle_to(&q.rotation)
         })
         .fold(0.0, f64::max)
@@ -126,7 +132,9 @@ fn every_count_fits_with_the_accuracy_of_its_neighbours() {
     for n in [3usize, 4, 9, 10, 16, 17, 18, 33, 34] {
         let (_, k) = keys(n);
         let m = fitted(&k);
-        assert_eq!(m.segment_count(), n - 1);
+        // a segment per interval, or several where an interval is cut into pieces (K8)
+        assert_eq!(m.position_count(), n);
+        assert!(m.segment_count() >= n - 1);
         for key in &k {
             let pose = m.at_time(key.time.unwrap()).unwrap();
             assert!((pose.translation.vector - key.center).norm() < 1e-12, "{n}");
@@ -576,5 +584,128 @@ fn excursion_warnings_are_the_samples_own_and_a_stop_after_a_dash_overshoots() {
         assert!(sampled.iter().all(|r| (r - 1.0).abs() > 1e-9), "{name}");
         let over: Vec<usize> = (0..sampled.len()).filter(|k| sampled[*k] > 1.0).collect();
         assert_eq!(warned, over, "{name}");
+    }
+}
+
+#[test]
+fn a_tracking_gap_is_cut_into_pieces_whose_centre_is_the_spline_and_reads_back_to_the_bit() {
+    // keys every 0.1 s of the tumbling body, with no key from 2.0 s to 4.0 s (a tracking
+    // gap): over the gap the rotation turns far, r = |q|² varies and c = w/r strays from
+    // the centre's spline (maths (K5)); the interval is cut into pieces (K8)
+    let body = TumblingBody::new(6.0);
+    let times: Vec<f64> = (0..=60)
+        .map(|i| f64::from(i) * 0.1)
+        .filter(|t| !(*t > 2.05 && *t < 3.95))
+        .collect();
+    let keys: Vec<Position> = times
+        .iter()
+        .map(|t| Position::from_quaternion(body.center(*t).0, body.rotation(*t).0).at_time(*t))
+        .collect();
+    let gap = times.iter().position(|t| *t > 2.05).unwrap() - 1; // the interval 2.0 → 4.0
+    let m = fitted(&keys);
+    let nodes = m.key_nodes().unwrap();
+    let pieces = nodes.interval_pieces(gap);
+    assert!(pieces > 1, "{:?}", nodes.pieces());
+    assert_eq!(m.position_count(), keys.len());
+    assert_eq!(
+        m.segment_count(),
+        keys.len() - 1
+            + nodes
+                .pieces()
+                .iter()
+                .map(|p| usize::from(*p) - 1)
+                .sum::<usize>()
+    );
+    // the interval's own cubics from its two nodes: the rotation spline q and the centre
+    // spline s (what the pieces restrict)
+    let (k0, k1) = (gap, gap + 1);
+    let h = nodes.knots()[k1] - nodes.knots()[k0];
+    let (q0, m0, q1, m1) = (
+        nodes.rotations()[k0],
+        nodes.rotation_slopes()[k0] * h,
+        nodes.rotations()[k1],
+        nodes.rotation_slopes()[k1] * h,
+    );
+    let (c0, v0, c1, v1) = (
+        nodes.centres()[k0],
+        nodes.centre_slopes()[k0] * h,
+        nodes.centres()[k1],
+        nodes.centre_slopes()[k1] * h,
+    );
+    let hermite = |t: f64| {
+        let (t2, t3) = (t * t, t * t * t);
+        [
+            2.0 * t3 - 3.0 * t2 + 1.0,
+            t3 - 2.0 * t2 + t,
+            -2.0 * t3 + 3.0 * t2,
+            t3 - t2,
+        ]
+    };
+    let extent = (c1 - c0).norm().max(v0.norm()).max(v1.norm());
+    let (mut centre, mut rotation) = (0.0f64, 0.0f64);
+    for j in 1..400 {
+        let t = f64::from(j) / 400.0;
+        let b = hermite(t);
+        let s = c0 * b[0] + v0 * b[1] + c1 * b[2] + v1 * b[3];
+        let q = q0 * b[0] + m0 * b[1] + q1 * b[2] + m1 * b[3];
+        let pose = m.at_time(nodes.knots()[k0] + h * t).unwrap();
+        centre = centre.max((pose.translation.vector - s).norm());
+        rotation = rotation.max(pose.rotation.angle_to(&UnitQuaternion::from_quaternion(q)));
+    }
+    // the pieces' centre is the spline within PIECE_TARGET of the extent (the whole
+    // interval strayed by more than PIECE_DEVIATION), the rotation is the interval's
+    println!(
+        "gap in {pieces} pieces: centre {:.2e} of the extent, rotation {rotation:.1e} rad",
+        centre / extent
+    );
+    assert!(
+        centre <= rational_motion::PIECE_TARGET * extent,
+        "{centre:e} {extent:e}"
+    );
+    assert!(rotation < 1e-13, "{rotation:e}");
+    // every position at its parameter and its time; C² at the pieces' knots (G¹ for every
+    // body point with the same velocity on both sides); no warning, and `check` passes
+    let u = m.key_parameters();
+    for (l, k) in keys.iter().enumerate() {
+        let at = m.pose(u[l]).unwrap();
+        assert!((at.translation.vector - k.center).norm() < 1e-12, "{l}");
+        assert_eq!(m.time_at_parameter(u[l]), k.time);
+    }
+    assert_eq!(u[gap + 1] - u[gap], pieces as f64);
+    let corners =
+        rational_motion::box_corners(&Point3::new(-0.5, -0.3, -0.2), &Point3::new(0.5, 0.3, 0.2));
+    for j in m.junctions(&corners) {
+        assert!(
+            j.center_angle < 1e-9 && j.worst_corner_angle < 1e-9,
+            "{j:?}"
+        );
+        // between two pieces of one interval (equal lengths) the speed per u is the same
+        if j.u > u[gap] && j.u < u[gap + 1] {
+            assert!((j.speed_ratio.unwrap() - 1.0).abs() < 1e-9, "{j:?}");
+        }
+    }
+    assert!(m.warnings().is_empty(), "{:?}", m.warnings());
+    let report = check_report(&m, corners[0], corners[7]);
+    assert!(report.ok, "{:?}", report.problems);
+    // the file keeps the position nodes and the cut: read back, the same motion to the bit
+    let text = m.to_json().unwrap();
+    assert!(
+        text.contains(&format!("\"pieces\": [[{gap},{pieces}]]")),
+        "{}",
+        &text[..400]
+    );
+    let back = RationalMotion::from_json(&text).unwrap();
+    assert_eq!(back, m);
+    // a count outside 1 … MAX_PIECES, or an interval past the last, is refused
+    for (bad, why) in [
+        (format!("[[{gap},9]]"), "1 to 8 pieces"),
+        (
+            "[[999,2]]".to_string(),
+            "each interval between positions once",
+        ),
+    ] {
+        let e = RationalMotion::from_json(&text.replace(&format!("[[{gap},{pieces}]]"), &bad))
+            .unwrap_err();
+        assert!(e.to_string().contains(why), "{e}");
     }
 }

@@ -86,7 +86,10 @@ pub fn check_report(motion: &RationalMotion, lo: Point3<f64>, hi: Point3<f64>) -
     let segments: Vec<SegmentCheck> = match motion.key_diagnostics() {
         Some(keys) => (0..motion.segment_count())
             .map(|k| {
-                let sources = &keys.rotation_sources[k..=k + 1];
+                // the positions at the ends of the interval the segment lies on (an interval
+                // cut into pieces has several segments)
+                let (first, last) = motion.segment_positions(k);
+                let sources = keys.rotation_sources.get(first..=last).unwrap_or_default();
                 SegmentCheck {
                     segment: k,
                     construction: KEY_SPLINE,

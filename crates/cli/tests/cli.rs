@@ -859,9 +859,12 @@ fn sample_by_time_with_velocities() {
         .collect();
     assert_eq!(rows[0][0], 0.0);
     assert_eq!(rows[8][0], 4.0);
-    // the key at τ = 2.5 is position 2, at u = 2 (the key layout: a segment per interval)
+    // the key at τ = 2.5 is position 2, at its parameter in the motion (the key layout: a
+    // segment per interval, or several where an interval is cut into pieces, maths (K8))
     assert_eq!(rows[5][0], 2.5);
-    assert_eq!(rows[5][1], 2.0);
+    let m = rational_motion::RationalMotion::from_json(&std::fs::read_to_string(&motion).unwrap())
+        .unwrap();
+    assert_eq!(rows[5][1], m.key_parameters()[2]);
     let c = keys[2].center;
     assert!(
         (rational_motion::nalgebra::Vector3::new(rows[5][2], rows[5][3], rows[5][4]) - c).norm()

@@ -133,7 +133,9 @@ pub(crate) fn cubic_velocities(
 #[non_exhaustive]
 pub struct JunctionDiagnostics {
     /// The position at the junction: $k + 1$ between segments $k$ and $k + 1$ in the key
-    /// layout, $2k + 2$ in the triple layout.
+    /// layout, $2k + 2$ in the triple layout. Between two pieces of an interval cut into
+    /// pieces ([`crate::KeyNodes::pieces`]), where no position is, the position that ends the
+    /// interval (the junction's `u` is then below that position's).
     pub position: usize,
     /// The global parameter of the junction.
     pub u: f64,

@@ -166,7 +166,7 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
     // once: the cubics and numerators are never all held twice (at 10⁶ positions that was
     // 296 MB of the fit's peak)
     let (keys_q, slopes_q) = rotation.into_rotations_and_slopes();
-    let nodes = KeyNodes::new(
+    let mut nodes = KeyNodes::new(
         knots.values().to_vec(),
         keys_q,
         slopes_q,
@@ -182,10 +182,23 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
         estimated_velocities: keys.rotation_sources.contains(&VelocitySource::Estimated),
         estimated_tangents: keys.center_sources.contains(&TangentSource::Estimated),
     };
-    let motion = RationalMotion::from_key_nodes(nodes, keys, info);
+    // an interval whose centre strays from the spline is cut into pieces (K8)
+    let segments = nodes.fit_segments();
+    let pieces = !nodes.pieces().is_empty();
+    let segment_knots = if pieces && knots.is_timed() {
+        Some(Knots::from_times(&nodes.segment_knots()))
+    } else {
+        None
+    };
+    let motion = RationalMotion::from_key_nodes_and_segments(nodes, segments, keys, info);
     // the time map is the knots' own: the one parametrisation the rotation and the centre
-    // were built on
-    match knots.time_map() {
+    // were built on (through the pieces' knots too, one piece of the map per segment)
+    let map = match segment_knots {
+        Some(Ok(k)) => k.time_map(),
+        Some(Err(_)) => Ok(None),
+        None => knots.time_map(),
+    };
+    match map {
         Ok(Some(map)) => Ok(motion.with_time_map(map)),
         Ok(None) => Ok(motion),
         Err(e) => Err(Error::Time {

@@ -371,6 +371,10 @@ struct MotionFile {
     /// which the segments are built from; versions 1–3 hold the segments instead.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     nodes: Option<Vec<Vec<f64>>>,
+    /// Versions 4 and 5: the intervals cut into pieces (maths (K8)), `[interval, pieces]`
+    /// each; absent where every interval is one segment.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pieces: Option<Vec<[usize; 2]>>,
     #[serde(default)]
     segments: Vec<SegmentFile>,
 }
@@ -862,7 +866,21 @@ impl RationalMotion {
             ));
         }
         if let Some(nodes) = nodes {
-            // the nodes, one a line; the segments and the time map are rebuilt from them
+            // the intervals cut into pieces, then the nodes, one a line; the segments and
+            // the time map are rebuilt from them
+            if !nodes.pieces().is_empty() {
+                let cut: Vec<[usize; 2]> = nodes
+                    .pieces()
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, m)| **m > 1)
+                    .map(|(k, m)| [k, usize::from(*m)])
+                    .collect();
+                text.push_str(&format!(
+                    "  \"pieces\": {},\n",
+                    serde_json::to_string(&cut).map_err(json)?
+                ));
+            }
             text.push_str("  \"nodes\": [\n");
             out.write_all(text.as_bytes()).map_err(io)?;
             let mut line = Vec::with_capacity(512);
@@ -1002,7 +1020,36 @@ impl RationalMotion {
         let nodes = match file.nodes {
             Some(nodes) => {
                 let weights = file.keys.as_ref().map_or([0.0; 2], |k| k.secant_weights);
-                Some(read_nodes(&nodes, file.version, weights)?)
+                let nodes = read_nodes(&nodes, file.version, weights)?;
+                match &file.pieces {
+                    None => Some(nodes),
+                    Some(cut) => {
+                        let intervals = nodes.knots().len() - 1;
+                        let mut pieces = vec![1u8; intervals];
+                        let mut last = None;
+                        for [k, m] in cut {
+                            if *k >= intervals || last.is_some_and(|l| l >= *k) {
+                                return Err(Error::InvalidMotion {
+                                    segment: 0,
+                                    reason: "\"pieces\" names each interval between positions once, in increasing order",
+                                });
+                            }
+                            last = Some(*k);
+                            pieces[*k] = u8::try_from(*m).unwrap_or(u8::MAX);
+                        }
+                        let nodes = nodes.with_pieces(pieces);
+                        nodes
+                            .check_pieces()
+                            .map_err(|reason| Error::InvalidMotion { segment: 0, reason })?;
+                        Some(nodes)
+                    }
+                }
+            }
+            None if file.pieces.is_some() => {
+                return Err(Error::InvalidMotion {
+                    segment: 0,
+                    reason: "\"pieces\" cut the intervals between nodes: only a version 4 or 5 file has them",
+                });
             }
             None => None,
         };
@@ -1157,7 +1204,10 @@ impl RationalMotion {
                             return Ok(motion);
                         }
                         // the key times' map, as the fit forms it
-                        let map = Knots::from_times(motion.key_nodes().map_or(&[], |n| n.knots()))
+                        let knots = motion
+                            .key_nodes()
+                            .map_or(Vec::new(), KeyNodes::segment_knots);
+                        let map = Knots::from_times(&knots)
                             .ok()
                             .and_then(|k| k.time_map().ok().flatten())
                             .ok_or(Error::InvalidMotion {

@@ -104,7 +104,10 @@ pub use diagnostics::{JunctionDiagnostics, KeyDiagnostics, SegmentDiagnostics};
 pub use error::Error;
 pub use fit::{FitInfo, fit};
 pub use input::{HermiteData, KeyTimes, Position};
-pub use motion::{KeyNodes, MotionSegment, RationalMotion, State, box_corners};
+pub use motion::{
+    KeyNodes, MAX_PIECES, MotionSegment, PIECE_DEVIATION, PIECE_TARGET, RationalMotion, State,
+    box_corners,
+};
 pub use plausibility::Warning;
 /// Body-point paths as CAD curves: Bézier pieces with positive weights, one NURBS per body
 /// point, arc-length resampling and the STEP and IGES writers (feature `cad`).

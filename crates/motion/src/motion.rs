@@ -36,8 +36,13 @@ pub struct MotionSegment {
 /// C_{k+1}, v_{k+1}$ over it: what the fit builds and what the motion file (version 4) keeps,
 /// 15 numbers a position instead of a segment's 44 coefficients.
 ///
-/// The fields are private: the knots increase strictly and there is one of each per
-/// position.
+/// An interval whose centre $c = w/r$ strays from the spline by more than
+/// [`PIECE_DEVIATION`] of its extent is cut into up to [`MAX_PIECES`] segments, each the
+/// same cubics restricted to a piece of the interval ([maths (K8)](crate::maths#eq-k8)):
+/// [`KeyNodes::pieces`].
+///
+/// The fields are private: the knots increase strictly, there is one of each per position,
+/// and a piece count (2 … [`MAX_PIECES`]) per interval or none.
 #[derive(Debug, Clone, PartialEq)]
 pub struct KeyNodes {
     knots: Vec<f64>,
@@ -45,7 +50,29 @@ pub struct KeyNodes {
     rotation_slopes: Vec<Quaternion<f64>>,
     centres: Vec<Vector3<f64>>,
     centre_slopes: Vec<Vector3<f64>>,
+    /// Per interval, how many segments it is cut into; empty where every interval is one.
+    pieces: Vec<u8>,
 }
+
+/// How far the centre $c = w/r$ of a key-layout segment may stray from the centre's
+/// spline $s$, relative to the interval's extent $\max(|C_{k+1} - C_k|, h|v_k|, h|v_{k+1}|)$,
+/// before the interval is cut into pieces ([maths (K8)](crate::maths#eq-k8)): $10^{-4}$. On
+/// recorded logs most intervals stray by $10^{-8}$–$10^{-5}$ of their extent, a tracking gap
+/// (an interval of seconds among hundredths) by up to a tenth, which made the centre worse
+/// than the spline (SciPy's `CubicSpline`) there. Cutting moves the centre by at most its
+/// own deviation, so a cut that noise turns on or off changes the motion by at most this
+/// fraction of the interval's extent.
+pub const PIECE_DEVIATION: f64 = 1e-4;
+
+/// How close to the spline the pieces of a cut interval bring the centre, relative to the
+/// interval's extent ([maths (K8)](crate::maths#eq-k8)): $10^{-6}$, as few pieces as reach it
+/// (at most [`MAX_PIECES`]).
+pub const PIECE_TARGET: f64 = 1e-6;
+
+/// The most segments one interval is cut into: the deviation falls with the sixth power of
+/// the pieces' length ([maths (K8)](crate::maths#eq-k8)), so eight divide it by about
+/// $8^6 \approx 2.6 \cdot 10^5$.
+pub const MAX_PIECES: usize = 8;
 
 impl KeyNodes {
     /// The nodes from their parts, one per position (what the fit and the file reader have;
@@ -63,6 +90,243 @@ impl KeyNodes {
             rotation_slopes,
             centres,
             centre_slopes,
+            pieces: Vec::new(),
+        }
+    }
+
+    /// With the intervals' piece counts (what a motion file holds): `pieces[k]` segments
+    /// over interval `k`. The reader checks them first ([`KeyNodes::check_pieces`]).
+    pub(crate) fn with_pieces(mut self, mut pieces: Vec<u8>) -> Self {
+        if pieces.iter().all(|m| *m <= 1) {
+            pieces.clear();
+        }
+        self.pieces = pieces;
+        self
+    }
+
+    /// Per interval, how many segments it is cut into ([maths (K8)](crate::maths#eq-k8));
+    /// empty where every interval is one segment (most motions).
+    pub fn pieces(&self) -> &[u8] {
+        &self.pieces
+    }
+
+    /// How many segments interval `k` is cut into (1 for most).
+    pub fn interval_pieces(&self, k: usize) -> usize {
+        self.pieces.get(k).map_or(1, |m| usize::from(*m).max(1))
+    }
+
+    /// Why the piece counts cannot be this motion's (a file's): a count per interval, each
+    /// from 1 to [`MAX_PIECES`], and pieces whose knots increase strictly.
+    pub(crate) fn check_pieces(&self) -> Result<(), &'static str> {
+        if self.pieces.is_empty() {
+            return Ok(());
+        }
+        if self.pieces.len() + 1 != self.knots.len() {
+            return Err("the piece counts are one per interval between positions");
+        }
+        for (k, m) in self.pieces.iter().enumerate() {
+            let m = usize::from(*m);
+            if !(1..=MAX_PIECES).contains(&m) {
+                return Err("an interval is cut into 1 to 8 pieces");
+            }
+            let knots = self.piece_knots(k, m);
+            if knots[..=m].windows(2).any(|w| !(w[1] > w[0])) {
+                return Err("an interval's pieces must have increasing knots");
+            }
+        }
+        Ok(())
+    }
+
+    /// The knots of every segment's ends: the positions' knots with the pieces' between
+    /// them (what a timed motion's time map passes through, one piece per segment).
+    pub fn segment_knots(&self) -> Vec<f64> {
+        if self.pieces.is_empty() {
+            return self.knots.clone();
+        }
+        let mut out = Vec::with_capacity(self.knots.len() + self.pieces.len());
+        for k in 0..self.knots.len() - 1 {
+            let m = self.interval_pieces(k);
+            let knots = self.piece_knots(k, m);
+            out.extend_from_slice(&knots[..m]);
+        }
+        out.extend(self.knots.last());
+        out
+    }
+
+    /// The knots of interval `k` cut into `m` equal pieces: $s_k + h_k\,j/m$ for
+    /// $0 < j < m$ between $s_k$ and $s_{k+1}$ themselves.
+    fn piece_knots(&self, k: usize, m: usize) -> [f64; MAX_PIECES + 1] {
+        let (s0, s1) = (self.knots[k], self.knots[k + 1]);
+        let h = s1 - s0;
+        let mut out = [s1; MAX_PIECES + 1];
+        out[0] = s0;
+        for (j, o) in out.iter_mut().enumerate().take(m).skip(1) {
+            *o = s0 + h * (j as f64 / m as f64);
+        }
+        out
+    }
+
+    /// The segments over the intervals, each cut into its pieces: what the motion is.
+    pub(crate) fn segments(&self) -> Vec<MotionSegment> {
+        let intervals = self.knots.len().saturating_sub(1);
+        let mut out = Vec::with_capacity(intervals + self.pieces.len());
+        for k in 0..intervals {
+            match self.interval_pieces(k) {
+                1 => out.push(self.segment(k)),
+                m => self.push_pieces(k, m, &mut out),
+            }
+        }
+        out
+    }
+
+    /// The fit's segments: each interval as one segment, or where its centre strays from
+    /// the spline by more than [`PIECE_DEVIATION`] of the interval's extent, in as few
+    /// pieces (up to [`MAX_PIECES`]) as bring every piece within [`PIECE_TARGET`] of it;
+    /// the counts are kept
+    /// ([`KeyNodes::pieces`]).
+    pub(crate) fn fit_segments(&mut self) -> Vec<MotionSegment> {
+        let intervals = self.knots.len().saturating_sub(1);
+        let mut out = Vec::with_capacity(intervals);
+        let mut pieces: Vec<u8> = Vec::new();
+        let mut scratch = Vec::with_capacity(MAX_PIECES);
+        for k in 0..intervals {
+            let one = self.segment(k);
+            let extent = self.extent(k);
+            let (limit, target) = (PIECE_DEVIATION * extent, PIECE_TARGET * extent);
+            // the largest deviation of the interval's m pieces
+            let stray = |segments: &[MotionSegment]| {
+                segments.iter().enumerate().fold(0.0f64, |d, (j, segment)| {
+                    let (c0, v0, c1, v1, h) = self.piece_centre(k, segments.len(), j);
+                    d.max(centre_deviation(segment, c0, v0, c1, v1, h))
+                })
+            };
+            let whole = || {
+                let h = self.knots[k + 1] - self.knots[k];
+                let (c, v) = (&self.centres, &self.centre_slopes);
+                centre_deviation(&one, c[k], v[k], c[k + 1], v[k + 1], h)
+            };
+            let mut chosen = 1;
+            if limit > 0.0 && limit.is_finite() && !(whole() <= limit) {
+                for m in 2..=MAX_PIECES {
+                    let knots = self.piece_knots(k, m);
+                    if knots[..=m].windows(2).any(|w| !(w[1] > w[0])) {
+                        break; // no room for more pieces between the knots
+                    }
+                    chosen = m;
+                    if stray(self.pieces_of(k, m, &mut scratch)) <= target {
+                        break;
+                    }
+                }
+            }
+            if chosen == 1 {
+                out.push(one);
+            } else {
+                if pieces.is_empty() {
+                    pieces = vec![1; intervals];
+                }
+                pieces[k] = chosen as u8;
+                self.push_pieces(k, chosen, &mut out);
+            }
+        }
+        self.pieces = pieces;
+        out
+    }
+
+    /// Interval `k` cut into `m` pieces, into `scratch` (cleared first).
+    fn pieces_of<'a>(
+        &self,
+        k: usize,
+        m: usize,
+        scratch: &'a mut Vec<MotionSegment>,
+    ) -> &'a [MotionSegment] {
+        scratch.clear();
+        self.push_pieces(k, m, scratch);
+        scratch
+    }
+
+    /// The extent of interval `k`'s centre cubic: $\max(|C_{k+1} - C_k|, h|v_k|, h|v_{k+1}|)$,
+    /// the size of its Hermite data (the control polygon's legs, up to a factor of three).
+    fn extent(&self, k: usize) -> f64 {
+        let h = self.knots[k + 1] - self.knots[k];
+        (self.centres[k + 1] - self.centres[k])
+            .norm()
+            .max(h * self.centre_slopes[k].norm())
+            .max(h * self.centre_slopes[k + 1].norm())
+    }
+
+    /// Node `j` (0 … `m`) of interval `k` cut into `m` pieces: its knot, the rotation
+    /// cubic's value and slope there, and the centre cubic's (per unit of the knots); the
+    /// interval's own nodes at `j = 0` and `j = m`.
+    fn piece_node(
+        &self,
+        k: usize,
+        m: usize,
+        j: usize,
+    ) -> (
+        f64,
+        Quaternion<f64>,
+        Quaternion<f64>,
+        Vector3<f64>,
+        Vector3<f64>,
+    ) {
+        let knots = self.piece_knots(k, m);
+        if j == 0 || j == m {
+            let l = if j == 0 { k } else { k + 1 };
+            return (
+                knots[j],
+                self.rotations[l],
+                self.rotation_slopes[l],
+                self.centres[l],
+                self.centre_slopes[l],
+            );
+        }
+        let h = self.knots[k + 1] - self.knots[k];
+        let t = (knots[j] - self.knots[k]) / h;
+        let q = rational_motion_spherical::key_segment(
+            &self.rotations[k],
+            &self.rotation_slopes[k],
+            &self.rotations[k + 1],
+            &self.rotation_slopes[k + 1],
+            h,
+        );
+        let [qv, dq, _] = q.eval_with_derivatives(t);
+        // the centre cubic about the interval's middle (its digits kept far from the origin)
+        let origin = (self.centres[k] + self.centres[k + 1]) * 0.5;
+        let s: Poly3<4> = Poly::cubic_hermite(
+            self.centres[k] - origin,
+            self.centre_slopes[k] * h,
+            self.centres[k + 1] - origin,
+            self.centre_slopes[k + 1] * h,
+        );
+        let [c, dc, _] = s.eval_with_derivatives(t);
+        (knots[j], qv, dq / h, origin + c, dc / h)
+    }
+
+    /// The centre data of piece `j` of interval `k` cut into `m`: its ends' centres and
+    /// slopes and its length in the knots.
+    fn piece_centre(
+        &self,
+        k: usize,
+        m: usize,
+        j: usize,
+    ) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>, f64) {
+        let (s0, _, _, c0, v0) = self.piece_node(k, m, j);
+        let (s1, _, _, c1, v1) = self.piece_node(k, m, j + 1);
+        (c0, v0, c1, v1, s1 - s0)
+    }
+
+    /// The `m` segments of interval `k` cut into pieces, pushed onto `out`: piece `j` is the
+    /// Hermite cubic and numerator of nodes `j` and `j + 1` ([`KeyNodes::segment`]'s
+    /// functions), which restrict the interval's cubics to it.
+    fn push_pieces(&self, k: usize, m: usize, out: &mut Vec<MotionSegment>) {
+        let mut a = self.piece_node(k, m, 0);
+        for j in 1..=m {
+            let b = self.piece_node(k, m, j);
+            let h = b.0 - a.0;
+            let q = rational_motion_spherical::key_segment(&a.1, &a.2, &b.1, &b.2, h);
+            let w = rational_motion_translation::key_centre_numerator(a.3, a.4, b.3, b.4, h, &q);
+            out.push(MotionSegment::new(q, w));
+            a = b;
         }
     }
 
@@ -112,6 +376,29 @@ impl KeyNodes {
         );
         MotionSegment::new(q, w)
     }
+}
+
+/// How far a key-layout segment's centre $c = w/r$ strays from the centre cubic $s$ of
+/// its Hermite data (`c0`, `v0`, `c1`, `v1` over `h`): the largest $|c - s|$ at
+/// $t = 1/4, 1/2, 3/4$. The difference is $b(\gamma - p)/r$ ([maths (K5)](crate::maths#eq-k5))
+/// with $b = t^3(1-t)^3$, largest at the middle, times a cubic: where the cubic is linear
+/// through zero at the middle (the worst a sample at $1/2$ can miss), $t = 1/4$ still sees
+/// 89 % of the peak. Three samples, not more: this runs on every interval of every fit.
+fn centre_deviation(
+    segment: &MotionSegment,
+    c0: Vector3<f64>,
+    v0: Vector3<f64>,
+    c1: Vector3<f64>,
+    v1: Vector3<f64>,
+    h: f64,
+) -> f64 {
+    let origin = (c0 + c1) * 0.5;
+    let s: Poly3<4> = Poly::cubic_hermite(c0 - origin, v0 * h, c1 - origin, v1 * h);
+    [0.25, 0.5, 0.75].into_iter().fold(0.0f64, |m, t| {
+        let d = (segment.center_value(t) - origin - s.eval(t)).norm();
+        // a non-finite deviation counts as the largest
+        if d.is_nan() { f64::INFINITY } else { m.max(d) }
+    })
 }
 
 /// A point of the motion: where the body is, how it moves.
@@ -257,6 +544,10 @@ pub struct RationalMotion {
     /// Whether the last segment's middle point is an auxiliary pose, not one of the
     /// positions (a triple-layout fit of an even count, [maths (K7)](crate::maths#eq-k7)).
     auxiliary_middle: bool,
+    /// In the key layout with intervals cut into pieces ([maths (K8)](crate::maths#eq-k8)):
+    /// the segment each position starts, the last position's being N (so position ℓ sits at
+    /// $u = $ `offsets[ℓ]`); empty where every interval is one segment.
+    offsets: Vec<usize>,
     info: FitInfo,
     /// τ ↦ u, when the positions had times.
     time_map: Option<TimeMap>,
@@ -276,6 +567,7 @@ impl RationalMotion {
             keys: None,
             nodes: None,
             auxiliary_middle: false,
+            offsets: Vec::new(),
             info,
             time_map: None,
         }
@@ -294,6 +586,7 @@ impl RationalMotion {
             keys: Some(keys),
             nodes: None,
             auxiliary_middle: false,
+            offsets: Vec::new(),
             info,
             time_map: None,
         }
@@ -302,12 +595,41 @@ impl RationalMotion {
     /// A key-layout motion built from its nodes, one segment per interval
     /// ([`KeyNodes::segment`]): what the fit and a version 4 file give.
     pub(crate) fn from_key_nodes(nodes: KeyNodes, keys: KeyDiagnostics, info: FitInfo) -> Self {
-        let segments = (0..nodes.knots.len().saturating_sub(1))
-            .map(|k| nodes.segment(k))
-            .collect();
+        let segments = nodes.segments();
+        Self::from_key_nodes_and_segments(nodes, segments, keys, info)
+    }
+
+    /// [`RationalMotion::from_key_nodes`] with the segments already formed from the nodes
+    /// (the fit, which chose the pieces by forming them: [`KeyNodes::fit_segments`]).
+    pub(crate) fn from_key_nodes_and_segments(
+        nodes: KeyNodes,
+        segments: Vec<MotionSegment>,
+        keys: KeyDiagnostics,
+        info: FitInfo,
+    ) -> Self {
         let mut motion = Self::from_key_parts(segments, keys, info);
+        if !nodes.pieces.is_empty() {
+            let mut first = 0;
+            motion.offsets = (0..nodes.knots.len())
+                .map(|k| {
+                    let at = first;
+                    first += nodes.interval_pieces(k);
+                    at
+                })
+                .collect();
+        }
         motion.nodes = Some(nodes);
         motion
+    }
+
+    /// The interval between positions that segment `k` lies on (in the key layout; `k`
+    /// itself where no interval is cut into pieces).
+    fn interval_of_segment(&self, k: usize) -> usize {
+        if self.offsets.is_empty() {
+            k
+        } else {
+            self.offsets.partition_point(|o| *o <= k).saturating_sub(1)
+        }
     }
 
     /// With a time map (a fit of timed positions, or a version 2 or 3 file): one point per
@@ -381,22 +703,28 @@ impl RationalMotion {
         self.nodes.as_ref()
     }
 
-    /// The number of positions the motion interpolates: $N + 1$ in the key layout,
-    /// $2N + 1$ in the triple layout ($2N$ with an [auxiliary
+    /// The number of positions the motion interpolates: $N + 1$ in the key layout (one per
+    /// interval's first segment and the last where intervals are cut into
+    /// [pieces](KeyNodes::pieces)), $2N + 1$ in the triple layout ($2N$ with an [auxiliary
     /// middle](RationalMotion::auxiliary_middle)).
     pub fn position_count(&self) -> usize {
         match self.layout() {
+            Layout::Keys if !self.offsets.is_empty() => self.offsets.len(),
             Layout::Keys => self.segments.len() + 1,
             _ => 2 * self.segments.len() + 1 - usize::from(self.auxiliary_middle),
         }
     }
 
-    /// The parameter $u$ of every position: $0, 1, \dots, N$ in the key layout;
+    /// The parameter $u$ of every position: $0, 1, \dots, N$ in the key layout (where
+    /// intervals are cut into [pieces](KeyNodes::pieces), each position's first segment);
     /// $k$ and $k + t_2^{(k)}$ for each segment, then $N$, in the triple layout (without
     /// the last segment's middle where it is [auxiliary](RationalMotion::auxiliary_middle)).
     pub fn key_parameters(&self) -> Vec<f64> {
         let n = self.segments.len();
         match self.layout() {
+            Layout::Keys if !self.offsets.is_empty() => {
+                self.offsets.iter().map(|k| *k as f64).collect()
+            }
             Layout::Keys => (0..=n).map(|k| k as f64).collect(),
             _ => {
                 let mut u: Vec<f64> = self
@@ -415,12 +743,16 @@ impl RationalMotion {
         }
     }
 
-    /// The first and last position segment `k` interpolates: $k, k + 1$ in the key layout,
-    /// $2k, 2k + 2$ in the triple layout ($2k, 2k + 1$ for a last segment with an
+    /// The first and last position segment `k` interpolates: $k, k + 1$ in the key layout
+    /// (the ends of the interval it lies on where intervals are cut into
+    /// [pieces](KeyNodes::pieces)), $2k, 2k + 2$ in the triple layout ($2k, 2k + 1$ for a last segment with an
     /// [auxiliary middle](RationalMotion::auxiliary_middle)).
     pub fn segment_positions(&self, k: usize) -> (usize, usize) {
         match self.layout() {
-            Layout::Keys => (k, k + 1),
+            Layout::Keys => {
+                let i = self.interval_of_segment(k);
+                (i, i + 1)
+            }
             _ => (2 * k, self.triple_point_position(k, 2).unwrap_or(2 * k + 2)),
         }
     }

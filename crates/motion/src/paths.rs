@@ -32,13 +32,15 @@ impl RationalMotion {
     /// let on_curve = path.curve().eval(path.curve_parameter(u));
     /// let on_motion = motion.pose(u)?.transform_point(&Point3::new(0.5, 0.0, 0.2));
     /// assert!((on_curve - on_motion).norm() < 1e-12);
-    /// // fitted with times, the junction knot is passed at the middle key's time
-    /// let timed: Vec<Position> = keys.iter().zip([0.0, 0.5, 1.5, 1.75, 3.0]).map(|(k, t)| k.at_time(t)).collect();
+    /// // fitted with times, the junction knots are passed at the inner keys' times (and,
+    /// // where an interval is cut into pieces, at the pieces' times between them)
+    /// let times = [0.0, 0.5, 1.5, 1.75, 3.0];
+    /// let timed: Vec<Position> = keys.iter().zip(times).map(|(k, t)| k.at_time(t)).collect();
     /// let motion = fit(&HermiteData::new(&timed)?, &FitOptions::DEFAULT)?;
     /// let path = motion.nurbs([0.5, 0.0, 0.2])?;
     /// let junctions: Vec<f64> = path.knots().iter().filter(|k| k.junction)
     ///     .map(|k| motion.time_at_parameter(k.motion_u).unwrap()).collect();
-    /// assert_eq!(junctions, [0.5, 1.5, 1.75]);
+    /// assert!(times[1..4].iter().all(|t| junctions.contains(t)));
     /// # Ok::<(), rational_motion::Error>(())
     /// ```
     ///

@@ -207,11 +207,17 @@ impl RationalMotion {
     /// positions by more than `KEY_EXCURSION_LIMIT` times its size.
     fn key_warnings(&self) -> Vec<Warning> {
         let segs = self.segments();
-        let n = segs.len();
-        let centres: Vec<Vector3<f64>> = segs
+        // the positions' centres (an interval cut into pieces has several segments, whose
+        // inner ends are the spline's, not data) and the first segment of each interval
+        let first_segments: Vec<usize> =
+            self.key_parameters().iter().map(|u| *u as usize).collect();
+        let n = first_segments.len().saturating_sub(1);
+        let centres: Vec<Vector3<f64>> = first_segments
             .iter()
-            .map(|s| s.center(0.0).0)
-            .chain(segs.last().map(|s| s.center(1.0).0))
+            .map(|k| match segs.get(*k) {
+                Some(s) => s.center(0.0).0,
+                None => segs.last().map_or(Vector3::zeros(), |s| s.center(1.0).0),
+            })
             .collect();
         let mut lo_all = Vector3::repeat(f64::INFINITY);
         let mut hi_all = Vector3::repeat(f64::NEG_INFINITY);
@@ -225,8 +231,9 @@ impl RationalMotion {
             1e-6 * (hi_all - lo_all).norm() + 1e-12 * lo_all.abs().max().max(hi_all.abs().max());
         let mut out = Vec::new();
         for (k, seg) in segs.iter().enumerate() {
-            let first = k.saturating_sub(1);
-            let last = (k + 2).min(n);
+            let interval = self.segment_positions(k).0;
+            let first = interval.saturating_sub(1);
+            let last = (interval + 2).min(n);
             let mut lo = Vector3::repeat(f64::INFINITY);
             let mut hi = Vector3::repeat(f64::NEG_INFINITY);
             for c in &centres[first..=last] {
@@ -263,8 +270,17 @@ impl RationalMotion {
                     ratio,
                 });
             }
-            let angle =
-                rational_motion_quat::rotation_angle(&seg.q().eval(0.0), &seg.q().eval(1.0));
+            // the turn between the interval's two positions, named at its first segment
+            if first_segments.get(interval) != Some(&k) {
+                continue;
+            }
+            let end = first_segments
+                .get(interval + 1)
+                .map_or(k, |e| e.saturating_sub(1));
+            let angle = rational_motion_quat::rotation_angle(
+                &seg.q().eval(0.0),
+                &segs.get(end).unwrap_or(seg).q().eval(1.0),
+            );
             if angle > AMBIGUOUS_TURN {
                 out.push(Warning::AmbiguousTurn {
                     segment: k,

@@ -808,8 +808,9 @@ impl Motion {
         self.at_times(py, t, scalar_first)
     }
 
-    /// Positions and unit quaternions at the motion's parameters `u` (position ℓ at u = ℓ in
-    /// the key layout, 2k + … in the triple layout's).
+    /// Positions and unit quaternions at the motion's parameters `u` (position ℓ at
+    /// `key_parameters()[ℓ]`: u = ℓ in the key layout unless an interval is cut into pieces,
+    /// k or k + t₂ in the triple layout).
     #[pyo3(signature = (u, *, scalar_first=false))]
     fn at_u(
         &self,
