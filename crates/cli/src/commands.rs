@@ -493,8 +493,21 @@ fn run_fit(
                     format!("on the step sizes, body size {}", num(body_size))
                 }
             };
+            // long intervals carried by several segments (maths (K8)): why there are more
+            // segments than intervals
+            let cut = motion
+                .key_nodes()
+                .map_or(0, |n| n.pieces().iter().filter(|m| **m > 1).count());
+            let pieces = if cut > 0 {
+                format!(
+                    "; {} in pieces, where the centre would stray from its spline",
+                    count(cut, "long interval")
+                )
+            } else {
+                String::new()
+            };
             let mut text = format!(
-                "fitted {} through {} (key layout, {knots}); wrote {name}",
+                "fitted {} through {} (key layout, {knots}{pieces}); wrote {name}",
                 count(motion.segment_count(), "segment"),
                 count(data.position_count(), "position"),
             );

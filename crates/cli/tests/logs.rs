@@ -840,3 +840,41 @@ fn approximate_carries_the_benchmark_log_by_few_keys_within_the_tolerance() {
     assert!(!o.status.success());
     assert!(stderr(&o).contains("e.g. 1mm,0.5deg"), "{}", stderr(&o));
 }
+
+#[test]
+fn a_log_with_a_tracking_gap_says_which_intervals_are_in_pieces_and_samples_by_time() {
+    // the tumbling body every 0.1 s with nothing from 2.0 s to 4.0 s: the gap's interval
+    // is carried by several segments (maths (K8)), which the summary says; sampled at the
+    // key times, the keys come back
+    let body = rational_motion_testkit::TumblingBody::new(6.0);
+    let keys: Vec<(f64, Vector3<f64>, UnitQuaternion<f64>)> = (0..=60)
+        .map(|i| f64::from(i) * 0.1)
+        .filter(|t| !(*t > 2.05 && *t < 3.95))
+        .map(|t| {
+            (
+                t,
+                body.center(t).0,
+                UnitQuaternion::from_quaternion(body.rotation(t).0),
+            )
+        })
+        .collect();
+    let d = scratch("gap-log");
+    let input = d.join("gap.tum");
+    std::fs::write(&input, tum(&keys)).unwrap();
+    let motion = d.join("gap.motion.json");
+    let o = ratmotion(&["fit", p(&input), "--input-format", "tum", "-o", p(&motion)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stderr(&o) + &String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.contains(&format!("through {} positions (key layout, on the key times; 1 long interval in pieces, where the centre would stray from its spline)", keys.len())),
+        "{out}"
+    );
+    let m = rational_motion::RationalMotion::from_json(&std::fs::read_to_string(&motion).unwrap())
+        .unwrap();
+    assert!(m.segment_count() > keys.len() - 1);
+    let o = ratmotion(&["check", p(&motion)]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stdout));
+    // by time nothing changes: every key comes back at its time
+    let back = fit_sample_read_back_at(&d, "gap.tum", &tum(&keys), &[], &keys);
+    assert!(distance(&keys, &back) < 1e-12, "{}", distance(&keys, &back));
+}

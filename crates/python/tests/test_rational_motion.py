@@ -160,7 +160,9 @@ def test_the_motion_passes_every_pose_at_its_time_with_every_count():
         p, qq = m(t, scalar_first=True)
         assert np.max(np.abs(p - pos)) <= 1e-12, n
         assert np.max(angle_between(qq, q)) <= 1e-7, n
-        assert m.segments == n - 1 and m.position_count == n
+        # a segment per interval, or several where a long interval is cut into pieces
+        # (maths (K8)): three keys of the tumbling body turn 2-3.6 rad per interval
+        assert m.segments >= n - 1 and m.position_count == n
 
 
 def test_scalar_first_orders_and_scipy_rotations_agree():

@@ -157,7 +157,8 @@ def fit(
         ``[x, y, z, w]`` (SciPy's and ROS's order). There is no default, since a guess
         misreads every rotation silently.
     layout : {"auto", "keys", "triples"}
-        "keys": one segment per interval, a C² spline (any n). "triples": the source's
+        "keys": one segment per interval (several over a long interval where the centre
+        would stray from its spline), a C² spline (any n). "triples": the source's
         segments over three positions (odd n). "auto" picks as the command line does.
     coupled : bool
         For "deg5"/"deg6": make every body point's path G¹, not only the centre's.
