@@ -3,7 +3,7 @@
 //! refused naming the position, stops are stops.
 
 use nalgebra::{Point3, UnitQuaternion, Vector3};
-use rational_motion::quat::angular_velocity_fixed;
+use rational_motion::quat::{angular_velocity_fixed, rotation_angle};
 use rational_motion::{Error, FitOptions, HermiteData, Layout, Position, RationalMotion, fit};
 use rational_motion_cli::check::check_report;
 use rational_motion_testkit::TumblingBody;
@@ -696,6 +696,21 @@ fn a_tracking_gap_is_cut_into_pieces_whose_centre_is_the_spline_and_reads_back_t
     );
     let back = RationalMotion::from_json(&text).unwrap();
     assert_eq!(back, m);
+    // without times (knots from the step sizes) the long step is cut the same way: the
+    // poses are met at their parameters, and the file reads back to the bit
+    let untimed: Vec<Position> = keys.iter().map(|k| Position { time: None, ..*k }).collect();
+    let mu = fitted(&untimed);
+    let cut = mu.key_nodes().unwrap().interval_pieces(gap);
+    assert!(cut > 1, "{:?}", mu.key_nodes().unwrap().pieces());
+    for (k, u) in untimed.iter().zip(mu.key_parameters()) {
+        let at = mu.pose(u).unwrap();
+        assert!((at.translation.vector - k.center).norm() < 1e-12);
+        assert!(rotation_angle(at.rotation.quaternion(), &k.rotation) < 1e-12);
+    }
+    assert_eq!(
+        RationalMotion::from_json(&mu.to_json().unwrap()).unwrap(),
+        mu
+    );
     // a count outside 1 … MAX_PIECES, or an interval past the last, is refused
     for (bad, why) in [
         (format!("[[{gap},9]]"), "1 to 8 pieces"),
