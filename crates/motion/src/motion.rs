@@ -96,6 +96,7 @@ impl KeyNodes {
 
     /// With the intervals' piece counts (what a motion file holds): `pieces[k]` segments
     /// over interval `k`. The reader checks them first ([`KeyNodes::check_pieces`]).
+    #[cfg(feature = "serde")] // the motion file's reader alone
     pub(crate) fn with_pieces(mut self, mut pieces: Vec<u8>) -> Self {
         if pieces.iter().all(|m| *m <= 1) {
             pieces.clear();
@@ -117,6 +118,7 @@ impl KeyNodes {
 
     /// Why the piece counts cannot be this motion's (a file's): a count per interval, each
     /// from 1 to [`MAX_PIECES`], and pieces whose knots increase strictly.
+    #[cfg(feature = "serde")] // the motion file's reader alone
     pub(crate) fn check_pieces(&self) -> Result<(), &'static str> {
         if self.pieces.is_empty() {
             return Ok(());
@@ -127,7 +129,7 @@ impl KeyNodes {
         for (k, m) in self.pieces.iter().enumerate() {
             let m = usize::from(*m);
             if !(1..=MAX_PIECES).contains(&m) {
-                return Err("an interval is cut into 1 to 8 pieces");
+                return Err("an interval is cut into 1 to 8 pieces (MAX_PIECES)");
             }
             let knots = self.piece_knots(k, m);
             if knots[..=m].windows(2).any(|w| !(w[1] > w[0])) {
@@ -167,6 +169,7 @@ impl KeyNodes {
     }
 
     /// The segments over the intervals, each cut into its pieces: what the motion is.
+    #[cfg(feature = "serde")] // the motion file's reader alone
     pub(crate) fn segments(&self) -> Vec<MotionSegment> {
         let intervals = self.knots.len().saturating_sub(1);
         let mut out = Vec::with_capacity(intervals + self.pieces.len());
@@ -181,9 +184,8 @@ impl KeyNodes {
 
     /// The fit's segments: each interval as one segment, or where its centre strays from
     /// the spline by more than [`PIECE_DEVIATION`] of the interval's extent, in as few
-    /// pieces (up to [`MAX_PIECES`]) as bring every piece within [`PIECE_TARGET`] of it;
-    /// the counts are kept
-    /// ([`KeyNodes::pieces`]).
+    /// pieces (up to [`MAX_PIECES`]) as bring every piece within [`PIECE_TARGET`] of it.
+    /// The counts are kept ([`KeyNodes::pieces`]).
     pub(crate) fn fit_segments(&mut self) -> Vec<MotionSegment> {
         let intervals = self.knots.len().saturating_sub(1);
         let mut out = Vec::with_capacity(intervals);
@@ -594,6 +596,7 @@ impl RationalMotion {
 
     /// A key-layout motion built from its nodes, one segment per interval
     /// ([`KeyNodes::segment`]): what the fit and a version 4 file give.
+    #[cfg(feature = "serde")] // the motion file's reader alone
     pub(crate) fn from_key_nodes(nodes: KeyNodes, keys: KeyDiagnostics, info: FitInfo) -> Self {
         let segments = nodes.segments();
         Self::from_key_nodes_and_segments(nodes, segments, keys, info)
