@@ -215,6 +215,8 @@ proptest! {
 #[derive(Debug, Clone)]
 struct Recorded {
     keys: Vec<Position>,
+    /// Whether one step is a tracking gap (1–6 units of s among 0.05–0.3).
+    gap: bool,
 }
 
 fn recorded() -> impl Strategy<Value = Recorded> {
@@ -225,8 +227,10 @@ fn recorded() -> impl Strategy<Value = Recorded> {
         any::<bool>(),
         proptest::collection::vec(0usize..8, 0..4),
         proptest::option::of(0usize..40),
+        // a tracking gap: one step of 1–6 units of s after key g instead of 0.05–0.3
+        proptest::option::of((0usize..40, 1.0f64..6.0)),
     )
-        .prop_map(|(seed, count, noise, timed, given, rest)| {
+        .prop_map(|(seed, count, noise, timed, given, rest, gap)| {
             use rand::{RngExt, SeedableRng};
             let motion = SmoothMotion::new(seed);
             let mut rng = rand::rngs::StdRng::seed_from_u64(seed ^ 0x5eed);
@@ -254,7 +258,10 @@ fn recorded() -> impl Strategy<Value = Recorded> {
                             p.with_tangent(dc)
                         };
                     }
-                    s += rng.random_range(0.05..0.3);
+                    s += match gap {
+                        Some((g, length)) if g == i => length,
+                        _ => rng.random_range(0.05..0.3),
+                    };
                     p
                 })
                 .collect();
@@ -272,7 +279,10 @@ fn recorded() -> impl Strategy<Value = Recorded> {
                     ..keys[r]
                 };
             }
-            Recorded { keys }
+            Recorded {
+                keys,
+                gap: gap.is_some_and(|(g, _)| g + 1 < count),
+            }
         })
 }
 
@@ -298,11 +308,38 @@ proptest! {
             prop_assert!(j.rotation_g1_residual < 1e-9, "{j:?}");
             prop_assert!(j.center_angle < 1e-8 && j.worst_corner_angle < 1e-8, "{j:?}");
         }
-        // no swing: the centre stays within its neighbours' box (maths §12, plausibility)
-        prop_assert!(
-            m.warnings().iter().all(|w| matches!(w, rational_motion::Warning::AmbiguousTurn { .. })),
-            "{:?}", m.warnings()
-        );
+        // the centre is the centre's spline to PIECE_DEVIATION of each interval's extent
+        // (maths (K8); twice it, for the three samples the fit tests), whether or not the
+        // interval was cut into pieces (a gap makes cuts)
+        let nodes = m.key_nodes().unwrap();
+        let u = m.key_parameters();
+        for i in 0..nodes.knots().len() - 1 {
+            let h = nodes.knots()[i + 1] - nodes.knots()[i];
+            let (c0, c1) = (nodes.centres()[i], nodes.centres()[i + 1]);
+            let (v0, v1) = (nodes.centre_slopes()[i] * h, nodes.centre_slopes()[i + 1] * h);
+            let extent = (c1 - c0).norm().max(v0.norm()).max(v1.norm());
+            for j in 1..16 {
+                let t = f64::from(j) / 16.0;
+                let (t2, t3) = (t * t, t * t * t);
+                let spline = c0 * (2.0 * t3 - 3.0 * t2 + 1.0) + v0 * (t3 - 2.0 * t2 + t)
+                    + c1 * (-2.0 * t3 + 3.0 * t2) + v1 * (t3 - t2);
+                let at = m.pose(u[i] + (u[i + 1] - u[i]) * t).unwrap().translation.vector;
+                prop_assert!(
+                    (at - spline).norm() <= 2.0 * rational_motion::PIECE_DEVIATION * extent + 1e-12 * scale,
+                    "interval {i} ({} pieces) at t = {t}: {:e} of {extent:e}",
+                    nodes.interval_pieces(i), (at - spline).norm()
+                );
+            }
+        }
+        // no swing: the centre stays within its neighbours' box (maths §12, plausibility);
+        // across a tracking gap a cubic spline (SciPy's too) follows the motion's turn out of
+        // the box of the four positions around it, which the fit rightly warns about
+        if !r.gap {
+            prop_assert!(
+                m.warnings().iter().all(|w| matches!(w, rational_motion::Warning::AmbiguousTurn { .. })),
+                "{:?}", m.warnings()
+            );
+        }
         // the motion file gives back the same motion, bit for bit, timed or not
         let text = m.to_json().unwrap();
         let back = RationalMotion::from_json(&text).unwrap();
@@ -313,9 +350,15 @@ proptest! {
         let last = moved.len() - 1;
         moved[last / 2].center += Vector3::new(1e-9, -1e-9, 1e-9);
         let m2 = fit(&HermiteData::new(&moved).unwrap(), &FitOptions::DEFAULT).unwrap();
+        // (a spline's sensitivity grows with the ratio of its longest interval to its
+        // shortest: about 6 here, up to 120 with a gap)
+        let h: Vec<f64> = nodes.knots().windows(2).map(|w| w[1] - w[0]).collect();
+        let ratio = h.iter().fold(0.0f64, |a, b| a.max(*b)) / h.iter().fold(f64::INFINITY, |a, b| a.min(*b));
+        let tolerance = 1e-8 * scale.max(1.0) * (ratio / 6.0).max(1.0);
         for u in m.uniform_parameters(5) {
             let (a, b) = (m.pose(u).unwrap(), m2.pose(u).unwrap());
-            prop_assert!((a.translation.vector - b.translation.vector).norm() < 1e-8 * scale.max(1.0), "{u}");
+            let moved_by = (a.translation.vector - b.translation.vector).norm();
+            prop_assert!(moved_by < tolerance, "{u}: {moved_by:e}, spacing ratio {ratio}");
         }
     }
 }
