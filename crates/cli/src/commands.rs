@@ -495,9 +495,7 @@ fn run_fit(
             };
             // long intervals carried by several segments (maths (K8)): why there are more
             // segments than intervals
-            let cut = motion
-                .key_nodes()
-                .map_or(0, |n| n.pieces().iter().filter(|m| **m > 1).count());
+            let cut = motion.key_nodes().map_or(0, |n| n.cut_intervals().count());
             let pieces = if cut > 0 {
                 format!(
                     "; {} in pieces, where the centre would stray from its spline",

@@ -184,19 +184,14 @@ fn key_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, E
     };
     // an interval whose centre strays from the spline is cut into pieces (K8)
     let segments = nodes.fit_segments();
-    let pieces = !nodes.pieces().is_empty();
-    let segment_knots = if pieces && knots.is_timed() {
-        Some(Knots::from_times(&nodes.segment_knots()))
-    } else {
-        None
-    };
     let motion = RationalMotion::from_key_nodes_and_segments(nodes, segments, keys, info);
     // the time map is the knots' own: the one parametrisation the rotation and the centre
-    // were built on (through the pieces' knots too, one piece of the map per segment)
-    let map = match segment_knots {
-        Some(Ok(k)) => k.time_map(),
-        Some(Err(_)) => Ok(None),
-        None => knots.time_map(),
+    // were built on; through the pieces' knots too where intervals are cut, one piece of
+    // the map per segment, as the file's reader forms it (where none is cut that is the
+    // line through the knots themselves, which `Knots` holds already)
+    let map = match motion.key_nodes() {
+        Some(n) if knots.is_timed() && !n.pieces().is_empty() => n.time_map(),
+        _ => knots.time_map().map_err(|e| e.to_string()),
     };
     match map {
         Ok(Some(map)) => Ok(motion.with_time_map(map)),

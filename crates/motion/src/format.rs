@@ -80,7 +80,7 @@ use crate::{
 use nalgebra::{Quaternion, Vector3};
 use rational_motion_poly::{Coefficient, Poly, Poly3};
 use rational_motion_quat::QuatPoly;
-use rational_motion_spherical::{KnotSource, Knots, VelocitySource, check_norm, rotation_slopes};
+use rational_motion_spherical::{KnotSource, VelocitySource, check_norm, rotation_slopes};
 use rational_motion_time::{Form, TimeMap};
 use rational_motion_translation::{
     Coupling, Energy, Frame, Method, TangentSource, centre_slopes, position_betas,
@@ -869,13 +869,7 @@ impl RationalMotion {
             // the intervals cut into pieces, then the nodes, one a line; the segments and
             // the time map are rebuilt from them
             if !nodes.pieces().is_empty() {
-                let cut: Vec<[usize; 2]> = nodes
-                    .pieces()
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, m)| **m > 1)
-                    .map(|(k, m)| [k, usize::from(*m)])
-                    .collect();
+                let cut: Vec<[usize; 2]> = nodes.cut_intervals().map(|(k, m)| [k, m]).collect();
                 text.push_str(&format!(
                     "  \"pieces\": {},\n",
                     serde_json::to_string(&cut).map_err(json)?
@@ -1204,12 +1198,9 @@ impl RationalMotion {
                             return Ok(motion);
                         }
                         // the key times' map, as the fit forms it
-                        let knots = motion
+                        let map = motion
                             .key_nodes()
-                            .map_or(Vec::new(), KeyNodes::segment_knots);
-                        let map = Knots::from_times(&knots)
-                            .ok()
-                            .and_then(|k| k.time_map().ok().flatten())
+                            .and_then(|n| n.time_map().ok().flatten())
                             .ok_or(Error::InvalidMotion {
                                 segment: 0,
                                 reason: "no time map through the knots (the key times)",

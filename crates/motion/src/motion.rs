@@ -131,12 +131,21 @@ impl KeyNodes {
             if !(1..=MAX_PIECES).contains(&m) {
                 return Err("an interval is cut into 1 to 8 pieces (MAX_PIECES)");
             }
-            let knots = self.piece_knots(k, m);
-            if knots[..=m].windows(2).any(|w| !(w[1] > w[0])) {
+            if !self.has_room(k, m) {
                 return Err("an interval's pieces must have increasing knots");
             }
         }
         Ok(())
+    }
+
+    /// The intervals cut into pieces and how many each, `(interval, pieces)` in increasing
+    /// order (what the motion file lists).
+    pub fn cut_intervals(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
+        self.pieces
+            .iter()
+            .enumerate()
+            .filter(|(_, m)| **m > 1)
+            .map(|(k, m)| (k, usize::from(*m)))
     }
 
     /// The knots of every segment's ends: the positions' knots with the pieces' between
@@ -155,6 +164,16 @@ impl KeyNodes {
         out
     }
 
+    /// The time map of timed knots: the line through [`KeyNodes::segment_knots`], one piece
+    /// per segment ([maths (K8)](crate::maths#eq-k8)), as the fit of cut intervals and the
+    /// motion file's reader both form it.
+    pub(crate) fn time_map(&self) -> Result<Option<TimeMap>, String> {
+        rational_motion_spherical::Knots::from_times(&self.segment_knots())
+            .map_err(|e| e.to_string())?
+            .time_map()
+            .map_err(|e| e.to_string())
+    }
+
     /// The knots of interval `k` cut into `m` equal pieces: $s_k + h_k\,j/m$ for
     /// $0 < j < m$ between $s_k$ and $s_{k+1}$ themselves.
     fn piece_knots(&self, k: usize, m: usize) -> [f64; MAX_PIECES + 1] {
@@ -168,16 +187,19 @@ impl KeyNodes {
         out
     }
 
+    /// Whether interval `k` has room for `m` pieces: their knots increase strictly.
+    fn has_room(&self, k: usize, m: usize) -> bool {
+        self.piece_knots(k, m)[..=m].windows(2).all(|w| w[1] > w[0])
+    }
+
     /// The segments over the intervals, each cut into its pieces: what the motion is.
     #[cfg(feature = "serde")] // the motion file's reader alone
     pub(crate) fn segments(&self) -> Vec<MotionSegment> {
         let intervals = self.knots.len().saturating_sub(1);
         let mut out = Vec::with_capacity(intervals + self.pieces.len());
         for k in 0..intervals {
-            match self.interval_pieces(k) {
-                1 => out.push(self.segment(k)),
-                m => self.push_pieces(k, m, &mut out),
-            }
+            let m = self.interval_pieces(k);
+            push_pieces(&self.piece_nodes(k, m)[..=m], &mut out);
         }
         out
     }
@@ -190,32 +212,26 @@ impl KeyNodes {
         let intervals = self.knots.len().saturating_sub(1);
         let mut out = Vec::with_capacity(intervals);
         let mut pieces: Vec<u8> = Vec::new();
-        let mut scratch = Vec::with_capacity(MAX_PIECES);
+        let mut tried = Vec::with_capacity(MAX_PIECES);
         for k in 0..intervals {
-            let one = self.segment(k);
+            let ends = [self.node(k), self.node(k + 1)];
+            let one = node_segment(&ends[0], &ends[1]);
             let extent = self.extent(k);
             let (limit, target) = (PIECE_DEVIATION * extent, PIECE_TARGET * extent);
-            // the largest deviation of the interval's m pieces
-            let stray = |segments: &[MotionSegment]| {
-                segments.iter().enumerate().fold(0.0f64, |d, (j, segment)| {
-                    let (c0, v0, c1, v1, h) = self.piece_centre(k, segments.len(), j);
-                    d.max(centre_deviation(segment, c0, v0, c1, v1, h))
-                })
-            };
-            let whole = || {
-                let h = self.knots[k + 1] - self.knots[k];
-                let (c, v) = (&self.centres, &self.centre_slopes);
-                centre_deviation(&one, c[k], v[k], c[k + 1], v[k + 1], h)
-            };
             let mut chosen = 1;
-            if limit > 0.0 && limit.is_finite() && !(whole() <= limit) {
+            if limit > 0.0
+                && limit.is_finite()
+                && !(stray(std::slice::from_ref(&one), &ends) <= limit)
+            {
                 for m in 2..=MAX_PIECES {
-                    let knots = self.piece_knots(k, m);
-                    if knots[..=m].windows(2).any(|w| !(w[1] > w[0])) {
-                        break; // no room for more pieces between the knots
+                    if !self.has_room(k, m) {
+                        break;
                     }
                     chosen = m;
-                    if stray(self.pieces_of(k, m, &mut scratch)) <= target {
+                    let nodes = self.piece_nodes(k, m);
+                    tried.clear();
+                    push_pieces(&nodes[..=m], &mut tried);
+                    if stray(&tried, &nodes[..=m]) <= target {
                         break;
                     }
                 }
@@ -227,23 +243,12 @@ impl KeyNodes {
                     pieces = vec![1; intervals];
                 }
                 pieces[k] = chosen as u8;
-                self.push_pieces(k, chosen, &mut out);
+                // the pieces tried last are the chosen ones
+                out.append(&mut tried);
             }
         }
         self.pieces = pieces;
         out
-    }
-
-    /// Interval `k` cut into `m` pieces, into `scratch` (cleared first).
-    fn pieces_of<'a>(
-        &self,
-        k: usize,
-        m: usize,
-        scratch: &'a mut Vec<MotionSegment>,
-    ) -> &'a [MotionSegment] {
-        scratch.clear();
-        self.push_pieces(k, m, scratch);
-        scratch
     }
 
     /// The extent of interval `k`'s centre cubic: $\max(|C_{k+1} - C_k|, h|v_k|, h|v_{k+1}|)$,
@@ -256,80 +261,57 @@ impl KeyNodes {
             .max(h * self.centre_slopes[k + 1].norm())
     }
 
-    /// Node `j` (0 … `m`) of interval `k` cut into `m` pieces: its knot, the rotation
-    /// cubic's value and slope there, and the centre cubic's (per unit of the knots); the
-    /// interval's own nodes at `j = 0` and `j = m`.
-    fn piece_node(
-        &self,
-        k: usize,
-        m: usize,
-        j: usize,
-    ) -> (
-        f64,
-        Quaternion<f64>,
-        Quaternion<f64>,
-        Vector3<f64>,
-        Vector3<f64>,
-    ) {
-        let knots = self.piece_knots(k, m);
-        if j == 0 || j == m {
-            let l = if j == 0 { k } else { k + 1 };
-            return (
-                knots[j],
-                self.rotations[l],
-                self.rotation_slopes[l],
-                self.centres[l],
-                self.centre_slopes[l],
+    /// Position `l`'s node.
+    fn node(&self, l: usize) -> Node {
+        Node {
+            knot: self.knots[l],
+            rotation: self.rotations[l],
+            rotation_slope: self.rotation_slopes[l],
+            centre: self.centres[l],
+            centre_slope: self.centre_slopes[l],
+        }
+    }
+
+    /// The nodes `0 … m` of interval `k` cut into `m` pieces (the rest of the array
+    /// unused): the interval's own nodes at `0` and `m`, and between them, at the knots of
+    /// [`KeyNodes::piece_knots`], the rotation cubic's value and slope and the centre
+    /// cubic's (per unit of the knots).
+    fn piece_nodes(&self, k: usize, m: usize) -> [Node; MAX_PIECES + 1] {
+        let mut out = [self.node(k + 1); MAX_PIECES + 1];
+        out[0] = self.node(k);
+        if m > 1 {
+            let knots = self.piece_knots(k, m);
+            let h = self.knots[k + 1] - self.knots[k];
+            let q = rational_motion_spherical::key_segment(
+                &self.rotations[k],
+                &self.rotation_slopes[k],
+                &self.rotations[k + 1],
+                &self.rotation_slopes[k + 1],
+                h,
             );
+            // the centre cubic about the interval's middle (its digits kept far from the
+            // origin)
+            let origin = (self.centres[k] + self.centres[k + 1]) * 0.5;
+            let s: Poly3<4> = Poly::cubic_hermite(
+                self.centres[k] - origin,
+                self.centre_slopes[k] * h,
+                self.centres[k + 1] - origin,
+                self.centre_slopes[k + 1] * h,
+            );
+            for (j, o) in out.iter_mut().enumerate().take(m).skip(1) {
+                let t = (knots[j] - self.knots[k]) / h;
+                let [qv, dq, _] = q.eval_with_derivatives(t);
+                let [c, dc, _] = s.eval_with_derivatives(t);
+                *o = Node {
+                    knot: knots[j],
+                    rotation: qv,
+                    rotation_slope: dq / h,
+                    centre: origin + c,
+                    centre_slope: dc / h,
+                };
+            }
         }
-        let h = self.knots[k + 1] - self.knots[k];
-        let t = (knots[j] - self.knots[k]) / h;
-        let q = rational_motion_spherical::key_segment(
-            &self.rotations[k],
-            &self.rotation_slopes[k],
-            &self.rotations[k + 1],
-            &self.rotation_slopes[k + 1],
-            h,
-        );
-        let [qv, dq, _] = q.eval_with_derivatives(t);
-        // the centre cubic about the interval's middle (its digits kept far from the origin)
-        let origin = (self.centres[k] + self.centres[k + 1]) * 0.5;
-        let s: Poly3<4> = Poly::cubic_hermite(
-            self.centres[k] - origin,
-            self.centre_slopes[k] * h,
-            self.centres[k + 1] - origin,
-            self.centre_slopes[k + 1] * h,
-        );
-        let [c, dc, _] = s.eval_with_derivatives(t);
-        (knots[j], qv, dq / h, origin + c, dc / h)
-    }
-
-    /// The centre data of piece `j` of interval `k` cut into `m`: its ends' centres and
-    /// slopes and its length in the knots.
-    fn piece_centre(
-        &self,
-        k: usize,
-        m: usize,
-        j: usize,
-    ) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>, f64) {
-        let (s0, _, _, c0, v0) = self.piece_node(k, m, j);
-        let (s1, _, _, c1, v1) = self.piece_node(k, m, j + 1);
-        (c0, v0, c1, v1, s1 - s0)
-    }
-
-    /// The `m` segments of interval `k` cut into pieces, pushed onto `out`: piece `j` is the
-    /// Hermite cubic and numerator of nodes `j` and `j + 1` ([`KeyNodes::segment`]'s
-    /// functions), which restrict the interval's cubics to it.
-    fn push_pieces(&self, k: usize, m: usize, out: &mut Vec<MotionSegment>) {
-        let mut a = self.piece_node(k, m, 0);
-        for j in 1..=m {
-            let b = self.piece_node(k, m, j);
-            let h = b.0 - a.0;
-            let q = rational_motion_spherical::key_segment(&a.1, &a.2, &b.1, &b.2, h);
-            let w = rational_motion_translation::key_centre_numerator(a.3, a.4, b.3, b.4, h, &q);
-            out.push(MotionSegment::new(q, w));
-            a = b;
-        }
+        out
     }
 
     /// The knots $s_k$: the key times, or the sums of the step sizes.
@@ -357,27 +339,67 @@ impl KeyNodes {
     pub fn centre_slopes(&self) -> &[Vector3<f64>] {
         &self.centre_slopes
     }
+}
 
-    /// Segment `k` (of positions `k`, `k + 1`; `k` below the number of intervals).
-    pub(crate) fn segment(&self, k: usize) -> MotionSegment {
-        let h = self.knots[k + 1] - self.knots[k];
-        let q = rational_motion_spherical::key_segment(
-            &self.rotations[k],
-            &self.rotation_slopes[k],
-            &self.rotations[k + 1],
-            &self.rotation_slopes[k + 1],
-            h,
-        );
-        let w = rational_motion_translation::key_centre_numerator(
-            self.centres[k],
-            self.centre_slopes[k],
-            self.centres[k + 1],
-            self.centre_slopes[k + 1],
-            h,
-            &q,
-        );
-        MotionSegment::new(q, w)
-    }
+/// A key-layout node: a knot with the rotation's key and slope and the centre and its
+/// slope there (a position's, or one between the pieces of a cut interval).
+#[derive(Debug, Clone, Copy)]
+struct Node {
+    knot: f64,
+    rotation: Quaternion<f64>,
+    rotation_slope: Quaternion<f64>,
+    centre: Vector3<f64>,
+    centre_slope: Vector3<f64>,
+}
+
+/// The segment between nodes `a` and `b`: the cubic
+/// [`key_segment`](rational_motion_spherical::key_segment) of their keys and slopes over
+/// $h = s_b - s_a$ and the numerator
+/// [`key_centre_numerator`](rational_motion_translation::key_centre_numerator) over it.
+fn node_segment(a: &Node, b: &Node) -> MotionSegment {
+    let h = b.knot - a.knot;
+    let q = rational_motion_spherical::key_segment(
+        &a.rotation,
+        &a.rotation_slope,
+        &b.rotation,
+        &b.rotation_slope,
+        h,
+    );
+    let w = rational_motion_translation::key_centre_numerator(
+        a.centre,
+        a.centre_slope,
+        b.centre,
+        b.centre_slope,
+        h,
+        &q,
+    );
+    MotionSegment::new(q, w)
+}
+
+/// The segments between consecutive `nodes`, pushed onto `out`: an interval whole, or its
+/// pieces, which restrict the interval's cubics to them.
+fn push_pieces(nodes: &[Node], out: &mut Vec<MotionSegment>) {
+    out.extend(nodes.windows(2).map(|w| node_segment(&w[0], &w[1])));
+}
+
+/// The largest [`centre_deviation`] of `segments`, segment `j` between `nodes[j]` and
+/// `nodes[j + 1]`.
+fn stray(segments: &[MotionSegment], nodes: &[Node]) -> f64 {
+    segments
+        .iter()
+        .zip(nodes.windows(2))
+        .fold(0.0f64, |d, (segment, w)| {
+            let (a, b) = (&w[0], &w[1]);
+            let h = b.knot - a.knot;
+            d.max(centre_deviation(
+                segment,
+                a.centre,
+                a.centre_slope,
+                b.centre,
+                b.centre_slope,
+                h,
+            ))
+        })
 }
 
 /// How far a key-layout segment's centre $c = w/r$ strays from the centre cubic $s$ of
@@ -623,6 +645,12 @@ impl RationalMotion {
         }
         motion.nodes = Some(nodes);
         motion
+    }
+
+    /// In the key layout, the segment that position `l` starts (`l` itself where no
+    /// interval is cut into pieces; the last position's is N).
+    pub(crate) fn position_segment(&self, l: usize) -> usize {
+        self.offsets.get(l).copied().unwrap_or(l)
     }
 
     /// The interval between positions that segment `k` lies on (in the key layout; `k`

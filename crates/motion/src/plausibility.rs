@@ -208,13 +208,10 @@ impl RationalMotion {
     fn key_warnings(&self) -> Vec<Warning> {
         let segs = self.segments();
         // the positions' centres (an interval cut into pieces has several segments, whose
-        // inner ends are the spline's, not data) and the first segment of each interval
-        let first_segments: Vec<usize> =
-            self.key_parameters().iter().map(|u| *u as usize).collect();
-        let n = first_segments.len().saturating_sub(1);
-        let centres: Vec<Vector3<f64>> = first_segments
-            .iter()
-            .map(|k| match segs.get(*k) {
+        // inner ends are the spline's, not data)
+        let n = self.position_count().saturating_sub(1);
+        let centres: Vec<Vector3<f64>> = (0..=n)
+            .map(|l| match segs.get(self.position_segment(l)) {
                 Some(s) => s.center(0.0).0,
                 None => segs.last().map_or(Vector3::zeros(), |s| s.center(1.0).0),
             })
@@ -271,12 +268,10 @@ impl RationalMotion {
                 });
             }
             // the turn between the interval's two positions, named at its first segment
-            if first_segments.get(interval) != Some(&k) {
+            if self.position_segment(interval) != k {
                 continue;
             }
-            let end = first_segments
-                .get(interval + 1)
-                .map_or(k, |e| e.saturating_sub(1));
+            let end = self.position_segment(interval + 1).saturating_sub(1);
             let angle = rational_motion_quat::rotation_angle(
                 &seg.q().eval(0.0),
                 &segs.get(end).unwrap_or(seg).q().eval(1.0),
