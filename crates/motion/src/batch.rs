@@ -5,21 +5,59 @@
 //! a sum of squares, a division and a square root, about 80 floating-point operations on the
 //! segment's 44 coefficients. Consecutive parameters on one segment (a run: increasing
 //! samples, a log's times, a camera's frames) share those coefficients, so the run's poses
-//! are the same operations on different $t$: a loop the compiler vectorises, four poses
-//! side by side with x86-64-v3's 256-bit registers (AVX2), two with NEON or SSE2.
+//! are the same operations on different $t$. The pose kernel ([`pose_lanes`]) holds one $t$
+//! per lane of a vector register (four with x86-64-v3's 256-bit registers, AVX2; two with
+//! NEON or SSE2) and each coefficient splatted across the lanes once per run ([`Table`]),
+//! so that a run's arithmetic is vector instructions with their operands in registers or in
+//! one cache line of the stack; the other batches (points, states) leave the vectorising to
+//! the compiler.
 //!
-//! Each lane runs exactly the scalar operations in their order (Rust never fuses a multiply
-//! and an add on its own, and the division and square root are correctly rounded in
-//! every lane), so a pose from a batch is [`MotionSegment::pose`]'s to the bit: only where
-//! it runs differs.
+//! Each lane runs exactly the scalar operations in their order (the same Estrin sums, the
+//! same sum of squares; Rust never fuses a multiply and an add on its own, and the division
+//! and square root are correctly rounded in every lane), so a pose from a batch is
+//! [`MotionSegment::pose`]'s to the bit: only where it runs differs.
 //!
 //! The instruction set is chosen at run time: [`pulp::Arch`] tests the processor once and
 //! runs [`WithSimd::with_simd`] compiled for the best set it has. This crate has no
 //! `unsafe` (the workspace forbids it): the dispatch's one unsafe call, into code compiled
-//! for features the processor was found to have, is pulp's.
+//! for features the processor was found to have, is pulp's, and the lanes move between
+//! registers and slices through `bytemuck`'s safe casts. Every helper called inside
+//! `with_simd` is `#[inline(always)]`: a function that is not inlined is compiled without
+//! the features, and each vector operation in it becomes a call.
 
 use crate::MotionSegment;
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use pulp::bytemuck;
 use pulp::{Arch, Simd, WithSimd};
+
+/// The run starting at `us[i]`: its segment, the segment's index $k$ as a float (the
+/// origin of $t = u - k$, exactly as [`rational_motion_poly::locate`] forms it) and the end
+/// of the run, the parameters after `us[i]` that `locate` puts on segment $k$ too,
+/// $u \in (k, k + 1]$ ($u = k$ itself is the end of segment $k - 1$). Found four at a time
+/// without a branch per parameter, then one by one. `None` past the end (or for a
+/// parameter outside $[0, N]$, which the callers test first).
+#[inline(always)]
+fn run_at<'s>(
+    segments: &'s [MotionSegment],
+    us: &[f64],
+    i: usize,
+) -> Option<(&'s MotionSegment, f64, usize)> {
+    let (k, _) = rational_motion_poly::locate(*us.get(i)?, segments.len())?;
+    let segment = segments.get(k)?;
+    let (start, end) = (k as i64 as f64, (k as i64 + 1) as f64);
+    let on = |u: &f64| *u > start && *u <= end;
+    let mut run = i + 1;
+    while us
+        .get(run..run + 4)
+        .is_some_and(|four| four.iter().fold(true, |all, u| all & on(u)))
+    {
+        run += 4;
+    }
+    while us.get(run).is_some_and(on) {
+        run += 1;
+    }
+    Some((segment, start, run))
+}
 
 /// `out[i] = f(segment, t)` for the `i`-th parameter, with the segment and local parameter
 /// of `us[i]` as [`rational_motion_poly::locate`] gives them. The parameters must be in
@@ -42,22 +80,8 @@ impl<T, F: Fn(&MotionSegment, f64) -> T> WithSimd for Runs<'_, T, F> {
             out,
             f,
         } = self;
-        let n = segments.len();
         let mut i = 0;
-        while i < us.len() {
-            let Some((k, _)) = rational_motion_poly::locate(us[i], n) else {
-                return;
-            };
-            let Some(segment) = segments.get(k) else {
-                return;
-            };
-            // the run: the parameters after us[i] that `locate` puts on segment k too,
-            // u ∈ (k, k + 1] (k + 1 ≤ N); u = k itself is the end of segment k − 1
-            let (start, end) = (k as i64 as f64, (k as i64 + 1) as f64);
-            let run = us[i + 1..]
-                .iter()
-                .position(|u| !(*u > start && *u <= end))
-                .map_or(us.len(), |j| i + 1 + j);
+        while let Some((segment, start, run)) = run_at(segments, us, i) {
             // t = u − k exactly as `locate` forms it
             for (u, o) in us[i..run].iter().zip(&mut out[i..run]) {
                 *o = f(segment, *u - start);
@@ -68,8 +92,9 @@ impl<T, F: Fn(&MotionSegment, f64) -> T> WithSimd for Runs<'_, T, F> {
 }
 
 /// `out[i] = f(segment, t)` at every parameter of `us` (in $[0, N]$; same length as `out`),
-/// run by run, vectorised where the processor allows: `f` is
-/// [`MotionSegment::pose`] or a function of it.
+/// run by run, vectorised where the compiler finds it can: `f` is a function of
+/// [`MotionSegment::pose`] (a body point) or [`MotionSegment::state`]; poses themselves
+/// take [`poses_into`].
 #[inline]
 pub(crate) fn eval_into<T>(
     segments: &[MotionSegment],
@@ -85,28 +110,164 @@ pub(crate) fn eval_into<T>(
     });
 }
 
-/// `out[i] = f(segments[ks[i]], ts[i])`: the same runs for parameters already located (the
-/// time map's pieces), a run being consecutive equal `ks`. Segment indices past the end
-/// leave their entry unwritten (the callers never give one).
-struct Located<'a, T, F> {
-    segments: &'a [MotionSegment],
-    ks: &'a [usize],
-    ts: &'a [f64],
-    out: &'a mut [T],
-    f: F,
+/// The most lanes the pose kernel takes (AVX-512's eight); an instruction set with more
+/// evaluates pose by pose.
+const MAX_LANES: usize = 8;
+
+/// One segment's coefficients, each splatted across the lanes: `q[i][k]` is component `i`
+/// (nalgebra's order $x, y, z, w$) of the rotation cubic's coefficient of $t^k$, `w[i][k]`
+/// component `i` of the numerator's. Formed once per run; 44 vectors, 1.4 KB with AVX2.
+struct Table<V> {
+    q: [[V; 4]; 4],
+    w: [[V; 7]; 3],
 }
 
-impl<T, F: Fn(&MotionSegment, f64) -> T> WithSimd for Located<'_, T, F> {
+#[inline(always)]
+fn table<S: Simd>(simd: S, segment: &MotionSegment) -> Table<S::f64s> {
+    let (q, w) = (&segment.q().coeffs, &segment.w().coeffs);
+    Table {
+        q: core::array::from_fn(|i| core::array::from_fn(|k| simd.splat_f64s(q[k].coords[i]))),
+        w: core::array::from_fn(|i| core::array::from_fn(|k| simd.splat_f64s(w[k][i]))),
+    }
+}
+
+/// The lanes of `ts` (at most `S::F64_LANES`, at least one) in a register, the last
+/// repeated into the lanes past its end (their poses are computed and not written).
+#[inline(always)]
+fn load<S: Simd>(ts: &[f64]) -> S::f64s {
+    if ts.len() == S::F64_LANES {
+        return bytemuck::pod_read_unaligned(bytemuck::cast_slice(ts));
+    }
+    let mut lanes = [ts.last().copied().unwrap_or(0.0); MAX_LANES];
+    for (l, t) in lanes.iter_mut().zip(ts) {
+        *l = *t;
+    }
+    bytemuck::pod_read_unaligned(bytemuck::cast_slice(&lanes[..S::F64_LANES]))
+}
+
+/// `out[l]` = the pose at the local parameter in lane `l` of `t`, for the lanes `out` has
+/// (at most `S::F64_LANES`): [`MotionSegment::pose`]'s operations in its order, lane by lane.
+#[inline(always)]
+fn pose_lanes<S: Simd>(simd: S, c: &Table<S::f64s>, t: S::f64s, out: &mut [Isometry3<f64>]) {
+    let add = |a, b| simd.add_f64s(a, b);
+    let mul = |a, b| simd.mul_f64s(a, b);
+    // `Poly::eval_estrin`: (c0 + c1 t) + (c2 + c3 t) t² for the cubic, and for the sextic
+    // the same plus ((c4 + c5 t) + c6 t²) t⁴
+    let t2 = mul(t, t);
+    let t4 = mul(t2, t2);
+    let cubic = |k: &[S::f64s; 4]| add(add(k[0], mul(k[1], t)), mul(add(k[2], mul(k[3], t)), t2));
+    let sextic = |k: &[S::f64s; 7]| {
+        let low = add(add(k[0], mul(k[1], t)), mul(add(k[2], mul(k[3], t)), t2));
+        let high = add(add(k[4], mul(k[5], t)), mul(k[6], t2));
+        add(low, mul(high, t4))
+    };
+    let [x, y, z, w] = [
+        cubic(&c.q[0]),
+        cubic(&c.q[1]),
+        cubic(&c.q[2]),
+        cubic(&c.q[3]),
+    ];
+    // nalgebra's `norm_squared` of four components: (x² + z²) + (y² + w²)
+    let r = add(add(mul(x, x), mul(z, z)), add(mul(y, y), mul(w, w)));
+    let inv = simd.div_f64s(simd.splat_f64s(1.0), r);
+    let scale = mul(inv, simd.sqrt_f64s(r));
+    let v = [
+        mul(x, scale),
+        mul(y, scale),
+        mul(z, scale),
+        mul(w, scale),
+        mul(sextic(&c.w[0]), inv),
+        mul(sextic(&c.w[1]), inv),
+        mul(sextic(&c.w[2]), inv),
+    ];
+    let v: &[f64] = bytemuck::cast_slice(&v);
+    let l = S::F64_LANES;
+    for (j, o) in out.iter_mut().enumerate() {
+        *o = Isometry3::from_parts(
+            Translation3::new(v[4 * l + j], v[5 * l + j], v[6 * l + j]),
+            UnitQuaternion::new_unchecked(Quaternion::new(
+                v[3 * l + j],
+                v[j],
+                v[l + j],
+                v[2 * l + j],
+            )),
+        );
+    }
+}
+
+/// `out[i]` = `segment.pose(ts[i] - origin)` for a run on one segment (`ts` and `out` of one
+/// length), the lanes side by side. `origin` is the run's segment index ($t = u - k$ exactly
+/// as [`rational_motion_poly::locate`] forms it) or 0 for local parameters ($t - 0 = t$).
+#[inline(always)]
+fn pose_run<S: Simd>(
+    simd: S,
+    segment: &MotionSegment,
+    origin: f64,
+    ts: &[f64],
+    out: &mut [Isometry3<f64>],
+) {
+    if S::F64_LANES > MAX_LANES {
+        for (t, o) in ts.iter().zip(out) {
+            *o = segment.pose(*t - origin);
+        }
+        return;
+    }
+    let c = table(simd, segment);
+    let origin = simd.splat_f64s(origin);
+    for (t, o) in ts.chunks(S::F64_LANES).zip(out.chunks_mut(S::F64_LANES)) {
+        pose_lanes(simd, &c, simd.sub_f64s(load::<S>(t), origin), o);
+    }
+}
+
+/// The poses at parameters `us` (in $[0, N]$; same length as `out`), run by run
+/// ([`run_at`]) on the pose kernel.
+struct PoseRuns<'a> {
+    segments: &'a [MotionSegment],
+    us: &'a [f64],
+    out: &'a mut [Isometry3<f64>],
+}
+
+impl WithSimd for PoseRuns<'_> {
     type Output = ();
 
     #[inline(always)]
-    fn with_simd<S: Simd>(self, _simd: S) -> Self::Output {
+    fn with_simd<S: Simd>(self, simd: S) -> Self::Output {
+        let PoseRuns { segments, us, out } = self;
+        let mut i = 0;
+        while let Some((segment, start, run)) = run_at(segments, us, i) {
+            pose_run(simd, segment, start, &us[i..run], &mut out[i..run]);
+            i = run;
+        }
+    }
+}
+
+/// The poses at the parameters `us` (in $[0, N]$, tested by the caller; same length as
+/// `out`), vectorised where the processor allows.
+#[inline]
+pub(crate) fn poses_into(segments: &[MotionSegment], us: &[f64], out: &mut [Isometry3<f64>]) {
+    Arch::new().dispatch(PoseRuns { segments, us, out });
+}
+
+/// `out[i] = segments[ks[i]].pose(ts[i])`: parameters already located (the time map's
+/// pieces), a run being consecutive equal `ks`. Segment indices past the end leave their
+/// entry unwritten (the callers never give one).
+struct Located<'a> {
+    segments: &'a [MotionSegment],
+    ks: &'a [usize],
+    ts: &'a [f64],
+    out: &'a mut [Isometry3<f64>],
+}
+
+impl WithSimd for Located<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, simd: S) -> Self::Output {
         let Located {
             segments,
             ks,
             ts,
             out,
-            f,
         } = self;
         let len = ks.len().min(ts.len()).min(out.len());
         let mut i = 0;
@@ -117,30 +278,26 @@ impl<T, F: Fn(&MotionSegment, f64) -> T> WithSimd for Located<'_, T, F> {
                 .position(|l| *l != k)
                 .map_or(len, |j| i + 1 + j);
             if let Some(segment) = segments.get(k) {
-                for (t, o) in ts[i..run].iter().zip(&mut out[i..run]) {
-                    *o = f(segment, *t);
-                }
+                pose_run(simd, segment, 0.0, &ts[i..run], &mut out[i..run]);
             }
             i = run;
         }
     }
 }
 
-/// `out[i] = f(segments[ks[i]], ts[i])`, run by run, vectorised where the processor allows.
+/// `out[i] = segments[ks[i]].pose(ts[i])`, run by run on the pose kernel.
 #[inline]
-pub(crate) fn eval_located_into<T>(
+pub(crate) fn poses_located_into(
     segments: &[MotionSegment],
     ks: &[usize],
     ts: &[f64],
-    out: &mut [T],
-    f: impl Fn(&MotionSegment, f64) -> T,
+    out: &mut [Isometry3<f64>],
 ) {
     Arch::new().dispatch(Located {
         segments,
         ks,
         ts,
         out,
-        f,
     });
 }
 
@@ -149,23 +306,35 @@ pub(crate) fn eval_located_into<T>(
 struct Uniform<'a> {
     segments: &'a [MotionSegment],
     per_segment: usize,
-    out: &'a mut [nalgebra::Isometry3<f64>],
+    out: &'a mut [Isometry3<f64>],
 }
 
 impl WithSimd for Uniform<'_> {
     type Output = ();
 
     #[inline(always)]
-    fn with_simd<S: Simd>(self, _simd: S) -> Self::Output {
+    fn with_simd<S: Simd>(self, simd: S) -> Self::Output {
         let Uniform {
             segments,
             per_segment,
             out,
         } = self;
         let step = 1.0 / per_segment as f64;
+        if S::F64_LANES > MAX_LANES {
+            for (segment, out) in segments.iter().zip(out.chunks_exact_mut(per_segment)) {
+                for (j, o) in out.iter_mut().enumerate() {
+                    *o = segment.pose(j as f64 * step);
+                }
+            }
+            return;
+        }
         for (segment, out) in segments.iter().zip(out.chunks_exact_mut(per_segment)) {
-            for (j, o) in out.iter_mut().enumerate() {
-                *o = segment.pose(j as f64 * step);
+            let c = table(simd, segment);
+            for (b, o) in out.chunks_mut(S::F64_LANES).enumerate() {
+                // t = j/K as the scalar path forms it, j · (1/K)
+                let first = b * S::F64_LANES;
+                let ts: [f64; MAX_LANES] = core::array::from_fn(|l| (first + l) as f64 * step);
+                pose_lanes(simd, &c, load::<S>(&ts[..S::F64_LANES]), o);
             }
         }
     }
@@ -177,7 +346,7 @@ impl WithSimd for Uniform<'_> {
 pub(crate) fn uniform_into(
     segments: &[MotionSegment],
     per_segment: usize,
-    out: &mut [nalgebra::Isometry3<f64>],
+    out: &mut [Isometry3<f64>],
 ) {
     Arch::new().dispatch(Uniform {
         segments,

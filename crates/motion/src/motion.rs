@@ -1008,7 +1008,9 @@ impl RationalMotion {
     /// [`Error::BufferLength`], [`Error::OutOfRange`] naming the first bad parameter (`out`
     /// is then not written).
     pub fn poses_into(&self, us: &[f64], out: &mut [Isometry3<f64>]) -> Result<(), Error> {
-        self.batch_into(us, out, MotionSegment::pose)
+        self.check_batch(us, out.len())?;
+        crate::batch::poses_into(&self.segments, us, out);
+        Ok(())
     }
 
     /// Poses at the parameters `us`, written into `out`: [`RationalMotion::poses_into`].
@@ -1055,13 +1057,25 @@ impl RationalMotion {
         out: &mut [T],
         f: impl Fn(&MotionSegment, f64) -> T,
     ) -> Result<(), Error> {
-        same_length(out.len(), us.len())?;
+        self.check_batch(us, out.len())?;
+        crate::batch::eval_into(&self.segments, us, out, f);
+        Ok(())
+    }
+
+    /// The batches' tests: [`Error::BufferLength`] unless `len` is the parameters' count,
+    /// then [`Error::OutOfRange`] for the first parameter outside $[0, N]$ or NaN (the test
+    /// of `locate`). The common case, all inside, is one branch-free pass that the compiler
+    /// vectorises; the search for the first bad one runs only when there is one.
+    fn check_batch(&self, us: &[f64], len: usize) -> Result<(), Error> {
+        same_length(len, us.len())?;
         let n = self.segments.len();
         let end = n as f64;
-        if let Some(u) = us.iter().find(|u| !(**u >= 0.0 && **u <= end)) {
+        let inside = |u: &f64| *u >= 0.0 && *u <= end;
+        if !us.iter().fold(true, |all, u| all & inside(u))
+            && let Some(u) = us.iter().find(|u| !inside(u))
+        {
             return Err(Error::OutOfRange(OutOfRange { u: *u, segments: n }));
         }
-        crate::batch::eval_into(&self.segments, us, out, f);
         Ok(())
     }
 
@@ -1090,7 +1104,12 @@ impl RationalMotion {
         out: &mut [Isometry3<f64>],
     ) -> Result<(), Error> {
         same_length(out.len(), times.len())?;
-        self.poses_at_times_with(times, |i, pose| out[i] = pose)
+        self.check_times(times)?;
+        let mut hint = 0;
+        for (taus, out) in times.chunks(TIME_BLOCK).zip(out.chunks_mut(TIME_BLOCK)) {
+            self.times_block(taus, out, &mut hint);
+        }
+        Ok(())
     }
 
     /// [`Error::TimeOutOfRange`] naming the first of `times` outside the motion's times or
@@ -1102,7 +1121,11 @@ impl RationalMotion {
             ));
         };
         let (a, b) = map.range();
-        if let Some(index) = times.iter().position(|tau| !(*tau >= a && *tau <= b)) {
+        let inside = |tau: &f64| *tau >= a && *tau <= b;
+        // one branch-free pass (vectorised) in the common case, the search only for a bad one
+        if !times.iter().fold(true, |all, tau| all & inside(tau))
+            && let Some(index) = times.iter().position(|tau| !inside(tau))
+        {
             return Err(Error::TimeOutOfRange {
                 index,
                 time: times[index],
@@ -1133,38 +1156,37 @@ impl RationalMotion {
         mut sink: impl FnMut(usize, Isometry3<f64>),
     ) -> Result<(), Error> {
         self.check_times(times)?;
-        let Some(map) = self.time_map.as_ref() else {
-            return Ok(()); // `check_times` refuses a motion without times
-        };
-        // the time map's lookups a block at a time into the stack (no allocation), then the
-        // block's poses run by run on the vector instructions (`batch`)
-        const BLOCK: usize = 256;
-        let (mut ks, mut ts) = ([0usize; BLOCK], [0.0f64; BLOCK]);
-        let mut poses = [Isometry3::identity(); BLOCK];
+        let mut poses = [Isometry3::identity(); TIME_BLOCK];
         let mut hint = 0;
-        for (b, taus) in times.chunks(BLOCK).enumerate() {
-            for ((tau, k), t) in taus.iter().zip(&mut ks).zip(&mut ts) {
-                // as in `at_time`: the piece names the segment, and u − k is exact
-                // (Sterbenz; u is within [k, k + 1] to rounding)
-                let (l, u) = map.piece_value_from(hint, *tau);
-                hint = l;
-                *k = self.segment_of_piece(l);
-                *t = u - *k as f64;
-            }
-            let m = taus.len();
-            let block = &mut poses[..m];
-            crate::batch::eval_located_into(
-                &self.segments,
-                &ks[..m],
-                &ts[..m],
-                block,
-                MotionSegment::pose,
-            );
+        for (b, taus) in times.chunks(TIME_BLOCK).enumerate() {
+            let block = &mut poses[..taus.len()];
+            self.times_block(taus, block, &mut hint);
             for (j, pose) in block.iter().enumerate() {
-                sink(b * BLOCK + j, *pose);
+                sink(b * TIME_BLOCK + j, *pose);
             }
         }
         Ok(())
+    }
+
+    /// The poses at the times `taus` (tested by [`Self::check_times`]; at most
+    /// [`TIME_BLOCK`]) into `out` (same length): the time map's lookups into the stack, each
+    /// starting at the previous time's piece (`hint`, carried on to the next block), then
+    /// the block's poses run by run on the vector instructions (`batch`).
+    fn times_block(&self, taus: &[f64], out: &mut [Isometry3<f64>], hint: &mut usize) {
+        let Some(map) = self.time_map.as_ref() else {
+            return; // `check_times` refuses a motion without times
+        };
+        let (mut ks, mut ts) = ([0usize; TIME_BLOCK], [0.0f64; TIME_BLOCK]);
+        for ((tau, k), t) in taus.iter().zip(&mut ks).zip(&mut ts) {
+            // as in `at_time`: the piece names the segment, and u − k is exact
+            // (Sterbenz; u is within [k, k + 1] to rounding)
+            let (l, u) = map.piece_value_from(*hint, *tau);
+            *hint = l;
+            *k = self.segment_of_piece(l);
+            *t = u - *k as f64;
+        }
+        let m = taus.len().min(out.len());
+        crate::batch::poses_located_into(&self.segments, &ks[..m], &ts[..m], &mut out[..m]);
     }
 
     /// Poses at $u = j/K$ for $j = 0, \dots, NK$ ($K$ = `per_segment` ≥ 1), written into
@@ -1278,6 +1300,11 @@ impl RationalMotion {
 /// Speeds below this fraction of the motion's fastest (at the segments' middles) count as
 /// zero at a junction: a stop, where the direction of motion may change.
 const STOP_FRACTION: f64 = 1e-8;
+
+/// The times a batch at times looks up before it evaluates them: their 256 segments and
+/// local parameters (4 KB of stack), and as many poses (14 KB) where a sink takes them one
+/// by one.
+const TIME_BLOCK: usize = 256;
 
 /// [`Error::BufferLength`] unless a caller's buffer holds `given` entries where the batch
 /// writes `expected`.

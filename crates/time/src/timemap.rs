@@ -418,11 +418,26 @@ impl TimeMap {
     /// otherwise. The same piece and value as [`TimeMap::piece_value`] for every `hint`.
     #[inline]
     pub fn piece_value_from(&self, hint: usize, tau: f64) -> (usize, f64) {
-        let l = match (self.times.get(hint), self.times.get(hint + 1)) {
-            (Some(a), Some(b)) if *a < tau && tau <= *b => hint,
-            _ => self.lookup.find(&self.times, tau),
+        // the hint's piece, then the next (increasing times step on to it), then the search
+        // out of line, so that the two tests inline into the caller's loop
+        let on = |l: usize| match (self.times.get(l), self.times.get(l + 1)) {
+            (Some(a), Some(b)) => *a < tau && tau <= *b,
+            _ => false,
+        };
+        let l = if on(hint) {
+            hint
+        } else if on(hint + 1) {
+            hint + 1
+        } else {
+            self.find(tau)
         };
         (l, self.raw(l, tau))
+    }
+
+    /// The lookup's piece for `tau`, out of line ([`TimeMap::piece_value_from`]'s slow path).
+    #[inline(never)]
+    fn find(&self, tau: f64) -> usize {
+        self.lookup.find(&self.times, tau)
     }
 
     /// `tau` limited to the range.
