@@ -354,3 +354,103 @@ pub(crate) fn uniform_into(
         out,
     });
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{FitOptions, HermiteData, Position, RationalMotion, fit};
+    use nalgebra::Vector3;
+
+    /// A pose-only fit of a turning, drifting body through 9 positions (8 segments).
+    fn motion() -> RationalMotion {
+        let positions: Vec<Position> = (0..9)
+            .map(|i| {
+                let t = i as f64 * 0.4;
+                Position::from_quaternion(
+                    Vector3::new(t.cos() + 0.1 * t, (0.7 * t).sin(), 0.2 * t * t),
+                    *UnitQuaternion::from_euler_angles(0.7 * t, 0.4 * (0.9 * t).cos(), 0.5 * t)
+                        .quaternion(),
+                )
+            })
+            .collect();
+        fit(&HermiteData::new(&positions).unwrap(), &FitOptions::DEFAULT).unwrap()
+    }
+
+    /// Every run length from 1 to 13 on each segment (the kernel's full chunks and every
+    /// remainder), a parameter at each segment's start, the end, and a jump back.
+    fn parameters(n: usize) -> Vec<f64> {
+        let mut us = Vec::new();
+        for k in 0..n {
+            let run = k % 13 + 1;
+            us.extend((0..run).map(|j| k as f64 + j as f64 / run as f64));
+        }
+        us.extend([n as f64, 0.5, 0.0, n as f64 - 1e-15]);
+        us
+    }
+
+    /// The three pose batches on one instruction set, against `pose` one by one, to the bit.
+    fn same_as_scalar<S: Simd>(simd: S) {
+        let m = motion();
+        let segments = m.segments();
+        let n = segments.len();
+        let name = core::any::type_name::<S>();
+        let us = parameters(n);
+        let mut out = vec![Isometry3::identity(); us.len()];
+        PoseRuns {
+            segments,
+            us: &us,
+            out: &mut out,
+        }
+        .with_simd(simd);
+        for (u, pose) in us.iter().zip(&out) {
+            assert_eq!(*pose, m.pose(*u).unwrap(), "{name}: u = {u}");
+        }
+        // located: the segment of each parameter and its local parameter
+        let (ks, ts): (Vec<usize>, Vec<f64>) = us
+            .iter()
+            .map(|u| rational_motion_poly::locate(*u, n).unwrap())
+            .unzip();
+        let mut located = vec![Isometry3::identity(); us.len()];
+        Located {
+            segments,
+            ks: &ks,
+            ts: &ts,
+            out: &mut located,
+        }
+        .with_simd(simd);
+        assert_eq!(located, out, "{name}: located");
+        for per_segment in [1, 3, 4, 9] {
+            let mut uniform = vec![Isometry3::identity(); n * per_segment];
+            Uniform {
+                segments,
+                per_segment,
+                out: &mut uniform,
+            }
+            .with_simd(simd);
+            for (i, pose) in uniform.iter().enumerate() {
+                let t = (i % per_segment) as f64 * (1.0 / per_segment as f64);
+                assert_eq!(*pose, segments[i / per_segment].pose(t), "{name}: {i}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_pose_kernel_is_pose_to_the_bit_at_every_lane_count() {
+        // pulp's portable types: one, two, four and eight lanes in plain f64 arithmetic,
+        // the widths of the baseline, SSE2 or NEON, AVX2 and AVX-512
+        same_as_scalar(pulp::Scalar::new());
+        same_as_scalar(pulp::Scalar128b);
+        same_as_scalar(pulp::Scalar256b);
+        same_as_scalar(pulp::Scalar512b);
+        // and the instruction set this processor has
+        struct Native;
+        impl WithSimd for Native {
+            type Output = ();
+            #[inline(always)]
+            fn with_simd<S: Simd>(self, simd: S) {
+                same_as_scalar(simd);
+            }
+        }
+        Arch::new().dispatch(Native);
+    }
+}
