@@ -150,6 +150,14 @@ pub fn unit_angular_speeds_in_time(unit: &[Quaternion<f64>], spacing: &[f64]) ->
 /// (about $10^{-7}$), far below any turn a motion means to make between keys.
 pub(crate) const REST_ANGLE: f64 = 1e-6;
 
+/// A centre step at most this times the largest step of the data is a rest: the centre
+/// stays put between those two positions ([maths §7](crate::maths#pose-only)). Far above
+/// the rounding of float32 data (a relative $6\cdot10^{-8}$ of the coordinates), far below
+/// any step a motion means to make. The translational part's rests use it; the knots' glitch
+/// test ([maths (K6)](crate::maths#eq-k6)) uses it with [`REST_ANGLE`] to leave out an
+/// interval where the whole body rests.
+pub const REST_STEP: f64 = 1e-6;
+
 /// Validated rotation data of two or more positions: unit quaternions with consecutive dot
 /// products $\ge 0$, the velocity quaternions given (at some, all or none of the positions),
 /// and estimates of the missing ones where the rotation moves.

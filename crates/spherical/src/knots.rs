@@ -1,6 +1,7 @@
 //! The parametrisation of the key layout: one knot per position, from the key times or
 //! from the sizes of the steps between positions ([maths (K1)](crate::maths#eq-k1)).
 
+use crate::{REST_ANGLE, REST_STEP};
 use nalgebra::{Quaternion, Vector3};
 use rational_motion_poly::PolyError;
 use rational_motion_quat::rotation_angle;
@@ -140,20 +141,28 @@ impl Knots {
         let h = &knots.spacing;
         let n = h.len();
         // speeds from the raw steps (a repeated pose's filled size would count as motion)
+        let steps: Vec<f64> = (0..n)
+            .map(|i| (centres[i + 1] - centres[i]).norm())
+            .collect();
+        let angles: Vec<f64> = (0..n)
+            .map(|i| rotation_angle(&rotations[i], &rotations[i + 1]))
+            .collect();
         let speed: Vec<f64> = (0..n)
-            .map(|i| {
-                let step = (centres[i + 1] - centres[i]).norm().hypot(
-                    sizes.body_size().unwrap_or(1.0)
-                        * rotation_angle(&rotations[i], &rotations[i + 1]),
-                );
-                step / h[i]
-            })
+            .map(|i| steps[i].hypot(sizes.body_size().unwrap_or(1.0) * angles[i]) / h[i])
+            .collect();
+        // an interval where the whole body rests (both parts within the splines' rest
+        // thresholds, (K4)) is no measure of pace: a move next to a stop is no glitch, and a
+        // near-rest must count as the rest it is clamped to, or noise below the threshold
+        // would switch the clamp on
+        let largest = steps.iter().fold(0.0f64, |m, s| m.max(*s));
+        let rests: Vec<bool> = (0..n)
+            .map(|i| angles[i] <= REST_ANGLE && !(steps[i] > REST_STEP * largest))
             .collect();
         for i in 0..n {
             let neighbours = [i.checked_sub(1), (i + 1 < n).then_some(i + 1)];
             let mut fastest = 0.0f64;
             let mut shortest = f64::INFINITY;
-            for j in neighbours.into_iter().flatten() {
+            for j in neighbours.into_iter().flatten().filter(|j| !rests[*j]) {
                 fastest = fastest.max(speed[j]);
                 shortest = shortest.min(h[j]);
             }
@@ -343,6 +352,35 @@ fn default_body_size(centres: &[Vector3<f64>]) -> f64 {
 mod tests {
     use super::*;
     use nalgebra::UnitQuaternion;
+
+    #[test]
+    fn a_move_next_to_a_rest_is_no_glitch_whether_the_rest_is_exact_or_within_its_threshold() {
+        // a property-test case: 0.11 s of motion, then the pose held for 0.29 s. With the
+        // rest exact the glitch test had no moving neighbour; with the held centre 1.7e-9 off
+        // (a rest to the splines, under REST_STEP of the largest step) it took the
+        // neighbour's speed near zero as the pace, weighted the move 0.47 as a late frame,
+        // and the motion moved by 6.6e-3 for the 1e-9 change
+        let q = UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3).into_inner();
+        let turned = UnitQuaternion::from_euler_angles(0.12, 0.2, 0.3).into_inner();
+        let times = [0.0, 0.111, 0.4];
+        let (a, b) = (
+            Vector3::new(1.25, 0.01, -0.37),
+            Vector3::new(1.39, -0.04, -0.33),
+        );
+        for held in [b, b + Vector3::new(1e-9, -1e-9, 1e-9)] {
+            let k = Knots::from_times_and_poses(&times, &[q, turned, turned], &[a, b, held], None)
+                .unwrap();
+            assert_eq!(k.timing_glitches(), &[0.0, 0.0], "held at {held}");
+        }
+        // a late frame between two moving neighbours still counts: four poses evenly
+        // spaced, the middle interval's time squeezed to a tenth
+        let c: Vec<Vector3<f64>> = (0..4)
+            .map(|i| Vector3::new(f64::from(i), 0.0, 0.0))
+            .collect();
+        let k = Knots::from_times_and_poses(&[0.0, 0.1, 0.11, 0.21], &[q; 4], &c, None).unwrap();
+        assert_eq!(k.timing_glitches()[1], 1.0);
+        assert_eq!(k.timing_glitches()[0], 0.0);
+    }
 
     #[test]
     fn times_must_increase() {

@@ -131,6 +131,7 @@ pub use spline::{Construction, Mode, SphericalError, SphericalSpline, VelocitySo
 // and not public API (a change of one is not a semver break).
 pub(crate) use alphas::DETERMINANT_TOLERANCE;
 pub(crate) use keys::REST_ANGLE;
+pub use keys::REST_STEP;
 
 #[doc = include_str!("../maths.md")]
 pub mod maths {}

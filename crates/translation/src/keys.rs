@@ -9,11 +9,9 @@ use rational_motion_spherical::TIMED_VELOCITY_STENCIL;
 /// positions, fewer where it moves through fewer ([maths §7](crate::maths#pose-only)).
 const TANGENT_STENCIL: usize = 5;
 
-/// A centre step at most this times the largest step of the data is a rest: the centre
-/// stays put between those two positions ([maths §7](crate::maths#pose-only)). Far above
-/// the rounding of float32 data (a relative $6\cdot10^{-8}$ of the coordinates), far below
-/// any step a motion means to make.
-pub(crate) const REST_STEP: f64 = 1e-6;
+/// A centre step at most this times the largest step of the data is a rest
+/// ([`rational_motion_spherical::REST_STEP`], where the knots' glitch test reads it too).
+pub(crate) use rational_motion_spherical::REST_STEP;
 
 /// An estimated tangent (chord-length slope, of unit size where the centre moves steadily)
 /// shorter than this is a turning point of the centre's path: the centre reverses there,
