@@ -1064,19 +1064,17 @@ impl RationalMotion {
 
     /// The batches' tests: [`Error::BufferLength`] unless `len` is the parameters' count,
     /// then [`Error::OutOfRange`] for the first parameter outside $[0, N]$ or NaN (the test
-    /// of `locate`). The common case, all inside, is one branch-free pass that the compiler
-    /// vectorises; the search for the first bad one runs only when there is one.
+    /// of `locate`).
     fn check_batch(&self, us: &[f64], len: usize) -> Result<(), Error> {
         same_length(len, us.len())?;
         let n = self.segments.len();
-        let end = n as f64;
-        let inside = |u: &f64| *u >= 0.0 && *u <= end;
-        if !us.iter().fold(true, |all, u| all & inside(u))
-            && let Some(u) = us.iter().find(|u| !inside(u))
-        {
-            return Err(Error::OutOfRange(OutOfRange { u: *u, segments: n }));
+        match first_outside(us, 0.0, n as f64) {
+            Some(i) => Err(Error::OutOfRange(OutOfRange {
+                u: us[i],
+                segments: n,
+            })),
+            None => Ok(()),
         }
-        Ok(())
     }
 
     /// The poses at the times `times` (a timed motion): what a recorded log's left-out
@@ -1121,11 +1119,7 @@ impl RationalMotion {
             ));
         };
         let (a, b) = map.range();
-        let inside = |tau: &f64| *tau >= a && *tau <= b;
-        // one branch-free pass (vectorised) in the common case, the search only for a bad one
-        if !times.iter().fold(true, |all, tau| all & inside(tau))
-            && let Some(index) = times.iter().position(|tau| !inside(tau))
-        {
+        if let Some(index) = first_outside(times, a, b) {
             return Err(Error::TimeOutOfRange {
                 index,
                 time: times[index],
@@ -1305,6 +1299,19 @@ const STOP_FRACTION: f64 = 1e-8;
 /// local parameters (4 KB of stack), and as many poses (14 KB) where a sink takes them one
 /// by one.
 const TIME_BLOCK: usize = 256;
+
+/// The index of the first of `xs` outside $[lo, hi]$ or NaN. The common case, all inside,
+/// is one branch-free pass that the compiler vectorises (a batch's parameters or times are
+/// checked before anything is written); the search for the first bad one runs only when
+/// there is one.
+fn first_outside(xs: &[f64], lo: f64, hi: f64) -> Option<usize> {
+    let inside = |x: &f64| *x >= lo && *x <= hi;
+    if xs.iter().fold(true, |all, x| all & inside(x)) {
+        None
+    } else {
+        xs.iter().position(|x| !inside(x))
+    }
+}
 
 /// [`Error::BufferLength`] unless a caller's buffer holds `given` entries where the batch
 /// writes `expected`.
