@@ -370,7 +370,9 @@ fn csv_header(text: &str) -> Option<(usize, Vec<String>)> {
 pub fn recognise(text: &str) -> Result<InputFormat, LogError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let trimmed = text.trim_start();
-    if trimmed.starts_with('{') {
+    // a JSON object, or a bare JSON array (which the JSON reader refuses, saying how to
+    // wrap it)
+    if trimmed.starts_with('{') || trimmed.starts_with('[') {
         return Ok(InputFormat::Json);
     }
     if let Some((_, names)) = csv_header(text) {

@@ -454,6 +454,11 @@ fn csv_headers_that_do_not_say_one_pose_are_refused_naming_the_column() {
         ),
         ("1 2 3 4 5\n", "line 1 has 5 numbers"),
         ("hello world\n", "neither numbers nor a CSV header"),
+        // JSON positions as a bare array: recognised as JSON, and told how to wrap them
+        (
+            "[{\"center\": [0, 0, 0], \"rotation\": [1, 0, 0, 0]}]\n",
+            "the positions are a bare JSON array; the input is an object, {\"positions\": [ … ]}: wrap the array in one at line 1, column 1",
+        ),
         ("", "no data line"),
     ];
     for (text, expected) in cases {

@@ -242,6 +242,18 @@ fn quat_array(q: &Quaternion<f64>) -> [f64; 4] {
 pub fn positions_from_json(text: &str) -> Result<Vec<Position>, Error> {
     // a UTF-8 byte-order mark, as some editors write, is not part of the JSON
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    // a bare array of positions is the natural slip; serde would read it as the object's
+    // fields in order and complain of "a map, expected a sequence"
+    if text.trim_start().starts_with('[') {
+        let skipped = text.len() - text.trim_start().len();
+        let before = &text[..skipped];
+        return Err(Error::Json {
+            what: "input",
+            message: "the positions are a bare JSON array; the input is an object, {\"positions\": [ … ]}: wrap the array in one".into(),
+            line: before.matches('\n').count() + 1,
+            column: before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1,
+        });
+    }
     let file: InputFile = serde_json::from_str(text).map_err(|e| json_error("input", &e))?;
     file.positions
         .into_iter()
