@@ -154,7 +154,7 @@ pub(crate) const REST_ANGLE: f64 = 1e-6;
 /// stays put between those two positions ([maths §7](crate::maths#pose-only)). Far above
 /// the rounding of float32 data (a relative $6\cdot10^{-8}$ of the coordinates), far below
 /// any step a motion means to make. The translational part's rests use it; the knots' glitch
-/// test ([maths (K6)](crate::maths#eq-k6)) uses it with [`REST_ANGLE`] to leave out an
+/// test ([maths (K6)](crate::maths#eq-k6)) uses it with the rotations' `REST_ANGLE` to leave out an
 /// interval where the whole body rests.
 pub const REST_STEP: f64 = 1e-6;
 
