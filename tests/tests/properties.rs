@@ -36,36 +36,46 @@ fn method_of(index: usize, coupled: bool) -> Method {
     }
 }
 
-/// A bound on the rounding of the centre $c = w/r$ of segment `k` at `t` (a standard bound
-/// for evaluating polynomials: a relative error of at most $2n\varepsilon$ on each sum
-/// $\sum_j a_j t^j$ against $\sum_j |a_j| t^j$, degree $n = 6$, with a factor of four to
-/// spare): $48\varepsilon\,(\sum_j |w_j| t^j + |c| \sum_j |r_j| t^j) / r(t)$. Where the
+/// The factor of the rounding bounds below: a relative error of at most $2n\varepsilon$ on
+/// each sum $\sum_j a_j t^j$ against $\sum_j |a_j| t^j$ (a standard bound for evaluating
+/// polynomials), degree $n = 6$, with a factor of four to spare.
+const ROUNDING: f64 = 48.0 * f64::EPSILON;
+
+/// $\sum_j |a_j|\,|t|^j$ and $\sum_j j\,|a_j|\,|t|^{j-1}$ for the coefficients' sizes
+/// $|a_j|$: what evaluating a polynomial and its derivative at `t` can round against.
+fn size_sums(sizes: impl Iterator<Item = f64>, t: f64) -> [f64; 2] {
+    let t = t.abs();
+    // power = |t|^j, below = |t|^(j − 1) (0 at j = 0, where the term vanishes anyway)
+    let (mut value, mut slope, mut power, mut below) = (0.0, 0.0, 1.0, 0.0);
+    for (j, a) in sizes.enumerate() {
+        slope += j as f64 * a * below;
+        value += a * power;
+        below = power;
+        power *= t;
+    }
+    [value, slope]
+}
+
+/// A bound on the rounding of the centre $c = w/r$ of segment `k` at `t`:
+/// [`ROUNDING`] $\cdot(\sum_j |w_j| t^j + |c| \sum_j |r_j| t^j) / r(t)$. Where the
 /// coefficients are of the size of the values this is about $10^{-14}$, below every
 /// tolerance of the tests; it takes over only on segments whose coefficients dwarf their
 /// values.
 fn evaluation_rounding(m: &RationalMotion, k: usize, t: f64) -> f64 {
     let s = &m.segments()[k];
-    let (w, r) = (s.w().coeffs, s.r().coeffs);
-    let powers = |j: i32| t.abs().powi(j);
-    let w_abs: f64 = w.iter().zip(0..).map(|(c, j)| c.norm() * powers(j)).sum();
-    let r_abs: f64 = r.iter().zip(0..).map(|(c, j)| c.abs() * powers(j)).sum();
+    let [w_abs, _] = size_sums(s.w().coeffs.iter().map(|c| c.norm()), t);
+    let [r_abs, _] = size_sums(s.r().coeffs.iter().map(|c| c.abs()), t);
     let (c, _) = s.center(t);
-    48.0 * f64::EPSILON * (w_abs + c.norm() * r_abs) / s.r().eval(t)
+    ROUNDING * (w_abs + c.norm() * r_abs) / s.r().eval(t)
 }
 
 /// A bound on the rounding of the body point `p` on segment `k` at `t`: the centre's
-/// ([`evaluation_rounding`]) plus the rotation's, $48\varepsilon\,Q_0^2/r$ times $|p|$ with
-/// $Q_0 = \sum_j |q_j| t^j$ (the rotation matrix is quadratic in $q$ over $r$).
+/// ([`evaluation_rounding`]) plus the rotation's, [`ROUNDING`] $\cdot Q_0^2/r$ times $|p|$
+/// with $Q_0 = \sum_j |q_j| t^j$ (the rotation matrix is quadratic in $q$ over $r$).
 fn point_rounding(m: &RationalMotion, k: usize, t: f64, p: &Point3<f64>) -> f64 {
     let s = &m.segments()[k];
-    let q0: f64 = s
-        .q()
-        .coeffs
-        .iter()
-        .zip(0..)
-        .map(|(c, j)| c.norm() * t.abs().powi(j))
-        .sum();
-    let rotation = 48.0 * f64::EPSILON * q0 * q0 / s.r().eval(t);
+    let [q0, _] = size_sums(s.q().coeffs.iter().map(|c| c.norm()), t);
+    let rotation = ROUNDING * q0 * q0 / s.r().eval(t);
     evaluation_rounding(m, k, t) + rotation * p.coords.norm()
 }
 
@@ -74,47 +84,27 @@ fn point_rounding(m: &RationalMotion, k: usize, t: f64, p: &Point3<f64>) -> f64 
 /// the derivatives' sums, and on $c$ itself times $|r'|$) over $|c'|$.
 fn tangent_rounding(m: &RationalMotion, k: usize, t: f64) -> f64 {
     let s = &m.segments()[k];
-    let (w, r) = (s.w().coeffs, s.r().coeffs);
-    let powers = |j: i32| if j == 0 { 1.0 } else { t.abs().powi(j) };
-    let dw_abs: f64 = w
-        .iter()
-        .zip(0..)
-        .skip(1)
-        .map(|(c, j)| c.norm() * f64::from(j) * powers(j - 1))
-        .sum();
-    let dr_abs: f64 = r
-        .iter()
-        .zip(0..)
-        .skip(1)
-        .map(|(c, j)| c.abs() * f64::from(j) * powers(j - 1))
-        .sum();
+    let [_, dw_abs] = size_sums(s.w().coeffs.iter().map(|c| c.norm()), t);
+    let [_, dr_abs] = size_sums(s.r().coeffs.iter().map(|c| c.abs()), t);
     let (c, dc) = s.center(t);
     let rt = s.r().eval(t);
     let dr = s.r().derivative().eval(t);
-    let rounding = 48.0 * f64::EPSILON * (dw_abs + c.norm() * dr_abs) / rt
-        + evaluation_rounding(m, k, t) * dr.abs() / rt;
+    let rounding =
+        ROUNDING * (dw_abs + c.norm() * dr_abs) / rt + evaluation_rounding(m, k, t) * dr.abs() / rt;
     rounding / dc.norm()
 }
 
 /// A bound on the rounding of the direction of motion of the unit cube's corners on segment
 /// `k` at `t`, in radians, the largest over the corners: the centre's velocity's rounding
-/// ([`tangent_rounding`]) plus the rotation's, $48\varepsilon\,(2 Q_0 Q_1 + Q_0^2 |r'|/r)/r$
-/// times the corner's distance from the centre, with $Q_0 = \sum_j |q_j| t^j$ and
+/// ([`tangent_rounding`]) plus the rotation's, [`ROUNDING`] $\cdot(2 Q_0 Q_1 + Q_0^2
+/// |r'|/r)/r$ times the corner's distance from the centre, with $Q_0 = \sum_j |q_j| t^j$ and
 /// $Q_1 = \sum_j j |q_j| t^{j-1}$ (the rotation matrix is quadratic in $q$ over $r$), over
 /// the corner's speed.
 fn corner_rounding(m: &RationalMotion, k: usize, t: f64) -> f64 {
     let s = &m.segments()[k];
-    let q = s.q().coeffs;
-    let powers = |j: i32| if j == 0 { 1.0 } else { t.abs().powi(j) };
-    let q0: f64 = q.iter().zip(0..).map(|(c, j)| c.norm() * powers(j)).sum();
-    let q1: f64 = q
-        .iter()
-        .zip(0..)
-        .skip(1)
-        .map(|(c, j)| c.norm() * f64::from(j) * powers(j - 1))
-        .sum();
+    let [q0, q1] = size_sums(s.q().coeffs.iter().map(|c| c.norm()), t);
     let (rt, dr) = (s.r().eval(t), s.r().derivative().eval(t));
-    let rotation = 48.0 * f64::EPSILON * (2.0 * q0 * q1 + q0 * q0 * dr.abs() / rt) / rt;
+    let rotation = ROUNDING * (2.0 * q0 * q1 + q0 * q0 * dr.abs() / rt) / rt;
     let centre = tangent_rounding(m, k, t) * s.center(t).1.norm();
     unit_cube()
         .iter()
