@@ -244,9 +244,9 @@ pub fn positions_from_json(text: &str) -> Result<Vec<Position>, Error> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     // a bare array of positions is the natural slip; serde would read it as the object's
     // fields in order and complain of "a map, expected a sequence"
-    if text.trim_start().starts_with('[') {
-        let skipped = text.len() - text.trim_start().len();
-        let before = &text[..skipped];
+    let body = text.trim_start();
+    if body.starts_with('[') {
+        let before = &text[..text.len() - body.len()];
         return Err(Error::Json {
             what: "input",
             message: "the positions are a bare JSON array; the input is an object, {\"positions\": [ … ]}: wrap the array in one".into(),
