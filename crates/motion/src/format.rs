@@ -382,7 +382,7 @@ struct MotionFile {
     /// Version 4: the key layout's nodes, one per position ([`NODE_LEN`] numbers each),
     /// which the segments are built from; versions 1–3 hold the segments instead.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    nodes: Option<Vec<Vec<f64>>>,
+    nodes: Option<Vec<NodeFile>>,
     /// Versions 4 and 5: the intervals cut into pieces (maths (K8)), `[interval, pieces]`
     /// each; absent where every interval is one segment.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -395,6 +395,58 @@ struct MotionFile {
 /// rotation spline's slope $m_k$ `[w, x, y, z]`, the centre $C_k$ `[x, y, z]` and the
 /// centre spline's slope $v_k$ `[x, y, z]`.
 const NODE_LEN: usize = 15;
+
+/// One node of a version 4 or 5 file as read: its first [`NODE_LEN`] numbers in place, and
+/// how many it had (more are counted, not kept, so that [`read_nodes`] names the node). A
+/// `Vec` per node cost an allocation and a reallocation or two each, a fifth of loading a
+/// file of 2 000 nodes.
+#[derive(Debug)]
+struct NodeFile {
+    len: usize,
+    values: [f64; NODE_LEN],
+}
+
+impl NodeFile {
+    /// The numbers kept: all of them unless the node has more than [`NODE_LEN`].
+    fn numbers(&self) -> &[f64] {
+        &self.values[..self.len.min(NODE_LEN)]
+    }
+}
+
+impl Serialize for NodeFile {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(self.numbers())
+    }
+}
+
+impl<'de> Deserialize<'de> for NodeFile {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Numbers;
+        impl<'de> serde::de::Visitor<'de> for Numbers {
+            type Value = NodeFile;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a sequence of numbers (a node)")
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                mut seq: A,
+            ) -> Result<NodeFile, A::Error> {
+                let mut node = NodeFile {
+                    len: 0,
+                    values: [0.0; NODE_LEN],
+                };
+                while let Some(x) = seq.next_element::<f64>()? {
+                    if let Some(slot) = node.values.get_mut(node.len) {
+                        *slot = x;
+                    }
+                    node.len += 1;
+                }
+                Ok(node)
+            }
+        }
+        d.deserialize_seq(Numbers)
+    }
+}
 
 /// [`KeyDiagnostics`] as the file spells it (versions 3 and 4, the key layout).
 #[derive(Debug, Serialize, Deserialize)]
@@ -1367,7 +1419,7 @@ fn spacing_of(knots: &[f64]) -> Vec<f64> {
 /// C]`: the rotation's clamped), 11 (`[s, Q, C, v]`: the centre's) or 15 (both), and the
 /// free slopes are rebuilt by the fit's last solves with the keys' `secant_weights`.
 fn read_nodes(
-    nodes: &[Vec<f64>],
+    nodes: &[NodeFile],
     version: u32,
     secant_weights: [f64; 2],
 ) -> Result<KeyNodes, Error> {
@@ -1393,7 +1445,7 @@ fn read_nodes(
         Vec::with_capacity(n),
     );
     for (k, node) in nodes.iter().enumerate() {
-        let (with_m, with_v) = match (version, node.len()) {
+        let (with_m, with_v) = match (version, node.len) {
             (4, NODE_LEN) | (5.., NODE_LEN) => (true, true),
             (5.., 8) => (false, false),
             (5.., 12) => (true, false),
@@ -1406,6 +1458,7 @@ fn read_nodes(
                 ));
             }
         };
+        let node = node.numbers();
         if !node.iter().all(|x| x.is_finite() && x.abs() <= MAX_SIZE) {
             return Err(bad(
                 k,

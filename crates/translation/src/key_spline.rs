@@ -282,14 +282,35 @@ pub fn key_centre_numerator(
     // b = t³(1 − t)³ and ∫₀¹ b² = B(7, 7) = 6!·6!/13! = 1/12012
     let b: Poly<7> = Poly::new([0.0, 0.0, 0.0, 1.0, -3.0, 3.0, -1.0]);
     let residual: Poly3<10> = rs - quintic.widen();
-    let overlap: Poly3<16> = Poly::product(&b, &residual);
-    let gamma = overlap.integrate_unit() * 12012.0;
+    // γ = 12012 ∫₀¹ b·residual, one moment per coefficient: ∫₀¹ t^{3+j}(1 − t)³ dt =
+    // B(4 + j, 4) = 3!·(3 + j)!/(7 + j)! (the residual's t⁰ … t² vanish: the quintic takes
+    // rs's value, slope and curvature at t = 0), ten multiply-adds instead of forming the
+    // product of degree 15 and integrating it
+    let gamma = residual
+        .coeffs
+        .iter()
+        .zip(OVERLAP_MOMENTS)
+        .fold(Vector3::zeros(), |g, (c, m)| g + c * m);
     let mut w: Poly3<7> = quintic.widen() + b.times_vector(&gamma);
     for (wi, ri) in w.coeffs.iter_mut().zip(r.coeffs) {
         *wi += origin * ri;
     }
     w
 }
+
+/// $12012\,\int_0^1 t^{3+j}(1 - t)^3\,dt = 12012 \cdot 6/((4 + j)(5 + j)(6 + j)(7 + j))$ for
+/// $j = 0, \dots, 9$: the weights of the residual's coefficients in γ
+/// ([`key_centre_numerator`]; 12012 = 1/∫₀¹ b²).
+const OVERLAP_MOMENTS: [f64; 10] = {
+    let mut m = [0.0; 10];
+    let mut j = 0;
+    while j < 10 {
+        let d = (4 + j) * (5 + j) * (6 + j) * (7 + j);
+        m[j] = 72072.0 / d as f64;
+        j += 1;
+    }
+    m
+};
 
 /// The quintic with the given value, first and second derivative at $t = 0$ and $t = 1$.
 fn quintic_hermite(at0: [Vector3<f64>; 3], at1: [Vector3<f64>; 3]) -> Poly3<6> {
