@@ -527,71 +527,124 @@ pub fn write_samples_as(
     let mut numbers = zmij::Buffer::new();
     let mut text = Vec::with_capacity(CHUNK_ROWS * 200);
     let mut written = 0;
-    for (time, arc, x) in params {
-        let (u, du) = match time {
-            Some(t) => m.parameter_at_time(t)?,
-            None => (x, 1.0),
-        };
-        let s = m.state(u)?;
-        // the spline's own quaternion, normalised (as the fast path writes it)
-        let q = m.quaternion(u)?;
-        let q = q / q.norm();
-        let c = s.pose.translation.vector;
-        // at most 1 + 1 + 8 + 3 + 6 numbers, on the stack (no allocation per row)
-        let mut row = [0.0f64; 20];
-        let mut len = 0;
-        let mut push = |xs: &[f64]| {
-            row[len..len + xs.len()].copy_from_slice(xs);
-            len += xs.len();
-        };
-        if let Some(t) = time {
-            push(&[t]);
+    // a block of rows at a time: their parameters, then (without velocities) their poses
+    // from the library's vectorised batch, as the uniform fast paths take them (a pose and
+    // a quaternion per row one at a time through `state` cost 6–7 times as much)
+    const BLOCK: usize = 256;
+    let mut params = params;
+    let mut block: Vec<(Option<f64>, Option<f64>, f64)> = Vec::with_capacity(BLOCK);
+    let (mut us, mut dus) = ([0.0; BLOCK], [0.0; BLOCK]);
+    let mut poses = [Isometry3::identity(); BLOCK];
+    let (mut hint, last) = (0, m.segment_count() as f64);
+    // a row's bytes: at most 20 numbers of at most 25 characters and a separator each
+    let mut line = [0u8; 20 * 26];
+    const IN_ORDER: [usize; 20] = {
+        let mut order = [0; 20];
+        let mut i = 0;
+        while i < 20 {
+            order[i] = i;
+            i += 1;
         }
-        if let Some(s) = arc {
-            push(&[s]);
+        order
+    };
+    const TUM_ORDER: [usize; 8] = [0, 2, 3, 4, 6, 7, 8, 5];
+    loop {
+        block.clear();
+        block.extend(params.by_ref().take(BLOCK));
+        let n = block.len();
+        if n == 0 {
+            break;
         }
-        push(&[u, c.x, c.y, c.z, q.w, q.i, q.j, q.k]);
-        let p = point.copied().unwrap_or_else(Point3::origin);
-        if point.is_some() {
-            let x = s.pose.transform_point(&p);
-            push(&[x.x, x.y, x.z]);
+        for ((row, u), du) in block.iter().zip(&mut us).zip(&mut dus) {
+            (*u, *du) = match (row.0, m.time_map()) {
+                // with velocities du/dτ as well; without, the time map's piece from the
+                // previous row's (times that increase: two comparisons, not a search), and u
+                // held to the motion's range against a rounding error at its ends (the rows'
+                // times are within the map's range: tested above or made so)
+                (Some(t), Some(map)) if !velocities => {
+                    let (l, u) = map.piece_value_from(hint, t);
+                    hint = l;
+                    (u.clamp(0.0, last), 1.0)
+                }
+                (Some(t), _) => m.parameter_at_time(t)?,
+                (None, _) => (row.2, 1.0),
+            };
         }
-        if velocities {
-            let v = m.point_velocity(u, p)? * du;
-            let w = s.angular_velocity * du;
-            push(&[v.x, v.y, v.z, w.x, w.y, w.z]);
+        if !velocities {
+            m.poses_into(&us[..n], &mut poses[..n])?;
         }
-        let values = &row[..len];
-        if values.iter().any(|x| !x.is_finite()) {
-            return Err(too_far(point, u));
-        }
-        match format {
-            SampleFormat::Csv => {
-                for (i, v) in values.iter().enumerate() {
-                    if i > 0 {
-                        text.push(b',');
+        for (j, &(time, arc, _)) in block.iter().enumerate() {
+            let (u, du) = (us[j], dus[j]);
+            // the spline's own quaternion, normalised, and the centre: the batch's pose (as
+            // the uniform fast paths write it), or with velocities the state's
+            let (pose, q, state) = if velocities {
+                let s = m.state(u)?;
+                let q = m.quaternion(u)?;
+                (s.pose, q / q.norm(), Some(s))
+            } else {
+                (poses[j], *poses[j].rotation.quaternion(), None)
+            };
+            let c = pose.translation.vector;
+            // at most 1 + 1 + 8 + 3 + 6 numbers, on the stack (no allocation per row)
+            let mut row = [0.0f64; 20];
+            let mut len = 0;
+            let mut push = |xs: &[f64]| {
+                row[len..len + xs.len()].copy_from_slice(xs);
+                len += xs.len();
+            };
+            if let Some(t) = time {
+                push(&[t]);
+            }
+            if let Some(s) = arc {
+                push(&[s]);
+            }
+            push(&[u, c.x, c.y, c.z, q.w, q.i, q.j, q.k]);
+            let p = point.copied().unwrap_or_else(Point3::origin);
+            if point.is_some() {
+                let x = pose.transform_point(&p);
+                push(&[x.x, x.y, x.z]);
+            }
+            if let Some(s) = state {
+                let v = m.point_velocity(u, p)? * du;
+                let w = s.angular_velocity * du;
+                push(&[v.x, v.y, v.z, w.x, w.y, w.z]);
+            }
+            let values = &row[..len];
+            if values.iter().any(|x| !x.is_finite()) {
+                return Err(too_far(point, u));
+            }
+            // the row's bytes assembled in `line` and appended at once, the numbers copied
+            // with `put`'s fixed-length moves (as the uniform fast paths do)
+            let mut n = 0;
+            match format {
+                SampleFormat::Csv | SampleFormat::Tum => {
+                    let (order, separator) = match format {
+                        // time, cx, cy, cz, qx, qy, qz, qw: TUM's order puts the scalar last
+                        SampleFormat::Tum => (&TUM_ORDER[..], b' '),
+                        _ => (&IN_ORDER[..len], b','),
+                    };
+                    for (i, &k) in order.iter().enumerate() {
+                        if i > 0 {
+                            line[n] = separator;
+                            n += 1;
+                        }
+                        let digits = numbers.format_finite(values[k]).as_bytes();
+                        put(&mut line, n, digits);
+                        n += digits.len();
                     }
-                    text.extend_from_slice(numbers.format_finite(*v).as_bytes());
+                    line[n] = b'\n';
+                    n += 1;
                 }
-                text.push(b'\n');
-            }
-            SampleFormat::Npy => {
-                for v in values {
-                    text.extend_from_slice(&v.to_le_bytes());
-                }
-            }
-            SampleFormat::Tum => {
-                // time, u, cx, cy, cz, qw, qx, qy, qz: TUM's order puts the scalar last
-                for (i, k) in [0, 2, 3, 4, 6, 7, 8, 5].into_iter().enumerate() {
-                    if i > 0 {
-                        text.push(b' ');
+                SampleFormat::Npy => {
+                    for (bytes, v) in line.chunks_exact_mut(8).zip(values) {
+                        bytes.copy_from_slice(&v.to_le_bytes());
+                        n += 8;
                     }
-                    text.extend_from_slice(numbers.format_finite(values[k]).as_bytes());
                 }
-                text.push(b'\n');
             }
+            text.extend_from_slice(&line[..n]);
+            written += 1;
         }
-        written += 1;
         if text.len() > CHUNK_ROWS * 120 {
             out.write_all(&text)?;
             text.clear();

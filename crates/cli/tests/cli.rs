@@ -1042,6 +1042,60 @@ fn sample_at_given_times_from_a_file_or_standard_input() {
 }
 
 #[test]
+fn sample_at_many_times_in_any_order_is_the_librarys_pose_at_each_time() {
+    // more times than one block of rows (256), increasing, then going back and jumping
+    // (the time map's piece search from the previous row's piece misses), keys included
+    let d = scratch("many-times");
+    let (_, motion, _) = timed_pose_only_fit(&d, five(), &[0.0, 0.5, 1.25, 2.0, 3.0]);
+    let m = rational_motion::RationalMotion::from_json(&std::fs::read_to_string(&motion).unwrap())
+        .unwrap();
+    let mut times: Vec<f64> = (0..=600).map(|j| 3.0 * j as f64 / 600.0).collect();
+    times.extend((0..300).map(|j| (j as f64 * 0.618_033_988_749_894_9 * 7.0) % 3.0));
+    times.extend([1.25, 0.0, 3.0, 0.5]);
+    let list = d.join("times.txt");
+    let text: String = times.iter().map(|t| format!("{t}\n")).collect();
+    std::fs::write(&list, text).unwrap();
+    let o = ratmotion(&["sample", p(&motion), "--times", p(&list)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = stdout(&o);
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), times.len());
+    let poses = m.poses_at_times(&times).unwrap();
+    for ((row, t), pose) in rows.iter().zip(&times).zip(&poses) {
+        assert_eq!(row[0], *t);
+        let (u, _) = m.parameter_at_time(*t).unwrap();
+        assert!(
+            (row[1] - u).abs() <= 1e-12 * 4.0,
+            "u {} against {u} at {t}",
+            row[1]
+        );
+        let c = pose.translation.vector;
+        let q = pose.rotation.quaternion();
+        let got = rational_motion::nalgebra::Vector3::new(row[2], row[3], row[4]);
+        assert!((got - c).norm() < 1e-12, "centre at {t}: {got} against {c}");
+        // the quaternion's sign is the motion's own: the same as the library's pose
+        let qr = rational_motion::nalgebra::Quaternion::new(row[5], row[6], row[7], row[8]);
+        assert!((qr - q).norm() < 1e-12, "rotation at {t}: {qr} against {q}");
+    }
+    // the .npy rows are the CSV's numbers to the bit (shortest round-trip text)
+    let o = ratmotion(&["sample", p(&motion), "--times", p(&list), "--format", "npy"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let header = usize::from(u16::from_le_bytes([o.stdout[8], o.stdout[9]])) + 10;
+    let numbers: Vec<f64> = o.stdout[header..]
+        .chunks_exact(8)
+        .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
+        .collect();
+    assert_eq!(numbers.len(), rows.len() * 9);
+    for (n, x) in numbers.iter().zip(rows.iter().flatten()) {
+        assert_eq!(n.to_bits(), x.to_bits());
+    }
+}
+
+#[test]
 fn key_layout_motions_export_plot_and_view_with_a_key_at_every_position() {
     // six timed pose-only positions (an even count): the key layout, one segment per interval
     let d = scratch("keys-export");
