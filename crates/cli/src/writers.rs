@@ -559,9 +559,9 @@ pub fn write_samples_as(
             (*u, *du) = match (row.0, m.time_map()) {
                 // with velocities du/dτ as well; without, the time map's piece from the
                 // previous row's (times that increase: two comparisons, not a search), and u
-                // held to the motion's range against a rounding error at its ends (the rows'
-                // times are within the map's range: tested above or made so)
-                (Some(t), Some(map)) if !velocities => {
+                // held to the motion's range against a rounding error at its ends; a time
+                // outside the map's range (or NaN) is refused by `parameter_at_time`
+                (Some(t), Some(map)) if !velocities && within(t, map.range()) => {
                     let (l, u) = map.piece_value_from(hint, t);
                     hint = l;
                     (u.clamp(0.0, last), 1.0)
@@ -652,6 +652,11 @@ pub fn write_samples_as(
     }
     out.write_all(&text)?;
     Ok(written)
+}
+
+/// Whether `t` lies within `range` (false for NaN).
+fn within(t: f64, (a, b): (f64, f64)) -> bool {
+    t >= a && t <= b
 }
 
 /// The rows of a sampling: (time, arc length, u or the time), each where it applies.

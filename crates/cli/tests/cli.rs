@@ -1093,6 +1093,19 @@ fn sample_at_many_times_in_any_order_is_the_librarys_pose_at_each_time() {
     for (n, x) in numbers.iter().zip(rows.iter().flatten()) {
         assert_eq!(n.to_bits(), x.to_bits());
     }
+    // the writer called as a library refuses a time outside the motion's (or NaN) itself,
+    // in every format, rather than writing a pose at the nearest end
+    use rational_motion_cli::writers::{SampleFormat, SampleRows, WriteError, write_samples_as};
+    for (bad, format) in [(3.5, SampleFormat::Npy), (f64::NAN, SampleFormat::Csv)] {
+        let rows = SampleRows::Times(vec![0.5, 1.0, bad]);
+        let mut sink = Vec::new();
+        match write_samples_as(&m, rows, None, false, format, &mut sink) {
+            Err(WriteError::Motion(rational_motion::Error::NoTime(why))) => {
+                assert!(why.contains("outside the motion's times"), "{why}")
+            }
+            other => panic!("{bad}: {other:?}"),
+        }
+    }
 }
 
 #[test]

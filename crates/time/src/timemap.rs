@@ -656,12 +656,15 @@ impl Lookup {
         let l = bucket.piece as usize;
         if self.direct {
             // the times are sorted: those before τ come first; past the end the last
-            // time, ≥ τ, counts nothing
-            l + bucket
+            // time, ≥ τ, counts nothing. A τ after the last time (outside the contract)
+            // counts it too: held to the last piece (one `min`), so that no caller of
+            // `piece_value` can index past the pieces
+            (l + bucket
                 .next
                 .iter()
                 .map(|t| usize::from(*t < tau))
-                .sum::<usize>()
+                .sum::<usize>())
+            .min(times.len() - 2)
         } else {
             // clustered times: the piece is the last time before τ from ℓ on
             l + times[l + 1..times.len() - 1].partition_point(|t| *t < tau)
@@ -698,6 +701,34 @@ mod tests {
             assert_eq!(u.to_bits(), piece.to_bits(), "{tau}");
             assert_eq!(map.eval(tau).1, 1.0 / (times[l + 1] - times[l]));
             assert!((map.time_of(u) - tau).abs() < 1e-15 * 4.0, "{tau}");
+        }
+    }
+
+    #[test]
+    fn times_outside_the_range_give_an_end_piece_not_a_panic() {
+        // outside `piece_value`'s contract (a caller's mistake): the end pieces, extrapolated,
+        // and NaN's value NaN; never an index past the pieces
+        for times in [
+            vec![0.0, 0.4, 1.0, 2.5, 2.6],
+            vec![0.0, 1e-6, 2e-6, 1.0, 3.0],
+        ] {
+            for form in [Form::Cubic, Form::Linear] {
+                let n = times.len();
+                let values: Vec<f64> = (0..n).map(|i| i as f64).collect();
+                let map =
+                    TimeMap::monotone(times.clone(), values, &[1.0; 5], &[None; 5], form).unwrap();
+                let last = times[n - 1];
+                for (tau, piece) in [(last + 0.5, n - 2), (last * 10.0, n - 2), (-1.0, 0)] {
+                    let (l, u) = map.piece_value(tau);
+                    assert_eq!(l, piece, "{tau}");
+                    assert!(u.is_finite(), "{tau}");
+                    for hint in 0..n - 1 {
+                        assert_eq!(map.piece_value_from(hint, tau).0, piece, "{tau} {hint}");
+                    }
+                }
+                let (l, u) = map.piece_value(f64::NAN);
+                assert!(l < n - 1 && u.is_nan());
+            }
         }
     }
 
