@@ -535,6 +535,11 @@ pub fn write_samples_as(
     let mut block: Vec<(Option<f64>, Option<f64>, f64)> = Vec::with_capacity(BLOCK);
     let (mut us, mut dus) = ([0.0; BLOCK], [0.0; BLOCK]);
     let mut poses = [Isometry3::identity(); BLOCK];
+    let mut states = [rational_motion::State {
+        pose: Isometry3::identity(),
+        linear_velocity: Default::default(),
+        angular_velocity: Default::default(),
+    }; BLOCK];
     let (mut hint, last) = (0, m.segment_count() as f64);
     // a row's bytes: at most 20 numbers of at most 25 characters and a separator each
     let mut line = [0u8; 20 * 26];
@@ -557,33 +562,36 @@ pub fn write_samples_as(
         }
         for ((row, u), du) in block.iter().zip(&mut us).zip(&mut dus) {
             (*u, *du) = match (row.0, m.time_map()) {
-                // with velocities du/dτ as well; without, the time map's piece from the
-                // previous row's (times that increase: two comparisons, not a search), and u
-                // held to the motion's range against a rounding error at its ends; a time
-                // outside the map's range (or NaN) is refused by `parameter_at_time`
-                (Some(t), Some(map)) if !velocities && within(t, map.range()) => {
+                // the time map's piece from the previous row's (times that increase: two
+                // comparisons, not a search), u held to the motion's range against a
+                // rounding error at its ends, and du/dτ for the velocities; a time outside
+                // the map's range (or NaN) is refused by `parameter_at_time`
+                (Some(t), Some(map)) if within(t, map.range()) => {
                     let (l, u) = map.piece_value_from(hint, t);
                     hint = l;
-                    (u.clamp(0.0, last), 1.0)
+                    let du = if velocities { map.eval(t).1 } else { 1.0 };
+                    (u.clamp(0.0, last), du)
                 }
                 (Some(t), _) => m.parameter_at_time(t)?,
                 (None, _) => (row.2, 1.0),
             };
         }
-        if !velocities {
+        // the block's poses (with velocities its states, whose poses are the same) from the
+        // library's batch
+        if velocities {
+            m.states_into(&us[..n], &mut states[..n])?;
+        } else {
             m.poses_into(&us[..n], &mut poses[..n])?;
         }
         for (j, &(time, arc, _)) in block.iter().enumerate() {
             let (u, du) = (us[j], dus[j]);
-            // the spline's own quaternion, normalised, and the centre: the batch's pose (as
-            // the uniform fast paths write it), or with velocities the state's
-            let (pose, q, state) = if velocities {
-                let s = m.state(u)?;
-                let q = m.quaternion(u)?;
-                (s.pose, q / q.norm(), Some(s))
+            let (pose, state) = if velocities {
+                (states[j].pose, Some(&states[j]))
             } else {
-                (poses[j], *poses[j].rotation.quaternion(), None)
+                (poses[j], None)
             };
+            // the pose's own unit quaternion (the spline's, normalised), as every row writes it
+            let q = pose.rotation.quaternion();
             let c = pose.translation.vector;
             // at most 1 + 1 + 8 + 3 + 6 numbers, on the stack (no allocation per row)
             let mut row = [0.0f64; 20];
@@ -605,7 +613,11 @@ pub fn write_samples_as(
                 push(&[x.x, x.y, x.z]);
             }
             if let Some(s) = state {
-                let v = m.point_velocity(u, p)? * du;
+                // the centre's velocity is the state's; a point's adds the rotation's part
+                let v = match point {
+                    Some(_) => m.point_velocity(u, p)?,
+                    None => s.linear_velocity,
+                } * du;
                 let w = s.angular_velocity * du;
                 push(&[v.x, v.y, v.z, w.x, w.y, w.z]);
             }

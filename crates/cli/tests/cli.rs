@@ -1093,6 +1093,33 @@ fn sample_at_many_times_in_any_order_is_the_librarys_pose_at_each_time() {
     for (n, x) in numbers.iter().zip(rows.iter().flatten()) {
         assert_eq!(n.to_bits(), x.to_bits());
     }
+    // with --velocities the same poses to the bit, and the velocities per time unit
+    let o = ratmotion(&["sample", p(&motion), "--times", p(&list), "--velocities"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let with = stdout(&o);
+    let mut lines = with.lines();
+    assert_eq!(
+        lines.next(),
+        Some("time,u,cx,cy,cz,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz")
+    );
+    for ((line, row), t) in lines.zip(&rows).zip(&times) {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        assert_eq!(v[..9], row[..], "{t}");
+        let s = m.state_at_time(*t).unwrap();
+        let (lin, ang) = (
+            rational_motion::nalgebra::Vector3::new(v[9], v[10], v[11]),
+            rational_motion::nalgebra::Vector3::new(v[12], v[13], v[14]),
+        );
+        let scale = 1.0 + s.linear_velocity.norm() + s.angular_velocity.norm();
+        assert!(
+            (lin - s.linear_velocity).norm() < 1e-12 * scale,
+            "{t}: {lin}"
+        );
+        assert!(
+            (ang - s.angular_velocity).norm() < 1e-12 * scale,
+            "{t}: {ang}"
+        );
+    }
     // the writer called as a library refuses a time outside the motion's (or NaN) itself,
     // in every format, rather than writing a pose at the nearest end
     use rational_motion_cli::writers::{SampleFormat, SampleRows, WriteError, write_samples_as};
