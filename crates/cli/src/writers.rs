@@ -524,8 +524,6 @@ pub fn write_samples_as(
         SampleFormat::Npy => out.write_all(&npy_header(count, columns.len()))?,
         SampleFormat::Tum => out.write_all(b"# timestamp tx ty tz qx qy qz qw\n")?,
     }
-    let mut numbers = zmij::Buffer::new();
-    let mut text = Vec::with_capacity(CHUNK_ROWS * 200);
     let mut written = 0;
     // a block of rows at a time: their parameters, then (without velocities) their poses
     // from the library's vectorised batch, as the uniform fast paths take them (a pose and
@@ -541,18 +539,12 @@ pub fn write_samples_as(
         angular_velocity: Default::default(),
     }; BLOCK];
     let (mut hint, last) = (0, m.segment_count() as f64);
-    // a row's bytes: at most 20 numbers of at most 25 characters and a separator each
-    let mut line = [0u8; 20 * 26];
-    const IN_ORDER: [usize; 20] = {
-        let mut order = [0; 20];
-        let mut i = 0;
-        while i < 20 {
-            order[i] = i;
-            i += 1;
-        }
-        order
-    };
-    const TUM_ORDER: [usize; 8] = [0, 2, 3, 4, 6, 7, 8, 5];
+    // the rows' values, a chunk at a time, then formatted (`write_rows`)
+    let mut pending: Vec<Row> = Vec::with_capacity(CHUNK_ROWS);
+    let mut halves = [
+        Vec::with_capacity(CHUNK_ROWS * 100),
+        Vec::with_capacity(CHUNK_ROWS * 100),
+    ];
     loop {
         block.clear();
         block.extend(params.by_ref().take(BLOCK));
@@ -625,45 +617,122 @@ pub fn write_samples_as(
             if values.iter().any(|x| !x.is_finite()) {
                 return Err(too_far(point, u));
             }
-            // the row's bytes assembled in `line` and appended at once, the numbers copied
-            // with `put`'s fixed-length moves (as the uniform fast paths do)
-            let mut n = 0;
-            match format {
-                SampleFormat::Csv | SampleFormat::Tum => {
-                    let (order, separator) = match format {
-                        // time, cx, cy, cz, qx, qy, qz, qw: TUM's order puts the scalar last
-                        SampleFormat::Tum => (&TUM_ORDER[..], b' '),
-                        _ => (&IN_ORDER[..len], b','),
-                    };
-                    for (i, &k) in order.iter().enumerate() {
-                        if i > 0 {
-                            line[n] = separator;
-                            n += 1;
-                        }
-                        let digits = numbers.format_finite(values[k]).as_bytes();
-                        put(&mut line, n, digits);
-                        n += digits.len();
-                    }
-                    line[n] = b'\n';
-                    n += 1;
+            if format == SampleFormat::Npy {
+                // bytes at once: nothing to share out, and a copy through `pending` cost a
+                // quarter of a row
+                let mut bytes = [0u8; 20 * 8];
+                for (b, v) in bytes.chunks_exact_mut(8).zip(&row[..len]) {
+                    b.copy_from_slice(&v.to_le_bytes());
                 }
-                SampleFormat::Npy => {
-                    for (bytes, v) in line.chunks_exact_mut(8).zip(values) {
-                        bytes.copy_from_slice(&v.to_le_bytes());
-                        n += 8;
-                    }
-                }
+                halves[0].extend_from_slice(&bytes[..len * 8]);
+            } else {
+                pending.push(Row { values: row, len });
             }
-            text.extend_from_slice(&line[..n]);
             written += 1;
         }
-        if text.len() > CHUNK_ROWS * 120 {
-            out.write_all(&text)?;
-            text.clear();
+        if pending.len() >= CHUNK_ROWS {
+            write_rows(&pending, format, &mut halves, out)?;
+            pending.clear();
+        } else if halves[0].len() >= CHUNK_ROWS * 8 * 20 {
+            out.write_all(&halves[0])?;
+            halves[0].clear();
         }
     }
-    out.write_all(&text)?;
+    if format == SampleFormat::Npy {
+        out.write_all(&halves[0])?;
+    } else {
+        write_rows(&pending, format, &mut halves, out)?;
+    }
     Ok(written)
+}
+
+/// One row of [`write_samples_as`]: its first `len` values.
+#[derive(Clone, Copy)]
+struct Row {
+    values: [f64; 20],
+    len: usize,
+}
+
+/// Writes `rows` to `out` as `format`'s text (CSV or TUM), formatted in two halves, the
+/// second on a helper thread (formatting is most of a text row's cost: nine shortest
+/// round-trip numbers), into the two buffers `halves`.
+fn write_rows(
+    rows: &[Row],
+    format: SampleFormat,
+    halves: &mut [Vec<u8>; 2],
+    out: &mut impl Write,
+) -> Result<(), WriteError> {
+    let [first, second] = halves;
+    let mid = if rows.len() < 1024 {
+        rows.len()
+    } else {
+        rows.len() / 2
+    };
+    let (a, b) = rows.split_at(mid);
+    let joined = std::thread::scope(|scope| {
+        let helper = (!b.is_empty()).then(|| scope.spawn(|| format_values(b, format, second)));
+        format_values(a, format, first);
+        helper.map_or(Ok(()), |h| h.join())
+    });
+    // formatting cannot panic (no indexing fails there); if the helper did anyway, an error,
+    // not rows left out or a second panic
+    if joined.is_err() {
+        return Err(WriteError::Io(std::io::Error::other(
+            "the thread formatting the rows failed",
+        )));
+    }
+    out.write_all(first)?;
+    if !b.is_empty() {
+        out.write_all(second)?;
+    }
+    Ok(())
+}
+
+/// `rows` as `format`'s bytes into `buf` (cleared first): CSV or TUM lines, each assembled in
+/// one stack buffer and appended at once, the numbers copied with [`put`]'s fixed-length
+/// moves (as the uniform fast paths do); for `.npy` the values' little-endian bytes.
+fn format_values(rows: &[Row], format: SampleFormat, buf: &mut Vec<u8>) {
+    // time, cx, cy, cz, qx, qy, qz, qw: TUM's order puts the scalar last
+    const TUM_ORDER: [usize; 8] = [0, 2, 3, 4, 6, 7, 8, 5];
+    let mut numbers = zmij::Buffer::new();
+    // at most 20 numbers of at most 25 characters and a separator each
+    let mut line = [0u8; 20 * 26];
+    buf.clear();
+    for row in rows {
+        let values = &row.values[..row.len];
+        let mut n = 0;
+        match format {
+            SampleFormat::Npy => {
+                for (bytes, v) in line.chunks_exact_mut(8).zip(values) {
+                    bytes.copy_from_slice(&v.to_le_bytes());
+                    n += 8;
+                }
+            }
+            SampleFormat::Csv | SampleFormat::Tum => {
+                let mut number = |i: usize, v: f64, separator: u8| {
+                    if i > 0 {
+                        line[n] = separator;
+                        n += 1;
+                    }
+                    let digits = numbers.format_finite(v).as_bytes();
+                    put(&mut line, n, digits);
+                    n += digits.len();
+                };
+                if format == SampleFormat::Tum {
+                    for (i, k) in TUM_ORDER.into_iter().enumerate() {
+                        number(i, values[k], b' ');
+                    }
+                } else {
+                    for (i, v) in values.iter().enumerate() {
+                        number(i, *v, b',');
+                    }
+                }
+                line[n] = b'\n';
+                n += 1;
+            }
+        }
+        buf.extend_from_slice(&line[..n]);
+    }
 }
 
 /// Whether `t` lies within `range` (false for NaN).

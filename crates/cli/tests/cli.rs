@@ -1042,14 +1042,15 @@ fn sample_at_given_times_from_a_file_or_standard_input() {
 }
 
 #[test]
-fn sample_at_many_times_in_any_order_is_the_librarys_pose_at_each_time() {
-    // more times than one block of rows (256), increasing, then going back and jumping
-    // (the time map's piece search from the previous row's piece misses), keys included
+fn sample_at_many_times_in_any_order_is_the_librarys_pose_at_each_time_in_order() {
+    // more times than one block of rows (256) and than the writer formats on one thread
+    // (1024), increasing, then going back and jumping (the time map's piece search from the
+    // previous row's piece misses), keys included
     let d = scratch("many-times");
     let (_, motion, _) = timed_pose_only_fit(&d, five(), &[0.0, 0.5, 1.25, 2.0, 3.0]);
     let m = rational_motion::RationalMotion::from_json(&std::fs::read_to_string(&motion).unwrap())
         .unwrap();
-    let mut times: Vec<f64> = (0..=600).map(|j| 3.0 * j as f64 / 600.0).collect();
+    let mut times: Vec<f64> = (0..=1500).map(|j| 3.0 * j as f64 / 1500.0).collect();
     times.extend((0..300).map(|j| (j as f64 * 0.618_033_988_749_894_9 * 7.0) % 3.0));
     times.extend([1.25, 0.0, 3.0, 0.5]);
     let list = d.join("times.txt");
