@@ -618,8 +618,8 @@ pub fn write_samples_as(
                 return Err(too_far(point, u));
             }
             if format == SampleFormat::Npy {
-                // bytes at once: nothing to share out, and a copy through `pending` cost a
-                // quarter of a row
+                // bytes at once into the first buffer: nothing to share out, and a copy
+                // through `pending` cost a quarter of a row
                 let mut bytes = [0u8; 20 * 8];
                 for (b, v) in bytes.chunks_exact_mut(8).zip(&row[..len]) {
                     b.copy_from_slice(&v.to_le_bytes());
@@ -662,16 +662,19 @@ fn write_rows(
     halves: &mut [Vec<u8>; 2],
     out: &mut impl Write,
 ) -> Result<(), WriteError> {
+    // a helper thread (its start costs tens of microseconds) pays from about a thousand rows
+    const ONE_THREAD_ROWS: usize = 1024;
     let [first, second] = halves;
-    let mid = if rows.len() < 1024 {
+    let tum = format == SampleFormat::Tum;
+    let mid = if rows.len() < ONE_THREAD_ROWS {
         rows.len()
     } else {
         rows.len() / 2
     };
     let (a, b) = rows.split_at(mid);
     let joined = std::thread::scope(|scope| {
-        let helper = (!b.is_empty()).then(|| scope.spawn(|| format_values(b, format, second)));
-        format_values(a, format, first);
+        let helper = (!b.is_empty()).then(|| scope.spawn(|| format_values(b, tum, second)));
+        format_values(a, tum, first);
         helper.map_or(Ok(()), |h| h.join())
     });
     // formatting cannot panic (no indexing fails there); if the helper did anyway, an error,
@@ -688,10 +691,10 @@ fn write_rows(
     Ok(())
 }
 
-/// `rows` as `format`'s bytes into `buf` (cleared first): CSV or TUM lines, each assembled in
-/// one stack buffer and appended at once, the numbers copied with [`put`]'s fixed-length
-/// moves (as the uniform fast paths do); for `.npy` the values' little-endian bytes.
-fn format_values(rows: &[Row], format: SampleFormat, buf: &mut Vec<u8>) {
+/// `rows` as text lines into `buf` (cleared first): TUM's (`tum`, space-separated, the
+/// quaternion scalar last) or CSV's, each line assembled in one stack buffer and appended at
+/// once, the numbers copied with [`put`]'s fixed-length moves (as the uniform fast paths do).
+fn format_values(rows: &[Row], tum: bool, buf: &mut Vec<u8>) {
     // time, cx, cy, cz, qx, qy, qz, qw: TUM's order puts the scalar last
     const TUM_ORDER: [usize; 8] = [0, 2, 3, 4, 6, 7, 8, 5];
     let mut numbers = zmij::Buffer::new();
@@ -701,37 +704,26 @@ fn format_values(rows: &[Row], format: SampleFormat, buf: &mut Vec<u8>) {
     for row in rows {
         let values = &row.values[..row.len];
         let mut n = 0;
-        match format {
-            SampleFormat::Npy => {
-                for (bytes, v) in line.chunks_exact_mut(8).zip(values) {
-                    bytes.copy_from_slice(&v.to_le_bytes());
-                    n += 8;
-                }
-            }
-            SampleFormat::Csv | SampleFormat::Tum => {
-                let mut number = |i: usize, v: f64, separator: u8| {
-                    if i > 0 {
-                        line[n] = separator;
-                        n += 1;
-                    }
-                    let digits = numbers.format_finite(v).as_bytes();
-                    put(&mut line, n, digits);
-                    n += digits.len();
-                };
-                if format == SampleFormat::Tum {
-                    for (i, k) in TUM_ORDER.into_iter().enumerate() {
-                        number(i, values[k], b' ');
-                    }
-                } else {
-                    for (i, v) in values.iter().enumerate() {
-                        number(i, *v, b',');
-                    }
-                }
-                line[n] = b'\n';
+        let mut number = |i: usize, v: f64, separator: u8| {
+            if i > 0 {
+                line[n] = separator;
                 n += 1;
             }
+            let digits = numbers.format_finite(v).as_bytes();
+            put(&mut line, n, digits);
+            n += digits.len();
+        };
+        if tum {
+            for (i, k) in TUM_ORDER.into_iter().enumerate() {
+                number(i, values[k], b' ');
+            }
+        } else {
+            for (i, v) in values.iter().enumerate() {
+                number(i, *v, b',');
+            }
         }
-        buf.extend_from_slice(&line[..n]);
+        line[n] = b'\n';
+        buf.extend_from_slice(&line[..=n]);
     }
 }
 
