@@ -319,19 +319,33 @@ fn csv_rows<const W: usize>(
     row: &mut [u8; 11 * 26],
 ) -> Result<(), f64> {
     uniform_rows::<W>(m, k, point, rows, |values| {
-        let mut n = 0;
-        for (i, v) in values.iter().enumerate() {
-            if i > 0 {
-                row[n] = b',';
-                n += 1;
-            }
-            let text = numbers.format_finite(*v).as_bytes();
-            put(row, n, text);
-            n += text.len();
-        }
-        row[n] = b'\n';
-        buf.extend_from_slice(&row[..=n]);
+        let n = text_line(numbers, row, values.iter().copied(), b',');
+        buf.extend_from_slice(&row[..n]);
     })
+}
+
+/// `values` as one text line at the start of `line`: shortest round-trip numbers joined by
+/// `separator` and a newline, each copied with [`put`]'s fixed-length moves. Returns the
+/// line's length. `line` holds 26 bytes a value.
+#[inline]
+fn text_line(
+    numbers: &mut zmij::Buffer,
+    line: &mut [u8],
+    values: impl IntoIterator<Item = f64>,
+    separator: u8,
+) -> usize {
+    let mut n = 0;
+    for (i, v) in values.into_iter().enumerate() {
+        if i > 0 {
+            line[n] = separator;
+            n += 1;
+        }
+        let text = numbers.format_finite(v).as_bytes();
+        put(line, n, text);
+        n += text.len();
+    }
+    line[n] = b'\n';
+    n + 1
 }
 
 /// Copies `text` (at most 25 bytes) into `row` at `n` with fixed-length moves: two
@@ -692,38 +706,26 @@ fn write_rows(
 }
 
 /// `rows` as text lines into `buf` (cleared first): TUM's (`tum`, space-separated, the
-/// quaternion scalar last) or CSV's, each line assembled in one stack buffer and appended at
-/// once, the numbers copied with [`put`]'s fixed-length moves (as the uniform fast paths do).
+/// quaternion scalar last) or CSV's ([`text_line`]).
 fn format_values(rows: &[Row], tum: bool, buf: &mut Vec<u8>) {
     // time, cx, cy, cz, qx, qy, qz, qw: TUM's order puts the scalar last
     const TUM_ORDER: [usize; 8] = [0, 2, 3, 4, 6, 7, 8, 5];
     let mut numbers = zmij::Buffer::new();
-    // at most 20 numbers of at most 25 characters and a separator each
     let mut line = [0u8; 20 * 26];
     buf.clear();
     for row in rows {
         let values = &row.values[..row.len];
-        let mut n = 0;
-        let mut number = |i: usize, v: f64, separator: u8| {
-            if i > 0 {
-                line[n] = separator;
-                n += 1;
-            }
-            let digits = numbers.format_finite(v).as_bytes();
-            put(&mut line, n, digits);
-            n += digits.len();
-        };
-        if tum {
-            for (i, k) in TUM_ORDER.into_iter().enumerate() {
-                number(i, values[k], b' ');
-            }
+        let n = if tum {
+            text_line(
+                &mut numbers,
+                &mut line,
+                TUM_ORDER.iter().map(|&k| values[k]),
+                b' ',
+            )
         } else {
-            for (i, v) in values.iter().enumerate() {
-                number(i, *v, b',');
-            }
-        }
-        line[n] = b'\n';
-        buf.extend_from_slice(&line[..=n]);
+            text_line(&mut numbers, &mut line, values.iter().copied(), b',')
+        };
+        buf.extend_from_slice(&line[..n]);
     }
 }
 
