@@ -114,6 +114,10 @@ fn end_to_end(c: &mut Criterion) {
         })
     });
     g.finish();
+    // the scratch directory of `files`
+    if let Some(dir) = input.parent() {
+        let _ = std::fs::remove_dir_all(dir);
+    }
 }
 
 criterion_group!(benches, end_to_end);

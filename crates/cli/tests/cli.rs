@@ -18,12 +18,47 @@ pub(crate) fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-/// A fresh directory for one test.
-pub(crate) fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("ratmotion-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+/// A fresh directory for one test, removed when the test passes (kept, and its path
+/// printed, when it fails, to look at what the binary wrote).
+pub(crate) struct Scratch(PathBuf);
+
+impl Scratch {
+    /// `ratmotion-{kind}-{process}-{name}` in the system's temporary directory, emptied.
+    pub(crate) fn new(kind: &str, name: &str) -> Self {
+        let d =
+            std::env::temp_dir().join(format!("ratmotion-{kind}-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        Self(d)
+    }
+}
+
+impl std::ops::Deref for Scratch {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl AsRef<Path> for Scratch {
+    fn as_ref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        if std::thread::panicking() {
+            eprintln!("the test's files are kept in {}", self.0.display());
+        } else {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
+}
+
+/// A fresh directory for one test of this file.
+pub(crate) fn scratch(name: &str) -> Scratch {
+    Scratch::new("cli", name)
 }
 
 pub(crate) fn p(path: &Path) -> &str {

@@ -3,15 +3,12 @@
 //! runs in a scratch directory on relative file names, so no temporary path reaches the
 //! text. `cargo xtask snapshots` regenerates them; `--check` fails on a difference.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
 
-/// A fresh directory for one test.
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("ratmotion-human-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+/// A fresh directory for one test, removed when it passes.
+fn scratch(name: &str) -> crate::cli::Scratch {
+    crate::cli::Scratch::new("human", name)
 }
 
 /// `ratmotion args…` in `dir`: its exit code, standard output and standard error.

@@ -21,11 +21,9 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("ratmotion-unix-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+/// A fresh directory for one test, removed when it passes.
+fn scratch(name: &str) -> crate::cli::Scratch {
+    crate::cli::Scratch::new("unix", name)
 }
 
 fn p(path: &Path) -> &str {
