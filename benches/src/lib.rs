@@ -54,31 +54,9 @@ pub fn pose_only_data(count: usize) -> HermiteData {
 }
 
 /// `count` poses of a random walk of rotations, the motion SciPy users benchmark
-/// `RotationSpline` with: `Rotation.from_rotvec(cumsum(normal(0, 0.05, (count, 3))))`
-/// (seeded; normal deviates by Box–Muller), the centre moving along x.
-pub fn random_walk(count: usize, seed: u64) -> Vec<Position> {
-    use nalgebra::{UnitQuaternion, Vector3};
-    use rand::rngs::StdRng;
-    use rand::{RngExt, SeedableRng};
-    let mut rng = StdRng::seed_from_u64(seed);
-    let mut normal = || {
-        let (a, b): (f64, f64) = (
-            rng.random_range(f64::MIN_POSITIVE..1.0),
-            rng.random_range(0.0..1.0),
-        );
-        0.05 * (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
-    };
-    let mut v = Vector3::zeros();
-    (0..count)
-        .map(|i| {
-            v += Vector3::new(normal(), normal(), normal());
-            Position::new(
-                [0.1 * i as f64, 0.0, 0.0],
-                UnitQuaternion::from_scaled_axis(v),
-            )
-        })
-        .collect()
-}
+/// `RotationSpline` with ([`rational_motion_tests::random_walk`], whose home it is: the
+/// tests fit it too).
+pub use rational_motion_tests::random_walk;
 
 /// Runs `f` single-threaded: with the `parallel` feature inside a one-thread rayon pool,
 /// so that the fits' per-segment maps run one after the other; directly without it.

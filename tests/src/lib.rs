@@ -84,6 +84,33 @@ pub fn poses(d: &Samples) -> Vec<Position> {
         .collect()
 }
 
+/// `count` poses of a random walk of rotations, the motion SciPy users benchmark
+/// `RotationSpline` with: `Rotation.from_rotvec(cumsum(normal(0, 0.05, (count, 3))))`
+/// (seeded; normal deviates by Box–Muller), the centre moving along x.
+pub fn random_walk(count: usize, seed: u64) -> Vec<Position> {
+    use nalgebra::{UnitQuaternion, Vector3};
+    use rand::rngs::StdRng;
+    use rand::{RngExt, SeedableRng};
+    let mut rng = StdRng::seed_from_u64(seed);
+    let mut normal = || {
+        let (a, b): (f64, f64) = (
+            rng.random_range(f64::MIN_POSITIVE..1.0),
+            rng.random_range(0.0..1.0),
+        );
+        0.05 * (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
+    };
+    let mut v = Vector3::zeros();
+    (0..count)
+        .map(|i| {
+            v += Vector3::new(normal(), normal(), normal());
+            Position::new(
+                [0.1 * i as f64, 0.0, 0.0],
+                UnitQuaternion::from_scaled_axis(v),
+            )
+        })
+        .collect()
+}
+
 /// A random quaternion with components uniform in `[-1, 1)`.
 pub fn random_quaternion<R: RngExt>(rng: &mut R) -> Quaternion<f64> {
     Quaternion::new(

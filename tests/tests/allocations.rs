@@ -180,3 +180,32 @@ fn evaluation_at_times_allocates_nothing() {
         "{e}"
     );
 }
+
+#[test]
+fn a_fit_with_cut_intervals_holds_its_segments_in_a_tight_buffer() {
+    // on the random walk a few intervals turn far enough that their centre is cut into
+    // pieces (maths (K8)): more segments than intervals. Their vector grows to what it
+    // holds and an eighth more, not to twice the intervals (the vector's own doubling): the
+    // fit's peak here was 3.4 times the segments' bytes (2.41 MB for 2 002 segments of 352
+    // bytes, 0.70 MB), now 2.5 times (1.77 MB); the rest is the splines' and nodes' arrays
+    let walk = rational_motion_tests::random_walk(2001, 0);
+    let d = HermiteData::new(&walk).unwrap();
+    let mut motion = None;
+    let info = measure(|| motion = Some(fit(&d, &FitOptions::DEFAULT).unwrap()));
+    let motion = motion.unwrap();
+    let segments = motion.segment_count();
+    assert!(
+        segments > walk.len() - 1,
+        "{segments} segments: no interval cut"
+    );
+    let held = (segments * std::mem::size_of::<rational_motion::MotionSegment>()) as u64;
+    println!(
+        "{segments} segments ({held} bytes): peak {} bytes, {} allocated",
+        info.bytes_max, info.bytes_total
+    );
+    assert!(
+        info.bytes_max < 3 * held,
+        "peak {} bytes for {held} bytes of segments",
+        info.bytes_max
+    );
+}

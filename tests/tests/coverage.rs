@@ -170,21 +170,7 @@ fn coupled_pose_only_fits_are_g1_for_every_body_point() {
 fn a_random_walk_of_rotations_fits() {
     // SciPy users' benchmark: Rotation.from_rotvec(cumsum(normal(0, 0.05))), refused before
     // ("t₂ = -7.51 is outside (0, 1)")
-    let mut rng = StdRng::seed_from_u64(3);
-    let mut normal = || {
-        let (a, b): (f64, f64) = (rng.random_range(1e-300..1.0), rng.random_range(0.0..1.0));
-        0.05 * (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
-    };
-    let mut v = Vector3::zeros();
-    let p: Vec<Position> = (0..201)
-        .map(|i| {
-            v += Vector3::new(normal(), normal(), normal());
-            Position::new(
-                [0.1 * i as f64, 0.0, 0.0],
-                UnitQuaternion::from_scaled_axis(v),
-            )
-        })
-        .collect();
+    let p = rational_motion_tests::random_walk(201, 3);
     fit_and_check("random walk", &p, &FitOptions::DEFAULT);
 }
 

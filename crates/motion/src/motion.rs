@@ -243,6 +243,13 @@ impl KeyNodes {
                     pieces = vec![1; intervals];
                 }
                 pieces[k] = chosen as u8;
+                // room for these pieces and one segment per interval left, and an eighth
+                // more: the vector's own doubling would leave up to N spare segments
+                // allocated (352 bytes each) for a few cut intervals
+                let need = tried.len() + (intervals - k - 1);
+                if out.capacity() - out.len() < need {
+                    out.reserve_exact(need + out.len() / 8);
+                }
                 // the pieces tried last are the chosen ones
                 out.append(&mut tried);
             }
