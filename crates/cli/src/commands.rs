@@ -2,7 +2,7 @@
 
 use crate::check::{CLOSED_FORM, check_report};
 use crate::demo::{DemoMethod, demo};
-use crate::error::{CliError, count, in_file};
+use crate::error::{CliError, count, given, in_file, num};
 use crate::logs::{InputFormat, Log, LogError, LogOptions, read_log, read_times};
 use crate::output::{Output, display, method_words, read, write_error, write_to};
 use crate::progress::Progress;
@@ -222,16 +222,6 @@ fn fmt3(v: &[f64; 3]) -> String {
     format!("({:.6}, {:.6}, {:.6})", v[0], v[1], v[2])
 }
 
-/// A number for a message: six decimals where that reads well, else six significant
-/// digits in exponent form (never hundreds of digits).
-fn num(x: f64) -> String {
-    if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
-        format!("{x:.6}")
-    } else {
-        format!("{x:.6e}")
-    }
-}
-
 fn run_demo(delta: Option<f64>, json: bool, svg: Option<&Path>) -> Result<Outcome, CliError> {
     if delta.is_some() && !json && svg.is_none() {
         return Err(CliError::Usage(
@@ -333,6 +323,11 @@ fn run_demo(delta: Option<f64>, json: bool, svg: Option<&Path>) -> Result<Outcom
     }
     Ok(Outcome::Done)
 }
+
+/// The most rows `sample --dt` takes: 10⁹ rows are about 150 GB of CSV (a step this small
+/// against the time range is a slip of the unit, e.g. milliseconds for seconds), and each
+/// row's index must stay exact in f64 (2⁵³).
+const MAX_TIME_ROWS: f64 = 1e9;
 
 /// How many of a fit's warnings its summary prints in full before counting the rest.
 const WARNINGS_SHOWN: usize = 5;
@@ -690,7 +685,8 @@ fn run_sample(
             let step = arc_length.unwrap_or_default();
             if !(step > 0.0 && step.is_finite()) {
                 return Err(CliError::Usage(format!(
-                    "--arc-length {step}: give a positive step"
+                    "--arc-length {}: give a positive, finite step",
+                    given(step)
                 )));
             }
             SampleRows::ArcLength { step }
@@ -702,9 +698,20 @@ fn run_sample(
                     display(path)
                 )));
             };
-            if !(dt > 0.0 && dt.is_finite()) || (b - a) / dt > 1e9 {
+            if !(dt > 0.0 && dt.is_finite()) {
                 return Err(CliError::Usage(format!(
-                    "--dt {dt}: give a positive step of at least 1e-9 of the time range {a} … {b}"
+                    "--dt {}: give a positive, finite step (in the motion's time unit)",
+                    given(dt)
+                )));
+            }
+            // at most MAX_TIME_ROWS rows: a smaller step is a typing slip, not a sampling
+            if (b - a) / dt > MAX_TIME_ROWS {
+                return Err(CliError::Usage(format!(
+                    "--dt {}: that is {} rows over the motion's times {a} … {b}; give a step of at least {} (at most {} rows)",
+                    given(dt),
+                    num((b - a) / dt),
+                    num((b - a) / MAX_TIME_ROWS),
+                    given(MAX_TIME_ROWS),
                 )));
             }
             SampleRows::Time { dt }

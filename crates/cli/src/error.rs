@@ -14,6 +14,27 @@ pub const EXIT_CHECK_FAILED: u8 = 1;
 /// as a shell reports a command that a closed pipe stopped.
 pub const EXIT_BROKEN_PIPE: u8 = 141;
 
+/// A number for a message: six decimals where that reads well, else six significant
+/// digits in exponent form (never hundreds of digits).
+pub(crate) fn num(x: f64) -> String {
+    if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
+        format!("{x:.6}")
+    } else {
+        format!("{x:.6e}")
+    }
+}
+
+/// A number the user gave, for a message: as Rust prints it (the shortest form that reads
+/// back), in exponent form where that would run to dozens of digits (`1e-300`, not 300
+/// zeros).
+pub(crate) fn given(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-4..1e15).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 #[derive(Debug)]
 pub(crate) enum CliError {
     /// Reading or writing a file failed.

@@ -953,7 +953,9 @@ fn finish(rows: Vec<Row>, format: InputFormat, options: &LogOptions) -> Result<L
         }
         (Some(GivenTimes::Step(dt)), false) => {
             if !(*dt > 0.0 && dt.is_finite()) {
-                return Err(LogError::Times(format!("--dt {dt}: give a positive step")));
+                return Err(LogError::Times(format!(
+                    "--dt {dt:e}: give a positive, finite step between the poses"
+                )));
             }
             Some((0..rows.len()).map(|k| k as f64 * dt).collect())
         }

@@ -524,7 +524,20 @@ pub fn write_samples_as(
                 [0.0, m.segment_count() as f64],
                 &steps,
             )
-            .map_err(|e| WriteError::ArcLength(e.to_string()))?;
+            .map_err(|e| {
+                WriteError::ArcLength(match e {
+                    rational_motion::nurbs::ArcLengthError::TooManySamples {
+                        step,
+                        max_samples,
+                        length,
+                    } => format!(
+                        "the step {} gives more than {max_samples} samples along a path of length {}",
+                        crate::error::given(step),
+                        crate::error::num(length)
+                    ),
+                    e => e.to_string(),
+                })
+            })?;
             (
                 us.len(),
                 Box::new(us.into_iter().map(|(s, u)| (None, Some(s), u))),

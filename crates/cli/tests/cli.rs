@@ -907,6 +907,34 @@ fn sample_by_time_with_velocities() {
     );
     // the velocity columns are finite and not all zero
     assert!(rows.iter().all(|r| r[12..].iter().any(|v| *v != 0.0)));
+    // a step too small for the range names the smallest that works, and numbers far from
+    // 1 are written in exponent form, not as hundreds of digits
+    for (args, expected) in [
+        (
+            ["--dt", "1e-300"],
+            "--dt 1e-300: that is 4.000000e300 rows over the motion's times 0 … 4; give a step of at least 4.000000e-9 (at most 1000000000 rows)",
+        ),
+        (
+            ["--dt", "1e-9"],
+            "--dt 1e-9: that is 4.000000e9 rows over the motion's times 0 … 4; give a step of at least 4.000000e-9",
+        ),
+        (
+            ["--dt", "0"],
+            "--dt 0: give a positive, finite step (in the motion's time unit)",
+        ),
+        (
+            ["--arc-length", "1e-300"],
+            "--arc-length: the step 1e-300 gives more than",
+        ),
+    ] {
+        let o = ratmotion(&[&["sample", p(&motion)][..], &args[..]].concat());
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(stderr(&o).contains(expected), "{args:?}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("00000000000000"), "{}", stderr(&o));
+    }
+    // a step just large enough samples
+    let o = ratmotion(&["sample", p(&motion), "--dt", "0.5"]);
+    assert!(o.status.success(), "{}", stderr(&o));
     // --dt on a motion without times is a clear error
     let untimed = fitted(&d, &[]);
     let o = ratmotion(&["sample", p(&untimed), "--dt", "0.5"]);
