@@ -410,6 +410,38 @@ fn a_byte_order_mark_and_a_huge_bad_value() {
             .status
             .success()
     );
+    // UTF-16 with its byte-order mark (spreadsheet programs' "Unicode text"), in either byte
+    // order, reads as the same text: the same motion file as from UTF-8
+    let utf8 = std::fs::read_to_string(&input).unwrap();
+    let expected = run(&["fit", p(&input), "-o", p(&d.join("utf8.json"))]);
+    assert!(expected.status.success(), "{}", stderr(&expected));
+    let expected = std::fs::read_to_string(d.join("utf8.json")).unwrap();
+    for (name, mark, unit) in [
+        ("le", [0xff, 0xfe], u16::to_le_bytes as fn(u16) -> [u8; 2]),
+        ("be", [0xfe, 0xff], u16::to_be_bytes as fn(u16) -> [u8; 2]),
+    ] {
+        let mut bytes = mark.to_vec();
+        bytes.extend(utf8.encode_utf16().flat_map(unit));
+        let file = d.join(format!("utf16{name}.json"));
+        std::fs::write(&file, &bytes).unwrap();
+        let out = d.join(format!("utf16{name}.motion.json"));
+        let o = run(&["fit", p(&file), "-o", p(&out)]);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        assert_eq!(std::fs::read_to_string(&out).unwrap(), expected, "{name}");
+        // an odd byte at the end is not UTF-16: refused at its offset
+        bytes.push(b' ');
+        std::fs::write(&file, &bytes).unwrap();
+        let o = run(&["fit", p(&file), "-o", p(&out)]);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(
+            stderr(&o).contains(&format!(
+                "starts as UTF-16 text but is not UTF-16 at byte {}; save it as UTF-8",
+                bytes.len() - 1
+            )),
+            "{}",
+            stderr(&o)
+        );
+    }
     let huge = d.join("huge.json");
     std::fs::write(
         &huge,
