@@ -878,6 +878,16 @@ fn write_motion_file(
         rational_motion::Error::Io { kind, message, .. } => {
             write_error(output, std::io::Error::new(kind, message))
         }
+        // the fit succeeded but its numbers cannot be written: say so, with the positions
+        // the segment spans (the data to scale), not as if the input file were bad
+        rational_motion::Error::InvalidMotion { segment, reason } => {
+            let (a, b) = motion.segment_positions(segment);
+            CliError::Usage(format!(
+                "{}: the motion fitted from {} cannot be written: segment {segment} (positions {a}–{b}): {reason}",
+                display(output),
+                display(input)
+            ))
+        }
         other => in_file(input)(other),
     })?;
     out.finish()?;

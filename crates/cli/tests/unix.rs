@@ -314,7 +314,10 @@ fn values_that_would_overflow_are_errors_naming_the_option() {
     let o = run(&["fit", p(&input), "-o", p(&d.join("huge-motion.json"))]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
-        stderr(&o).contains("beyond what a motion file holds"),
+        stderr(&o).contains("huge-motion.json: the motion fitted from")
+            && stderr(&o).contains(
+                "huge.json cannot be written: segment 0 (positions 0–2): its coefficients are beyond what a motion file holds"
+            ),
         "{}",
         stderr(&o)
     );
