@@ -2,7 +2,7 @@
 
 use crate::check::{CLOSED_FORM, check_report};
 use crate::demo::{DemoMethod, demo};
-use crate::error::{CliError, count, given, in_file, num};
+use crate::error::{CliError, count, given, in_file, num, short};
 use crate::logs::{InputFormat, Log, LogError, LogOptions, read_log, read_times};
 use crate::output::{Output, display, method_words, read, write_error, write_to};
 use crate::progress::Progress;
@@ -971,11 +971,12 @@ fn run_approximate(
         ),
     };
     crate::output::note(&format!(
-        "approximated {} by {} ({}) within {length} m and {}°: largest error {} m and {}° at the other samples; {outliers}; wrote {name}",
+        "approximated {} by {} ({}) within {} m and {}°: largest error {} m and {}° at the other samples; {outliers}; wrote {name}",
         count(samples.len(), "sample"),
         count(a.keys().len(), "key"),
         count(a.motion().segment_count(), "segment"),
-        angle.to_degrees(),
+        short(length),
+        short(angle.to_degrees()),
         num(worst_p),
         num(worst_a.to_degrees()),
     ));

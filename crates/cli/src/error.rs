@@ -24,6 +24,24 @@ pub(crate) fn num(x: f64) -> String {
     }
 }
 
+/// A number for a summary: [`num`]'s six decimals or six significant digits with the
+/// trailing zeros dropped (`57.29578`, `0.002`, `1`, `5e-4`).
+pub(crate) fn short(x: f64) -> String {
+    let s = num(x);
+    let (mantissa, exponent) = s
+        .split_once('e')
+        .map_or((s.as_str(), None), |(m, e)| (m, Some(e)));
+    let mantissa = if mantissa.contains('.') {
+        mantissa.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        mantissa
+    };
+    match exponent {
+        Some(e) => format!("{mantissa}e{e}"),
+        None => mantissa.to_string(),
+    }
+}
+
 /// A number the user gave, for a message: as Rust prints it (the shortest form that reads
 /// back), in exponent form where that would run to dozens of digits (`1e-300`, not 300
 /// zeros).
@@ -126,5 +144,34 @@ pub(crate) fn count(n: usize, what: &str) -> String {
         format!("1 {what}")
     } else {
         format!("{n} {what}s")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_in_messages_are_short_and_never_hundreds_of_digits() {
+        for (x, shown) in [
+            (0.002, "0.002"),
+            (1.0f64.to_degrees(), "57.29578"),
+            (1.0, "1"),
+            (0.0, "0"),
+            (5e-4, "5e-4"),
+            (1e-300, "1e-300"),
+            (-2.5e7, "-2.5e7"),
+        ] {
+            assert_eq!(short(x), shown, "{x}");
+        }
+        for (x, shown) in [
+            (1e-300, "1e-300"),
+            (0.25, "0.25"),
+            (3.0089600086212157e-8, "3.0089600086212157e-8"),
+            (f64::NAN, "NaN"),
+            (1e9, "1000000000"),
+        ] {
+            assert_eq!(given(x), shown, "{x}");
+        }
     }
 }
