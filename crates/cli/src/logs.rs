@@ -1004,6 +1004,105 @@ fn finish(rows: Vec<Row>, format: InputFormat, options: &LogOptions) -> Result<L
     })
 }
 
+/// Why [`decode_text`] could not read an input as text.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum TextError {
+    /// Not UTF-8 from the byte at `offset` on (and no UTF-16 byte-order mark at the start).
+    NotUtf8 {
+        /// The offset in the input of the first byte that is not UTF-8.
+        offset: usize,
+    },
+    /// A UTF-16 byte-order mark, then something that is not UTF-16 at `offset` (a lone
+    /// surrogate, or an odd byte at the end).
+    NotUtf16 {
+        /// The offset in the input of the first unit that is not UTF-16.
+        offset: usize,
+    },
+}
+
+impl std::fmt::Display for TextError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::NotUtf8 { offset } => write!(
+                f,
+                "the input is not UTF-8 text (invalid byte at offset {offset}); save it as UTF-8"
+            ),
+            Self::NotUtf16 { offset } => write!(
+                f,
+                "the input starts as UTF-16 text but is not UTF-16 at byte {offset}; save it as UTF-8"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for TextError {}
+
+/// An input file's bytes as text, as every reader of this crate takes them: UTF-8, a
+/// byte-order mark dropped; or, after a UTF-16 byte-order mark (little- or big-endian: what
+/// spreadsheet programs write as "Unicode text"), UTF-16.
+///
+/// # Errors
+/// [`TextError`] with the byte offset where the input stops being text.
+///
+/// # Examples
+/// ```
+/// use rational_motion_cli::logs::decode_text;
+/// let mut utf16 = vec![0xff, 0xfe]; // the little-endian mark
+/// utf16.extend("time,x\n".encode_utf16().flat_map(u16::to_le_bytes));
+/// assert_eq!(decode_text(utf16).unwrap(), "time,x\n");
+/// assert_eq!(decode_text(b"\xef\xbb\xbftime".to_vec()).unwrap(), "time");
+/// ```
+pub fn decode_text(bytes: Vec<u8>) -> Result<String, TextError> {
+    if let Some(big_endian) = match bytes.get(..2) {
+        Some([0xff, 0xfe]) => Some(false),
+        Some([0xfe, 0xff]) => Some(true),
+        _ => None,
+    } {
+        return utf16(&bytes[2..], big_endian).map_err(|offset| TextError::NotUtf16 { offset });
+    }
+    let mut text = String::from_utf8(bytes).map_err(|e| TextError::NotUtf8 {
+        offset: e.utf8_error().valid_up_to(),
+    })?;
+    if text.starts_with('\u{feff}') {
+        text.drain(..'\u{feff}'.len_utf8());
+    }
+    Ok(text)
+}
+
+/// `bytes` (after the byte-order mark) as UTF-16 text in the byte order given, or the byte
+/// offset in the file where it is not UTF-16: an odd byte left over, or a lone surrogate.
+fn utf16(bytes: &[u8], big_endian: bool) -> Result<String, usize> {
+    let units = bytes.chunks(2).map(|pair| match *pair {
+        [a, b] if big_endian => Ok(u16::from_be_bytes([a, b])),
+        [a, b] => Ok(u16::from_le_bytes([a, b])),
+        _ => Err(()),
+    });
+    let mut text = String::with_capacity(bytes.len() / 2);
+    // the offset of each unit in the file: two bytes of mark, then two a unit
+    let mut at = 2;
+    let mut units = units.peekable();
+    let mut pending = Vec::with_capacity(2);
+    while let Some(unit) = units.next() {
+        let unit = unit.map_err(|()| at)?;
+        pending.clear();
+        pending.push(unit);
+        // a high surrogate takes the unit after it, with which it makes one character
+        if (0xd800..0xdc00).contains(&unit)
+            && let Some(Ok(low)) = units.peek()
+        {
+            pending.push(*low);
+            units.next();
+        }
+        match char::decode_utf16(pending.iter().copied()).next() {
+            Some(Ok(c)) => text.push(c),
+            _ => return Err(at),
+        }
+        at += 2 * pending.len();
+    }
+    Ok(text)
+}
+
 /// The times of a `--times` file, each with its line number (from 1): one number a line
 /// (the first field of a comma, tab or space separated line), or a CSV whose first line is a
 /// header naming its columns, whose `time` column is read (`t` or `timestamp` too, else the

@@ -99,8 +99,7 @@ fn identity(path: &Path) -> Option<PathBuf> {
 }
 
 /// Reads a whole input as text: a file, or standard input for `-`; at most
-/// [`MAX_INPUT_BYTES`]; a UTF-8 byte-order mark is dropped, and a file that starts with a
-/// UTF-16 one (what spreadsheet programs write as "Unicode text") is decoded from UTF-16.
+/// [`MAX_INPUT_BYTES`]; decoded by [`crate::logs::decode_text`].
 pub(crate) fn read(path: &Path) -> Result<String, CliError> {
     let mut bytes = Vec::new();
     let max = input_limit();
@@ -119,62 +118,7 @@ pub(crate) fn read(path: &Path) -> Result<String, CliError> {
             MAX_INPUT_BYTES >> 20
         )));
     }
-    if let Some(big_endian) = match bytes.get(..2) {
-        Some([0xff, 0xfe]) => Some(false),
-        Some([0xfe, 0xff]) => Some(true),
-        _ => None,
-    } {
-        return utf16(&bytes[2..], big_endian).map_err(|offset| {
-            CliError::Usage(format!(
-                "{}: the input starts as UTF-16 text but is not UTF-16 at byte {offset}; save it as UTF-8",
-                display(path),
-            ))
-        });
-    }
-    let mut text = String::from_utf8(bytes).map_err(|e| {
-        CliError::Usage(format!(
-            "{}: the input is not UTF-8 text (invalid byte at offset {})",
-            display(path),
-            e.utf8_error().valid_up_to()
-        ))
-    })?;
-    if text.starts_with('\u{feff}') {
-        text.drain(..'\u{feff}'.len_utf8());
-    }
-    Ok(text)
-}
-
-/// `bytes` (after the byte-order mark) as UTF-16 text in the byte order given, or the byte
-/// offset in the file where it is not UTF-16: an odd byte left over, or a lone surrogate.
-fn utf16(bytes: &[u8], big_endian: bool) -> Result<String, usize> {
-    let units = bytes.chunks(2).map(|pair| match *pair {
-        [a, b] if big_endian => Ok(u16::from_be_bytes([a, b])),
-        [a, b] => Ok(u16::from_le_bytes([a, b])),
-        _ => Err(()),
-    });
-    let mut text = String::with_capacity(bytes.len() / 2);
-    // the offset of each unit in the file: two bytes of mark, then two a unit
-    let mut at = 2;
-    let mut units = units.peekable();
-    let mut pending = Vec::with_capacity(2);
-    while let Some(unit) = units.next() {
-        let unit = unit.map_err(|()| at)?;
-        pending.clear();
-        pending.push(unit);
-        // a high surrogate takes the unit after it, with which it makes one character
-        if (0xd800..0xdc00).contains(&unit)
-            && let Some(Ok(low)) = units.peek()
-        {
-            pending.push(*low);
-            units.next();
-        }
-        match char::decode_utf16(pending.iter().copied()).next() {
-            Some(Ok(c)) => text.push(c),
-            _ => return Err(at),
-        }
-        at += 2 * pending.len();
-    }
-    Ok(text)
+    crate::logs::decode_text(bytes).map_err(|e| CliError::Usage(format!("{}: {e}", display(path))))
 }
 
 /// A path as messages show it (`-` as "standard input/output").

@@ -410,7 +410,12 @@ fn read_log(
         (None, Some(step)) => options = options.with_time_step(step),
         (None, None) => {}
     }
-    let text = std::fs::read_to_string(&path).map_err(|e| io_error(py, "read", &path, &e))?;
+    let bytes = std::fs::read(&path).map_err(|e| io_error(py, "read", &path, &e))?;
+    // as the command line reads it: UTF-8, or UTF-16 after its byte-order mark
+    let text = logs::decode_text(bytes).map_err(|e| {
+        let message = format!("{}: {e}", path.display());
+        raise(py, InputError::new_err(message.clone()), &message, None)
+    })?;
     let log = py.detach(|| logs::read_log(&text, &options)).map_err(|e| {
         let message = format!("{}: {e}", path.display());
         raise(py, InputError::new_err(message.clone()), &message, None)

@@ -463,3 +463,22 @@ def test_read_log_reads_the_repository_log_as_the_cli_does(tmp_path):
         rm.read_log(path, "bvh")
     with pytest.raises(rm.MotionFileError, match="cannot read"):
         rm.read_log(tmp_path / "missing.txt")
+
+
+def test_read_log_reads_utf16_as_the_cli_does(tmp_path):
+    # a spreadsheet's "Unicode text": UTF-16 with its byte-order mark, either byte order
+    text = "time,x,y,z,qw,qx,qy,qz\n0,0,0,0,1,0,0,0\n1,1,0,0,0.8,0.6,0,0\n"
+    for encoding in ("utf-16-le", "utf-16-be"):
+        mark = b"\xff\xfe" if encoding.endswith("le") else b"\xfe\xff"
+        path = tmp_path / f"{encoding}.csv"
+        path.write_bytes(mark + text.encode(encoding))
+        log = rm.read_log(path)
+        assert log["format"] == "csv" and log["times"].tolist() == [0.0, 1.0]
+        assert log["quaternions"].tolist()[1] == [0.6, 0.0, 0.0, 0.8]
+        # an odd byte after the text is not UTF-16: refused with the offset
+        path.write_bytes(mark + text.encode(encoding) + b" ")
+        with pytest.raises(rm.InputError, match=r"not UTF-16 at byte \d+; save it as UTF-8"):
+            rm.read_log(path)
+    (tmp_path / "latin1.csv").write_bytes("time,x\n0,\xe9\n".encode("latin-1"))
+    with pytest.raises(rm.InputError, match="not UTF-8 text"):
+        rm.read_log(tmp_path / "latin1.csv")
