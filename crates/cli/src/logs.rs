@@ -1071,34 +1071,27 @@ pub fn decode_text(bytes: Vec<u8>) -> Result<String, TextError> {
 }
 
 /// `bytes` (after the byte-order mark) as UTF-16 text in the byte order given, or the byte
-/// offset in the file where it is not UTF-16: an odd byte left over, or a lone surrogate.
+/// offset in the file where it is not UTF-16: a lone surrogate, or an odd byte left over.
 fn utf16(bytes: &[u8], big_endian: bool) -> Result<String, usize> {
-    let units = bytes.chunks(2).map(|pair| match *pair {
-        [a, b] if big_endian => Ok(u16::from_be_bytes([a, b])),
-        [a, b] => Ok(u16::from_le_bytes([a, b])),
-        _ => Err(()),
+    let units = bytes.chunks_exact(2).map(|pair| {
+        let pair = [pair[0], pair[1]];
+        if big_endian {
+            u16::from_be_bytes(pair)
+        } else {
+            u16::from_le_bytes(pair)
+        }
     });
     let mut text = String::with_capacity(bytes.len() / 2);
-    // the offset of each unit in the file: two bytes of mark, then two a unit
+    // the offset in the file of each character: two bytes of mark, then two a unit
     let mut at = 2;
-    let mut units = units.peekable();
-    let mut pending = Vec::with_capacity(2);
-    while let Some(unit) = units.next() {
-        let unit = unit.map_err(|()| at)?;
-        pending.clear();
-        pending.push(unit);
-        // a high surrogate takes the unit after it, with which it makes one character
-        if (0xd800..0xdc00).contains(&unit)
-            && let Some(Ok(low)) = units.peek()
-        {
-            pending.push(*low);
-            units.next();
-        }
-        match char::decode_utf16(pending.iter().copied()).next() {
-            Some(Ok(c)) => text.push(c),
-            _ => return Err(at),
-        }
-        at += 2 * pending.len();
+    for c in char::decode_utf16(units) {
+        let c = c.map_err(|_| at)?;
+        text.push(c);
+        at += 2 * c.len_utf16();
+    }
+    // every unit read: `at` is now the offset of an odd byte left over
+    if bytes.len() % 2 == 1 {
+        return Err(at);
     }
     Ok(text)
 }
@@ -1150,4 +1143,48 @@ pub fn read_times(text: &str) -> Result<Vec<(usize, f64)>, String> {
         return Err("no times in it".into());
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn utf16_text_is_decoded_and_its_faults_are_found_at_their_offset() {
+        // "t😀x": the emoji is a surrogate pair, four bytes; little- and big-endian
+        let units: Vec<u16> = "t😀x".encode_utf16().collect();
+        for (mark, unit) in [
+            ([0xff, 0xfe], u16::to_le_bytes as fn(u16) -> [u8; 2]),
+            ([0xfe, 0xff], u16::to_be_bytes as fn(u16) -> [u8; 2]),
+        ] {
+            let file = |units: &[u16], tail: &[u8]| -> Vec<u8> {
+                let mut bytes = mark.to_vec();
+                bytes.extend(units.iter().flat_map(|u| unit(*u)));
+                bytes.extend_from_slice(tail);
+                bytes
+            };
+            assert_eq!(decode_text(file(&units, &[])).unwrap(), "t😀x");
+            // an odd byte after the text: at its own offset, 2 + 2·4
+            assert_eq!(
+                decode_text(file(&units, b" ")),
+                Err(TextError::NotUtf16 { offset: 10 })
+            );
+            // a lone high surrogate (the pair's second half dropped): at its offset, 4
+            let lone = [units[0], units[1], units[3]];
+            assert_eq!(
+                decode_text(file(&lone, &[])),
+                Err(TextError::NotUtf16 { offset: 4 })
+            );
+            // a lone low surrogate
+            assert_eq!(
+                decode_text(file(&[units[0], units[2]], &[])),
+                Err(TextError::NotUtf16 { offset: 4 })
+            );
+        }
+        // not UTF-8 and no mark: the first bad byte
+        assert_eq!(
+            decode_text(b"time\xe9".to_vec()),
+            Err(TextError::NotUtf8 { offset: 4 })
+        );
+    }
 }
