@@ -954,7 +954,8 @@ fn finish(rows: Vec<Row>, format: InputFormat, options: &LogOptions) -> Result<L
         (Some(GivenTimes::Step(dt)), false) => {
             if !(*dt > 0.0 && dt.is_finite()) {
                 return Err(LogError::Times(format!(
-                    "--dt {dt:e}: give a positive, finite step between the poses"
+                    "--dt {}: give a positive, finite step between the poses",
+                    crate::error::given(*dt)
                 )));
             }
             Some((0..rows.len()).map(|k| k as f64 * dt).collect())

@@ -473,6 +473,20 @@ fn csv_headers_that_do_not_say_one_pose_are_refused_naming_the_column() {
     assert!(e.to_string().contains("1 times for 2 poses"), "{e}");
     let log = read_log(kitti, &LogOptions::DEFAULT.with_time_step(0.1)).unwrap();
     assert_eq!(log.positions[1].time, Some(0.1));
+    // a step that is not positive, its number as the message helpers print it
+    for (dt, shown) in [
+        (0.0, "--dt 0:"),
+        (-0.5, "--dt -0.5:"),
+        (-1e-300, "--dt -1e-300:"),
+    ] {
+        let e = read_log(kitti, &LogOptions::DEFAULT.with_time_step(dt)).unwrap_err();
+        assert!(
+            e.to_string().contains(&format!(
+                "{shown} give a positive, finite step between the poses"
+            )),
+            "{e}"
+        );
+    }
     let e = read_log(&tum(&keys()), &LogOptions::DEFAULT.with_time_step(0.1)).unwrap_err();
     assert!(e.to_string().contains("has its own"), "{e}");
 }
