@@ -2,7 +2,7 @@
 
 use rational_motion::format::{MOTION_VERSION, positions_from_json, positions_to_json};
 use rational_motion::{Coupling, Error, FitOptions, Method, RationalMotion, Velocity, fit};
-use rational_motion_tests::{five_positions, spec_positions};
+use rational_motion_tests::{five_positions, poses, spec_positions};
 
 #[test]
 fn input_round_trip_and_velocity_variants() {
@@ -99,6 +99,45 @@ fn motion_files_round_trip_exactly() {
         assert_eq!(back, m, "{method}");
         assert_eq!(back.to_json().unwrap(), text);
     }
+}
+
+/// A segment without an e of (3) or margins of (6) (estimated velocities, minimal energy)
+/// has a file that leaves them out instead of writing `null` (no output holds `null`), and
+/// a file that spells them `null`, as earlier builds wrote, reads as the same motion.
+#[test]
+fn motion_files_hold_no_null() {
+    let data =
+        rational_motion::HermiteData::new(&poses(&rational_motion_testkit::spec::sample(&[
+            0.0, 0.5, 1.0, 1.5, 2.0,
+        ])))
+        .unwrap();
+    let m = fit(
+        &data,
+        &FitOptions::DEFAULT.with_method(Method::Degree5(Coupling::Local)),
+    )
+    .unwrap();
+    // pose-only data: the velocities are estimated, so no segment has an e of (3)
+    assert_eq!(m.diagnostics().len(), 2);
+    assert!(m.diagnostics().iter().all(|d| d.e.is_none()));
+    let text = m.to_json().unwrap();
+    assert!(!text.contains("null"), "{text}");
+    assert_eq!(RationalMotion::from_json(&text).unwrap(), m);
+    // the same file as earlier builds wrote it: every absent optional field as null
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let mut nulls = 0;
+    for s in v["segments"].as_array_mut().unwrap() {
+        let d = s["diagnostics"].as_object_mut().unwrap();
+        for key in ["e", "admissibility_margins"] {
+            if !d.contains_key(key) {
+                d.insert(key.into(), serde_json::Value::Null);
+                nulls += 1;
+            }
+        }
+    }
+    assert!(nulls >= 2, "{nulls}");
+    let old = serde_json::to_string_pretty(&v).unwrap();
+    assert_eq!(old.matches("null").count(), nulls);
+    assert_eq!(RationalMotion::from_json(&old).unwrap(), m);
 }
 
 #[test]

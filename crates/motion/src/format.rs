@@ -550,6 +550,9 @@ struct DiagnosticsFile {
     phi: [f64; 3],
     mu: [f64; 3],
     beta: [f64; 3],
+    /// Written only for the closed form (a minimal-energy segment has no e of (3)): a
+    /// motion file holds no `null`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     e: Option<[f64; 3]>,
     energy: EnergyFile,
     /// Written only when false (a minimal-energy segment); absent means the closed form.
@@ -561,7 +564,9 @@ struct DiagnosticsFile {
     velocities: Option<[[f64; 4]; 3]>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     velocity_sources: Option<[SourceFile; 3]>,
-    /// `null` for a minimal-energy segment.
+    /// Written only for the closed form (a minimal-energy segment is admissible by
+    /// construction, and has no margins of (6)).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     admissibility_margins: Option<[f64; 5]>,
     admissible: bool,
     nonpositive_beta: [bool; 3],
