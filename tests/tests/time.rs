@@ -663,6 +663,18 @@ fn batch_evaluation_at_times_is_at_time_to_the_bit_in_every_order_and_layout() {
             .unwrap_err();
         assert!(matches!(e, Error::TimeOutOfRange { index: 2, .. }), "{e:?}");
         assert_eq!(calls, 0);
+        // the times as a user reads them back, never hundreds of digits
+        let e = m.poses_at_times_with(&[a, -1e300], |_, _| ()).unwrap_err();
+        assert!(
+            e.to_string()
+                .starts_with("time 1 of the list, -1e300, is outside the motion's times"),
+            "{e}"
+        );
+        let e = m.at_time(1e300).unwrap_err().to_string();
+        assert!(
+            e.starts_with("the time 1e300 is outside the motion's times"),
+            "{e}"
+        );
     }
 }
 

@@ -675,8 +675,11 @@ fn run_sample(
                 .map_err(|e| CliError::Usage(format!("--times {}: {e}", display(file))))?;
             if let Some((line, t)) = list.iter().find(|(_, t)| !(*t >= a && *t <= b)) {
                 return Err(CliError::Usage(format!(
-                    "--times {}: line {line}: the time {t} is outside the motion's times {a} … {b}",
-                    display(file)
+                    "--times {}: line {line}: the time {} is outside the motion's times {} … {}",
+                    display(file),
+                    crate::error::given(*t),
+                    crate::error::given(a),
+                    crate::error::given(b)
                 )));
             }
             SampleRows::Times(list.into_iter().map(|(_, t)| t).collect())

@@ -42,15 +42,11 @@ pub(crate) fn short(x: f64) -> String {
     }
 }
 
-/// A number the user gave, for a message: as Rust prints it (the shortest form that reads
-/// back), in exponent form where that would run to dozens of digits (`1e-300`, not 300
-/// zeros).
+/// A number the user gave, for a message: as the library's messages print it
+/// ([`rational_motion::poly::Shown`]: the shortest form that reads back, in exponent form
+/// where that would run to dozens of digits, `1e-300`, not 300 zeros).
 pub(crate) fn given(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() || (1e-4..1e15).contains(&x.abs()) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
+    rational_motion::poly::Shown(x).to_string()
 }
 
 #[derive(Debug)]

@@ -1095,6 +1095,13 @@ fn sample_at_given_times_from_a_file_or_standard_input() {
         "{}",
         stderr(&o)
     );
+    std::fs::write(&list, "0\n1e300\n").unwrap();
+    let o = ratmotion(&["sample", p(&motion), "--times", p(&list)]);
+    assert!(
+        stderr(&o).contains("line 2: the time 1e300 is outside the motion's times 0 … 3"),
+        "{}",
+        stderr(&o)
+    );
     std::fs::write(&list, "0\nsoon\n").unwrap();
     let o = ratmotion(&["sample", p(&motion), "--times", p(&list)]);
     assert!(

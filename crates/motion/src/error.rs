@@ -1,4 +1,4 @@
-use rational_motion_poly::OutOfRange;
+use rational_motion_poly::{OutOfRange, Shown};
 use rational_motion_spherical::{KeyError, KeySplineError, KnotError, SphericalError};
 use rational_motion_translation::{CenterKeyError, CenterSplineError, TranslationError};
 use thiserror::Error;
@@ -157,7 +157,10 @@ pub enum Error {
     NoTime(String),
     /// One of a list of times is outside the motion's times (or not a number).
     #[error(
-        "time {index} of the list, {time}, is outside the motion's times {first} … {last}; give times within them"
+        "time {index} of the list, {}, is outside the motion's times {} … {}; give times within them",
+        Shown(*.time),
+        Shown(*.first),
+        Shown(*.last)
     )]
     TimeOutOfRange {
         /// Its index in the list (from 0).

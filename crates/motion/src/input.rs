@@ -2,7 +2,7 @@
 
 use crate::Error;
 use nalgebra::{Isometry3, Quaternion, UnitQuaternion, Vector3};
-use rational_motion_poly::Derived;
+use rational_motion_poly::{Derived, Shown};
 use rational_motion_quat::angular_velocity_fixed;
 use rational_motion_spherical::{
     RotationKey, RotationKeys, TIMED_VELOCITY_STENCIL, Velocity, unit_angular_speeds_in_time,
@@ -343,15 +343,16 @@ fn key_times(positions: &[Position]) -> Result<Option<KeyTimes>, Error> {
         if !t.is_finite() {
             return Err(Error::Time {
                 position,
-                reason: format!("its time {t} is not a finite number"),
+                reason: format!("its time {} is not a finite number", Shown(*t)),
             });
         }
         if position > 0 && !(*t > times[position - 1]) {
             return Err(Error::Time {
                 position,
                 reason: format!(
-                    "its time {t} is not after the time {} of position {}; times must strictly increase (a log that repeats a timestamp: drop one of the two poses)",
-                    times[position - 1],
+                    "its time {} is not after the time {} of position {}; times must strictly increase (a log that repeats a timestamp: drop one of the two poses)",
+                    Shown(*t),
+                    Shown(times[position - 1]),
                     position - 1
                 ),
             });

@@ -4,7 +4,7 @@ use crate::{
     Error, FitInfo, JunctionDiagnostics, KeyDiagnostics, Layout, Method, SegmentDiagnostics,
 };
 use nalgebra::{Isometry3, Matrix3, Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
-use rational_motion_poly::{OutOfRange, Poly, Poly3, Quotient, angle_between, locate};
+use rational_motion_poly::{OutOfRange, Poly, Poly3, Quotient, Shown, angle_between, locate};
 use rational_motion_quat::{
     QuatPoly, angular_velocity_body, angular_velocity_fixed, chi_derivative, rotation_angle,
     split_tangent,
@@ -826,7 +826,10 @@ impl RationalMotion {
         let (a, b) = map.range();
         if !(tau >= a && tau <= b) {
             return Err(Error::NoTime(format!(
-                "the time {tau} is outside the motion's times {a} … {b}"
+                "the time {} is outside the motion's times {} … {}",
+                Shown(tau),
+                Shown(a),
+                Shown(b)
             )));
         }
         Ok(map.eval(tau))

@@ -60,14 +60,16 @@ impl ArcLengthSteps {
 #[non_exhaustive]
 pub enum ArcLengthError {
     /// The speed is not finite in the cell starting at `u`.
-    #[error("the speed is not finite near u = {u}")]
+    #[error("the speed is not finite near u = {}", rational_motion_poly::Shown(*.u))]
     NonFiniteSpeed {
         /// The start of the cell.
         u: f64,
     },
     /// The step is not positive, or gives more samples than allowed.
     #[error(
-        "the step {step} gives more than {max_samples} samples along a path of length {length}"
+        "the step {} gives more than {max_samples} samples along a path of length {}",
+        rational_motion_poly::Shown(*.step),
+        rational_motion_poly::Shown(*.length)
     )]
     TooManySamples {
         /// The step asked for.
@@ -200,6 +202,13 @@ mod tests {
         assert_eq!(end, 2.0);
         assert!((total - length(2.0)).abs() < 1e-12);
         assert!(equal_arc_length(|_| 1.0, [0.0, 1.0], &steps(1e-9, 4)).is_err());
+        // the step as given, never three hundred zeros
+        assert_eq!(
+            equal_arc_length(|_| 0.5, [0.0, 1.0], &steps(1e-300, 4))
+                .unwrap_err()
+                .to_string(),
+            "the step 1e-300 gives more than 1000 samples along a path of length 0.5"
+        );
         assert!(matches!(
             equal_arc_length(
                 |u| if u > 0.7 { f64::NAN } else { 1.0 },

@@ -60,6 +60,8 @@
 //!   by the time map of `rational-motion-time` and the spherical speed floors).
 //! - [`locate`] and [`map_pieces`]: the unit-knot convention of piecewise curves, and
 //!   per-piece work (in parallel with the `parallel` feature).
+//! - [`Shown`]: a number as every layer's error messages print it (never hundreds of
+//!   digits).
 //!
 //! The mathematics the crates of the workspace implement is in [`maths`].
 
@@ -82,6 +84,7 @@ mod kronrod_tables;
 mod piecewise;
 mod polynomial;
 mod rational;
+mod shown;
 mod spline;
 mod stencil;
 
@@ -104,6 +107,7 @@ pub use kronrod::GaussKronrod;
 pub use piecewise::{OutOfRange, locate, locate_checked, map_pieces};
 pub use polynomial::{Poly, Poly3, Powers};
 pub use rational::{Quotient, RationalCurve};
+pub use shown::Shown;
 pub use spline::{against_every_step, glitch_clamps, hermite_curvatures, spline_slopes_with};
 pub use stencil::{lagrange_slopes, spline_slopes, stretch_slopes};
 

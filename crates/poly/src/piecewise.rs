@@ -25,7 +25,7 @@ pub fn locate(u: f64, pieces: usize) -> Option<(usize, f64)> {
 
 /// A global parameter outside the range $[0, N]$ of a piecewise curve (or NaN).
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
-#[error("parameter u = {u} is outside the range [0, {segments}]")]
+#[error("parameter u = {} is outside the range [0, {segments}]", crate::Shown(*.u))]
 pub struct OutOfRange {
     /// The parameter asked for.
     pub u: f64,

@@ -299,7 +299,10 @@ fn fit(
     if !(delta.is_finite() && (0.0..=1.0).contains(&delta)) {
         return Err(input_error(
             py,
-            format!("delta={delta}: give a weight in [0, 1]"),
+            format!(
+                "delta={}: give a weight in [0, 1]",
+                rational_motion::poly::Shown(delta)
+            ),
         ));
     }
     if let Some(b) = body_size

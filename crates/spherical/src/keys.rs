@@ -101,7 +101,8 @@ pub enum KeyError {
     },
     /// [`RotationKeys::with_durations`]: a duration is not finite and positive.
     #[error(
-        "the interval from position {interval} to the next takes {duration} time units: key times must be finite and strictly increasing"
+        "the interval from position {interval} to the next takes {} time units: key times must be finite and strictly increasing",
+        rational_motion_poly::Shown(*.duration)
     )]
     Duration {
         /// The interval (its first position).

@@ -46,7 +46,8 @@ pub enum KnotError {
     },
     /// A time that is not finite, or not after the one before.
     #[error(
-        "position {position}: its time {time} is not a finite number after the time of the position before"
+        "position {position}: its time {} is not a finite number after the time of the position before",
+        rational_motion_poly::Shown(*.time)
     )]
     Time {
         /// The position.

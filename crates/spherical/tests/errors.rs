@@ -392,4 +392,8 @@ fn parameters_outside_the_range() {
         spline.rotation(3.0).unwrap_err().to_string(),
         "parameter u = 3 is outside the range [0, 2]"
     );
+    assert_eq!(
+        spline.rotation(1e300).unwrap_err().to_string(),
+        "parameter u = 1e300 is outside the range [0, 2]"
+    );
 }

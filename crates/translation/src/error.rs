@@ -36,13 +36,16 @@ pub enum CenterKeyError {
 #[non_exhaustive]
 pub enum OptionsError {
     /// The energy weight δ is outside [0, 1].
-    #[error("the energy weight δ = {delta} must lie in [0, 1]")]
+    #[error("the energy weight δ = {} must lie in [0, 1]", rational_motion_poly::Shown(*.delta))]
     Delta {
         /// The value given.
         delta: f64,
     },
     /// The quadrature tolerance is not a positive number.
-    #[error("the quadrature tolerance {tolerance} must be a positive number")]
+    #[error(
+        "the quadrature tolerance {} must be a positive number",
+        rational_motion_poly::Shown(*.tolerance)
+    )]
     Tolerance {
         /// The value given.
         tolerance: f64,

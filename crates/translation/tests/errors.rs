@@ -185,6 +185,15 @@ fn delta_and_tolerance_are_checked_once_by_the_settings() {
         fit_err(&FitOptions::DEFAULT.with_delta(2.0)).to_string(),
         "the energy weight δ = 2 must lie in [0, 1]"
     );
+    // a number as the user gave it, never hundreds of digits
+    assert_eq!(
+        fit_err(&FitOptions::DEFAULT.with_delta(1e300)).to_string(),
+        "the energy weight δ = 1e300 must lie in [0, 1]"
+    );
+    assert_eq!(
+        fit_err(&FitOptions::DEFAULT.with_tolerance(-1e-300)).to_string(),
+        "the quadrature tolerance -1e-300 must be a positive number"
+    );
     for tolerance in [0.0, -1e-12, f64::NAN, f64::INFINITY] {
         assert!(matches!(
             fit_err(&FitOptions::DEFAULT.with_tolerance(tolerance)),
