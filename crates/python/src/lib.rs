@@ -976,9 +976,11 @@ impl Motion {
             .collect()
     }
 
-    /// Per segment, what the construction found, as a list of dicts. Key layout:
-    /// `construction` "key spline", `rotation_sources` and `center_sources` of its two
-    /// positions ("given", "estimated", "rest"). Triple layout: `construction` "closed form"
+    /// Per segment, what the construction found, as a list of dicts, each with `segment` and
+    /// `positions` (the first and last position it spans). Key layout: `construction` "key
+    /// spline", `rotation_sources` and `center_sources` of those two positions ("given",
+    /// "estimated", "rest"; an interval cut into several segments where its centre would
+    /// stray gives each of them its two positions). Triple layout: `construction` "closed form"
     /// or "minimal energy", `t2`, `beta` (three tangent lengths), `energy`,
     /// `velocity_sources`, `admissible`, `nonpositive_beta`.
     #[getter]
@@ -988,16 +990,19 @@ impl Motion {
         for k in 0..m.segment_count() {
             let d = PyDict::new(py);
             d.set_item("segment", k)?;
+            // the positions at the ends of the interval the segment lies on: an interval
+            // cut into pieces (maths (K8)) has several segments, so k is not the interval
+            let (first, last) = m.segment_positions(k);
+            d.set_item("positions", (first, last))?;
             if let Some(keys) = m.key_diagnostics() {
-                let names =
-                    |s: &[_]| -> Vec<String> { s.iter().map(ToString::to_string).collect() };
+                fn names<T: ToString>(sources: &[T]) -> Vec<String> {
+                    sources.iter().map(ToString::to_string).collect()
+                }
                 d.set_item("construction", "key spline")?;
-                d.set_item("rotation_sources", names(&keys.rotation_sources[k..=k + 1]))?;
-                let centre: Vec<String> = keys.center_sources[k..=k + 1]
-                    .iter()
-                    .map(ToString::to_string)
-                    .collect();
-                d.set_item("center_sources", centre)?;
+                let rotation = keys.rotation_sources.get(first..=last).unwrap_or_default();
+                d.set_item("rotation_sources", names(rotation))?;
+                let centre = keys.center_sources.get(first..=last).unwrap_or_default();
+                d.set_item("center_sources", names(centre))?;
             } else if let Some(s) = m.diagnostics().get(k) {
                 let construction = if s.closed_form {
                     "closed form"

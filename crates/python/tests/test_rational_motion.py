@@ -265,6 +265,20 @@ def test_check_diagnostics_warnings_and_export(tmp_path):
     assert nurbs["units"] == "m" and len(nurbs["paths"]) == 1
 
 
+def test_diagnostics_of_intervals_cut_into_pieces():
+    # turns of 90°–150° between keys one unit apart: the centre would stray, so intervals are
+    # cut into several segments (more segments than intervals); each names its two positions
+    q = [[0.38, -0.88, -1.51, 1.75], [-0.11, -0.69, 0.14, -0.19], [0.85, 0.03, 0.01, -0.71], [0.47, -1.03, 0.67, 1.52]]
+    pos = [[float(i), 0.0, 0.0] for i in range(4)]
+    m = rm.fit(pos, q, scalar_first=True)
+    d = m.diagnostics
+    assert m.layout == "keys" and len(d) > 3 and len(d) == len(m.check()["segments"])
+    spans = [x["positions"] for x in d]
+    assert spans[0] == (0, 1) and spans[-1] == (2, 3) and spans == sorted(spans)
+    assert {s for s in spans} == {(0, 1), (1, 2), (2, 3)}
+    assert all(x["rotation_sources"] == ["estimated", "estimated"] for x in d)
+
+
 # ------------------------------------------------------------------ SciPy on the same keys
 
 
