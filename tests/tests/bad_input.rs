@@ -55,7 +55,7 @@ fn even_or_too_few_positions() {
             segment: 1,
             error: SegmentError::EvenCount { count: 4 },
         }),
-        "segment 1 (positions 2–4): 4 positions: the triple layout needs an odd number, at least 3 (2N + 1 for N segments); use the key layout (the default), or drop or repeat a position",
+        "4 positions: the triple layout needs an odd number, at least 3 (2N + 1 for N segments); use the default layout and method (the key layout takes any count from 2), or drop or repeat a position",
     );
     // by default, with every velocity given: two triple segments through the four and an
     // auxiliary middle in the last interval (maths (K7)); the key layout: three segments

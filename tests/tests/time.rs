@@ -359,7 +359,7 @@ fn beta_from_the_speeds_is_a_named_method() {
     )
     .unwrap_err();
     assert!(
-        matches!(e, Error::NoTime(_)) && e.to_string().contains("needs key times"),
+        matches!(e, Error::Options(_)) && e.to_string().contains("needs key times"),
         "{e}"
     );
     // nor in the translational part alone, which has no times

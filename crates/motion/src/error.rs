@@ -30,7 +30,8 @@ pub enum Error {
     /// The key layout's centre refused the data.
     #[error(transparent)]
     KeyCenter(#[from] CenterSplineError),
-    /// Options that do not go together (a method defined on triples with the key layout).
+    /// Options that do not go together (a method defined on triples with the key layout), or
+    /// that the data cannot serve (the method of speeds on positions without times).
     #[error("{0}")]
     Options(String),
     /// A parameter outside $\[0, N\]$.

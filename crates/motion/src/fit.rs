@@ -52,7 +52,8 @@ pub struct FitInfo {
 /// the position or segment. In the triple layout [`Error::Spherical`] (vanishing
 /// determinants, $t_2 \notin (0,1)$, $\lambda_2 \le 0$, an even count, inadmissible data
 /// in strict mode) and [`Error::TranslationalPart`] (bad options, singular systems, β ≤ 0
-/// in strict mode). [`Error::Options`] for a method of the triple layout with the key layout.
+/// in strict mode). [`Error::Options`] for a method of the triple layout with the key
+/// layout, or the method of speeds without key times.
 pub fn fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion, Error> {
     let triples_method = !matches!(options.method, Method::Natural);
     let n = data.position_count();
@@ -232,7 +233,7 @@ fn triple_fit(data: &HermiteData, options: &FitOptions) -> Result<RationalMotion
     let translation = match (data.times(), &options.method) {
         (Some(times), Method::Speeds(None)) => speeds_fit(&spline, data, times, options)?,
         (None, Method::Speeds(None)) => {
-            return Err(Error::NoTime(
+            return Err(Error::Options(
                 "β from the speeds (method speeds) needs key times: give every position a \"time\", or use another method".into(),
             ));
         }

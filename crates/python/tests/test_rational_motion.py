@@ -368,6 +368,16 @@ def test_a_velocity_against_the_keys_is_refused_naming_the_position():
     assert np.max(np.abs(m.velocities(t[3])[1] - 1.5 * w)) <= 1e-9
 
 
+def test_options_the_data_cannot_serve_are_fit_errors():
+    # four poses in the source's layout, and the method of speeds without times: the fit is
+    # refused as a fit (not an evaluation) error, naming no segment past the end
+    _, pos, q, _ = tumbling(5)
+    with pytest.raises(rm.FitError, match="needs key times"):
+        rm.fit(pos, q, method="speeds", scalar_first=True)
+    with pytest.raises(rm.FitError, match="^4 positions: the triple layout needs an odd number"):
+        rm.fit(pos[:4], q[:4], method="deg5", scalar_first=True)
+
+
 def test_times_outside_the_range_name_the_first_entry():
     t, pos, q, _ = tumbling(5)
     m = rm.fit(pos, q, times=t, scalar_first=True)

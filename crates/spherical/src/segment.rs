@@ -71,7 +71,7 @@ pub enum SegmentError {
     },
     /// The triple layout needs $2N + 1$ positions: the last position has no segment.
     #[error(
-        "{count} positions: the triple layout needs an odd number, at least 3 (2N + 1 for N segments); use the key layout (the default), or drop or repeat a position"
+        "{count} positions: the triple layout needs an odd number, at least 3 (2N + 1 for N segments); use the default layout and method (the key layout takes any count from 2), or drop or repeat a position"
     )]
     EvenCount {
         /// The number of positions.

@@ -75,14 +75,32 @@ impl std::fmt::Display for VelocitySource {
 }
 
 /// A segment of the spline could not be built: the segment-local reason
-/// ([`SegmentError`]) with the segment it belongs to.
+/// ([`SegmentError`]) with the segment it belongs to. The message names the segment and its
+/// positions, except for [`SegmentError::EvenCount`], which is about the whole input (its
+/// last segment would need a position past the end).
 #[derive(Debug, Clone, Copy, PartialEq, Error)]
-#[error("segment {segment} (positions {}–{}): {error}", 2 * segment, 2 * segment + 2)]
 pub struct SphericalError {
-    /// The segment (0-based; it interpolates positions `2k`, `2k + 1`, `2k + 2`).
+    /// The segment (0-based; it interpolates positions `2k`, `2k + 1`, `2k + 2`); for
+    /// [`SegmentError::EvenCount`] the last segment the positions begin.
     pub segment: usize,
     /// Why.
     pub error: SegmentError,
+}
+
+impl core::fmt::Display for SphericalError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.error {
+            SegmentError::EvenCount { .. } => write!(f, "{}", self.error),
+            _ => write!(
+                f,
+                "segment {} (positions {}–{}): {}",
+                self.segment,
+                2 * self.segment,
+                2 * self.segment + 2,
+                self.error
+            ),
+        }
+    }
 }
 
 /// The $G^1$ cubic quaternion spline $q_S : \[0, N\] \to \mathbb H$ with integer knots through
