@@ -724,3 +724,43 @@ fn a_tracking_gap_is_cut_into_pieces_whose_centre_is_the_spline_and_reads_back_t
         assert!(e.to_string().contains(why), "{e}");
     }
 }
+
+#[test]
+fn a_body_turning_in_place_at_the_origin_has_no_excursion() {
+    // an orientation-only log (an IMU's attitude: every centre written as 0, 0, 0): the
+    // boxes around the positions have no size and the floor of their size none either, so
+    // the ratio of a path that never leaves them was 0/0, warned as "NaN×" on every
+    // segment, and `check` failed the motion; with or without times, and off the origin
+    for (offset, timed) in [(0.0, true), (0.0, false), (1e3, true)] {
+        let keys: Vec<Position> = (0..9)
+            .map(|l| {
+                let t = 0.1 * f64::from(l);
+                let axis = Vector3::new(t.sin(), (1.3 * t).cos(), 0.4).normalize();
+                let p = Position::new(
+                    Vector3::repeat(offset),
+                    UnitQuaternion::from_scaled_axis(axis * (1.5 * t)),
+                );
+                if timed { p.at_time(t) } else { p }
+            })
+            .collect();
+        let m = fitted(&keys);
+        assert_eq!(m.warnings(), Vec::new(), "{offset} {timed}");
+        let report = check_report(&m, Point3::origin(), Point3::new(1.0, 1.0, 1.0));
+        assert!(report.ok, "{offset} {timed}: {:?}", report.problems);
+        // the source's layout through the same nine poses passes too
+        let triples = fit(
+            &HermiteData::new(&keys).unwrap(),
+            &FitOptions::DEFAULT.with_layout(Layout::Triples),
+        )
+        .unwrap();
+        assert_eq!(triples.warnings(), Vec::new(), "{offset} {timed}");
+        let report = check_report(&triples, Point3::origin(), Point3::new(1.0, 1.0, 1.0));
+        assert!(report.ok, "triples {offset} {timed}: {:?}", report.problems);
+        for j in 0..=80 {
+            let pose = m.pose(f64::from(j) / 10.0).unwrap();
+            // held at the origin exactly, elsewhere to the rounding of c = w/r
+            let off = (pose.translation.vector - Vector3::repeat(offset)).amax();
+            assert!(off <= 1e-15 * offset, "{offset} {timed} u = {j}/10: {off:e}");
+        }
+    }
+}

@@ -1234,12 +1234,16 @@ impl RationalMotion {
             .iter()
             .map(|p| fastest(&|s| s.point_velocity(0.5, p).norm()))
             .collect();
-        // the angle between one-sided velocities, where they are not a stop (both at rounding
-        // level against the motion's speed): where a path stops, a change of direction is no
-        // kink
-        let turn = |left: Vector3<f64>, right: Vector3<f64>, reference: f64| {
-            let floor = STOP_FRACTION * reference;
-            if left.norm() <= floor && right.norm() <= floor {
+        // a speed that is a stop: at rounding level against the motion's speed, or against
+        // the centre velocity's own rounding (a path that never moves, such as a body
+        // turning in place, has a fastest centre speed that is rounding too)
+        let stops = |v: &Vector3<f64>, reference: f64, rounding: f64| {
+            v.norm() <= (STOP_FRACTION * reference).max(rounding)
+        };
+        // the angle between one-sided velocities, where they are not both a stop: where a
+        // path stops, a change of direction is no kink
+        let turn = |left: Vector3<f64>, right: Vector3<f64>, reference: f64, rounding: f64| {
+            if stops(&left, reference, rounding) && stops(&right, reference, rounding) {
                 0.0
             } else {
                 angle_between(&left, &right)
@@ -1253,30 +1257,36 @@ impl RationalMotion {
                 let split = split_tangent(&qb, &da, &db);
                 let (ca, va) = a.center(1.0);
                 let (cb, vb) = b.center(0.0);
+                let rounding = a.velocity_rounding(1.0) + b.velocity_rounding(0.0);
                 let (mut worst, mut corner) =
                     (0.0f64, points.first().copied().unwrap_or(Point3::origin()));
-                let mut slowest = va.norm().min(vb.norm());
-                for (p, reference) in points.iter().zip(&point_ref) {
-                    let (left, right) = (a.point_velocity(1.0, p), b.point_velocity(0.0, p));
-                    let ang = turn(left, right, *reference);
-                    if left.norm().max(right.norm()) > STOP_FRACTION * reference {
+                // the slowest speed of the pairs whose angle is measured (not both a stop):
+                // the rounding of an angle between velocities is their rounding over it
+                let mut slowest = f64::INFINITY;
+                let mut measured = |left: &Vector3<f64>, right: &Vector3<f64>, reference: f64| {
+                    if !(stops(left, reference, rounding) && stops(right, reference, rounding)) {
                         slowest = slowest.min(left.norm()).min(right.norm());
                     }
+                };
+                measured(&va, &vb, centre_ref);
+                for (p, reference) in points.iter().zip(&point_ref) {
+                    let (left, right) = (a.point_velocity(1.0, p), b.point_velocity(0.0, p));
+                    let ang = turn(left, right, *reference, rounding);
+                    measured(&left, &right, *reference);
                     if ang > worst {
                         worst = ang;
                         corner = *p;
                     }
                 }
-                let rounding = a.velocity_rounding(1.0) + b.velocity_rounding(0.0);
-                let resolution = if slowest > 0.0 {
+                let resolution = if slowest.is_finite() && slowest > 0.0 {
                     rounding / slowest
                 } else {
                     0.0
                 };
                 let angular = [a.state(1.0).angular_velocity, b.state(0.0).angular_velocity];
                 let floor = |x: f64, r: f64| x <= STOP_FRACTION * r;
-                let rests = floor(va.norm(), centre_ref)
-                    && floor(vb.norm(), centre_ref)
+                let rests = stops(&va, centre_ref, rounding)
+                    && stops(&vb, centre_ref, rounding)
                     && floor(angular[0].norm(), angular_ref)
                     && floor(angular[1].norm(), angular_ref);
                 JunctionDiagnostics {
@@ -1286,7 +1296,7 @@ impl RationalMotion {
                     rotation_g1_residual: split.residual,
                     speed_ratio: split.ratio,
                     center_gap: (ca - cb).norm(),
-                    center_angle: turn(va, vb, centre_ref),
+                    center_angle: turn(va, vb, centre_ref, rounding),
                     resolution,
                     worst_corner_angle: worst,
                     worst_corner: corner,

@@ -63,8 +63,8 @@ pub enum Warning {
     /// The centre leaves the segment's positions by `ratio` times their spread (reported
     /// above 10, `EXCURSION_LIMIT`).
     #[error(
-        "segment {segment} (positions {}–{}): the centre path leaves its positions by {ratio:.0}× their spread; check the rotations there (a turn of nearly 180° between two keys makes the path swing), or add positions",
-        positions.0, positions.1
+        "segment {segment} (positions {}–{}): the centre path leaves its positions {} their spread; check the rotations there (a turn of nearly 180° between two keys makes the path swing), or add positions",
+        positions.0, positions.1, Multiple(*.ratio, 0)
     )]
     Excursion {
         /// The segment.
@@ -77,8 +77,8 @@ pub enum Warning {
     /// The key layout's centre leaves the box around its neighbouring positions by
     /// `ratio` times the box's size (reported above 1, `KEY_EXCURSION_LIMIT`).
     #[error(
-        "segment {segment} (positions {}–{}): the centre path leaves the box around its neighbouring positions by {ratio:.2}× the box's size; check the positions there (a glitch, or times out of step with the poses), or add positions",
-        positions.0, positions.1
+        "segment {segment} (positions {}–{}): the centre path leaves the box around its neighbouring positions {} the box's size; check the positions there (a glitch, or times out of step with the poses), or add positions",
+        positions.0, positions.1, Multiple(*.ratio, 2)
     )]
     LocalExcursion {
         /// The segment.
@@ -105,8 +105,8 @@ pub enum Warning {
     /// The segment's energy is `ratio` times the larger of its neighbours' (reported above
     /// 10³, `ENERGY_LIMIT`).
     #[error(
-        "segment {segment} (positions {}–{}): its energy is {ratio:.0}× its neighbours'; check the positions there, or add positions",
-        positions.0, positions.1
+        "segment {segment} (positions {}–{}): its energy is {} its neighbours'; check the positions there, or add positions",
+        positions.0, positions.1, Multiple(*.ratio, 0)
     )]
     Energy {
         /// The segment.
@@ -116,6 +116,24 @@ pub enum Warning {
         /// Its energy over the larger neighbouring energy.
         ratio: f64,
     },
+}
+
+/// A warning's ratio as its message says it: "by 1.50×" with the given decimals, in
+/// exponent form from 10⁶ on ("by 3.2e9×", never hundreds of digits), and "without bound"
+/// where it is not finite (a path that is not finite, or a box of no size).
+struct Multiple(f64, usize);
+
+impl core::fmt::Display for Multiple {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let Multiple(ratio, decimals) = *self;
+        if !ratio.is_finite() {
+            write!(f, "without bound against")
+        } else if ratio < 1e6 {
+            write!(f, "by {ratio:.decimals$}×")
+        } else {
+            write!(f, "by {ratio:.1e}×")
+        }
+    }
 }
 
 impl Warning {
@@ -155,6 +173,9 @@ impl RationalMotion {
             .flatten()
             .map(|c| (c - all_mean).norm())
             .fold(0.0f64, f64::max);
+        // and the rounding of the coordinates, as the key layout's floor (centres that all
+        // coincide off the origin, a body turning in place, spread by rounding alone)
+        let rounding = 1e-12 * nodes.iter().flatten().map(|c| c.amax()).fold(0.0f64, f64::max);
         let mut out = Vec::new();
         for (k, (seg, c)) in self.segments().iter().zip(&nodes).enumerate() {
             let centroid = (c[0] + c[1] + c[2]) / 3.0;
@@ -162,7 +183,8 @@ impl RationalMotion {
                 .iter()
                 .map(|x| (x - centroid).norm())
                 .fold(0.0f64, f64::max)
-                .max(1e-3 * all_spread);
+                .max(1e-3 * all_spread)
+                .max(rounding);
             // the farthest corner of the centre's box from the centroid bounds the farthest
             // sample; within half the limit (room for the box's rounding), no sample passes it
             let cleared = centre_box(seg).is_some_and(|(lo, hi)| {
@@ -259,7 +281,9 @@ impl RationalMotion {
                         }
                     })
             };
-            let ratio = outside / size;
+            // a path that stays on its positions is no excursion, even where they all lie at
+            // the origin (a box of no size and no floor: a body turning in place)
+            let ratio = if outside == 0.0 { 0.0 } else { outside / size };
             if ratio > KEY_EXCURSION_LIMIT || !ratio.is_finite() {
                 out.push(Warning::LocalExcursion {
                     segment: k,
