@@ -760,7 +760,10 @@ fn a_body_turning_in_place_at_the_origin_has_no_excursion() {
             let pose = m.pose(f64::from(j) / 10.0).unwrap();
             // held at the origin exactly, elsewhere to the rounding of c = w/r
             let off = (pose.translation.vector - Vector3::repeat(offset)).amax();
-            assert!(off <= 1e-15 * offset, "{offset} {timed} u = {j}/10: {off:e}");
+            assert!(
+                off <= 1e-15 * offset,
+                "{offset} {timed} u = {j}/10: {off:e}"
+            );
         }
     }
 }

@@ -588,7 +588,11 @@ pub fn write_samples_as(
                 (Some(t), Some(map)) if within(t, map.range()) => {
                     let (l, u) = map.piece_value_from(hint, t);
                     hint = l;
-                    let du = if velocities { map.eval(t).1 } else { 1.0 };
+                    let du = if velocities {
+                        map.slope_on_piece(l, t)
+                    } else {
+                        1.0
+                    };
                     (u.clamp(0.0, last), du)
                 }
                 (Some(t), _) => m.parameter_at_time(t)?,
@@ -632,9 +636,10 @@ pub fn write_samples_as(
                 push(&[x.x, x.y, x.z]);
             }
             if let Some(s) = state {
-                // the centre's velocity is the state's; a point's adds the rotation's part
+                // the centre's velocity is the state's; a point's adds the rotation's part,
+                // ω × Rp from the same state (not the segment evaluated again)
                 let v = match point {
-                    Some(_) => m.point_velocity(u, p)?,
+                    Some(_) => s.point_velocity(&p),
                     None => s.linear_velocity,
                 } * du;
                 let w = s.angular_velocity * du;

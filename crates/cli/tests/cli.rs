@@ -905,8 +905,23 @@ fn sample_by_time_with_velocities() {
         (rational_motion::nalgebra::Vector3::new(rows[5][2], rows[5][3], rows[5][4]) - c).norm()
             < 1e-12
     );
-    // the velocity columns are finite and not all zero
+    // the velocity columns are finite and not all zero, and they are the library's per time
+    // unit: the angular velocity of state_at_time to the bit, the point's velocity
+    // (ω × Rp from the same state) to rounding
     assert!(rows.iter().all(|r| r[12..].iter().any(|v| *v != 0.0)));
+    let body = rational_motion::nalgebra::Point3::new(1.0, 0.0, 0.0);
+    for r in &rows {
+        let s = m.state_at_time(r[0]).unwrap();
+        assert_eq!(&r[15..18], s.angular_velocity.as_slice(), "τ = {}", r[0]);
+        let (_, du) = m.parameter_at_time(r[0]).unwrap();
+        let direct = m.point_velocity(r[1], body).unwrap() * du;
+        let written = rational_motion::nalgebra::Vector3::new(r[12], r[13], r[14]);
+        assert!(
+            (written - direct).norm() <= 1e-13 * direct.norm(),
+            "τ = {}: {written:?} against {direct:?}",
+            r[0]
+        );
+    }
     // a step too small for the range names the smallest that works, and numbers far from
     // 1 are written in exponent form, not as hundreds of digits
     for (args, expected) in [

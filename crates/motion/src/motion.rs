@@ -443,6 +443,40 @@ pub struct State {
     pub angular_velocity: Vector3<f64>,
 }
 
+impl State {
+    /// The velocity of the body point `p` (body coordinates) in this state:
+    /// $c' + \omega \times R\hat p$ ([maths §1](crate::maths#velocity): $R' = [\omega]_\times R$
+    /// for the fixed-frame angular velocity), in the state's unit of time (per unit of $u$
+    /// from [`RationalMotion::state`], per time unit from
+    /// [`RationalMotion::state_at_time`]). The same vector as
+    /// [`RationalMotion::point_velocity`] to rounding (a few units of the last place of the
+    /// speeds), without evaluating the segment again: a batch of states
+    /// ([`RationalMotion::states_into`]) gives every point's velocity at the cost of a cross
+    /// product.
+    ///
+    /// ```
+    /// use rational_motion::{FitOptions, HermiteData, Position, fit};
+    /// use rational_motion::nalgebra::{Point3, UnitQuaternion, Vector3};
+    /// let keys: Vec<Position> = (0..5)
+    ///     .map(|i| {
+    ///         let t = f64::from(i);
+    ///         Position::new(Vector3::new(t, t * t, 0.0), UnitQuaternion::from_euler_angles(0.0, 0.0, 0.3 * t))
+    ///     })
+    ///     .collect();
+    /// let m = fit(&HermiteData::new(&keys).unwrap(), &FitOptions::DEFAULT).unwrap();
+    /// let p = Point3::new(0.5, -0.2, 0.1);
+    /// let fast = m.state(2.5).unwrap().point_velocity(&p);
+    /// let direct = m.point_velocity(2.5, p).unwrap();
+    /// assert!((fast - direct).norm() <= 1e-14 * direct.norm());
+    /// ```
+    pub fn point_velocity(&self, p: &Point3<f64>) -> Vector3<f64> {
+        self.linear_velocity
+            + self
+                .angular_velocity
+                .cross(&(self.pose.rotation * p.coords))
+    }
+}
+
 impl MotionSegment {
     /// The segment with cubic `q` and centre numerator `w` (monomial coefficients in the
     /// local parameter); $r = |q|^2$ is formed here.

@@ -175,7 +175,12 @@ impl RationalMotion {
             .fold(0.0f64, f64::max);
         // and the rounding of the coordinates, as the key layout's floor (centres that all
         // coincide off the origin, a body turning in place, spread by rounding alone)
-        let rounding = 1e-12 * nodes.iter().flatten().map(|c| c.amax()).fold(0.0f64, f64::max);
+        let rounding = 1e-12
+            * nodes
+                .iter()
+                .flatten()
+                .map(|c| c.amax())
+                .fold(0.0f64, f64::max);
         let mut out = Vec::new();
         for (k, (seg, c)) in self.segments().iter().zip(&nodes).enumerate() {
             let centroid = (c[0] + c[1] + c[2]) / 3.0;

@@ -434,6 +434,16 @@ impl TimeMap {
         (l, self.raw(l, tau))
     }
 
+    /// $u'(\tau)$ on piece `l`, for a caller that has the piece from
+    /// [`TimeMap::piece_value_from`] or [`TimeMap::piece_value`] (`tau` within the range):
+    /// the same number as [`TimeMap::eval`]'s slope there, without looking the piece up
+    /// again. `l` past the last piece is the last.
+    #[inline]
+    pub fn slope_on_piece(&self, l: usize, tau: f64) -> f64 {
+        let l = l.min(self.times.len() - 2);
+        self.piece_at(l).slope(tau - self.times[l])
+    }
+
     /// The lookup's piece for `tau`, out of line ([`TimeMap::piece_value_from`]'s slow path).
     #[inline(never)]
     fn find(&self, tau: f64) -> usize {
@@ -750,6 +760,9 @@ mod tests {
                     let at = [tau, times[j % n]];
                     for tau in at {
                         let expected = map.piece_value(tau);
+                        // and the slope on that piece is eval's, to the bit
+                        let slope = map.slope_on_piece(expected.0, tau);
+                        assert_eq!(slope.to_bits(), map.eval(tau).1.to_bits(), "{tau}");
                         for hint in 0..n + 2 {
                             assert_eq!(
                                 map.piece_value_from(hint, tau),
