@@ -1028,11 +1028,17 @@ fn run_export(
         for p in &points {
             if let Ok(path) = m.nurbs(*p) {
                 let (split, _) = path.splits();
-                let kinks = path
-                    .knots()
-                    .iter()
-                    .filter(|k| k.continuity == KnotContinuity::C0)
-                    .count();
+                // a C0 knot is a kink where the tangent turns, a stop where the point rests
+                // (no direction to turn: the body at rest there, or a point that never moves)
+                let c0 = |stop: bool| {
+                    path.knots()
+                        .iter()
+                        .filter(|k| {
+                            k.continuity == KnotContinuity::C0 && (k.tangent_angle == 0.0) == stop
+                        })
+                        .count()
+                };
+                let (kinks, stops) = (c0(false), c0(true));
                 let c1 = path
                     .knots()
                     .iter()
@@ -1040,10 +1046,15 @@ fn run_export(
                     .count();
                 let _ = write!(
                     summary,
-                    "\npoint {}: {} of {} junction knots C1{}{}",
+                    "\npoint {}: {} of {} junction knots C1{}{}{}",
                     fmt3(&[p.x, p.y, p.z]),
                     c1,
                     path.knots().len(),
+                    if stops > 0 {
+                        format!(", {} (the point rests there)", count(stops, "stop"))
+                    } else {
+                        String::new()
+                    },
                     if kinks > 0 {
                         format!(
                             ", {} (fit with --method natural or --coupled for G¹)",

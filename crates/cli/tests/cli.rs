@@ -1347,3 +1347,55 @@ fn warnings_are_summarised_quiet_leaves_the_notes_out_and_strict_refuses_them() 
     );
     assert!(!strict.exists());
 }
+
+#[test]
+fn a_body_at_rest_or_turning_in_place_exports_stops_not_kinks_and_passes_check() {
+    // every centre at the origin (an IMU's attitude log) or a body that never moves: a body
+    // point at the centre rests at every knot, and its legs are rounding errors whose
+    // directions are noise, so the export says "stops" (not kinks with advice to refit)
+    let d = scratch("at-rest");
+    for (name, rows, still_points) in [
+        (
+            "spin",
+            "0,0,0,0,1,0,0,0\n1,0,0,0,0.9,0.1,0,0\n2,0,0,0,0.8,0.2,0,0\n3,0,0,0,0.7,0.3,0.1,0\n",
+            1,
+        ),
+        (
+            "still",
+            "0,1,2,3,1,0,0,0\n1,1,2,3,1,0,0,0\n2,1,2,3,1,0,0,0\n3,1,2,3,1,0,0,0\n",
+            2,
+        ),
+    ] {
+        let input = d.join(format!("{name}.csv"));
+        std::fs::write(&input, format!("time,x,y,z,qw,qx,qy,qz\n{rows}")).unwrap();
+        let motion = d.join(format!("{name}.motion.json"));
+        let o = ratmotion(&["fit", p(&input), "-o", p(&motion)]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(!stderr(&o).contains("warning"), "{name}: {}", stderr(&o));
+        let o = ratmotion(&["check", p(&motion)]);
+        assert_eq!(o.status.code(), Some(0), "{name}: {}", stdout(&o));
+        let out = d.join(format!("{name}.nurbs.json"));
+        let o = ratmotion(&[
+            "export",
+            p(&motion),
+            "--point",
+            "0,0,0",
+            "--point",
+            "1,0,0",
+            "--format",
+            "nurbs",
+            "-o",
+            p(&out),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let summary = stderr(&o);
+        assert!(!summary.contains("kink"), "{name}: {summary}");
+        assert_eq!(
+            summary
+                .matches("0 of 2 junction knots C1, 2 stops (the point rests there)")
+                .count(),
+            still_points,
+            "{name}: {summary}"
+        );
+    }
+}

@@ -428,7 +428,15 @@ fn join_forward<P: AsRef<[Vector4<f64>]>>(pieces: &[P]) -> Result<Joined, PolyEr
             let (end, before) = (prev[n], prev[n - 1]);
             let da = point(&end) - point(&before);
             let db = point(&piece[1]) - point(&piece[0]);
-            let moving = da.norm() > 0.0 && db.norm() > 0.0;
+            // a leg at the rounding of the coordinates is no direction: the point stops there
+            // (a body at rest, or a point that never moves, has legs of rounding errors whose
+            // angle is random); 16 ε of the largest coordinate bounds the rounding of the
+            // control points divided by their weights
+            let magnitude = [point(&before), point(&end), point(&piece[1])]
+                .iter()
+                .fold(0.0f64, |m, x| m.max(x.coords.amax()));
+            let rounding = 16.0 * f64::EPSILON * magnitude;
+            let moving = da.norm() > rounding && db.norm() > rounding;
             let angle = if moving {
                 rational_motion_poly::angle_between(&da, &db)
             } else {
@@ -668,5 +676,36 @@ mod tests {
         let joints = join_beziers(&[a.to_vec(), turned.to_vec()]).unwrap().knots;
         assert_eq!(joints[0].continuity, KnotContinuity::C0);
         assert!(joints[0].tangent_angle > 0.01);
+    }
+
+    #[test]
+    fn a_point_that_never_moves_stops_at_every_knot_and_has_no_kink() {
+        // a point held at (1000, −2, 3) whose poles differ by rounding alone (as a body at
+        // rest gives them, c = w/r): the legs' directions are noise, so each knot is a stop
+        // (C0 with no tangent angle), never a kink of a random angle
+        let still = |seed: u64| -> Vec<Vector4<f64>> {
+            (0..7u64)
+                .map(|i| {
+                    let w = 1.0 + 0.1 * i as f64;
+                    let wobble =
+                        |k: u64| 1.0 + f64::EPSILON * (((seed * 7 + i) * 3 + k) % 5) as f64;
+                    Vector4::new(
+                        1000.0 * w * wobble(0),
+                        -2.0 * w * wobble(1),
+                        3.0 * w * wobble(2),
+                        w,
+                    )
+                })
+                .collect()
+        };
+        let pieces = [still(1), still(2), still(3)];
+        let d = pieces[0][6].xyz() / pieces[0][6].w - pieces[0][5].xyz() / pieces[0][5].w;
+        assert!(d.norm() > 0.0, "the legs are rounding, not zero");
+        let joints = join_beziers(&pieces).unwrap().knots;
+        assert_eq!(joints.len(), 2);
+        for j in &joints {
+            assert_eq!(j.continuity, KnotContinuity::C0, "{j:?}");
+            assert_eq!(j.tangent_angle, 0.0, "{j:?}");
+        }
     }
 }
