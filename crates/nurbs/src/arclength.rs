@@ -166,7 +166,10 @@ pub fn equal_arc_length(
         }
         out.push((target, u));
     }
-    if out.last().is_some_and(|(_, u)| *u < b) && total - step * count as f64 > 1e-12 * total {
+    // the end, unless the last step reached it; a path of no length (a point at rest) has
+    // both its ends
+    let short = total - step * count as f64;
+    if out.last().is_some_and(|(_, u)| *u < b) && (short > 1e-12 * total || total == 0.0) {
         out.push((total, b));
     }
     Ok(out)
@@ -202,6 +205,9 @@ mod tests {
         assert_eq!(end, 2.0);
         assert!((total - length(2.0)).abs() < 1e-12);
         assert!(equal_arc_length(|_| 1.0, [0.0, 1.0], &steps(1e-9, 4)).is_err());
+        // a path of no length (a point at rest): its two ends, at length 0
+        let us = equal_arc_length(|_| 0.0, [0.0, 2.0], &steps(0.1, 4)).unwrap();
+        assert_eq!(us, vec![(0.0, 0.0), (0.0, 2.0)]);
         // the step as given, never three hundred zeros
         assert_eq!(
             equal_arc_length(|_| 0.5, [0.0, 1.0], &steps(1e-300, 4))
