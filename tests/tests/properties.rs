@@ -518,6 +518,64 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// An orientation-only log (every centre the same point: the origin, as an IMU's
+    /// attitude is often written, or an offset) or a body at rest: the centre stays on its
+    /// point, no warning, and `ratmotion check` passes (no 0/0 excursion, no kink between
+    /// rounding errors), in either layout and with or without times.
+    #[test]
+    fn a_body_turning_in_place_fits_without_warnings_and_passes_check(
+        seed in any::<u64>(),
+        count in 2usize..30,
+        offset in prop_oneof![Just(0.0), -1e6f64..1e6],
+        noise in prop_oneof![Just(0.0), 1e-6f64..1e-3],
+        still in any::<bool>(),
+        timed in any::<bool>(),
+        triples in any::<bool>(),
+    ) {
+        use rand::{RngExt, SeedableRng};
+        let motion = SmoothMotion::new(seed);
+        let mut rng = rand::rngs::StdRng::seed_from_u64(seed ^ 0x5eed);
+        let centre = Vector3::new(offset, -0.5 * offset, 0.25 * offset);
+        let (q0, _) = motion.rotation(0.0);
+        let mut s = 0.0;
+        let keys: Vec<Position> = (0..count)
+            .map(|_| {
+                let q = if still { q0 } else { motion.rotation(s).0 };
+                let jitter = Quaternion::new(
+                    0.0,
+                    rng.random_range(-1.0..1.0),
+                    rng.random_range(-1.0..1.0),
+                    rng.random_range(-1.0..1.0),
+                ) * noise;
+                let p = Position::from_quaternion(centre, q + jitter);
+                let p = if timed { p.at_time(s) } else { p };
+                s += rng.random_range(0.05..0.3);
+                p
+            })
+            .collect();
+        let layout = if triples && count % 2 == 1 {
+            rational_motion::Layout::Triples
+        } else {
+            rational_motion::Layout::Keys
+        };
+        let m = fit(
+            &HermiteData::new(&keys).unwrap(),
+            &FitOptions::DEFAULT.with_layout(layout),
+        )
+        .unwrap();
+        prop_assert!(m.warnings().is_empty(), "{:?}", m.warnings());
+        let report = rational_motion_cli::check::check_report(&m, Point3::origin(), Point3::new(1.0, 1.0, 1.0));
+        prop_assert!(report.ok, "{:?}", report.problems);
+        for u in m.uniform_parameters(7) {
+            let c = m.pose(u).unwrap().translation.vector;
+            prop_assert!((c - centre).amax() <= 1e-14 * offset.abs(), "{u}: {c:?}");
+        }
+    }
+}
+
 /// Garbage positions (NaN, infinities, zero quaternions, huge and tiny coordinates, any
 /// count) with any method, mode and δ never panic, and where a fit succeeds its poses,
 /// junctions and file are finite. The checks run only on the fits that succeed, so the
