@@ -1374,6 +1374,18 @@ fn a_body_at_rest_or_turning_in_place_exports_stops_not_kinks_and_passes_check()
         assert!(!stderr(&o).contains("warning"), "{name}: {}", stderr(&o));
         let o = ratmotion(&["check", p(&motion)]);
         assert_eq!(o.status.code(), Some(0), "{name}: {}", stdout(&o));
+        // the report of a rotation at rest has no speed ratio, left out rather than null
+        let o = ratmotion(&["check", p(&motion), "--json"]);
+        assert_eq!(o.status.code(), Some(0), "{name}: {}", stdout(&o));
+        let report: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+        assert!(!stdout(&o).contains("null"), "{name}: {}", stdout(&o));
+        let ratios = report["junctions"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|j| j.get("speed_ratio").is_some())
+            .count();
+        assert_eq!(ratios, if name == "still" { 0 } else { 2 }, "{name}");
         let out = d.join(format!("{name}.nurbs.json"));
         let o = ratmotion(&[
             "export",

@@ -144,7 +144,9 @@ pub struct JunctionDiagnostics {
     /// Relative residual of $q'_- = a\,Q + b\,q'_+$ (rotational G¹; 0 up to rounding).
     pub rotation_g1_residual: f64,
     /// The ratio $b$ of the parametrisation speeds, $\varphi_3^{(k)}/\varphi_1^{(k+1)}$ (> 0);
-    /// `None` where the rotation rests (no ratio is defined there).
+    /// `None` where the rotation rests (no ratio is defined there; the JSON report then
+    /// leaves it out, as it writes no `null`).
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub speed_ratio: Option<f64>,
     /// Distance between the two sides' centres.
     pub center_gap: f64,
