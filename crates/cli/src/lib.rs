@@ -228,17 +228,19 @@ enum Command {
         output: PathBuf,
     },
     /// Sample a motion into CSV: u,cx,cy,cz,qw,qx,qy,qz (and px,py,pz with --point); or as NumPy .npy, or TUM lines
+    // one of the four ways to choose the rows, named together when none is given
+    #[command(group(clap::ArgGroup::new("rows").required(true).args(["per_segment", "dt", "times", "arc_length"])))]
     Sample {
         /// A motion file written by `ratmotion fit` (`-` reads standard input)
         motion: PathBuf,
         /// Rows per segment K: u = j/K for j = 0 … N·K
-        #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..), required_unless_present_any = ["dt", "arc_length", "times"], conflicts_with_all = ["dt", "arc_length", "times"])]
+        #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..))]
         per_segment: Option<u32>,
         /// Sample every DT time units from the first to the last key time (a motion fitted to positions with times); adds a first column `time`
-        #[arg(long, value_name = "DT", conflicts_with_all = ["arc_length", "times"])]
+        #[arg(long, value_name = "DT")]
         dt: Option<f64>,
         /// Sample at the times in FILE (`-` reads standard input): one time a line, or a CSV with a header, whose `time` column (else its first) is read; `#` lines are comments. A motion with times; adds a first column `time`
-        #[arg(long, value_name = "FILE", conflicts_with = "arc_length")]
+        #[arg(long, value_name = "FILE")]
         times: Option<PathBuf>,
         /// Sample the centre's path (or the --point's) at equal steps of arc length, and its end; adds a first column `s`, the arc length
         #[arg(long, value_name = "STEP")]

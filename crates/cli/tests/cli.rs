@@ -402,6 +402,20 @@ fn fit_errors_are_one_line_and_leave_outputs_alone() {
 fn sample_csv() {
     let d = scratch("sample");
     let m = fitted(&d, &[]);
+    // without a way to choose the rows, the error names all four (not --per-segment alone),
+    // and two of them together are refused
+    let o = ratmotion(&["sample", p(&m)]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("<--per-segment <K>|--dt <DT>|--times <FILE>|--arc-length <STEP>>"),
+        "{}",
+        stderr(&o)
+    );
+    for (a, b) in [("--per-segment", "--dt"), ("--times", "--arc-length")] {
+        let o = ratmotion(&["sample", p(&m), a, "1", b, "1"]);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(stderr(&o).contains("cannot be used with"), "{}", stderr(&o));
+    }
     let o = ratmotion(&["sample", p(&m), "--per-segment", "5"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let csv = stdout(&o);
