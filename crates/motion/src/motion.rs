@@ -1274,14 +1274,11 @@ impl RationalMotion {
         let stops = |v: &Vector3<f64>, reference: f64, rounding: f64| {
             v.norm() <= (STOP_FRACTION * reference).max(rounding)
         };
-        // the angle between one-sided velocities, where they are not both a stop: where a
-        // path stops, a change of direction is no kink
-        let turn = |left: Vector3<f64>, right: Vector3<f64>, reference: f64, rounding: f64| {
-            if stops(&left, reference, rounding) && stops(&right, reference, rounding) {
-                0.0
-            } else {
-                angle_between(&left, &right)
-            }
+        // the angle between one-sided velocities, `None` where both are a stop: where a path
+        // stops, a change of direction is no kink
+        let turn = |left: &Vector3<f64>, right: &Vector3<f64>, reference: f64, rounding: f64| {
+            let both_stop = stops(left, reference, rounding) && stops(right, reference, rounding);
+            (!both_stop).then(|| angle_between(left, right))
         };
         (0..self.segments.len().saturating_sub(1))
             .map(|k| {
@@ -1297,16 +1294,16 @@ impl RationalMotion {
                 // the slowest speed of the pairs whose angle is measured (not both a stop):
                 // the rounding of an angle between velocities is their rounding over it
                 let mut slowest = f64::INFINITY;
-                let mut measured = |left: &Vector3<f64>, right: &Vector3<f64>, reference: f64| {
-                    if !(stops(left, reference, rounding) && stops(right, reference, rounding)) {
+                let mut measure = |left: &Vector3<f64>, right: &Vector3<f64>, reference: f64| {
+                    turn(left, right, reference, rounding).map_or(0.0, |angle| {
                         slowest = slowest.min(left.norm()).min(right.norm());
-                    }
+                        angle
+                    })
                 };
-                measured(&va, &vb, centre_ref);
+                let center_angle = measure(&va, &vb, centre_ref);
                 for (p, reference) in points.iter().zip(&point_ref) {
                     let (left, right) = (a.point_velocity(1.0, p), b.point_velocity(0.0, p));
-                    let ang = turn(left, right, *reference, rounding);
-                    measured(&left, &right, *reference);
+                    let ang = measure(&left, &right, *reference);
                     if ang > worst {
                         worst = ang;
                         corner = *p;
@@ -1330,7 +1327,7 @@ impl RationalMotion {
                     rotation_g1_residual: split.residual,
                     speed_ratio: split.ratio,
                     center_gap: (ca - cb).norm(),
-                    center_angle: turn(va, vb, centre_ref, rounding),
+                    center_angle,
                     resolution,
                     worst_corner_angle: worst,
                     worst_corner: corner,
