@@ -426,13 +426,14 @@ fn join_forward<P: AsRef<[Vector4<f64>]>>(pieces: &[P]) -> Result<Joined, PolyEr
         let (mut c, mut rho) = (standard_form(piece), 1.0);
         if let Some(prev) = scaled.last() {
             let (end, before) = (prev[n], prev[n - 1]);
-            let da = point(&end) - point(&before);
-            let db = point(&piece[1]) - point(&piece[0]);
+            let [before_p, end_p, next_p] = [before, end, piece[1]].map(|h| point(&h));
+            let da = end_p - before_p;
+            let db = next_p - point(&piece[0]);
             // a leg at the rounding of the coordinates is no direction: the point stops there
             // (a body at rest, or a point that never moves, has legs of rounding errors whose
             // angle is random); 16 ε of the largest coordinate bounds the rounding of the
             // control points divided by their weights
-            let magnitude = [point(&before), point(&end), point(&piece[1])]
+            let magnitude = [before_p, end_p, next_p]
                 .iter()
                 .fold(0.0f64, |m, x| m.max(x.coords.amax()));
             let rounding = 16.0 * f64::EPSILON * magnitude;
