@@ -677,9 +677,9 @@ fn run_sample(
                 return Err(CliError::Usage(format!(
                     "--times {}: line {line}: the time {} is outside the motion's times {} … {}",
                     display(file),
-                    crate::error::given(*t),
-                    crate::error::given(a),
-                    crate::error::given(b)
+                    given(*t),
+                    given(a),
+                    given(b)
                 )));
             }
             SampleRows::Times(list.into_iter().map(|(_, t)| t).collect())
