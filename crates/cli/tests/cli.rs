@@ -1115,29 +1115,24 @@ fn sample_at_given_times_from_a_file_or_standard_input() {
     let o = child.wait_with_output().unwrap();
     assert!(o.status.success());
     assert_eq!(stdout(&o), text);
-    // a time outside the motion's, or a word, names the line
-    std::fs::write(&list, "0\n3.5\n").unwrap();
-    let o = ratmotion(&["sample", p(&motion), "--times", p(&list)]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains("line 2: the time 3.5 is outside the motion's times 0 … 3"),
-        "{}",
-        stderr(&o)
-    );
-    std::fs::write(&list, "0\n1e300\n").unwrap();
-    let o = ratmotion(&["sample", p(&motion), "--times", p(&list)]);
-    assert!(
-        stderr(&o).contains("line 2: the time 1e300 is outside the motion's times 0 … 3"),
-        "{}",
-        stderr(&o)
-    );
-    std::fs::write(&list, "0\nsoon\n").unwrap();
-    let o = ratmotion(&["sample", p(&motion), "--times", p(&list)]);
-    assert!(
-        stderr(&o).contains("line 2: \"soon\" is not a number"),
-        "{}",
-        stderr(&o)
-    );
+    // a time outside the motion's (as the user wrote it, never hundreds of digits), or a
+    // word, names the line
+    for (times, message) in [
+        (
+            "0\n3.5\n",
+            "line 2: the time 3.5 is outside the motion's times 0 … 3",
+        ),
+        (
+            "0\n1e300\n",
+            "line 2: the time 1e300 is outside the motion's times 0 … 3",
+        ),
+        ("0\nsoon\n", "line 2: \"soon\" is not a number"),
+    ] {
+        std::fs::write(&list, times).unwrap();
+        let o = ratmotion(&["sample", p(&motion), "--times", p(&list)]);
+        assert_eq!(o.status.code(), Some(2), "{times:?}");
+        assert!(stderr(&o).contains(message), "{}", stderr(&o));
+    }
 }
 
 #[test]
