@@ -197,3 +197,42 @@ fn the_facade_writes_no_numerical_kernel() {
     let manifest = std::fs::read_to_string(root().join("crates/motion/Cargo.toml")).unwrap();
     assert!(!manifest.contains("faer"), "the facade depends on faer");
 }
+
+/// No control characters but line ends and tabs, and no TeX command cut by one: a string
+/// escape such as `\v` or `\r` written through a script turns `\varepsilon` into a vertical
+/// tab and `arepsilon`, and `\rvert` into a line break and `vert`, which KaTeX then shows
+/// as text.
+#[test]
+fn no_control_characters_or_cut_tex_commands() {
+    for path in text_files() {
+        let Ok(text) = std::fs::read_to_string(&path) else {
+            continue;
+        };
+        // (a fuzzer's corpus is bytes for a program, not text for people)
+        if path.components().any(|c| c.as_os_str() == "corpus") {
+            continue;
+        }
+        for (n, line) in text.lines().enumerate() {
+            let at = format!("{}:{}", path.display(), n + 1);
+            assert!(
+                !line
+                    .chars()
+                    .any(|c| c.is_control() && c != '\t' && c != '\r'),
+                "{at} holds a control character: {line:?}"
+            );
+            if path.extension().is_some_and(|e| e == "md") {
+                let cut = ["vert", "ight", "arepsilon", "heta", "imes", "rac{"]
+                    .iter()
+                    .any(|w| {
+                        line.strip_prefix(w).is_some_and(|rest| {
+                            !rest.starts_with(|c: char| c.is_ascii_alphabetic())
+                        })
+                    });
+                assert!(
+                    !cut,
+                    "{at} starts with a TeX command cut by an escape: {line}"
+                );
+            }
+        }
+    }
+}
