@@ -489,12 +489,17 @@ fn a_dart_after_a_rest_at_the_end_of_a_log_does_not_swing() {
 /// The key layout's excursion warnings as the 65 samples of every segment give them
 /// (maths §12, plausibility), computed here without the shortcut the library takes (a
 /// segment whose centre's control points clear it is not sampled): each segment's largest
-/// distance outside the box of its neighbouring positions, over the box's size.
+/// distance outside the box of its neighbouring positions beyond the sample's and the box's
+/// centres' rounding (maths §2, the centre's rounding), over the box's size.
 fn sampled_excursions(m: &RationalMotion) -> Vec<f64> {
     let segs = m.segments();
     let n = segs.len();
+    let end = |l: usize| if l == n { 1.0 } else { 0.0 };
     let centres: Vec<Vector3<f64>> = (0..=n)
-        .map(|l| segs[l.min(n - 1)].center_value(if l == n { 1.0 } else { 0.0 }))
+        .map(|l| segs[l.min(n - 1)].center_value(end(l)))
+        .collect();
+    let roundings: Vec<f64> = (0..=n)
+        .map(|l| segs[l.min(n - 1)].center_rounding(end(l)))
         .collect();
     let (mut lo_all, mut hi_all) = (centres[0], centres[0]);
     for c in &centres {
@@ -511,10 +516,15 @@ fn sampled_excursions(m: &RationalMotion) -> Vec<f64> {
                 lo = lo.inf(c);
                 hi = hi.sup(c);
             }
+            let box_rounding = roundings[k.saturating_sub(1)..=(k + 2).min(n)]
+                .iter()
+                .fold(0.0f64, |m, r| m.max(*r));
             let outside = (0..=64)
                 .map(|j| {
-                    let c = segs[k].center_value(f64::from(j) / 64.0);
-                    (lo - c).sup(&(c - hi)).sup(&Vector3::zeros()).norm()
+                    let t = f64::from(j) / 64.0;
+                    let c = segs[k].center_value(t);
+                    let d = (lo - c).sup(&(c - hi)).sup(&Vector3::zeros()).norm();
+                    (d - segs[k].center_rounding(t) - box_rounding).max(0.0)
                 })
                 .fold(0.0f64, f64::max);
             outside / (hi - lo).norm().max(floor)

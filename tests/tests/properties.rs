@@ -556,11 +556,10 @@ proptest! {
                 p
             })
             .collect();
-        // (the triple layout on noisy rotations is left out: its cubics through noise can
-        // have coefficients that dwarf their values, and the centre's rounding, about 1e-13
-        // of the coordinates, then passes the floors of the excursion warning and of check's
-        // gap test, which are not relative to it)
-        let layout = if triples && count % 2 == 1 && noise == 0.0 {
+        // (the triple layout on noisy rotations far from the origin: its cubics through noise
+        // have coefficients that dwarf their values, so the centre's rounding is many ulps
+        // of the coordinates, which the warnings and check's gap test must not read as motion)
+        let layout = if triples && count % 2 == 1 {
             rational_motion::Layout::Triples
         } else {
             rational_motion::Layout::Keys
@@ -573,11 +572,12 @@ proptest! {
         prop_assert!(m.warnings().is_empty(), "{:?}", m.warnings());
         let report = rational_motion_cli::check::check_report(&m, Point3::origin(), Point3::new(1.0, 1.0, 1.0));
         prop_assert!(report.ok, "{:?}", report.problems);
-        // on its point to the rounding of c = w/r there (exactly at the origin: w = 0)
+        // on its point to the rounding of c = w/r there, as the library bounds it (exactly
+        // at the origin: w = 0)
         for u in m.uniform_parameters(7) {
             let c = m.pose(u).unwrap().translation.vector;
             let (k, t) = m.locate(u).unwrap();
-            let rounding = evaluation_rounding(&m, k, t);
+            let rounding = m.segments()[k].center_rounding(t);
             prop_assert!((c - centre).norm() <= rounding, "{u}: {c:?}, rounding {rounding:e}");
         }
     }

@@ -10,7 +10,9 @@ pub const G1_TOLERANCE: f64 = 1e-8;
 
 /// A junction whose two sides differ by more than this (rotation angle in radians, centre
 /// distance relative to the motion's extent) is a jump: the file is not one continuous
-/// motion (a hand-edited or spliced file).
+/// motion (a hand-edited or spliced file). A centre gap within the two sides' own rounding
+/// ([`JunctionDiagnostics::center_rounding`](rational_motion::JunctionDiagnostics::center_rounding)) is none,
+/// whatever this allows.
 pub const GAP_TOLERANCE: f64 = 1e-9;
 
 /// The construction name of the closed form.
@@ -166,7 +168,9 @@ pub fn check_report(motion: &RationalMotion, lo: Point3<f64>, hi: Point3<f64>) -
         }
     }
     for j in &junctions {
-        let gap = j.center_gap > GAP_TOLERANCE * extent || j.rotation_gap > GAP_TOLERANCE;
+        // (a gap within the two sides' own rounding is none, however small the extent)
+        let gap = j.center_gap > (GAP_TOLERANCE * extent).max(j.center_rounding)
+            || j.rotation_gap > GAP_TOLERANCE;
         if j.rests && !gap {
             // the whole body stops there: a change of direction is a stop, not a kink
             continue;

@@ -150,6 +150,11 @@ pub struct JunctionDiagnostics {
     pub speed_ratio: Option<f64>,
     /// Distance between the two sides' centres.
     pub center_gap: f64,
+    /// A bound on the rounding of that distance: the two sides' centre roundings
+    /// ([`MotionSegment::center_rounding`](crate::MotionSegment::center_rounding)) summed. A
+    /// gap below it is rounding, not a jump. (Reported when above $10^{-12}$.)
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "negligible"))]
+    pub center_rounding: f64,
     /// Angle (radians) between the centre's one-sided velocities.
     pub center_angle: f64,
     /// The largest angle between one-sided velocities over the body points checked.

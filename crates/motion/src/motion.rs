@@ -565,6 +565,23 @@ impl MotionSegment {
         }
     }
 
+    /// A bound on the rounding of the centre $c = w/r$ at local `t` (absolute, Euclidean):
+    /// the unit roundoff times the sizes the quotient is formed from,
+    /// $\sum_i \lvert w_i\rvert t^i + \lvert c\rvert \sum_i \lvert r_i\rvert t^i$, over $r$
+    /// ([maths §2](crate::maths#centre-rounding)). A cubic through noisy rotations can have
+    /// coefficients far larger than its values, and far from the origin this bound is then
+    /// many ulps of the coordinates: distances below it are rounding, not motion.
+    pub fn center_rounding(&self, t: f64) -> f64 {
+        let (mut w, mut r, mut power) = (0.0, 0.0, 1.0);
+        for i in 0..7 {
+            w += self.w.coeffs[i].norm() * power;
+            r += self.r.coeffs[i].abs() * power;
+            power *= t;
+        }
+        let c = self.center_value(t);
+        8.0 * f64::EPSILON * (w + c.norm() * r) / self.r.eval(t)
+    }
+
     /// A bound on the rounding of the centre's velocity $c' = (w' - c\,r')/r$ at local `t`
     /// (absolute): the unit roundoff times the sizes the two terms are formed from,
     /// $\sum_i i\lvert w_i\rvert t^{i-1} + \lvert c\rvert \sum_i i\lvert r_i\rvert t^{i-1}$, over $r$.
@@ -1327,6 +1344,7 @@ impl RationalMotion {
                     rotation_g1_residual: split.residual,
                     speed_ratio: split.ratio,
                     center_gap: (ca - cb).norm(),
+                    center_rounding: a.center_rounding(1.0) + b.center_rounding(0.0),
                     center_angle,
                     resolution,
                     worst_corner_angle: worst,

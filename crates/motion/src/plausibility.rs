@@ -197,10 +197,28 @@ impl RationalMotion {
                     <= 0.5 * EXCURSION_LIMIT * spread
             });
             if spread > 0.0 && !cleared {
-                let far = (0..=SAMPLES)
-                    .map(|j| (seg.center_value(j as f64 / SAMPLES as f64) - centroid).norm())
-                    .fold(0.0f64, f64::max);
-                let ratio = far / spread;
+                // a distance within the rounding of the sample and of the centroid (each
+                // below the segment's largest centre rounding) is none: a cubic through noisy
+                // rotations far from the origin has coefficients that dwarf its values
+                let (far, rounding) = (0..=SAMPLES)
+                    .map(|j| {
+                        let t = j as f64 / SAMPLES as f64;
+                        (
+                            (seg.center_value(t) - centroid).norm(),
+                            seg.center_rounding(t),
+                        )
+                    })
+                    .fold((0.0f64, 0.0f64), |(f, r), (d, e)| {
+                        (
+                            if d.is_finite() {
+                                f.max(d)
+                            } else {
+                                f64::INFINITY
+                            },
+                            r.max(e),
+                        )
+                    });
+                let ratio = beyond_rounding(far, 2.0 * rounding) / spread;
                 if ratio > EXCURSION_LIMIT || !ratio.is_finite() {
                     out.push(Warning::Excursion {
                         segment: k,
@@ -237,12 +255,15 @@ impl RationalMotion {
         // the positions' centres (an interval cut into pieces has several segments, whose
         // inner ends are the spline's, not data)
         let n = self.position_count().saturating_sub(1);
-        let centres: Vec<Vector3<f64>> = (0..=n)
+        // the positions' centres and their rounding
+        let (centres, roundings): (Vec<Vector3<f64>>, Vec<f64>) = (0..=n)
             .map(|l| match segs.get(self.position_segment(l)) {
-                Some(s) => s.center(0.0).0,
-                None => segs.last().map_or(Vector3::zeros(), |s| s.center(1.0).0),
+                Some(s) => (s.center(0.0).0, s.center_rounding(0.0)),
+                None => segs.last().map_or((Vector3::zeros(), 0.0), |s| {
+                    (s.center(1.0).0, s.center_rounding(1.0))
+                }),
             })
-            .collect();
+            .unzip();
         let mut lo_all = Vector3::repeat(f64::INFINITY);
         let mut hi_all = Vector3::repeat(f64::NEG_INFINITY);
         for c in &centres {
@@ -264,6 +285,9 @@ impl RationalMotion {
                 lo = lo.inf(c);
                 hi = hi.sup(c);
             }
+            let box_rounding = roundings[first..=last]
+                .iter()
+                .fold(0.0f64, |m, r| m.max(*r));
             let size = (hi - lo).norm().max(floor);
             // the centre's box within half the limit of the neighbours' box on every axis
             // puts every sample within √3/2 of the limit (room for the box's rounding)
@@ -273,10 +297,13 @@ impl RationalMotion {
             let outside = if cleared {
                 0.0
             } else {
+                // (a sample within its own rounding and the box's of the box is inside it)
                 (0..=SAMPLES)
                     .map(|j| {
-                        let c = seg.center_value(j as f64 / SAMPLES as f64);
-                        (lo - c).sup(&(c - hi)).sup(&Vector3::zeros()).norm()
+                        let t = j as f64 / SAMPLES as f64;
+                        let c = seg.center_value(t);
+                        let d = (lo - c).sup(&(c - hi)).sup(&Vector3::zeros()).norm();
+                        beyond_rounding(d, seg.center_rounding(t) + box_rounding)
                     })
                     .fold(0.0f64, |m, d| {
                         if d.is_finite() {
@@ -314,5 +341,18 @@ impl RationalMotion {
             }
         }
         out
+    }
+}
+
+/// The part of the distance `d` beyond the rounding bound `rounding`
+/// ([maths §2](crate::maths#centre-rounding)): 0 within it; a distance that is not finite
+/// (a path that overflows) stays infinite, and a bound that is not finite counts as none.
+fn beyond_rounding(d: f64, rounding: f64) -> f64 {
+    if !d.is_finite() {
+        f64::INFINITY
+    } else if rounding.is_finite() {
+        (d - rounding).max(0.0)
+    } else {
+        d
     }
 }
