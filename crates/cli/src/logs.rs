@@ -8,7 +8,7 @@
 //! | `csv`   | the columns its header names             | `qw,qx,qy,qz` (any order), `r00`…`r22`, or `e1,e2,e3` with `--euler` | a `time` column, `--dt` or `--times` |
 //! | `tum`   | `timestamp tx ty tz qx qy qz qw`         | scalar last               | the first number          |
 //! | `kitti` | `r00 r01 r02 tx r10 r11 r12 ty r20 r21 r22 tz` | the matrix, to the nearest rotation | `--dt` or `--times` (else none) |
-//! | `euroc` | `#timestamp [ns],p_RS_R_x [m],…,q_RS_w [],…` | named, scalar first    | nanoseconds, read as seconds |
+//! | `euroc` | `#timestamp, p_RS_R_x [m],…,q_RS_w [],…` (or `#timestamp [ns],…`) | named, scalar first | nanoseconds (with or without `[ns]`), read as seconds |
 //!
 //! **The format is never guessed.** [`recognise`] names it from the content only where the
 //! content says it: `{` starts JSON, a header naming columns makes a CSV (EuRoC's names make
@@ -755,7 +755,15 @@ fn layout(
                 if time.is_some() {
                     return Err(header(format!("a second time column, {field:?}")));
                 }
-                time = Some((i, TimeUnit::parse(line, &unit)?));
+                // EuRoC's times are nanoseconds, and its ground truth's header says so
+                // nowhere (`#timestamp, p_RS_R_x [m], …`; only its sensors' files write
+                // `#timestamp [ns]`)
+                let unit = if euroc && unit.is_empty() {
+                    TimeUnit::Nanoseconds
+                } else {
+                    TimeUnit::parse(line, &unit)?
+                };
+                time = Some((i, unit));
                 continue;
             }
             Column::Ignored => continue,

@@ -139,7 +139,24 @@ fn each_format_reads_fits_samples_and_reads_back_to_the_keys() {
 
 #[test]
 fn euroc_ground_truth_reads_nanoseconds_as_seconds_and_skips_the_estimates() {
-    let header = "#timestamp [ns],p_RS_R_x [m],p_RS_R_y [m],p_RS_R_z [m],q_RS_w [],q_RS_x [],q_RS_y [],q_RS_z [],v_RS_R_x [m s^-1],v_RS_R_y [m s^-1],v_RS_R_z [m s^-1],b_w_RS_S_x [rad s^-1],b_w_RS_S_y [rad s^-1],b_w_RS_S_z [rad s^-1],b_a_RS_S_x [m s^-2],b_a_RS_S_y [m s^-2],b_a_RS_S_z [m s^-2]\n";
+    // the ground truth's own header (state_groundtruth_estimate0/data.csv) names no unit for
+    // its nanoseconds; the sensors' files, and some converters, write `[ns]`
+    for header in [
+        "#timestamp, p_RS_R_x [m], p_RS_R_y [m], p_RS_R_z [m], q_RS_w [], q_RS_x [], q_RS_y [], q_RS_z [], v_RS_R_x [m s^-1], v_RS_R_y [m s^-1], v_RS_R_z [m s^-1], b_w_RS_S_x [rad s^-1], b_w_RS_S_y [rad s^-1], b_w_RS_S_z [rad s^-1], b_a_RS_S_x [m s^-2], b_a_RS_S_y [m s^-2], b_a_RS_S_z [m s^-2]\n",
+        "#timestamp [ns],p_RS_R_x [m],p_RS_R_y [m],p_RS_R_z [m],q_RS_w [],q_RS_x [],q_RS_y [],q_RS_z [],v_RS_R_x [m s^-1],v_RS_R_y [m s^-1],v_RS_R_z [m s^-1],b_w_RS_S_x [rad s^-1],b_w_RS_S_y [rad s^-1],b_w_RS_S_z [rad s^-1],b_a_RS_S_x [m s^-2],b_a_RS_S_y [m s^-2],b_a_RS_S_z [m s^-2]\n",
+    ] {
+        euroc_reads(
+            header,
+            if header.contains("[ns]") {
+                "euroc-ns"
+            } else {
+                "euroc"
+            },
+        );
+    }
+}
+
+fn euroc_reads(header: &str, name: &str) {
     let keys = keys();
     let mut text = String::from(header);
     for (t, c, q) in &keys {
@@ -169,7 +186,7 @@ fn euroc_ground_truth_reads_nanoseconds_as_seconds_and_skips_the_estimates() {
         .collect();
     assert!(distance(&shifted, &log.positions) < 1e-15);
     // fitted, sampled at its own times and read back: the poses it was given
-    let d = scratch("euroc");
+    let d = scratch(name);
     let back = fit_sample_read_back_at(&d, "data.csv", &text, &[], &shifted);
     assert!(
         distance(&shifted, &back) < 1e-9,
