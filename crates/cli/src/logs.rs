@@ -745,8 +745,15 @@ fn layout(
             )));
         }
         let c = column(&name, euroc).ok_or_else(|| {
+            // angles by their aircraft names: which convention they follow is the user's to
+            // say, so they are not read as one (ROS's and aerospace's is the fixed x, y, z)
+            let euler = if ["roll", "pitch", "yaw", "heading"].contains(&name.as_str()) {
+                "; Euler angles are read from columns e1,e2,e3 in the order of --euler SEQ: roll, pitch, yaw about the fixed x, y, z axes (ROS's and aerospace's convention, yaw applied last) are e1,e2,e3 with --euler xyz, and --degrees if they are in degrees"
+            } else {
+                ""
+            };
             header(format!(
-                "column {:?} is not known; the columns read are {KNOWN_COLUMNS}",
+                "column {:?} is not known; the columns read are {KNOWN_COLUMNS}{euler}",
                 crate::error::shorten(field)
             ))
         })?;

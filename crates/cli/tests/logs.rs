@@ -444,6 +444,11 @@ fn csv_headers_that_do_not_say_one_pose_are_refused_naming_the_column() {
             "time,x,y,qw,qx,qy,qz\n0,0,0,1,0,0,0\n",
             "the centre lacks column z",
         ),
+        // angles by their aircraft names: not read as a convention, the way to say it named
+        (
+            "time,x,y,z,roll,pitch,yaw\n0,0,0,0,0,0,0\n",
+            "column \"roll\" is not known; the columns read are time, x,y,z (or cx,cy,cz, tx,ty,tz), qw,qx,qy,qz, r00…r22, e1,e2,e3, wx,wy,wz, vx,vy,vz, dx,dy,dz, u, s; Euler angles are read from columns e1,e2,e3 in the order of --euler SEQ: roll, pitch, yaw about the fixed x, y, z axes (ROS's and aerospace's convention, yaw applied last) are e1,e2,e3 with --euler xyz, and --degrees if they are in degrees",
+        ),
         (
             "time,x,y,z,qw,qx,qy\n0,0,0,0,1,0,0\n",
             "the quaternion lacks column qz",
