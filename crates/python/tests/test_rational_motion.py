@@ -472,6 +472,16 @@ def test_read_log_reads_the_repository_log_as_the_cli_does(tmp_path):
     assert log["angular_velocities"] is None and log["dropped_repeats"] == 0
     ours = rm.fit(log["positions"], log["quaternions"], times=log["times"], scalar_first=False)
     assert ours.warnings == [] and ours.check()["ok"]
+    # the log itself: the same motion, and what it holds is not given twice
+    whole = rm.fit(log)
+    tt = np.linspace(*ours.time_range, 101)
+    assert np.array_equal(whole(tt)[0], ours(tt)[0]) and np.array_equal(whole(tt)[1], ours(tt)[1])
+    with pytest.raises(rm.InputError, match="fit\\(log\\) takes scalar_first from the log"):
+        rm.fit(log, scalar_first=True)
+    with pytest.raises(rm.InputError, match="without \"positions\" and \"quaternions\""):
+        rm.fit({"positions": log["positions"]})
+    with pytest.raises(rm.InputError, match="fit\\(\\) needs the rotations"):
+        rm.fit(log["positions"])
     subprocess.run([exe, "-q", "fit", str(path), "-o", str(tmp_path / "m.json")], check=True)
     cli = rm.Motion.load(tmp_path / "m.json")
     tt = np.linspace(*ours.time_range, 5001)

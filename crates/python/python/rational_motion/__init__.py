@@ -111,8 +111,8 @@ def _quaternions_wxyz(rotations: Any, scalar_first: Optional[bool], n: int) -> n
 
 
 def fit(
-    positions: ArrayLike,
-    rotations: Any,
+    positions: Union[ArrayLike, dict],
+    rotations: Any = None,
     times: Optional[ArrayLike] = None,
     angular_velocities: Optional[ArrayLike] = None,
     linear_velocities: Optional[ArrayLike] = None,
@@ -132,11 +132,14 @@ def fit(
 
     Parameters
     ----------
-    positions : array_like, shape (n, 3)
-        The body's centre (origin) at each pose, n >= 2.
+    positions : array_like, shape (n, 3), or the dict ``read_log`` returns
+        The body's centre (origin) at each pose, n >= 2. Or a log as ``read_log`` read it,
+        alone: ``rm.fit(rm.read_log(path))`` fits its positions, quaternions (scalar last),
+        times and velocity columns, as ``ratmotion fit path`` does.
     rotations : array_like, shape (n, 4), or scipy.spatial.transform.Rotation
         Unit quaternions (any sign; they are normalised and sign-aligned), in the order
-        ``scalar_first`` names, or a SciPy ``Rotation`` of length n.
+        ``scalar_first`` names, or a SciPy ``Rotation`` of length n. Required unless
+        ``positions`` is a log.
     times : array_like, shape (n,), optional
         Increasing key times. With times the motion passes each pose at its time, is
         evaluated by time (``m(t)``) and velocities are per time unit.
@@ -199,6 +202,36 @@ def fit(
     >>> float(np.linalg.norm(p - [np.cos(1.0), np.sin(1.0), 0.1])) < 1e-3
     True
     """
+    if isinstance(positions, dict):
+        log = positions
+        if "positions" not in log or "quaternions" not in log:
+            raise _error(
+                "positions is a dict without \"positions\" and \"quaternions\": give the "
+                "dict read_log returns, or the positions as an (n, 3) array"
+            )
+        for name, given in [
+            ("rotations", rotations),
+            ("times", times),
+            ("angular_velocities", angular_velocities),
+            ("linear_velocities", linear_velocities),
+            ("tangents", tangents),
+            ("scalar_first", scalar_first),
+        ]:
+            if given is not None:
+                raise _error(
+                    f"fit(log) takes {name} from the log: leave it out, or give the log's "
+                    "arrays one by one"
+                )
+        positions, rotations, scalar_first = log["positions"], log["quaternions"], False
+        times = log.get("times")
+        angular_velocities = log.get("angular_velocities")
+        linear_velocities = log.get("linear_velocities")
+        tangents = log.get("tangents")
+    elif rotations is None:
+        raise _error(
+            "fit() needs the rotations: an (n, 4) quaternion array with scalar_first, or a "
+            "SciPy Rotation (or give the dict read_log returns alone)"
+        )
     c = _float_array("positions", positions, (None, 3))
     n = c.shape[0]
     q = _quaternions_wxyz(rotations, scalar_first, n)
@@ -264,8 +297,8 @@ def read_log(
         ``times`` (n,) or None, ``positions`` (n, 3), ``quaternions`` (n, 4) scalar last as
         read, ``angular_velocities``, ``linear_velocities``, ``tangents`` ((n, 3) with NaN rows
         where a pose has none, or None), ``format`` and ``dropped_repeats``: what ``fit``
-        takes, ``rm.fit(log["positions"], log["quaternions"], times=log["times"],
-        scalar_first=False)``.
+        takes, ``rm.fit(log)`` (or ``rm.fit(log["positions"], log["quaternions"],
+        times=log["times"], scalar_first=False)``, to change an array first).
 
     Raises
     ------
@@ -284,9 +317,9 @@ def read_log(
     >>> log = rm.read_log(path)
     >>> log["format"], log["positions"].shape, log["times"].tolist()
     ('tum', (3, 3), [0.0, 0.5, 1.0])
-    >>> m = rm.fit(log["positions"], log["quaternions"], times=log["times"], scalar_first=False)
-    >>> m.segments
-    2
+    >>> m = rm.fit(log)
+    >>> m.segments, m.time_range
+    (2, (0.0, 1.0))
     """
     t = None if times is None else [float(x) for x in _float_array("times", times, (None,))]
     return _native.read_log(
