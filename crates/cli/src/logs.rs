@@ -308,6 +308,8 @@ pub enum LogError {
 /// One data line: its number and its fields.
 struct Line<'a> {
     number: usize,
+    /// The line, trimmed.
+    text: &'a str,
     fields: Vec<&'a str>,
 }
 
@@ -317,6 +319,7 @@ fn data_lines(text: &str, separator: fn(&str) -> Vec<&str>) -> impl Iterator<Ite
         let line = line.trim();
         (!line.is_empty() && !line.starts_with('#')).then(|| Line {
             number: i + 1,
+            text: line,
             fields: separator(line),
         })
     })
@@ -405,6 +408,18 @@ pub fn recognise(text: &str) -> Result<InputFormat, LogError> {
         return Ok(InputFormat::Tum);
     }
     if !first.fields.iter().all(|f| is_number(f)) {
+        // numbers between commas with no header: a CSV that lost its names (or a TUM or
+        // KITTI file written with commas), whose columns only names can tell
+        let commas = by_comma(first.text);
+        if commas.len() > 1 && commas.iter().all(|f| is_number(f)) {
+            return Err(LogError::Unrecognised {
+                reason: format!(
+                    "line {} holds {} comma-separated numbers, but no header line names the columns: add one, such as `time,x,y,z,qx,qy,qz,qw` (the quaternion's order is read from the names; TUM and KITTI files separate their numbers by spaces)",
+                    first.number,
+                    commas.len()
+                ),
+            });
+        }
         return Err(LogError::Unrecognised {
             reason: format!(
                 "line {} is neither numbers nor a CSV header naming the columns (comma separated)",

@@ -196,6 +196,27 @@ fn euroc_reads(header: &str, name: &str) {
 }
 
 #[test]
+fn comma_separated_numbers_without_a_header_are_refused_asking_for_one() {
+    // a TUM log written with commas (its header comment kept), and a CSV that lost its names
+    for (text, line, count) in [
+        (
+            "# timestamp tx ty tz qx qy qz qw\n1305031102.1758,1.3405,0.6266,1.6575,0.6574,0.6126,-0.2949,-0.3248\n",
+            2,
+            8,
+        ),
+        ("0,0,0,0,0,0,0,1,0,0,0,1\n1,1,0,0,0,0,0,1,0,0,0,1\n", 1, 12),
+    ] {
+        let e = recognise(text).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            format!(
+                "cannot tell the file's format: line {line} holds {count} comma-separated numbers, but no header line names the columns: add one, such as `time,x,y,z,qx,qy,qz,qw` (the quaternion's order is read from the names; TUM and KITTI files separate their numbers by spaces); give --input-format json, csv, tum, kitti or euroc"
+            )
+        );
+    }
+}
+
+#[test]
 fn eight_numbers_without_a_header_are_refused_not_read_in_one_order() {
     // the same numbers are two different rotations in the two orders
     let keys = keys();
