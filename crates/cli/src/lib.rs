@@ -239,7 +239,7 @@ enum Command {
         /// Sample every DT time units from the first to the last key time (a motion fitted to positions with times); adds a first column `time`
         #[arg(long, value_name = "DT")]
         dt: Option<f64>,
-        /// Sample at the times in FILE (`-` reads standard input): one time a line, or a CSV with a header, whose `time` column (else its first) is read; `#` lines are comments. A motion with times; adds a first column `time`
+        /// Sample at the times in FILE (`-` reads standard input): one time a line, or a CSV with a header, whose `time` column (else its first) is read as `fit` reads a log's (a unit such as `[ms]` converted, EuRoC's nanoseconds as seconds), so the log a motion was fitted from gives its own times; `#` lines are comments. A motion with times; adds a first column `time`
         #[arg(long, value_name = "FILE")]
         times: Option<PathBuf>,
         /// Sample the centre's path (or the --point's) at equal steps of arc length, and its end; adds a first column `s`, the arc length

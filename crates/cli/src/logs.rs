@@ -694,10 +694,19 @@ impl TimeUnit {
     /// A time field in seconds. Nanoseconds written as integers (EuRoC's 19 digits are
     /// beyond f64's 16) are split into seconds and the fraction before converting.
     fn seconds(self, line: usize, field: &str) -> Result<f64, LogError> {
+        // (`number` refuses every field `seconds_of` does, with the reader's message for
+        // what is not a finite number)
+        self.seconds_of(field)
+            .map_or_else(|| number(line, field, "the time"), Ok)
+    }
+
+    /// [`TimeUnit::seconds`] without the message: `None` where the field is not a finite
+    /// number.
+    fn seconds_of(self, field: &str) -> Option<f64> {
         if self == TimeUnit::Nanoseconds
             && let Ok(ns) = field.parse::<u64>()
         {
-            return Ok((ns / 1_000_000_000) as f64 + (ns % 1_000_000_000) as f64 * 1e-9);
+            return Some((ns / 1_000_000_000) as f64 + (ns % 1_000_000_000) as f64 * 1e-9);
         }
         let scale = match self {
             TimeUnit::Seconds => 1.0,
@@ -705,7 +714,11 @@ impl TimeUnit {
             TimeUnit::Microseconds => 1e-6,
             TimeUnit::Nanoseconds => 1e-9,
         };
-        Ok(number(line, field, "the time")? * scale)
+        field
+            .parse::<f64>()
+            .ok()
+            .filter(|t| t.is_finite())
+            .map(|t| t * scale)
     }
 }
 
@@ -1127,10 +1140,13 @@ fn utf16(bytes: &[u8], big_endian: bool) -> Result<String, usize> {
     Ok(text)
 }
 
-/// The times of a `--times` file, each with its line number (from 1): one number a line
-/// (the first field of a comma, tab or space separated line), or a CSV whose first line is a
-/// header naming its columns, whose `time` column is read (`t` or `timestamp` too, else the
-/// first). Empty lines and lines starting with `#` are skipped.
+/// The times of a `--times` file, each with its line number (from 1), in seconds: one
+/// number a line (the first field of a comma, tab or space separated line), or a CSV whose
+/// header names its columns, whose `time` column is read (`t` or `timestamp` too, else the
+/// first) as `fit` reads a log's ([module docs](self)): its unit in brackets converted, and
+/// EuRoC's nanoseconds (a header that names `p_RS_R_x`, written as a `#` comment) read as
+/// seconds. So a log's own file gives the times `fit` gave its poses. Empty lines and other
+/// lines starting with `#` are skipped.
 ///
 /// # Errors
 /// A message naming the line that does not read.
@@ -1142,32 +1158,62 @@ pub fn read_times(text: &str) -> Result<Vec<(usize, f64)>, String> {
             .map(|f| f.trim().to_string())
             .collect()
     };
-    let mut column = 0;
+    // the time column and its unit from a header's names
+    let time_column = |line: usize, names: &[String], euroc: bool| {
+        let found = names.iter().enumerate().find_map(|(i, f)| {
+            let (name, unit) = column_name(f);
+            matches!(name.as_str(), "time" | "t" | "timestamp").then_some((i, unit))
+        });
+        match found {
+            Some((i, unit)) if euroc && unit.is_empty() => Ok((i, TimeUnit::Nanoseconds)),
+            Some((i, unit)) => TimeUnit::parse(line, &unit)
+                .map(|u| (i, u))
+                .map_err(|e| e.to_string()),
+            None => Ok((0, TimeUnit::Seconds)),
+        }
+    };
+    // a header as `fit` finds one (a CSV's first line, or EuRoC's `#` comment line)
+    let header = csv_header(text);
+    let (mut column, mut unit) = match &header {
+        Some((line, names)) => time_column(*line, names, is_euroc(names))?,
+        None => (0, TimeUnit::Seconds),
+    };
     let mut out = Vec::new();
-    let mut first = true;
+    let mut first = header.is_none();
     for (i, line) in text.lines().enumerate() {
         let line = line.trim();
-        if line.is_empty() || line.starts_with('#') {
+        if line.is_empty() || line.starts_with('#') || header.as_ref().is_some_and(|h| h.0 == i + 1)
+        {
             continue;
         }
         let fields = split(line);
         if first {
             first = false;
             if fields.first().is_some_and(|f| f.parse::<f64>().is_err()) {
-                // a header: the time column by name
-                column = fields
-                    .iter()
-                    .position(|f| matches!(f.to_lowercase().as_str(), "time" | "t" | "timestamp"))
-                    .unwrap_or(0);
+                // a header of fewer names than a log's (`time [ms]` alone: a unit in
+                // brackets is part of its name, not a field of its own)
+                let names: Vec<String> = if line.contains([',', '\t']) {
+                    line.split([',', '\t'])
+                        .map(|f| f.trim().to_string())
+                        .collect()
+                } else if line.contains('[') {
+                    vec![line.to_string()]
+                } else {
+                    fields
+                };
+                (column, unit) = time_column(i + 1, &names, false)?;
                 continue;
             }
         }
         let field = fields
             .get(column)
             .ok_or_else(|| format!("line {}: no column {} here", i + 1, column + 1))?;
-        let t: f64 = field
-            .parse()
-            .map_err(|_| format!("line {}: {field:?} is not a number", i + 1))?;
+        let t = unit
+            .seconds_of(field)
+            .ok_or_else(|| match field.parse::<f64>() {
+                Ok(t) => format!("line {}: the time is {t}: give a finite number", i + 1),
+                Err(_) => format!("line {}: {field:?} is not a number", i + 1),
+            })?;
         out.push((i + 1, t));
     }
     if out.is_empty() {

@@ -5,7 +5,7 @@ use crate::cli::{p, ratmotion, scratch, stderr};
 use rational_motion::Position;
 use rational_motion::nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use rational_motion_cli::logs::{
-    EulerSequence, InputFormat, LogError, LogOptions, read_log, recognise,
+    EulerSequence, InputFormat, LogError, LogOptions, read_log, read_times, recognise,
 };
 use std::path::Path;
 use std::process::Command;
@@ -169,6 +169,13 @@ fn euroc_reads(header: &str, name: &str) {
     }
     assert_eq!(recognise(&text).unwrap(), InputFormat::Euroc);
     let log = read_log(&text, &LogOptions::DEFAULT).unwrap();
+    // the log itself as `sample --times`: the times `fit` gave its poses, to the bit, on the
+    // data's own lines
+    let times = read_times(&text).unwrap();
+    assert_eq!(times.len(), log.positions.len());
+    for (l, ((line, t), p)) in times.iter().zip(&log.positions).enumerate() {
+        assert_eq!((*line, *t), (l + 2, p.time.unwrap()));
+    }
     // the estimator's velocity columns (9, 9, 9) are not read
     assert!(log.positions.iter().all(|p| p.linear_velocity.is_none()));
     // 1 403 636 579.758 555 392 s, to f64's 2.4e-7 s at this size
@@ -193,6 +200,33 @@ fn euroc_reads(header: &str, name: &str) {
         "{}",
         distance(&shifted, &back)
     );
+}
+
+#[test]
+fn a_times_file_reads_its_times_as_fit_reads_a_logs() {
+    // the time column by name and unit, a header of one name, plain lines, and what is refused
+    for (text, expected) in [
+        (
+            "x,y,z,time [ms],qw,qx,qy,qz\n0,0,0,1500,1,0,0,0\n0,0,0,2250,1,0,0,0\n",
+            vec![(2, 1.5), (3, 2.25)],
+        ),
+        ("time [us]\n1\n2500000\n", vec![(2, 1e-6), (3, 2.5)]),
+        (
+            "# timestamp tx ty tz qx qy qz qw\n0.5 0 0 0 0 0 0 1\n\n0.75 0 0 0 0 0 0 1\n",
+            vec![(2, 0.5), (4, 0.75)],
+        ),
+        ("0.5\n1\n", vec![(1, 0.5), (2, 1.0)]),
+    ] {
+        assert_eq!(read_times(text).unwrap(), expected, "{text:?}");
+    }
+    for (text, message) in [
+        ("0\ninf\n", "line 2: the time is inf: give a finite number"),
+        ("0\nNaN\n", "line 2: the time is NaN: give a finite number"),
+        ("time [days]\n1\n", "time unit [days] not known"),
+    ] {
+        let e = read_times(text).unwrap_err();
+        assert!(e.contains(message), "{e}");
+    }
 }
 
 #[test]
