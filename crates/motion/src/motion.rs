@@ -565,21 +565,28 @@ impl MotionSegment {
         }
     }
 
-    /// A bound on the rounding of the centre $c = w/r$ at local `t` (absolute, Euclidean):
-    /// the unit roundoff times the sizes the quotient is formed from,
-    /// $\sum_i \lvert w_i\rvert t^i + \lvert c\rvert \sum_i \lvert r_i\rvert t^i$, over $r$
+    /// A bound on the rounding of the centre $c = w/r$ at local `t` (absolute, Euclidean), as
+    /// [`MotionSegment::center_value`], [`MotionSegment::center`] and the pose's translation
+    /// evaluate it: the unit roundoff times the sizes the quotient is formed from,
+    /// $\sum_i \lvert w_i\rvert t^i + \lvert c\rvert\,\max\bigl(\sum_i \lvert r_i\rvert t^i,
+    /// (\sum_i \lvert q_i\rvert t^i)^2\bigr)$, over $r$
     /// ([maths §2](crate::maths#centre-rounding)). A cubic through noisy rotations can have
     /// coefficients far larger than its values, and far from the origin this bound is then
     /// many ulps of the coordinates: distances below it are rounding, not motion.
     pub fn center_rounding(&self, t: f64) -> f64 {
-        let (mut w, mut r, mut power) = (0.0, 0.0, 1.0);
+        let (mut w, mut r, mut q, mut power) = (0.0, 0.0, 0.0, 1.0);
         for i in 0..7 {
             w += self.w.coeffs[i].norm() * power;
             r += self.r.coeffs[i].abs() * power;
+            if let Some(qi) = self.q.coeffs.get(i) {
+                q += qi.norm() * power;
+            }
             power *= t;
         }
+        // r's size as its own coefficients give it and as |q|² formed from q's value gives
+        // it (the pose's route, [`MotionSegment::pose`])
         let c = self.center_value(t);
-        8.0 * f64::EPSILON * (w + c.norm() * r) / self.r.eval(t)
+        8.0 * f64::EPSILON * (w + c.norm() * r.max(q * q)) / self.r.eval(t)
     }
 
     /// A bound on the rounding of the centre's velocity $c' = (w' - c\,r')/r$ at local `t`
