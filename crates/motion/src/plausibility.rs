@@ -197,28 +197,28 @@ impl RationalMotion {
                     <= 0.5 * EXCURSION_LIMIT * spread
             });
             if spread > 0.0 && !cleared {
+                let samples = || (0..=SAMPLES).map(|j| j as f64 / SAMPLES as f64);
+                let far = samples()
+                    .map(|t| (seg.center_value(t) - centroid).norm())
+                    .fold(0.0f64, |m, d| {
+                        if d.is_finite() {
+                            m.max(d)
+                        } else {
+                            f64::INFINITY
+                        }
+                    });
                 // a distance within the rounding of the sample and of the centroid (each
                 // below the segment's largest centre rounding) is none: a cubic through noisy
-                // rotations far from the origin has coefficients that dwarf its values
-                let (far, rounding) = (0..=SAMPLES)
-                    .map(|j| {
-                        let t = j as f64 / SAMPLES as f64;
-                        (
-                            (seg.center_value(t) - centroid).norm(),
-                            seg.center_rounding(t),
-                        )
-                    })
-                    .fold((0.0f64, 0.0f64), |(f, r), (d, e)| {
-                        (
-                            if d.is_finite() {
-                                f.max(d)
-                            } else {
-                                f64::INFINITY
-                            },
-                            r.max(e),
-                        )
-                    });
-                let ratio = beyond_rounding(far, 2.0 * rounding) / spread;
+                // rotations far from the origin has coefficients that dwarf its values (the
+                // bound only where the distance alone would warn)
+                let ratio = if far > EXCURSION_LIMIT * spread {
+                    let rounding = samples()
+                        .map(|t| seg.center_rounding(t))
+                        .fold(0.0f64, f64::max);
+                    beyond_rounding(far, 2.0 * rounding) / spread
+                } else {
+                    far / spread
+                };
                 if ratio > EXCURSION_LIMIT || !ratio.is_finite() {
                     out.push(Warning::Excursion {
                         segment: k,
@@ -255,15 +255,14 @@ impl RationalMotion {
         // the positions' centres (an interval cut into pieces has several segments, whose
         // inner ends are the spline's, not data)
         let n = self.position_count().saturating_sub(1);
-        // the positions' centres and their rounding
-        let (centres, roundings): (Vec<Vector3<f64>>, Vec<f64>) = (0..=n)
-            .map(|l| match segs.get(self.position_segment(l)) {
-                Some(s) => (s.center(0.0).0, s.center_rounding(0.0)),
-                None => segs.last().map_or((Vector3::zeros(), 0.0), |s| {
-                    (s.center(1.0).0, s.center_rounding(1.0))
-                }),
-            })
-            .unzip();
+        // the segment and end that give position l's centre
+        let at_position = |l: usize| match segs.get(self.position_segment(l)) {
+            Some(s) => Some((s, 0.0)),
+            None => segs.last().map(|s| (s, 1.0)),
+        };
+        let centres: Vec<Vector3<f64>> = (0..=n)
+            .map(|l| at_position(l).map_or(Vector3::zeros(), |(s, t)| s.center(t).0))
+            .collect();
         let mut lo_all = Vector3::repeat(f64::INFINITY);
         let mut hi_all = Vector3::repeat(f64::NEG_INFINITY);
         for c in &centres {
@@ -285,9 +284,13 @@ impl RationalMotion {
                 lo = lo.inf(c);
                 hi = hi.sup(c);
             }
-            let box_rounding = roundings[first..=last]
-                .iter()
-                .fold(0.0f64, |m, r| m.max(*r));
+            // the rounding of the box's centres, wanted only where a sample leaves the box
+            let box_rounding = || {
+                (first..=last)
+                    .filter_map(at_position)
+                    .map(|(s, t)| s.center_rounding(t))
+                    .fold(0.0f64, f64::max)
+            };
             let size = (hi - lo).norm().max(floor);
             // the centre's box within half the limit of the neighbours' box on every axis
             // puts every sample within √3/2 of the limit (room for the box's rounding)
@@ -303,7 +306,11 @@ impl RationalMotion {
                         let t = j as f64 / SAMPLES as f64;
                         let c = seg.center_value(t);
                         let d = (lo - c).sup(&(c - hi)).sup(&Vector3::zeros()).norm();
-                        beyond_rounding(d, seg.center_rounding(t) + box_rounding)
+                        if d == 0.0 {
+                            0.0
+                        } else {
+                            beyond_rounding(d, seg.center_rounding(t) + box_rounding())
+                        }
                     })
                     .fold(0.0f64, |m, d| {
                         if d.is_finite() {
