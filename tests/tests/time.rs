@@ -672,7 +672,8 @@ fn batch_evaluation_at_times_is_at_time_to_the_bit_in_every_order_and_layout() {
         );
         let e = m.at_time(1e300).unwrap_err().to_string();
         assert!(
-            e.starts_with("the time 1e300 is outside the motion's times"),
+            e.starts_with("the time 1e300 is outside the motion's times")
+                && e.ends_with("; give a time within them"),
             "{e}"
         );
     }

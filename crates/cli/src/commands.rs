@@ -675,7 +675,7 @@ fn run_sample(
                 .map_err(|e| CliError::Usage(format!("--times {}: {e}", display(file))))?;
             if let Some((line, t)) = list.iter().find(|(_, t)| !(*t >= a && *t <= b)) {
                 return Err(CliError::Usage(format!(
-                    "--times {}: line {line}: the time {} is outside the motion's times {} … {}",
+                    "--times {}: line {line}: the time {} is outside the motion's times {} … {}, its first and last key's; give times within them (drop the lines before or after)",
                     display(file),
                     given(*t),
                     given(a),

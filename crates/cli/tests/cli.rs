@@ -1120,7 +1120,7 @@ fn sample_at_given_times_from_a_file_or_standard_input() {
     for (times, message) in [
         (
             "0\n3.5\n",
-            "line 2: the time 3.5 is outside the motion's times 0 … 3",
+            "line 2: the time 3.5 is outside the motion's times 0 … 3, its first and last key's; give times within them (drop the lines before or after)",
         ),
         (
             "0\n1e300\n",

@@ -884,7 +884,7 @@ impl RationalMotion {
         let (a, b) = map.range();
         if !(tau >= a && tau <= b) {
             return Err(Error::NoTime(format!(
-                "the time {} is outside the motion's times {} … {}",
+                "the time {} is outside the motion's times {} … {}; give a time within them",
                 Shown(tau),
                 Shown(a),
                 Shown(b)
