@@ -9,6 +9,7 @@
 //! | `tum`   | `timestamp tx ty tz qx qy qz qw`         | scalar last               | the first number          |
 //! | `kitti` | `r00 r01 r02 tx r10 r11 r12 ty r20 r21 r22 tz` | the matrix, to the nearest rotation | `--dt` or `--times` (else none) |
 //! | `euroc` | `#timestamp, p_RS_R_x [m],…,q_RS_w [],…` (or `#timestamp [ns],…`) | named, scalar first | nanoseconds (with or without `[ns]`), read as seconds |
+//! | `csv` from ROS | `%time,field.header.stamp,…,field.pose.position.x,…,field.pose.orientation.w` (`rostopic echo -p`) | named | `header.stamp` (else `%time`), integer nanoseconds |
 //!
 //! **The format is never guessed.** [`recognise`] names it from the content only where the
 //! content says it: `{` starts JSON, a header naming columns makes a CSV (EuRoC's names make
@@ -30,6 +31,15 @@
 //! `to_csv` writes) and a last one (a comma ending every line); any other name is refused,
 //! naming the ones known, and a column without a name between others is refused by its
 //! number.
+//!
+//! A ROS export (`rostopic echo -p TOPIC > file.csv`; its header names `%time` or `field.…`)
+//! is read by its fields' paths: a PoseStamped's `field.pose.position.x` and
+//! `field.pose.orientation.w`, an Odometry's `field.pose.pose.…`, a TransformStamped's
+//! `field.transform.translation.…` and `….rotation.…`. The time is the measurement's
+//! `header.stamp` (the recorder's receipt time `%time` only without it), nanoseconds written
+//! as integers; a stamp with a fraction is refused unless the header names its unit. An
+//! Odometry's twist (in the child frame, not the fixed one), the covariances and the header's
+//! sequence and frame names are not read.
 //!
 //! Times must increase: a repeated time (a recorder writing one frame twice is common) is
 //! an error naming both lines, or, with [`LogOptions::drop_repeated_times`], the later line
@@ -581,6 +591,14 @@ fn is_euroc(names: &[String]) -> bool {
     names.iter().any(|n| column_name(n).0 == "p_rs_r_x")
 }
 
+/// Whether a CSV header is ROS's `rostopic echo -p` export (`%time`, `field.…`).
+fn is_ros(names: &[String]) -> bool {
+    names.iter().any(|n| {
+        let name = column_name(n).0;
+        name == "%time" || name.starts_with("field.")
+    })
+}
+
 /// What a CSV column holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Column {
@@ -598,13 +616,38 @@ enum Column {
 
 const KNOWN_COLUMNS: &str = "time, x,y,z (or cx,cy,cz, tx,ty,tz), qw,qx,qy,qz, r00…r22, e1,e2,e3, wx,wy,wz, vx,vy,vz, dx,dy,dz, u, s";
 
-fn column(name: &str, euroc: bool) -> Option<Column> {
+fn column(name: &str, euroc: bool, ros: bool) -> Option<Column> {
     let axis = |c: &str| match c {
         "x" => Some(0),
         "y" => Some(1),
         "z" => Some(2),
         _ => None,
     };
+    if ros {
+        // ROS's `rostopic echo -p` export: a message's fields by their paths (a
+        // PoseStamped's `field.pose.position.x`, an Odometry's `field.pose.pose.…`, a
+        // TransformStamped's `field.transform.translation.x`); the twist (in the child
+        // frame, not the fixed one), the covariances and the header's other fields are not
+        // read. `%time`, the recorder's receipt time, is read only without `header.stamp`.
+        let mut parts = name.rsplit('.');
+        let (last, parent) = (parts.next().unwrap_or(""), parts.next().unwrap_or(""));
+        match parent {
+            "position" | "translation" => return axis(last).map(Column::Center),
+            "orientation" | "rotation" if last == "w" => return Some(Column::Quaternion(0)),
+            "orientation" | "rotation" => return axis(last).map(|k| Column::Quaternion(k + 1)),
+            _ => {}
+        }
+        if name == "%time" || name.ends_with("header.stamp") {
+            return Some(Column::Time);
+        }
+        if name.ends_with("header.seq")
+            || name.ends_with("frame_id")
+            || name.contains("covariance")
+            || name.contains("twist")
+        {
+            return Some(Column::Ignored);
+        }
+    }
     if euroc {
         // EuRoC's ground truth: position, orientation, and the estimator's velocity and
         // biases, which are not read (they are an estimate, not a measurement)
@@ -673,6 +716,9 @@ enum TimeUnit {
     Milliseconds,
     Microseconds,
     Nanoseconds,
+    /// ROS's stamps: nanoseconds written as integers, and only so (a stamp with a fraction
+    /// is some other tool's seconds, which these names do not say).
+    RosNanoseconds,
 }
 
 impl TimeUnit {
@@ -694,6 +740,12 @@ impl TimeUnit {
     /// A time field in seconds. Nanoseconds written as integers (EuRoC's 19 digits are
     /// beyond f64's 16) are split into seconds and the fraction before converting.
     fn seconds(self, line: usize, field: &str) -> Result<f64, LogError> {
+        if self == TimeUnit::RosNanoseconds && field.parse::<u64>().is_err() {
+            return Err(LogError::Line {
+                line,
+                reason: ros_stamp_refused(field),
+            });
+        }
         // (`number` refuses every field `seconds_of` does, with the reader's message for
         // what is not a finite number)
         self.seconds_of(field)
@@ -703,7 +755,7 @@ impl TimeUnit {
     /// [`TimeUnit::seconds`] without the message: `None` where the field is not a finite
     /// number.
     fn seconds_of(self, field: &str) -> Option<f64> {
-        if self == TimeUnit::Nanoseconds
+        if matches!(self, TimeUnit::Nanoseconds | TimeUnit::RosNanoseconds)
             && let Ok(ns) = field.parse::<u64>()
         {
             return Some((ns / 1_000_000_000) as f64 + (ns % 1_000_000_000) as f64 * 1e-9);
@@ -713,6 +765,7 @@ impl TimeUnit {
             TimeUnit::Milliseconds => 1e-3,
             TimeUnit::Microseconds => 1e-6,
             TimeUnit::Nanoseconds => 1e-9,
+            TimeUnit::RosNanoseconds => return None,
         };
         field
             .parse::<f64>()
@@ -720,6 +773,14 @@ impl TimeUnit {
             .filter(|t| t.is_finite())
             .map(|t| t * scale)
     }
+}
+
+/// Why a ROS stamp that is not an integer of nanoseconds is refused.
+fn ros_stamp_refused(field: &str) -> String {
+    format!(
+        "the time {:?} is not an integer: ROS exports (rostopic echo -p) write their stamps as nanoseconds; for seconds, name the unit in the header (`field.header.stamp [s]`)",
+        crate::error::shorten(field)
+    )
 }
 
 /// The parts of a CSV row the header names, by column index.
@@ -746,6 +807,12 @@ fn layout(
     options: &LogOptions,
 ) -> Result<Layout, LogError> {
     let header = |reason: String| LogError::Header { line, reason };
+    let ros = is_ros(names);
+    // a ROS export's measurement time, which is read rather than the receipt time `%time`
+    let stamped = ros
+        && names
+            .iter()
+            .any(|n| column_name(n).0.ends_with("header.stamp"));
     let mut time = None;
     let mut center = [None; 3];
     let mut quaternion = [None; 4];
@@ -772,11 +839,16 @@ fn layout(
                 names[i + 1]
             )));
         }
-        let c = column(&name, euroc).ok_or_else(|| {
+        if stamped && name == "%time" {
+            continue;
+        }
+        let c = column(&name, euroc, ros).ok_or_else(|| {
             // angles by their aircraft names: which convention they follow is the user's to
             // say, so they are not read as one (ROS's and aerospace's is the fixed x, y, z)
             let euler = if ["roll", "pitch", "yaw", "heading"].contains(&name.as_str()) {
                 "; Euler angles are read from columns e1,e2,e3 in the order of --euler SEQ: roll, pitch, yaw about the fixed x, y, z axes (ROS's and aerospace's convention, yaw applied last) are e1,e2,e3 with --euler xyz, and --degrees if they are in degrees"
+            } else if ros {
+                "; of a ROS export (rostopic echo -p), the fields …position.x/y/z (or …translation.…), …orientation.x/y/z/w (or …rotation.…), header.stamp and %time"
             } else {
                 ""
             };
@@ -793,7 +865,10 @@ fn layout(
                 // EuRoC's times are nanoseconds, and its ground truth's header says so
                 // nowhere (`#timestamp, p_RS_R_x [m], …`; only its sensors' files write
                 // `#timestamp [ns]`)
-                let unit = if euroc && unit.is_empty() {
+                let unit = if ros && unit.is_empty() {
+                    // ROS's stamps, integers of nanoseconds
+                    TimeUnit::RosNanoseconds
+                } else if euroc && unit.is_empty() {
                     TimeUnit::Nanoseconds
                 } else {
                     TimeUnit::parse(line, &unit)?
@@ -1158,13 +1233,23 @@ pub fn read_times(text: &str) -> Result<Vec<(usize, f64)>, String> {
             .map(|f| f.trim().to_string())
             .collect()
     };
-    // the time column and its unit from a header's names
+    // the time column and its unit from a header's names (a ROS export's measurement time
+    // `header.stamp`, else its `%time`)
     let time_column = |line: usize, names: &[String], euroc: bool| {
-        let found = names.iter().enumerate().find_map(|(i, f)| {
-            let (name, unit) = column_name(f);
-            matches!(name.as_str(), "time" | "t" | "timestamp").then_some((i, unit))
-        });
+        let ros = is_ros(names);
+        let named = |wanted: &dyn Fn(&str) -> bool| {
+            names.iter().enumerate().find_map(|(i, f)| {
+                let (name, unit) = column_name(f);
+                wanted(&name).then_some((i, unit))
+            })
+        };
+        let found = if ros {
+            named(&|n| n.ends_with("header.stamp")).or_else(|| named(&|n| n == "%time"))
+        } else {
+            named(&|n| matches!(n, "time" | "t" | "timestamp"))
+        };
         match found {
+            Some((i, unit)) if ros && unit.is_empty() => Ok((i, TimeUnit::RosNanoseconds)),
             Some((i, unit)) if euroc && unit.is_empty() => Ok((i, TimeUnit::Nanoseconds)),
             Some((i, unit)) => TimeUnit::parse(line, &unit)
                 .map(|u| (i, u))
@@ -1211,6 +1296,9 @@ pub fn read_times(text: &str) -> Result<Vec<(usize, f64)>, String> {
         let t = unit
             .seconds_of(field)
             .ok_or_else(|| match field.parse::<f64>() {
+                _ if unit == TimeUnit::RosNanoseconds => {
+                    format!("line {}: {}", i + 1, ros_stamp_refused(field))
+                }
                 Ok(t) => format!("line {}: the time is {t}: give a finite number", i + 1),
                 Err(_) => format!("line {}: {field:?} is not a number", i + 1),
             })?;

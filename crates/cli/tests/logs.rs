@@ -203,6 +203,89 @@ fn euroc_reads(header: &str, name: &str) {
 }
 
 #[test]
+fn ros_exports_read_the_pose_fields_and_the_measurement_stamp() {
+    // `rostopic echo -p` of a PoseStamped and of an Odometry: the stamps in nanoseconds, the
+    // receipt time %time (here 3 ms late) not read where header.stamp is, the twist (in the
+    // child frame) and the covariances not read
+    let keys = keys();
+    let base = 1_403_636_579_758_555_392u64;
+    let stamp = |t: f64| base + (t * 1e9).round() as u64;
+    let pose_header = "%time,field.header.seq,field.header.stamp,field.header.frame_id,field.pose.position.x,field.pose.position.y,field.pose.position.z,field.pose.orientation.x,field.pose.orientation.y,field.pose.orientation.z,field.pose.orientation.w\n";
+    let odom_header = "%time,field.header.seq,field.header.stamp,field.header.frame_id,field.child_frame_id,field.pose.pose.position.x,field.pose.pose.position.y,field.pose.pose.position.z,field.pose.pose.orientation.x,field.pose.pose.orientation.y,field.pose.pose.orientation.z,field.pose.pose.orientation.w,field.pose.covariance0,field.pose.covariance35,field.twist.twist.linear.x,field.twist.twist.angular.z\n";
+    let mut pose = String::from(pose_header);
+    let mut odom = String::from(odom_header);
+    for (l, (t, c, q)) in keys.iter().enumerate() {
+        let (late, s) = (stamp(t + 0.003), stamp(*t));
+        pose += &format!(
+            "{late},{l},{s},world,{:?},{:?},{:?},{:?},{:?},{:?},{:?}\n",
+            c.x, c.y, c.z, q.i, q.j, q.k, q.w
+        );
+        odom += &format!(
+            "{late},{l},{s},odom,base_link,{:?},{:?},{:?},{:?},{:?},{:?},{:?},0.01,0.01,9,9\n",
+            c.x, c.y, c.z, q.i, q.j, q.k, q.w
+        );
+    }
+    let t0 = (base / 1_000_000_000) as f64 + (base % 1_000_000_000) as f64 * 1e-9;
+    let shifted: Vec<_> = keys.iter().map(|&(t, c, q)| (t0 + t, c, q)).collect();
+    for text in [&pose, &odom] {
+        assert_eq!(recognise(text).unwrap(), InputFormat::Csv);
+        let log = read_log(text, &LogOptions::DEFAULT).unwrap();
+        assert!(
+            distance(&shifted, &log.positions) < 5e-7,
+            "{}",
+            distance(&shifted, &log.positions)
+        );
+        assert!(
+            log.positions
+                .iter()
+                .all(|p| p.linear_velocity.is_none() && p.velocity.is_none())
+        );
+        // its own --times: the stamps `fit` read, to the bit
+        let times = read_times(text).unwrap();
+        for ((line, t), p) in times.iter().zip(&log.positions) {
+            assert_eq!(*t, p.time.unwrap(), "line {line}");
+        }
+    }
+    // without header.stamp the receipt time is the time
+    let receipt = pose.replace("field.header.stamp", "field.header.stamped_by");
+    let e = read_log(&receipt, &LogOptions::DEFAULT)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("column \"field.header.stamped_by\" is not known"),
+        "{e}"
+    );
+    let no_stamp: String = pose
+        .lines()
+        .map(|l| {
+            let mut f: Vec<&str> = l.split(',').collect();
+            f.remove(2);
+            f.join(",") + "\n"
+        })
+        .collect();
+    let log = read_log(&no_stamp, &LogOptions::DEFAULT).unwrap();
+    let late = log.positions[0].time.unwrap() - t0;
+    assert!((late - 0.003).abs() < 1e-6, "{late}");
+    // a stamp with a fraction is some other tool's seconds: refused, saying how to name them
+    let seconds = pose.replacen(&format!(",{},", stamp(0.0)), ",1403636579.758555,", 1);
+    let e = read_log(&seconds, &LogOptions::DEFAULT)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("line 2: the time \"1403636579.758555\" is not an integer: ROS exports (rostopic echo -p) write their stamps as nanoseconds; for seconds, name the unit in the header (`field.header.stamp [s]`)"),
+        "{e}"
+    );
+    let named = seconds
+        .replace("field.header.stamp", "field.header.stamp [s]")
+        .lines()
+        .take(2)
+        .collect::<Vec<_>>()
+        .join("\n");
+    let log = read_log(&(named + "\n"), &LogOptions::DEFAULT).unwrap();
+    assert_eq!(log.positions[0].time, Some(1_403_636_579.758_555));
+}
+
+#[test]
 fn a_times_file_reads_its_times_as_fit_reads_a_logs() {
     // the time column by name and unit, a header of one name, plain lines, and what is refused
     for (text, expected) in [

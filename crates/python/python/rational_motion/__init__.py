@@ -270,7 +270,8 @@ def read_log(
     drop_repeated_times: bool = False,
 ) -> dict:
     r"""Read a recorded log as ``ratmotion fit`` reads it: TUM, KITTI, EuRoC, a CSV with a
-    header naming its columns, or a positions JSON file.
+    header naming its columns (ROS's ``rostopic echo -p`` export too), or a positions JSON
+    file.
 
     Parameters
     ----------
