@@ -75,13 +75,13 @@ enum InputFormatArg {
     Auto,
     /// The JSON positions file
     Json,
-    /// CSV whose first line names its columns: time, x,y,z, qw,qx,qy,qz (any order) or r00…r22 or e1,e2,e3 (with --euler), and optionally wx,wy,wz, vx,vy,vz, dx,dy,dz
+    /// CSV whose first line names its columns: time, x,y,z, qw,qx,qy,qz (any order) or r00…r22 or e1,e2,e3 (with --euler), and optionally wx,wy,wz, vx,vy,vz, dx,dy,dz; or ROS's `rostopic echo -p` export of a pose topic (field.pose.position.x, …, field.header.stamp)
     Csv,
     /// TUM RGB-D: `timestamp tx ty tz qx qy qz qw` (scalar last), space separated
     Tum,
     /// KITTI odometry: the 3×4 matrix [R|t] row by row, 12 numbers a line; times from --times or --dt
     Kitti,
-    /// EuRoC MAV ground truth CSV (`#timestamp [ns],p_RS_R_x [m],…,q_RS_w [],…`)
+    /// EuRoC MAV ground truth CSV (`#timestamp, p_RS_R_x [m], …, q_RS_w [], …`; times in nanoseconds)
     Euroc,
 }
 
