@@ -8,7 +8,7 @@
 //! | `csv`   | the columns its header names             | `qw,qx,qy,qz` (any order), `r00`…`r22`, or `e1,e2,e3` with `--euler` | a `time` column, `--dt` or `--times` |
 //! | `tum`   | `timestamp tx ty tz qx qy qz qw`         | scalar last               | the first number          |
 //! | `kitti` | `r00 r01 r02 tx r10 r11 r12 ty r20 r21 r22 tz` | the matrix, to the nearest rotation | `--dt` or `--times` (else none) |
-//! | `euroc` | `#timestamp, p_RS_R_x [m],…,q_RS_w [],…` (or `#timestamp [ns],…`) | named, scalar first | nanoseconds (with or without `[ns]`), read as seconds |
+//! | `euroc` | `#timestamp, p_RS_R_x [m],…,q_RS_w [],…` (or `#timestamp [ns],…`) | named, scalar first | nanoseconds (integers where the header names no unit), read as seconds |
 //! | `csv` from ROS | `%time,field.header.stamp,…,field.pose.position.x,…,field.pose.orientation.w` (`rostopic echo -p`) | named | `header.stamp` (else `%time`), integer nanoseconds |
 //!
 //! **The format is never guessed.** [`recognise`] names it from the content only where the
@@ -716,9 +716,10 @@ enum TimeUnit {
     Milliseconds,
     Microseconds,
     Nanoseconds,
-    /// ROS's stamps: nanoseconds written as integers, and only so (a stamp with a fraction
-    /// is some other tool's seconds, which these names do not say).
-    RosNanoseconds,
+    /// The times of a header that names no unit but whose format fixes nanoseconds
+    /// (EuRoC's ground truth, ROS's stamps): integers only, since a time with a fraction is
+    /// some other tool's seconds, which the header does not say.
+    IntegerNanoseconds,
 }
 
 impl TimeUnit {
@@ -740,10 +741,10 @@ impl TimeUnit {
     /// A time field in seconds. Nanoseconds written as integers (EuRoC's 19 digits are
     /// beyond f64's 16) are split into seconds and the fraction before converting.
     fn seconds(self, line: usize, field: &str) -> Result<f64, LogError> {
-        if self == TimeUnit::RosNanoseconds && field.parse::<u64>().is_err() {
+        if self == TimeUnit::IntegerNanoseconds && field.parse::<u64>().is_err() {
             return Err(LogError::Line {
                 line,
-                reason: ros_stamp_refused(field),
+                reason: integer_nanoseconds_refused(field),
             });
         }
         // (`number` refuses every field `seconds_of` does, with the reader's message for
@@ -755,7 +756,7 @@ impl TimeUnit {
     /// [`TimeUnit::seconds`] without the message: `None` where the field is not a finite
     /// number.
     fn seconds_of(self, field: &str) -> Option<f64> {
-        if matches!(self, TimeUnit::Nanoseconds | TimeUnit::RosNanoseconds)
+        if matches!(self, TimeUnit::Nanoseconds | TimeUnit::IntegerNanoseconds)
             && let Ok(ns) = field.parse::<u64>()
         {
             return Some((ns / 1_000_000_000) as f64 + (ns % 1_000_000_000) as f64 * 1e-9);
@@ -765,7 +766,7 @@ impl TimeUnit {
             TimeUnit::Milliseconds => 1e-3,
             TimeUnit::Microseconds => 1e-6,
             TimeUnit::Nanoseconds => 1e-9,
-            TimeUnit::RosNanoseconds => return None,
+            TimeUnit::IntegerNanoseconds => return None,
         };
         field
             .parse::<f64>()
@@ -775,10 +776,10 @@ impl TimeUnit {
     }
 }
 
-/// Why a ROS stamp that is not an integer of nanoseconds is refused.
-fn ros_stamp_refused(field: &str) -> String {
+/// Why a time that is not an integer of nanoseconds is refused where the format fixes them.
+fn integer_nanoseconds_refused(field: &str) -> String {
     format!(
-        "the time {:?} is not an integer: ROS exports (rostopic echo -p) write their stamps as nanoseconds; for seconds, name the unit in the header (`field.header.stamp [s]`)",
+        "the time {:?} is not an integer: EuRoC's and ROS's exports write their times as nanoseconds; for seconds, name the unit in the header (`#timestamp [s]`, `field.header.stamp [s]`)",
         crate::error::shorten(field)
     )
 }
@@ -865,11 +866,9 @@ fn layout(
                 // EuRoC's times are nanoseconds, and its ground truth's header says so
                 // nowhere (`#timestamp, p_RS_R_x [m], …`; only its sensors' files write
                 // `#timestamp [ns]`)
-                let unit = if ros && unit.is_empty() {
-                    // ROS's stamps, integers of nanoseconds
-                    TimeUnit::RosNanoseconds
-                } else if euroc && unit.is_empty() {
-                    TimeUnit::Nanoseconds
+                // (and ROS's stamps): integers of nanoseconds
+                let unit = if (ros || euroc) && unit.is_empty() {
+                    TimeUnit::IntegerNanoseconds
                 } else {
                     TimeUnit::parse(line, &unit)?
                 };
@@ -1249,8 +1248,9 @@ pub fn read_times(text: &str) -> Result<Vec<(usize, f64)>, String> {
             named(&|n| matches!(n, "time" | "t" | "timestamp"))
         };
         match found {
-            Some((i, unit)) if ros && unit.is_empty() => Ok((i, TimeUnit::RosNanoseconds)),
-            Some((i, unit)) if euroc && unit.is_empty() => Ok((i, TimeUnit::Nanoseconds)),
+            Some((i, unit)) if (ros || euroc) && unit.is_empty() => {
+                Ok((i, TimeUnit::IntegerNanoseconds))
+            }
             Some((i, unit)) => TimeUnit::parse(line, &unit)
                 .map(|u| (i, u))
                 .map_err(|e| e.to_string()),
@@ -1296,8 +1296,8 @@ pub fn read_times(text: &str) -> Result<Vec<(usize, f64)>, String> {
         let t = unit
             .seconds_of(field)
             .ok_or_else(|| match field.parse::<f64>() {
-                _ if unit == TimeUnit::RosNanoseconds => {
-                    format!("line {}: {}", i + 1, ros_stamp_refused(field))
+                _ if unit == TimeUnit::IntegerNanoseconds => {
+                    format!("line {}: {}", i + 1, integer_nanoseconds_refused(field))
                 }
                 Ok(t) => format!("line {}: the time is {t}: give a finite number", i + 1),
                 Err(_) => format!("line {}: {field:?} is not a number", i + 1),

@@ -168,6 +168,25 @@ fn euroc_reads(header: &str, name: &str) {
         );
     }
     assert_eq!(recognise(&text).unwrap(), InputFormat::Euroc);
+    // a time with a fraction under a header without a unit is some other tool's seconds:
+    // refused, not read as 1.4 s of nanoseconds
+    if !header.contains("[ns]") {
+        let first = text.lines().nth(1).unwrap();
+        let ns = first.split(',').next().unwrap();
+        let seconds = text.replacen(ns, "1403636579.758555", 1);
+        let e = read_log(&seconds, &LogOptions::DEFAULT)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("line 2: the time \"1403636579.758555\" is not an integer"),
+            "{e}"
+        );
+        let e = read_times(&seconds).unwrap_err();
+        assert!(
+            e.contains("line 2: the time \"1403636579.758555\" is not an integer"),
+            "{e}"
+        );
+    }
     let log = read_log(&text, &LogOptions::DEFAULT).unwrap();
     // the log itself as `sample --times`: the times `fit` gave its poses, to the bit, on the
     // data's own lines
@@ -272,7 +291,7 @@ fn ros_exports_read_the_pose_fields_and_the_measurement_stamp() {
         .unwrap_err()
         .to_string();
     assert!(
-        e.contains("line 2: the time \"1403636579.758555\" is not an integer: ROS exports (rostopic echo -p) write their stamps as nanoseconds; for seconds, name the unit in the header (`field.header.stamp [s]`)"),
+        e.contains("line 2: the time \"1403636579.758555\" is not an integer: EuRoC's and ROS's exports write their times as nanoseconds; for seconds, name the unit in the header (`#timestamp [s]`, `field.header.stamp [s]`)"),
         "{e}"
     );
     let named = seconds
