@@ -863,10 +863,9 @@ fn layout(
                 if time.is_some() {
                     return Err(header(format!("a second time column, {field:?}")));
                 }
-                // EuRoC's times are nanoseconds, and its ground truth's header says so
-                // nowhere (`#timestamp, p_RS_R_x [m], …`; only its sensors' files write
-                // `#timestamp [ns]`)
-                // (and ROS's stamps): integers of nanoseconds
+                // EuRoC's times and ROS's stamps are integers of nanoseconds, and EuRoC's
+                // ground truth says so nowhere (`#timestamp, p_RS_R_x [m], …`; only its
+                // sensors' files write `#timestamp [ns]`)
                 let unit = if (ros || euroc) && unit.is_empty() {
                     TimeUnit::IntegerNanoseconds
                 } else {
@@ -1217,10 +1216,10 @@ fn utf16(bytes: &[u8], big_endian: bool) -> Result<String, usize> {
 /// The times of a `--times` file, each with its line number (from 1), in seconds: one
 /// number a line (the first field of a comma, tab or space separated line), or a CSV whose
 /// header names its columns, whose `time` column is read (`t` or `timestamp` too, else the
-/// first) as `fit` reads a log's ([module docs](self)): its unit in brackets converted, and
-/// EuRoC's nanoseconds (a header that names `p_RS_R_x`, written as a `#` comment) read as
-/// seconds. So a log's own file gives the times `fit` gave its poses. Empty lines and other
-/// lines starting with `#` are skipped.
+/// first; a ROS export's `header.stamp`, else its `%time`) as `fit` reads a log's ([module
+/// docs](self)): its unit in brackets converted, and EuRoC's and ROS's nanoseconds (EuRoC's
+/// header is a `#` comment naming `p_RS_R_x`) read as seconds. So a log's own file gives the
+/// times `fit` gave its poses. Empty lines and other lines starting with `#` are skipped.
 ///
 /// # Errors
 /// A message naming the line that does not read.
