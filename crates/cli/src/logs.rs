@@ -599,6 +599,15 @@ fn is_ros(names: &[String]) -> bool {
     })
 }
 
+/// Whether a ROS export's header names the measurement's `header.stamp`, which is then its
+/// time rather than the recorder's receipt time `%time`.
+fn ros_stamped(names: &[String]) -> bool {
+    is_ros(names)
+        && names
+            .iter()
+            .any(|n| column_name(n).0.ends_with("header.stamp"))
+}
+
 /// What a CSV column holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Column {
@@ -723,6 +732,18 @@ enum TimeUnit {
 }
 
 impl TimeUnit {
+    /// The unit of a time column whose header writes `unit` in brackets (or nothing), in a
+    /// format that fixes nanoseconds where no unit is named (`fixed`: EuRoC's times and ROS's
+    /// stamps, integers of nanoseconds; EuRoC's ground truth says so nowhere,
+    /// `#timestamp, p_RS_R_x [m], …`, only its sensors' files write `#timestamp [ns]`).
+    fn of_column(line: usize, unit: &str, fixed: bool) -> Result<Self, LogError> {
+        if fixed && unit.is_empty() {
+            Ok(TimeUnit::IntegerNanoseconds)
+        } else {
+            TimeUnit::parse(line, unit)
+        }
+    }
+
     fn parse(line: usize, unit: &str) -> Result<Self, LogError> {
         Ok(match unit {
             "" | "s" => TimeUnit::Seconds,
@@ -809,11 +830,7 @@ fn layout(
 ) -> Result<Layout, LogError> {
     let header = |reason: String| LogError::Header { line, reason };
     let ros = is_ros(names);
-    // a ROS export's measurement time, which is read rather than the receipt time `%time`
-    let stamped = ros
-        && names
-            .iter()
-            .any(|n| column_name(n).0.ends_with("header.stamp"));
+    let stamped = ros_stamped(names);
     let mut time = None;
     let mut center = [None; 3];
     let mut quaternion = [None; 4];
@@ -863,15 +880,7 @@ fn layout(
                 if time.is_some() {
                     return Err(header(format!("a second time column, {field:?}")));
                 }
-                // EuRoC's times and ROS's stamps are integers of nanoseconds, and EuRoC's
-                // ground truth says so nowhere (`#timestamp, p_RS_R_x [m], …`; only its
-                // sensors' files write `#timestamp [ns]`)
-                let unit = if (ros || euroc) && unit.is_empty() {
-                    TimeUnit::IntegerNanoseconds
-                } else {
-                    TimeUnit::parse(line, &unit)?
-                };
-                time = Some((i, unit));
+                time = Some((i, TimeUnit::of_column(line, &unit, ros || euroc)?));
                 continue;
             }
             Column::Ignored => continue,
@@ -1231,26 +1240,18 @@ pub fn read_times(text: &str) -> Result<Vec<(usize, f64)>, String> {
             .map(|f| f.trim().to_string())
             .collect()
     };
-    // the time column and its unit from a header's names (a ROS export's measurement time
-    // `header.stamp`, else its `%time`)
+    // the time column and its unit from a header's names, as `layout` reads them (a ROS
+    // export's `header.stamp`, else its `%time`), or the first column in seconds
     let time_column = |line: usize, names: &[String], euroc: bool| {
-        let ros = is_ros(names);
-        let named = |wanted: &dyn Fn(&str) -> bool| {
-            names.iter().enumerate().find_map(|(i, f)| {
-                let (name, unit) = column_name(f);
-                wanted(&name).then_some((i, unit))
-            })
-        };
-        let found = if ros {
-            named(&|n| n.ends_with("header.stamp")).or_else(|| named(&|n| n == "%time"))
-        } else {
-            named(&|n| matches!(n, "time" | "t" | "timestamp"))
-        };
+        let (ros, stamped) = (is_ros(names), ros_stamped(names));
+        let found = names.iter().enumerate().find_map(|(i, f)| {
+            let (name, unit) = column_name(f);
+            let time =
+                !(stamped && name == "%time") && column(&name, euroc, ros) == Some(Column::Time);
+            time.then_some((i, unit))
+        });
         match found {
-            Some((i, unit)) if (ros || euroc) && unit.is_empty() => {
-                Ok((i, TimeUnit::IntegerNanoseconds))
-            }
-            Some((i, unit)) => TimeUnit::parse(line, &unit)
+            Some((i, unit)) => TimeUnit::of_column(line, &unit, ros || euroc)
                 .map(|u| (i, u))
                 .map_err(|e| e.to_string()),
             None => Ok((0, TimeUnit::Seconds)),
