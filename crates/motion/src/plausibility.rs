@@ -200,13 +200,7 @@ impl RationalMotion {
                 let samples = || (0..=SAMPLES).map(|j| j as f64 / SAMPLES as f64);
                 let far = samples()
                     .map(|t| (seg.center_value(t) - centroid).norm())
-                    .fold(0.0f64, |m, d| {
-                        if d.is_finite() {
-                            m.max(d)
-                        } else {
-                            f64::INFINITY
-                        }
-                    });
+                    .fold(0.0f64, farther);
                 // a distance within the rounding of the sample and of the centroid (each
                 // below the segment's largest centre rounding) is none: a cubic through noisy
                 // rotations far from the origin has coefficients that dwarf its values (the
@@ -312,13 +306,7 @@ impl RationalMotion {
                             beyond_rounding(d, seg.center_rounding(t) + box_rounding())
                         }
                     })
-                    .fold(0.0f64, |m, d| {
-                        if d.is_finite() {
-                            m.max(d)
-                        } else {
-                            f64::INFINITY
-                        }
-                    })
+                    .fold(0.0f64, farther)
             };
             // a path that stays on its positions is no excursion, even where they all lie at
             // the origin (a box of no size and no floor: a body turning in place)
@@ -361,5 +349,15 @@ fn beyond_rounding(d: f64, rounding: f64) -> f64 {
         (d - rounding).max(0.0)
     } else {
         d
+    }
+}
+
+/// The larger of the farthest distance `m` so far and `d`, where a distance that is not
+/// finite (a path that overflows or is undefined) is infinitely far: the samples' fold.
+fn farther(m: f64, d: f64) -> f64 {
+    if d.is_finite() {
+        m.max(d)
+    } else {
+        f64::INFINITY
     }
 }
