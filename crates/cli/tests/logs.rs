@@ -10,6 +10,13 @@ use rational_motion_cli::logs::{
 use std::path::Path;
 use std::process::Command;
 
+/// Why `read_log` refuses `text` with the default options.
+fn refused(text: &str) -> String {
+    read_log(text, &LogOptions::DEFAULT)
+        .unwrap_err()
+        .to_string()
+}
+
 /// Seven timed poses of a smooth motion at uneven times: a helix and a turning rotation.
 fn keys() -> Vec<(f64, Vector3<f64>, UnitQuaternion<f64>)> {
     [0.0, 0.4, 1.0, 1.3, 2.1, 2.6, 3.0]
@@ -174,9 +181,7 @@ fn euroc_reads(header: &str, name: &str) {
         let first = text.lines().nth(1).unwrap();
         let ns = first.split(',').next().unwrap();
         let seconds = text.replacen(ns, "1403636579.758555", 1);
-        let e = read_log(&seconds, &LogOptions::DEFAULT)
-            .unwrap_err()
-            .to_string();
+        let e = refused(&seconds);
         assert!(
             e.contains("line 2: the time \"1403636579.758555\" is not an integer"),
             "{e}"
@@ -265,15 +270,14 @@ fn ros_exports_read_the_pose_fields_and_the_measurement_stamp() {
             assert_eq!(*t, p.time.unwrap(), "line {line}");
         }
     }
-    // without header.stamp the receipt time is the time
-    let receipt = pose.replace("field.header.stamp", "field.header.stamped_by");
-    let e = read_log(&receipt, &LogOptions::DEFAULT)
-        .unwrap_err()
-        .to_string();
+    // a field the reader does not know is refused by its name, not read over
+    let unknown = pose.replace("field.header.stamp", "field.header.stamped_by");
+    let e = refused(&unknown);
     assert!(
         e.contains("column \"field.header.stamped_by\" is not known"),
         "{e}"
     );
+    // without header.stamp the receipt time is the time
     let no_stamp: String = pose
         .lines()
         .map(|l| {
@@ -287,9 +291,7 @@ fn ros_exports_read_the_pose_fields_and_the_measurement_stamp() {
     assert!((late - 0.003).abs() < 1e-6, "{late}");
     // a stamp with a fraction is some other tool's seconds: refused, saying how to name them
     let seconds = pose.replacen(&format!(",{},", stamp(0.0)), ",1403636579.758555,", 1);
-    let e = read_log(&seconds, &LogOptions::DEFAULT)
-        .unwrap_err()
-        .to_string();
+    let e = refused(&seconds);
     assert!(
         e.contains("line 2: the time \"1403636579.758555\" is not an integer: EuRoC's and ROS's exports write their times as nanoseconds; for seconds, name the unit in the header (`#timestamp [s]`, `field.header.stamp [s]`)"),
         "{e}"
@@ -556,9 +558,7 @@ fn a_csv_written_by_pandas_reads_with_its_index_column() {
     // an unnamed column between named ones is refused, naming it and its neighbours
     let text = "time,,x,y,z,qw,qx,qy,qz\n0,0,0,0,0,1,0,0,0\n";
     assert_eq!(recognise(text).unwrap(), InputFormat::Csv);
-    let e = read_log(text, &LogOptions::DEFAULT)
-        .unwrap_err()
-        .to_string();
+    let e = refused(text);
     assert!(
         e.contains("column 2 has no name (between \"time\" and \"x\")"),
         "{e}"
@@ -581,9 +581,7 @@ fn a_csv_with_trailing_commas_reads_as_without() {
     // a row without its trailing comma has one field fewer than the header: named
     // (the row of t = 0.4, line 3, is followed by t = 1.0's)
     let short = text.replacen(",\n1.0,", "\n1.0,", 1);
-    let e = read_log(&short, &LogOptions::DEFAULT)
-        .unwrap_err()
-        .to_string();
+    let e = refused(&short);
     assert!(
         e.contains("line 3: 8 fields where the header names 9"),
         "{e}"
@@ -641,9 +639,7 @@ fn csv_headers_that_do_not_say_one_pose_are_refused_naming_the_column() {
         ("", "no data line"),
     ];
     for (text, expected) in cases {
-        let e = read_log(text, &LogOptions::DEFAULT)
-            .unwrap_err()
-            .to_string();
+        let e = refused(text);
         assert!(e.contains(expected), "{text:?}: {e}");
     }
     // a KITTI log with its own times refused, and the wrong number of times
